@@ -1,0 +1,15 @@
+#pragma once
+// One file per subcommand. Each add_*_command registers its options on `app`
+// and a callback that fills a config struct, calls the library and stores the
+// process exit status in `status`. Input errors are thrown as InputError and
+// become exit status 2 in main().
+#include <CLI/CLI.hpp>
+
+namespace quadevo::cli {
+
+void add_genome_command(CLI::App& app, int& status);
+void add_cpg_command(CLI::App& app, int& status);
+void add_simulate_command(CLI::App& app, int& status);
+void add_evolve_command(CLI::App& app, int& status);
+
+}  // namespace quadevo::cli

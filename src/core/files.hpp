@@ -1,0 +1,19 @@
+#pragma once
+// File helpers. Every output file is written aside and renamed into place, so a
+// kill never leaves a torn file.
+#include <filesystem>
+#include <string>
+
+namespace quadevo {
+
+// Write `content` to `path` atomically: write path.tmp.<pid>, fsync, rename.
+// Throws std::runtime_error on an I/O failure.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+// Read a whole file; throws InputError naming the file if it cannot be read.
+std::string read_file(const std::filesystem::path& path);
+
+// Shortest decimal text that parses back to exactly the same double.
+std::string format_double(double value);
+
+}  // namespace quadevo

@@ -1,0 +1,41 @@
+#pragma once
+// Integration of the Matsuoka oscillator, paper eqs. (1)-(3):
+//   tau  du_i/dt = (u0 - u_i - sum_j w_ij y_j J_j + sum_l m_il s_l - b v_i) tau_f
+//   tau' dv_i/dt = (y_i - v_i) tau_f
+//   y_i = max(u_i, 0)
+// Classic RK4 with `substeps` equal sub-steps per control sample; the sensors
+// are held constant over the sample (zero-order hold). docs/model.md.
+#include <array>
+#include <vector>
+
+#include "cpg/network.hpp"
+#include "cpg/params.hpp"
+
+namespace quadevo {
+
+using SensorInputs = std::array<double, kSensors>;
+
+// Mutable state of one network: per worker, allocated once by reset().
+struct OscillatorState {
+  std::vector<double> u, v;      // inner state, self-inhibition (size n)
+  std::vector<double> y;         // outputs max(u,0) at the current time (size n)
+  std::vector<double> scratch;   // RK4 stages: 8 blocks of n
+  double time = 0.0;             // s since reset
+
+  // Size the buffers for `net` and set the documented initial state.
+  void reset(const Network& net, const CpgParams& params);
+};
+
+// Initial inner state of neuron i: a small, deterministic, distinct value that
+// breaks the symmetry between mutually inhibiting neurons and mirrored legs.
+double initial_inner_state(int neuron, const CpgParams& params);
+
+// Advance the state by dt seconds. Allocates nothing.
+void oscillator_step(const Network& net, const CpgParams& params, const SensorInputs& s,
+                     double dt, OscillatorState& state);
+
+// Eq. (4): Theta of every (leg, evolved joint), Theta = sum_j J_j y_j.
+using JointSignals = std::array<std::array<double, kMaxEvolvedJoints>, kLegs>;
+void joint_signals(const Network& net, const OscillatorState& state, JointSignals& theta);
+
+}  // namespace quadevo

@@ -1,0 +1,51 @@
+#pragma once
+// One episode: the oscillator closed in a loop with the simulated robot, scored
+// by eqs. (9)-(11). An EpisodeRunner is per-worker mutable state; it builds its
+// engine once and resets it for every episode.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cpg/network.hpp"
+#include "eval/world.hpp"
+
+namespace quadevo {
+
+struct EpisodeResult {
+  double fitness = 0.0;    // f = alpha1*tilt + alpha2*remaining (+ penalties); lower is better
+  double tilt = 0.0;       // beta-bar: mean |pitch| + |roll| (deg), eq. 9
+  double remaining = 0.0;  // upsilon-bar: Upsilon - mean forward speed (cm/s), eq. 10
+  double distance = 0.0;   // forward displacement of the body (m)
+  bool fell = false;
+  bool diverged = false;
+  int samples = 0;         // control samples run
+  double sim_seconds = 0.0;
+};
+
+// Optional per-sample recording for `simulate --trace` and the report.
+struct Trace {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  std::string to_csv() const;
+};
+
+class Engine;
+
+class EpisodeRunner {
+ public:
+  explicit EpisodeRunner(const World& world);
+  ~EpisodeRunner();
+  EpisodeRunner(const EpisodeRunner&) = delete;
+  EpisodeRunner& operator=(const EpisodeRunner&) = delete;
+
+  // Run one episode of `net` in the world. Deterministic: the same world and
+  // network give bit-identical results. Never throws on a numerical blow-up:
+  // that returns diverged = true with the worst fitness.
+  EpisodeResult run(const Network& net, Trace* trace = nullptr);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace quadevo

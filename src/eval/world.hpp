@@ -1,0 +1,39 @@
+#pragma once
+// The constant model of one evaluation world: robot, terrain, episode,
+// fitness and controller constants. Built once, shared read-only by every
+// worker; all mutable state lives in an EpisodeRunner.
+#include <cstdint>
+
+#include "cpg/params.hpp"
+#include "sim/robot.hpp"
+#include "sim/terrain.hpp"
+
+namespace quadevo {
+
+struct EpisodeSettings {
+  double seconds = 10.0;     // episode length (s): 1000 samples of 0.01 s (Section III-D)
+  double control_dt = 0.01;  // control sample (s)
+  int physics_substeps = 2;  // physics steps per control sample
+  double fall_height = 0.5;  // fall when the body's height above ground < fall_height * stance height
+  double fall_tilt_deg = 60.0;  // fall when |pitch| or |roll| exceeds this (deg)
+  std::uint64_t seed = 0;    // seeds the engine's solver randomness each reset
+};
+
+struct FitnessParams {
+  double alpha1 = 0.75;     // weight of the tilt term, Table II
+  double alpha2 = 0.25;     // weight of the remaining-distance term, Table II
+  double upsilon = 50.0;    // Upsilon, the desired speed (cm/s), eq. 10
+  double fall_penalty = 1000.0;       // added to a fallen episode's score (docs/model.md)
+  double diverged_fitness = 1.0e9;    // score of a numerically diverged episode (the worst)
+};
+
+struct World {
+  Robot robot;
+  TerrainSpec terrain;
+  EpisodeSettings episode;
+  FitnessParams fitness;
+  CpgParams cpg;
+  JointMapParams joint_map;
+};
+
+}  // namespace quadevo
