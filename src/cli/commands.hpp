@@ -11,5 +11,6 @@ void add_genome_command(CLI::App& app, int& status);
 void add_cpg_command(CLI::App& app, int& status);
 void add_simulate_command(CLI::App& app, int& status);
 void add_evolve_command(CLI::App& app, int& status);
+void add_config_command(CLI::App& app, int& status);
 
 }  // namespace quadevo::cli

@@ -1,0 +1,179 @@
+#include "bp/bacterial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "genome/ops.hpp"
+
+namespace quadevo {
+
+namespace {
+
+// Phases of the random streams: Rng::stream(seed, {phase, generation, individual}).
+enum Phase : std::uint64_t { kInit = 1, kMutation = 2, kTransfer = 3 };
+
+bool node_exists(const Genome& g, NodeRef n) {
+  if (n.joint < 0 || n.joint >= g.joint_count()) return false;
+  return n.is_joint() || n.neuron < static_cast<int>(g.joints[static_cast<std::size_t>(n.joint)].neurons.size());
+}
+
+template <class T>
+void shuffle(Rng& rng, std::vector<T>& v) {
+  for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.below(i)]);
+}
+
+}  // namespace
+
+bool better(const EpisodeResult& a, const EpisodeResult& b) {
+  const double fa = std::isnan(a.fitness) ? INFINITY : a.fitness;
+  const double fb = std::isnan(b.fitness) ? INFINITY : b.fitness;
+  return fa < fb;
+}
+
+std::vector<int> rank_population(const std::vector<Bacterium>& pop) {
+  std::vector<int> order(pop.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return better(pop[static_cast<std::size_t>(a)].result, pop[static_cast<std::size_t>(b)].result);
+  });
+  return order;
+}
+
+BacterialProgramming::BacterialProgramming(const RunConfig& config, BatchEvaluator& evaluator,
+                                           const std::atomic<bool>* stop)
+    : config_(config), evaluator_(evaluator), stop_(stop) {}
+
+void BacterialProgramming::check_stop() const {
+  if (stop_ && stop_->load()) throw Interrupted{};
+}
+
+void BacterialProgramming::evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) {
+  check_stop();
+  evaluator_.evaluate(genomes, out);
+  evaluations_ += static_cast<std::int64_t>(genomes.size());
+}
+
+std::vector<Bacterium> BacterialProgramming::initial_population() {
+  const int n = config_.bp.individuals;
+  std::vector<Bacterium> pop(static_cast<std::size_t>(n));
+  std::vector<const Genome*> batch;
+  for (int i = 0; i < n; ++i) {
+    Rng rng = Rng::stream(config_.seed, {kInit, 0, static_cast<std::uint64_t>(i)});
+    pop[static_cast<std::size_t>(i)].genome = random_genome(rng, config_.limits);
+    batch.push_back(&pop[static_cast<std::size_t>(i)].genome);
+  }
+  std::vector<EpisodeResult> results;
+  evaluate(batch, results);
+  for (int i = 0; i < n; ++i) pop[static_cast<std::size_t>(i)].result = results[static_cast<std::size_t>(i)];
+  return pop;
+}
+
+void BacterialProgramming::bacterial_mutation(std::vector<Bacterium>& pop, int generation) {
+  const std::size_t n = pop.size();
+  const auto clones = static_cast<std::size_t>(config_.bp.clones);
+  struct Progress {
+    Rng rng;
+    std::vector<NodeRef> order;  // the nodes to visit, shuffled once per bacterium
+    std::size_t next = 0;
+    std::vector<Genome> clones;
+    std::vector<int> slot;       // batch index of each clone, -1 = same as the original
+  };
+  std::vector<Progress> state;
+  state.reserve(n);
+  for (std::size_t b = 0; b < n; ++b) {
+    Progress p{Rng::stream(config_.seed, {kMutation, static_cast<std::uint64_t>(generation), b}), {}, 0, {}, {}};
+    p.order = enumerate_nodes(pop[b].genome);
+    shuffle(p.rng, p.order);
+    state.push_back(std::move(p));
+  }
+  std::vector<const Genome*> batch;
+  std::vector<EpisodeResult> results;
+  for (;;) {
+    batch.clear();
+    for (std::size_t b = 0; b < n; ++b) {
+      Progress& p = state[b];
+      p.clones.clear();
+      p.slot.clear();
+      // A node that an earlier step removed (a joint mutation can delete a
+      // joint) is skipped: its subtree no longer exists.
+      while (p.next < p.order.size() && !node_exists(pop[b].genome, p.order[p.next])) ++p.next;
+      if (p.next == p.order.size()) continue;
+      const NodeRef node = p.order[p.next++];
+      p.clones.assign(clones, pop[b].genome);
+      for (auto& clone : p.clones) mutate_node(p.rng, clone, node, config_.limits);
+    }
+    for (std::size_t b = 0; b < n; ++b) {
+      Progress& p = state[b];
+      for (const auto& clone : p.clones) {
+        // A clone identical to the original scores the same: don't re-simulate.
+        if (clone == pop[b].genome) {
+          p.slot.push_back(-1);
+        } else {
+          p.slot.push_back(static_cast<int>(batch.size()));
+          batch.push_back(&clone);
+        }
+      }
+    }
+    bool any = false;
+    for (const auto& p : state) any = any || !p.clones.empty();
+    if (!any) break;
+    evaluate(batch, results);
+    // The best of the original and its clones survives; ties keep the original.
+    for (std::size_t b = 0; b < n; ++b) {
+      Progress& p = state[b];
+      int winner = -1;
+      const EpisodeResult* best = &pop[b].result;
+      for (std::size_t c = 0; c < p.clones.size(); ++c) {
+        if (p.slot[c] < 0) continue;
+        const EpisodeResult& r = results[static_cast<std::size_t>(p.slot[c])];
+        if (better(r, *best)) {
+          best = &r;
+          winner = static_cast<int>(c);
+        }
+      }
+      if (winner >= 0) {
+        pop[b].result = *best;
+        pop[b].genome = std::move(p.clones[static_cast<std::size_t>(winner)]);
+      }
+    }
+  }
+}
+
+std::vector<Infection> BacterialProgramming::gene_transfer(std::vector<Bacterium>& pop, int generation) {
+  std::vector<Infection> log;
+  const int n = static_cast<int>(pop.size());
+  if (n < 2) return log;
+  Rng rng = Rng::stream(config_.seed, {kTransfer, static_cast<std::uint64_t>(generation), 0});
+  const int superior = n / 2;
+  std::vector<EpisodeResult> results;
+  for (int t = 0; t < config_.bp.infections; ++t) {
+    const std::vector<int> order = rank_population(pop);
+    Infection inf;
+    inf.source_rank = static_cast<int>(rng.below(static_cast<std::uint64_t>(superior)));
+    inf.destination_rank = superior + static_cast<int>(rng.below(static_cast<std::uint64_t>(n - superior)));
+    inf.source = order[static_cast<std::size_t>(inf.source_rank)];
+    inf.destination = order[static_cast<std::size_t>(inf.destination_rank)];
+    const Bacterium& src = pop[static_cast<std::size_t>(inf.source)];
+    Bacterium& dst = pop[static_cast<std::size_t>(inf.destination)];
+
+    const std::vector<NodeRef> from_nodes = enumerate_nodes(src.genome);
+    const NodeRef from = from_nodes[rng.below(from_nodes.size())];
+    std::vector<NodeRef> to_nodes;
+    for (const NodeRef& node : enumerate_nodes(dst.genome))
+      if (node.is_joint() == from.is_joint()) to_nodes.push_back(node);
+    const NodeRef to = to_nodes[rng.below(to_nodes.size())];
+
+    Genome infected = dst.genome;
+    transfer_subtree(src.genome, from, infected, to, config_.limits);
+    if (!(infected == dst.genome)) {
+      evaluate({&infected}, results);
+      dst.genome = std::move(infected);
+      dst.result = results[0];
+    }
+    log.push_back(inf);
+  }
+  return log;
+}
+
+}  // namespace quadevo

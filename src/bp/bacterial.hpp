@@ -1,0 +1,66 @@
+#pragma once
+// Bacterial Programming (paper Section III; Botzheim et al.): bacterial
+// mutation with clones, then gene transfer. Every random stream is derived
+// from (seed, phase, generation, individual), so the result does not depend on
+// how the evaluator spreads the batches.
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "bp/config.hpp"
+#include "bp/evaluator.hpp"
+#include "eval/episode.hpp"
+#include "genome/genome.hpp"
+
+namespace quadevo {
+
+struct Bacterium {
+  Genome genome;
+  EpisodeResult result;
+};
+
+// One gene transfer, for logs and tests.
+struct Infection {
+  int source = 0;       // population index
+  int destination = 0;  // population index
+  int source_rank = 0;  // 0 = best, after sorting
+  int destination_rank = 0;
+};
+
+// Thrown when the stop flag was raised between two batches.
+struct Interrupted {};
+
+// Lower fitness is better; NaN ranks last; ties keep the lower index first.
+bool better(const EpisodeResult& a, const EpisodeResult& b);
+// Population indices, best first.
+std::vector<int> rank_population(const std::vector<Bacterium>& pop);
+
+class BacterialProgramming {
+ public:
+  BacterialProgramming(const RunConfig& config, BatchEvaluator& evaluator,
+                       const std::atomic<bool>* stop = nullptr);
+
+  // Generation 0: N_ind random bacteria, evaluated.
+  std::vector<Bacterium> initial_population();
+
+  // Bacterial mutation of every bacterium (they advance in lockstep, one node
+  // per step, so each step is one large batch). Never makes a bacterium worse.
+  void bacterial_mutation(std::vector<Bacterium>& pop, int generation);
+
+  // N_inf gene transfers from the superior half into the inferior half.
+  std::vector<Infection> gene_transfer(std::vector<Bacterium>& pop, int generation);
+
+  // Episodes simulated so far (identical genomes are not re-simulated).
+  std::int64_t evaluations() const { return evaluations_; }
+
+ private:
+  void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out);
+  void check_stop() const;
+
+  const RunConfig& config_;
+  BatchEvaluator& evaluator_;
+  const std::atomic<bool>* stop_;
+  std::int64_t evaluations_ = 0;
+};
+
+}  // namespace quadevo

@@ -1,0 +1,314 @@
+#include "bp/config.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+
+namespace quadevo {
+
+namespace {
+
+// Every key of the file, in one place: the reader and the writer both walk
+// this list, so they cannot disagree.
+template <class V>
+void visit_config(RunConfig& c, V& v) {
+  v.section("", "");
+  v.u64("seed", c.seed, "master random seed: every random stream derives from it");
+  v.integer("workers", c.workers, 0, 1024, "evaluation worker processes; 0 = one per core");
+
+  v.section("bp", "Bacterial Programming, Table II");
+  v.integer("individuals", c.bp.individuals, 2, 100000, "N_ind, bacteria in the population");
+  v.integer("generations", c.bp.generations, 0, 100000, "N_gen");
+  v.integer("clones", c.bp.clones, 1, 1000, "N_clones per bacterial mutation step");
+  v.integer("infections", c.bp.infections, 0, 100000, "N_inf gene transfers per generation");
+
+  v.section("genome", "the search space");
+  v.integer("joints_min", c.limits.joints_min, 1, 4, "N_joint_min");
+  v.integer("joints_max", c.limits.joints_max, 1, 4, "N_joint_max (4 evolves the ankle)");
+  v.integer("neurons_min", c.limits.neurons_min, 1, 8, "N_neuron_min per joint");
+  v.integer("neurons_max", c.limits.neurons_max, 1, 8, "N_neuron_max per joint");
+  v.real("weight_min", c.limits.weight_min, -100.0, 100.0, "p_min, motor synapse weight");
+  v.real("weight_max", c.limits.weight_max, -100.0, 100.0, "p_max, motor synapse weight");
+  v.real("sensor_min", c.limits.sensor_min, -100.0, 100.0, "lowest sensory synapse weight");
+  v.real("sensor_max", c.limits.sensor_max, -100.0, 100.0, "highest sensory synapse weight");
+  v.real("motor_density", c.limits.motor_density, 0.0, 1.0, "chance a possible motor synapse exists in a random neuron");
+  v.real("sensor_density", c.limits.sensor_density, 0.0, 1.0, "chance a sensory synapse exists in a random neuron");
+
+  v.section("cpg", "Matsuoka oscillator, eqs. 1-4");
+  v.real("tau", c.world.cpg.tau, 1e-4, 100.0, "time constant of u (s)");
+  v.real("tau_adapt", c.world.cpg.tau_adapt, 1e-4, 100.0, "time constant of v, tau' (s)");
+  v.real("b", c.world.cpg.b, 0.0, 100.0, "adaptation rate");
+  v.real("u0", c.world.cpg.u0, 0.0, 100.0, "tonic input");
+  v.real("tau_f", c.world.cpg.tau_f, 1e-3, 100.0, "frequency factor");
+  v.integer("substeps", c.world.cpg.substeps, 1, 1000, "RK4 steps per control sample");
+  v.real("joint_gain", c.world.joint_map.gain, -10.0, 10.0, "joint angle per unit Theta (rad)");
+  v.real("hip_y_fallback_gain", c.world.joint_map.hip_y_fallback_gain, -10.0, 10.0,
+         "scale of eq. 5's left-right hip difference");
+
+  v.section("world", "robot and ground");
+  v.string("robot", c.robot_file, "robot description TOML; empty = built-in paper quadruped");
+  v.string("terrain", c.terrain, "terrain spec, e.g. flat, rough+slope:14+friction=0.5");
+
+  v.section("episode", "one evaluation, Section III-D");
+  v.real("seconds", c.world.episode.seconds, 0.01, 3600.0, "episode length (s)");
+  v.real("control_dt", c.world.episode.control_dt, 1e-4, 1.0, "control sample (s)");
+  v.integer("physics_substeps", c.world.episode.physics_substeps, 1, 100, "physics steps per sample");
+  v.real("fall_height", c.world.episode.fall_height, 0.0, 1.0, "fall below this fraction of the stance height");
+  v.real("fall_tilt_deg", c.world.episode.fall_tilt_deg, 1.0, 180.0, "fall beyond this |pitch| or |roll| (deg)");
+  v.u64("seed", c.world.episode.seed, "seed of the physics solver's randomness");
+
+  v.section("fitness", "eqs. 9-11, lower is better");
+  v.real("alpha1", c.world.fitness.alpha1, 0.0, 1e6, "weight of the tilt (deg)");
+  v.real("alpha2", c.world.fitness.alpha2, 0.0, 1e6, "weight of the remaining term (cm/s)");
+  v.real("upsilon", c.world.fitness.upsilon, -1e6, 1e6, "Upsilon, desired speed (cm/s)");
+  v.real("fall_penalty", c.world.fitness.fall_penalty, 1e-3, 1e12, "added to a fallen gait's score");
+}
+
+std::string describe_node(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "the string \"" + std::string(*n.value<std::string_view>()) + "\"";
+    case toml::node_type::integer: return std::to_string(*n.value<std::int64_t>());
+    case toml::node_type::floating_point: return format_double(*n.value<double>());
+    case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    default: return "a date/time";
+  }
+}
+
+std::string range_text(double lo, double hi) { return "[" + format_double(lo) + ", " + format_double(hi) + "]"; }
+
+class Reader {
+ public:
+  Reader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
+
+  void section(const char* name, const char*) {
+    section_ = name;
+    sections_.insert(name);
+    table_ = &root_;
+    if (*name) {
+      const toml::node* n = root_.get(name);
+      table_ = nullptr;
+      if (n) {
+        if (!n->is_table()) throw_input_error(file_, name, "a table [" + std::string(name) + "]", describe_node(*n));
+        table_ = n->as_table();
+      }
+    }
+  }
+
+  void integer(const char* key, int& out, int lo, int hi, const char*) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (!n->is_integer()) throw_input_error(file_, path(key), expected, describe_node(*n));
+    const std::int64_t x = *n->value<std::int64_t>();
+    if (x < lo || x > hi) throw_input_error(file_, path(key), expected, std::to_string(x));
+    out = static_cast<int>(x);
+  }
+
+  void u64(const char* key, std::uint64_t& out, const char*) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    const char* expected = "a non-negative integer";
+    if (!n->is_integer()) throw_input_error(file_, path(key), expected, describe_node(*n));
+    const std::int64_t x = *n->value<std::int64_t>();
+    if (x < 0) throw_input_error(file_, path(key), expected, std::to_string(x));
+    out = static_cast<std::uint64_t>(x);
+  }
+
+  void real(const char* key, double& out, double lo, double hi, const char*) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    const std::string expected = "a number in " + range_text(lo, hi);
+    double x = 0.0;
+    if (n->is_floating_point()) {
+      x = *n->value<double>();
+    } else if (n->is_integer()) {
+      x = static_cast<double>(*n->value<std::int64_t>());
+    } else {
+      throw_input_error(file_, path(key), expected, describe_node(*n));
+    }
+    if (!std::isfinite(x) || x < lo || x > hi) throw_input_error(file_, path(key), expected, format_double(x));
+    out = x;
+  }
+
+  void string(const char* key, std::string& out, const char*) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    if (!n->is_string()) throw_input_error(file_, path(key), "a string", describe_node(*n));
+    out = std::string(*n->value<std::string_view>());
+  }
+
+  // Unknown sections and keys are errors: a typo must not be ignored.
+  void finish() {
+    for (auto&& [k, node] : root_) {
+      const std::string key(k.str());
+      if (node.is_table()) {
+        if (!sections_.count(key)) throw_input_error(file_, key, "a known section (" + section_list() + ")", "an unknown table");
+        for (auto&& [k2, unused] : *node.as_table()) {
+          (void)unused;
+          const std::string full = key + "." + std::string(k2.str());
+          if (!seen_.count(full)) throw_input_error(file_, full, "a known key of [" + key + "] (" + keys_of(key) + ")", "an unknown key");
+        }
+      } else if (!seen_.count(key)) {
+        throw_input_error(file_, key, "a known top-level key (" + keys_of("") + ") or section", "an unknown key");
+      }
+    }
+  }
+
+ private:
+  const toml::node* find(const char* key) {
+    const std::string full = path(key);
+    seen_.insert(full);
+    keys_[section_].push_back(key);
+    return table_ ? table_->get(key) : nullptr;
+  }
+  std::string path(const char* key) const { return section_.empty() ? key : section_ + "." + key; }
+  std::string section_list() const {
+    std::string s;
+    for (const auto& name : sections_)
+      if (!name.empty()) s += (s.empty() ? "" : ", ") + name;
+    return s;
+  }
+  std::string keys_of(const std::string& section) const {
+    std::string s;
+    auto it = keys_.find(section);
+    if (it != keys_.end())
+      for (const auto& k : it->second) s += (s.empty() ? "" : ", ") + k;
+    return s;
+  }
+
+  const toml::table& root_;
+  std::string file_;
+  std::string section_;
+  const toml::table* table_ = nullptr;
+  std::set<std::string> sections_, seen_;
+  std::map<std::string, std::vector<std::string>> keys_;
+};
+
+std::string toml_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+class Writer {
+ public:
+  void section(const char* name, const char* doc) {
+    if (*name) out_ << "\n[" << name << "]  # " << doc << "\n";
+  }
+  void integer(const char* key, int& v, int lo, int hi, const char* doc) {
+    line(key, std::to_string(v), std::string(doc) + "; [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  void u64(const char* key, std::uint64_t& v, const char* doc) { line(key, std::to_string(v), doc); }
+  void real(const char* key, double& v, double lo, double hi, const char* doc) {
+    std::string text = format_double(v);
+    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // keep it a TOML float
+    line(key, text, std::string(doc) + "; " + range_text(lo, hi));
+  }
+  void string(const char* key, std::string& v, const char* doc) { line(key, toml_string(v), doc); }
+  std::string str() const { return out_.str(); }
+
+ private:
+  void line(const char* key, const std::string& value, const std::string& doc) {
+    out_ << key << " = " << value << "  # " << doc << "\n";
+  }
+  std::ostringstream out_;
+};
+
+void check_cross_fields(const RunConfig& c, const std::string& file) {
+  if (c.limits.joints_min > c.limits.joints_max)
+    throw_input_error(file, "genome.joints_max", "at least genome.joints_min (" + std::to_string(c.limits.joints_min) + ")",
+                      std::to_string(c.limits.joints_max));
+  if (c.limits.neurons_min > c.limits.neurons_max)
+    throw_input_error(file, "genome.neurons_max", "at least genome.neurons_min (" + std::to_string(c.limits.neurons_min) + ")",
+                      std::to_string(c.limits.neurons_max));
+  if (c.limits.weight_min > c.limits.weight_max)
+    throw_input_error(file, "genome.weight_max", "at least genome.weight_min", format_double(c.limits.weight_max));
+  if (c.limits.sensor_min > c.limits.sensor_max)
+    throw_input_error(file, "genome.sensor_max", "at least genome.sensor_min", format_double(c.limits.sensor_max));
+  if (c.world.episode.seconds < c.world.episode.control_dt)
+    throw_input_error(file, "episode.seconds", "at least one control sample (episode.control_dt)",
+                      format_double(c.world.episode.seconds));
+}
+
+}  // namespace
+
+void resolve_world(RunConfig& c, const std::string& source_name) {
+  c.world.robot = c.robot_file.empty() ? default_robot() : load_robot_file(c.robot_file);
+  c.world.terrain = parse_terrain(c.terrain, source_name + ": world.terrain");
+}
+
+RunConfig parse_config(const std::string& text, const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column
+        << ": expected valid TOML: " << e.description();
+    throw InputError(msg.str());
+  }
+  RunConfig c;
+  Reader reader(root, source_name);
+  visit_config(c, reader);
+  reader.finish();
+  check_cross_fields(c, source_name);
+  resolve_world(c, source_name);
+  return c;
+}
+
+RunConfig load_config_file(const std::string& path) { return parse_config(read_file(path), path); }
+
+std::string config_to_toml(const RunConfig& config) {
+  RunConfig copy = config;
+  Writer w;
+  visit_config(copy, w);
+  return "# quadevo run configuration (docs/config.md)\n" + w.str();
+}
+
+std::vector<std::string> preset_names() {
+  return {"paper-flat", "paper-rough", "paper-slope-5", "paper-slope-14", "paper-slope-20", "quick"};
+}
+
+RunConfig preset_config(const std::string& name) {
+  RunConfig c;  // Table II defaults
+  if (name == "paper-flat") {
+    c.terrain = "flat";
+  } else if (name == "paper-rough") {
+    c.terrain = "rough";
+  } else if (name == "paper-slope-5") {
+    c.terrain = "rough+slope:5";
+  } else if (name == "paper-slope-14") {
+    c.terrain = "rough+slope:14";
+  } else if (name == "paper-slope-20") {
+    c.terrain = "rough+slope:20";
+  } else if (name == "quick") {
+    // Small enough for about 3 minutes on 2 cores (docs/results.md).
+    c.terrain = "flat";
+    c.bp.individuals = 8;
+    c.bp.generations = 6;
+    c.bp.clones = 4;
+    c.bp.infections = 4;
+    c.limits.joints_max = 2;
+    c.limits.neurons_max = 2;
+  } else {
+    std::string names;
+    for (const auto& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
+    throw_input_error("--preset", "", "one of " + names, name);
+  }
+  resolve_world(c, "preset " + name);
+  return c;
+}
+
+}  // namespace quadevo

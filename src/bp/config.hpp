@@ -1,0 +1,49 @@
+#pragma once
+// The run configuration: one TOML file holds every parameter (docs/config.md).
+// RunConfig is a plain struct with defaults (Table II); presets are named
+// overrides of it. The CLI only fills this struct.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "eval/world.hpp"
+#include "genome/genome.hpp"
+
+namespace quadevo {
+
+struct BpParams {
+  int individuals = 100;  // N_ind
+  int generations = 50;   // N_gen
+  int clones = 10;        // N_clones
+  int infections = 30;    // N_inf
+};
+
+struct RunConfig {
+  std::uint64_t seed = 1;
+  int workers = 0;           // 0 = one per core
+  BpParams bp;
+  GenomeLimits limits;
+  std::string robot_file;    // empty = the built-in paper quadruped
+  std::string terrain = "flat";
+  World world;               // robot and terrain are resolved from the two strings above
+};
+
+// Defaults, then the TOML file's values; every key is checked. Throws
+// InputError "<file>: <section.key>: expected ..., got ..." on an unknown key,
+// a wrong type or an out-of-range value. Resolves robot and terrain.
+RunConfig load_config_file(const std::string& path);
+RunConfig parse_config(const std::string& toml_text, const std::string& source_name);
+
+// The named presets: paper-flat, paper-rough, paper-slope-5, paper-slope-14,
+// paper-slope-20, quick. Throws InputError for an unknown name.
+RunConfig preset_config(const std::string& name);
+std::vector<std::string> preset_names();
+
+// Re-load robot and terrain after robot_file / terrain changed.
+void resolve_world(RunConfig& config, const std::string& source_name);
+
+// The resolved configuration as TOML, every key present; parse_config of the
+// result gives back the same config.
+std::string config_to_toml(const RunConfig& config);
+
+}  // namespace quadevo

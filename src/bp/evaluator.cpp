@@ -1,0 +1,208 @@
+#include "bp/evaluator.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "genome/expand.hpp"
+#include "genome/json.hpp"
+
+namespace quadevo {
+
+int default_worker_count() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+namespace {
+
+class SerialEvaluator final : public BatchEvaluator {
+ public:
+  explicit SerialEvaluator(const World& world) : runner_(world) {}
+  void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
+    out.resize(genomes.size());
+    for (std::size_t k = 0; k < genomes.size(); ++k) out[k] = runner_.run(expand(*genomes[k]));
+    episodes_ += static_cast<std::int64_t>(genomes.size());
+  }
+  int workers() const override { return 1; }
+
+ private:
+  EpisodeRunner runner_;
+};
+
+// Whole-buffer pipe I/O; false on EOF or error.
+bool write_all(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::write(fd, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+bool read_all(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::read(fd, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+// The widest limits, so a worker accepts every genome the parent made.
+GenomeLimits any_limits() {
+  GenomeLimits l;
+  l.joints_min = 1;
+  l.joints_max = kMaxEvolvedJoints;
+  l.neurons_min = 1;
+  l.neurons_max = 1 << 20;
+  l.weight_min = l.sensor_min = -1e300;
+  l.weight_max = l.sensor_max = 1e300;
+  return l;
+}
+
+[[noreturn]] void worker_main(const World& world, int job_fd, int result_fd) {
+  ::signal(SIGINT, SIG_IGN);  // the parent decides when to stop
+  ::signal(SIGTERM, SIG_DFL);
+  EpisodeRunner runner(world);
+  const GenomeLimits limits = any_limits();
+  std::string text;
+  for (;;) {
+    std::uint32_t len = 0;
+    if (!read_all(job_fd, &len, sizeof len)) ::_exit(0);
+    text.resize(len);
+    if (!read_all(job_fd, text.data(), len)) ::_exit(0);
+    const Genome g = genome_from_text(text, "worker job", limits);
+    const EpisodeResult r = runner.run(expand(g));
+    if (!write_all(result_fd, &r, sizeof r)) ::_exit(0);
+  }
+}
+
+class ProcessEvaluator final : public BatchEvaluator {
+ public:
+  ProcessEvaluator(const World& world, int workers) : world_(world) {
+    ::signal(SIGPIPE, SIG_IGN);  // a dead worker must show up as EOF, not kill us
+    workers_.resize(static_cast<std::size_t>(workers <= 0 ? default_worker_count() : workers));
+    for (auto& w : workers_) spawn(w);
+  }
+
+  ~ProcessEvaluator() override {
+    for (auto& w : workers_) stop(w);
+  }
+
+  int workers() const override { return static_cast<int>(workers_.size()); }
+
+  void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
+    out.assign(genomes.size(), EpisodeResult{});
+    std::size_t next = 0, done = 0;
+    for (auto& w : workers_) w.job = -1;
+    std::vector<pollfd> fds(workers_.size());
+    while (done < genomes.size()) {
+      for (auto& w : workers_)
+        if (w.job < 0 && next < genomes.size()) {
+          send(w, static_cast<long>(next), *genomes[next]);
+          ++next;
+        }
+      for (std::size_t k = 0; k < workers_.size(); ++k) fds[k] = {workers_[k].result_fd, POLLIN, 0};
+      if (::poll(fds.data(), fds.size(), -1) < 0) {
+        if (errno == EINTR) continue;
+        throw std::runtime_error(std::string("evaluator: poll failed: ") + std::strerror(errno));
+      }
+      for (std::size_t k = 0; k < workers_.size(); ++k) {
+        Worker& w = workers_[k];
+        if (w.job < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+        EpisodeResult r;
+        if (!read_all(w.result_fd, &r, sizeof r)) {
+          // The worker died inside this episode: score it as a blow-up.
+          r = EpisodeResult{};
+          r.diverged = true;
+          r.fitness = world_.fitness.diverged_fitness;
+          stop(w);
+          spawn(w);
+        }
+        out[static_cast<std::size_t>(w.job)] = r;
+        w.job = -1;
+        ++done;
+      }
+    }
+    episodes_ += static_cast<std::int64_t>(genomes.size());
+  }
+
+ private:
+  struct Worker {
+    pid_t pid = -1;
+    int job_fd = -1;
+    int result_fd = -1;
+    long job = -1;  // index of the genome it works on, -1 when idle
+  };
+
+  void spawn(Worker& w) {
+    int jobs[2], results[2];
+    if (::pipe(jobs) != 0 || ::pipe(results) != 0)
+      throw std::runtime_error(std::string("evaluator: pipe failed: ") + std::strerror(errno));
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error(std::string("evaluator: fork failed: ") + std::strerror(errno));
+    if (pid == 0) {
+      ::close(jobs[1]);
+      ::close(results[0]);
+      for (const auto& other : workers_) {  // don't hold the siblings' pipes open
+        if (other.job_fd >= 0) ::close(other.job_fd);
+        if (other.result_fd >= 0) ::close(other.result_fd);
+      }
+      worker_main(world_, jobs[0], results[1]);
+    }
+    ::close(jobs[0]);
+    ::close(results[1]);
+    w.pid = pid;
+    w.job_fd = jobs[1];
+    w.result_fd = results[0];
+    w.job = -1;
+  }
+
+  void send(Worker& w, long job, const Genome& g) {
+    const std::string text = genome_to_json(g).dump();
+    const auto len = static_cast<std::uint32_t>(text.size());
+    w.job = job;
+    if (!write_all(w.job_fd, &len, sizeof len) || !write_all(w.job_fd, text.data(), len)) {
+      // The worker is gone; its result pipe reports EOF and the job is scored then.
+    }
+  }
+
+  void stop(Worker& w) {
+    if (w.job_fd >= 0) ::close(w.job_fd);
+    if (w.result_fd >= 0) ::close(w.result_fd);
+    if (w.pid > 0) {
+      int status = 0;
+      ::waitpid(w.pid, &status, 0);
+    }
+    w = Worker{};
+  }
+
+  const World& world_;
+  std::vector<Worker> workers_;
+};
+
+}  // namespace
+
+std::unique_ptr<BatchEvaluator> make_serial_evaluator(const World& world) {
+  return std::make_unique<SerialEvaluator>(world);
+}
+
+std::unique_ptr<BatchEvaluator> make_process_evaluator(const World& world, int workers) {
+  return std::make_unique<ProcessEvaluator>(world, workers);
+}
+
+}  // namespace quadevo

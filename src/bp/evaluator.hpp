@@ -1,0 +1,41 @@
+#pragma once
+// Batch evaluation: "evaluate these genomes in this world and return these
+// scores". The algorithm only ever asks for batches; how they run (in this
+// process, in worker processes, later over MPI) is the evaluator's business.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "eval/episode.hpp"
+#include "eval/world.hpp"
+#include "genome/genome.hpp"
+
+namespace quadevo {
+
+class BatchEvaluator {
+ public:
+  virtual ~BatchEvaluator() = default;
+  // out[k] is the result of *genomes[k]; the same genomes give the same
+  // results whatever the evaluator and its number of workers.
+  virtual void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) = 0;
+  virtual int workers() const = 0;
+  // Episodes actually simulated so far.
+  std::int64_t episodes() const { return episodes_; }
+
+ protected:
+  std::int64_t episodes_ = 0;
+};
+
+// Runs every episode in this process, one after another.
+std::unique_ptr<BatchEvaluator> make_serial_evaluator(const World& world);
+
+// Forks `workers` processes (0 = one per core), each with its own engine:
+// ODE's solver randomness is process-global, so processes, not threads, keep
+// episodes bit-identical (docs/performance.md). Fork it before any thread
+// starts. A worker that dies mid-episode is restarted and that genome scores
+// as diverged.
+std::unique_ptr<BatchEvaluator> make_process_evaluator(const World& world, int workers);
+
+int default_worker_count();
+
+}  // namespace quadevo

@@ -1,0 +1,236 @@
+#include "bp/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bp/bacterial.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "genome/json.hpp"
+
+namespace quadevo {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kConfigFile = "config.toml";
+constexpr const char* kCheckpointFile = "checkpoint.json";
+constexpr const char* kGenerationsFile = "generations.csv";
+constexpr const char* kBestFile = "best.json";
+constexpr const char* kHistoryDir = "history";
+
+// JSON has no NaN or infinity: store them as null.
+json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+double number_from(const json& j) { return j.is_null() ? NAN : j.get<double>(); }
+
+json result_to_json(const EpisodeResult& r) {
+  return json{{"fitness", number(r.fitness)}, {"tilt", number(r.tilt)},       {"remaining", number(r.remaining)},
+              {"distance", number(r.distance)}, {"fell", r.fell},            {"diverged", r.diverged},
+              {"samples", r.samples},          {"sim_seconds", number(r.sim_seconds)}};
+}
+
+EpisodeResult result_from_json(const json& j) {
+  EpisodeResult r;
+  r.fitness = number_from(j.at("fitness"));
+  r.tilt = number_from(j.at("tilt"));
+  r.remaining = number_from(j.at("remaining"));
+  r.distance = number_from(j.at("distance"));
+  r.fell = j.at("fell").get<bool>();
+  r.diverged = j.at("diverged").get<bool>();
+  r.samples = j.at("samples").get<int>();
+  r.sim_seconds = number_from(j.at("sim_seconds"));
+  return r;
+}
+
+struct RunState {
+  int next_generation = 0;  // 0 = the initial population is still to be made
+  std::vector<Bacterium> population;
+  std::vector<std::string> rows;  // generations.csv rows so far
+  std::int64_t total_evaluations = 0;
+  double wall_seconds = 0.0;
+  int best_generation = 0;  // generation that found the current best
+  double best_fitness = INFINITY;
+};
+
+std::string csv_row(const GenerationReport& r) {
+  std::ostringstream s;
+  s << r.generation << ',' << r.evaluations << ',' << format_double(r.best_fitness) << ','
+    << format_double(r.mean_fitness) << ',' << format_double(r.worst_fitness) << ',' << r.best_joints << ','
+    << r.best_neurons_per_joint << ',' << r.best_total_neurons << ',' << format_double(r.best_distance) << ','
+    << format_double(r.best_tilt) << ',';
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.3f", r.wall_seconds);
+  s << wall;
+  return s.str();
+}
+
+GenerationReport summarize(const std::vector<Bacterium>& pop, int generation, int generations) {
+  GenerationReport r;
+  r.generation = generation;
+  r.generations = generations;
+  const std::vector<int> order = rank_population(pop);
+  const Bacterium& best = pop[static_cast<std::size_t>(order.front())];
+  r.best_fitness = best.result.fitness;
+  r.worst_fitness = pop[static_cast<std::size_t>(order.back())].result.fitness;
+  double sum = 0.0;
+  for (const auto& b : pop) sum += b.result.fitness;
+  r.mean_fitness = sum / static_cast<double>(pop.size());
+  r.best_joints = best.genome.joint_count();
+  r.best_neurons_per_joint = best.genome.neurons_per_joint_text();
+  r.best_total_neurons = 4 * best.genome.neurons_per_leg();
+  r.best_distance = best.result.distance;
+  r.best_tilt = best.result.tilt;
+  return r;
+}
+
+json genome_meta(const RunConfig& config, const Bacterium& b, int generation) {
+  return json{{"result", result_to_json(b.result)},
+              {"generation", generation},
+              {"seed", config.seed},
+              {"terrain", config.terrain}};
+}
+
+void save_generation(const fs::path& dir, const RunConfig& config, const RunState& st, int generation) {
+  const std::vector<int> order = rank_population(st.population);
+  const Bacterium& best = st.population[static_cast<std::size_t>(order.front())];
+
+  char name[32];
+  std::snprintf(name, sizeof name, "gen_%04d.json", generation);
+  fs::create_directories(dir / kHistoryDir);
+  write_file_atomic(dir / kHistoryDir / name, genome_to_text(best.genome, genome_meta(config, best, generation)));
+  write_file_atomic(dir / kBestFile, genome_to_text(best.genome, genome_meta(config, best, st.best_generation)));
+
+  std::string csv = generations_csv_header() + "\n";
+  for (const auto& row : st.rows) csv += row + "\n";
+  write_file_atomic(dir / kGenerationsFile, csv);
+
+  // Last: the checkpoint says this generation is complete.
+  json pop = json::array();
+  for (const auto& b : st.population) pop.push_back({{"genome", genome_to_json(b.genome)}, {"result", result_to_json(b.result)}});
+  const json ckpt{{"format", "quadevo-checkpoint"},
+                  {"version", 1},
+                  {"generation", generation},
+                  {"total_evaluations", st.total_evaluations},
+                  {"wall_seconds", st.wall_seconds},
+                  {"best_generation", st.best_generation},
+                  {"rows", st.rows},
+                  {"population", pop}};
+  write_file_atomic(dir / kCheckpointFile, ckpt.dump(1) + "\n");
+}
+
+RunState load_checkpoint(const fs::path& dir, const RunConfig& config) {
+  RunState st;
+  const fs::path path = dir / kCheckpointFile;
+  if (!fs::exists(path)) return st;  // killed before generation 0 was saved: start over
+  json j;
+  try {
+    j = json::parse(read_file(path));
+    if (j.at("format") != "quadevo-checkpoint" || j.at("version") != 1)
+      throw_input_error(path.string(), "format", "\"quadevo-checkpoint\" version 1");
+    st.next_generation = j.at("generation").get<int>() + 1;
+    st.total_evaluations = j.at("total_evaluations").get<std::int64_t>();
+    st.wall_seconds = j.at("wall_seconds").get<double>();
+    st.best_generation = j.at("best_generation").get<int>();
+    st.rows = j.at("rows").get<std::vector<std::string>>();
+    for (const auto& b : j.at("population")) {
+      Bacterium bac;
+      bac.genome = genome_from_json(b.at("genome"), path.string(), config.limits);
+      bac.result = result_from_json(b.at("result"));
+      st.population.push_back(std::move(bac));
+    }
+  } catch (const json::exception& e) {
+    throw InputError(path.string() + ": expected a quadevo checkpoint: " + e.what());
+  }
+  if (static_cast<int>(st.population.size()) != config.bp.individuals)
+    throw_input_error(path.string(), "population", std::to_string(config.bp.individuals) + " bacteria (bp.individuals)",
+                      std::to_string(st.population.size()));
+  st.best_fitness = st.population[static_cast<std::size_t>(rank_population(st.population).front())].result.fitness;
+  return st;
+}
+
+RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState st) {
+  auto evaluator = make_process_evaluator(config.world, config.workers);
+  BacterialProgramming bp(config, *evaluator, options.stop);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double wall_before = st.wall_seconds;
+  auto finish_generation = [&](int generation, std::int64_t evaluations) {
+    st.total_evaluations += evaluations;
+    st.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    GenerationReport r = summarize(st.population, generation, config.bp.generations);
+    if (r.best_fitness < st.best_fitness || generation == 0) {
+      st.best_fitness = r.best_fitness;
+      st.best_generation = generation;
+    }
+    r.evaluations = evaluations;
+    r.total_evaluations = st.total_evaluations;
+    r.wall_seconds = st.wall_seconds;
+    st.rows.push_back(csv_row(r));
+    save_generation(options.dir, config, st, generation);
+    if (options.on_generation) options.on_generation(r);
+  };
+  try {
+    if (st.next_generation == 0) {
+      st.population = bp.initial_population();
+      finish_generation(0, bp.evaluations());
+      st.next_generation = 1;
+    }
+    for (int g = st.next_generation; g <= config.bp.generations; ++g) {
+      const std::int64_t before = bp.evaluations();
+      bp.bacterial_mutation(st.population, g);
+      bp.gene_transfer(st.population, g);
+      finish_generation(g, bp.evaluations() - before);
+    }
+  } catch (const Interrupted&) {
+    return RunOutcome::kInterrupted;
+  }
+  return RunOutcome::kFinished;
+}
+
+}  // namespace
+
+std::string generations_csv_header() {
+  return "generation,evaluations,best_fitness,mean_fitness,worst_fitness,best_joints,best_neurons_per_joint,"
+         "best_total_neurons,best_distance,best_tilt,wall_seconds";
+}
+
+bool is_run_directory(const fs::path& dir) {
+  const fs::path cfg = dir / kConfigFile;
+  if (!fs::is_regular_file(cfg)) return false;
+  return read_file(cfg).rfind("# quadevo run configuration", 0) == 0;
+}
+
+RunOutcome start_run(const RunConfig& config, const RunOptions& options) {
+  const fs::path& dir = options.dir;
+  if (fs::exists(dir)) {
+    if (!fs::is_directory(dir)) throw_input_error(dir.string(), "", "a directory for the run", "a file");
+    if (!fs::is_empty(dir)) {
+      if (is_run_directory(dir))
+        throw InputError(dir.string() + ": holds a run already; continue it with `quadevo evolve --resume " +
+                         dir.string() + "` or choose a new --out directory");
+      throw InputError(dir.string() + ": expected an empty or new directory for the run, got a non-empty directory that holds no quadevo run");
+    }
+  }
+  fs::create_directories(dir);
+  write_file_atomic(dir / kConfigFile, config_to_toml(config));
+  return execute(config, options, RunState{});
+}
+
+RunOutcome resume_run(const RunOptions& options, int workers) {
+  const fs::path& dir = options.dir;
+  if (!is_run_directory(dir))
+    throw InputError(dir.string() + ": expected a run directory made by `quadevo evolve` (with its config.toml), got none");
+  RunConfig config = load_config_file((dir / kConfigFile).string());
+  if (workers > 0) config.workers = workers;
+  RunState st = load_checkpoint(dir, config);
+  if (st.next_generation > config.bp.generations) return RunOutcome::kFinished;
+  return execute(config, options, std::move(st));
+}
+
+}  // namespace quadevo

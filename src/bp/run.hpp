@@ -1,0 +1,51 @@
+#pragma once
+// A run directory (docs/formats.md): config.toml, generations.csv, best.json,
+// history/gen_NNNN.json and checkpoint.json. Every file is written aside and
+// renamed; the checkpoint is written last in a generation, so a kill at any
+// moment resumes from the last whole generation and, the run being
+// deterministic, ends with the same files.
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "bp/config.hpp"
+
+namespace quadevo {
+
+struct GenerationReport {
+  int generation = 0;      // 0 = the initial population
+  int generations = 0;     // N_gen
+  std::int64_t evaluations = 0;        // episodes in this generation
+  std::int64_t total_evaluations = 0;  // episodes so far
+  double best_fitness = 0.0, mean_fitness = 0.0, worst_fitness = 0.0;
+  int best_joints = 0;
+  std::string best_neurons_per_joint;
+  int best_total_neurons = 0;
+  double best_distance = 0.0, best_tilt = 0.0;
+  double wall_seconds = 0.0;  // since the run started, summed over resumes
+};
+
+struct RunOptions {
+  std::filesystem::path dir;
+  const std::atomic<bool>* stop = nullptr;  // raised by SIGINT
+  std::function<void(const GenerationReport&)> on_generation;
+};
+
+enum class RunOutcome { kFinished, kInterrupted };
+
+// Start a new run in options.dir (created if missing). Refuses (InputError) a
+// non-empty directory, whether or not it holds a run.
+RunOutcome start_run(const RunConfig& config, const RunOptions& options);
+
+// Continue the run in options.dir from its checkpoint (or from the start if it
+// was killed before the first one). `workers` > 0 overrides the saved count.
+RunOutcome resume_run(const RunOptions& options, int workers);
+
+// True if dir holds a run of ours (its config.toml).
+bool is_run_directory(const std::filesystem::path& dir);
+
+std::string generations_csv_header();
+
+}  // namespace quadevo

@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "bp/bacterial.hpp"
+#include "genome/ops.hpp"
+
+namespace quadevo {
+namespace {
+
+// A stand-in for the physics: a smooth, deterministic score of the genome, so
+// the algorithm's properties can be checked fast and exactly.
+class SyntheticEvaluator final : public BatchEvaluator {
+ public:
+  void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
+    out.resize(genomes.size());
+    for (std::size_t k = 0; k < genomes.size(); ++k) out[k] = score(*genomes[k]);
+    episodes_ += static_cast<std::int64_t>(genomes.size());
+  }
+  int workers() const override { return 1; }
+
+  static EpisodeResult score(const Genome& g) {
+    // Best: 2 joints of 2 neurons with motor weights near 2.
+    double f = std::abs(g.joint_count() - 2) + 0.1 * std::abs(g.neurons_per_leg() - 4);
+    for (const auto& j : g.joints)
+      for (const auto& n : j.neurons)
+        for (const auto& s : n.motor) f += 0.01 * (s.weight - 2.0) * (s.weight - 2.0);
+    EpisodeResult r;
+    r.fitness = f;
+    r.distance = -f;
+    return r;
+  }
+};
+
+RunConfig small_config() {
+  RunConfig c;
+  c.seed = 11;
+  c.bp.individuals = 8;
+  c.bp.generations = 3;
+  c.bp.clones = 3;
+  c.bp.infections = 6;
+  return c;
+}
+
+TEST(Bacterial, InitialPopulationIsValidAndSeeded) {
+  const RunConfig c = small_config();
+  SyntheticEvaluator ev;
+  BacterialProgramming bp(c, ev);
+  const auto pop = bp.initial_population();
+  ASSERT_EQ(pop.size(), 8u);
+  for (const auto& b : pop) {
+    EXPECT_FALSE(validate(b.genome, c.limits).has_value());
+    EXPECT_EQ(b.result.fitness, SyntheticEvaluator::score(b.genome).fitness);
+  }
+  SyntheticEvaluator ev2;
+  BacterialProgramming again(c, ev2);
+  const auto pop2 = again.initial_population();
+  for (std::size_t i = 0; i < pop.size(); ++i) EXPECT_EQ(pop[i].genome, pop2[i].genome);
+  EXPECT_NE(pop[0].genome, pop[1].genome);
+}
+
+TEST(Bacterial, MutationNeverWorsensABacterium) {
+  const RunConfig c = small_config();
+  SyntheticEvaluator ev;
+  BacterialProgramming bp(c, ev);
+  auto pop = bp.initial_population();
+  bool improved = false;
+  for (int g = 1; g <= 4; ++g) {
+    const auto before = pop;
+    bp.bacterial_mutation(pop, g);
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      EXPECT_LE(pop[i].result.fitness, before[i].result.fitness) << "bacterium " << i << " generation " << g;
+      EXPECT_EQ(pop[i].result.fitness, SyntheticEvaluator::score(pop[i].genome).fitness);
+      EXPECT_FALSE(validate(pop[i].genome, c.limits).has_value());
+      improved = improved || pop[i].result.fitness < before[i].result.fitness;
+    }
+  }
+  EXPECT_TRUE(improved) << "mutation found nothing better in 4 generations";
+  EXPECT_GT(bp.evaluations(), 8);
+}
+
+TEST(Bacterial, GeneTransferGoesFromSuperiorToInferiorHalf) {
+  const RunConfig c = small_config();
+  SyntheticEvaluator ev;
+  BacterialProgramming bp(c, ev);
+  auto pop = bp.initial_population();
+  const auto log = bp.gene_transfer(pop, 1);
+  ASSERT_EQ(log.size(), 6u);
+  for (const auto& inf : log) {
+    EXPECT_LT(inf.source_rank, 4);
+    EXPECT_GE(inf.destination_rank, 4);
+    EXPECT_NE(inf.source, inf.destination);
+  }
+  for (const auto& b : pop) {
+    EXPECT_FALSE(validate(b.genome, c.limits).has_value());
+    EXPECT_EQ(b.result.fitness, SyntheticEvaluator::score(b.genome).fitness) << "destination not re-evaluated";
+  }
+}
+
+TEST(Bacterial, BestNeverLostAcrossGenerations) {
+  const RunConfig c = small_config();
+  SyntheticEvaluator ev;
+  BacterialProgramming bp(c, ev);
+  auto pop = bp.initial_population();
+  double best = pop[static_cast<std::size_t>(rank_population(pop).front())].result.fitness;
+  for (int g = 1; g <= 5; ++g) {
+    bp.bacterial_mutation(pop, g);
+    bp.gene_transfer(pop, g);
+    const double now = pop[static_cast<std::size_t>(rank_population(pop).front())].result.fitness;
+    EXPECT_LE(now, best);
+    best = now;
+  }
+}
+
+TEST(Bacterial, StopFlagInterruptsBetweenBatches) {
+  const RunConfig c = small_config();
+  SyntheticEvaluator ev;
+  std::atomic<bool> stop{true};
+  BacterialProgramming bp(c, ev, &stop);
+  EXPECT_THROW(bp.initial_population(), Interrupted);
+}
+
+TEST(Bacterial, RankingPutsNaNLastAndKeepsTiesStable) {
+  std::vector<Bacterium> pop(4);
+  pop[0].result.fitness = 2.0;
+  pop[1].result.fitness = NAN;
+  pop[2].result.fitness = 1.0;
+  pop[3].result.fitness = 2.0;
+  EXPECT_EQ(rank_population(pop), (std::vector<int>{2, 0, 3, 1}));
+}
+
+}  // namespace
+}  // namespace quadevo

@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "bp/config.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+
+namespace quadevo {
+namespace {
+
+std::string error_of(const std::string& toml) {
+  try {
+    parse_config(toml, "test.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, DefaultsAreTableII) {
+  const RunConfig c = parse_config("", "empty.toml");
+  EXPECT_EQ(c.bp.individuals, 100);
+  EXPECT_EQ(c.bp.generations, 50);
+  EXPECT_EQ(c.bp.clones, 10);
+  EXPECT_EQ(c.bp.infections, 30);
+  EXPECT_EQ(c.limits.weight_min, 0.0);
+  EXPECT_EQ(c.limits.weight_max, 4.0);
+  EXPECT_EQ(c.limits.joints_min, 1);
+  EXPECT_EQ(c.limits.joints_max, 3);
+  EXPECT_EQ(c.limits.neurons_max, 4);
+  EXPECT_EQ(c.world.fitness.alpha1, 0.75);
+  EXPECT_EQ(c.world.fitness.alpha2, 0.25);
+}
+
+TEST(Config, ReadsValues) {
+  const RunConfig c = parse_config("seed = 7\n[bp]\nclones = 3\n[episode]\nseconds = 2\n[world]\nterrain = \"slope:5\"\n",
+                                   "t.toml");
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_EQ(c.bp.clones, 3);
+  EXPECT_EQ(c.world.episode.seconds, 2.0);
+  EXPECT_EQ(c.terrain, "slope:5");
+}
+
+TEST(Config, RoundTripsThroughToml) {
+  RunConfig c = preset_config("quick");
+  c.seed = 1234567;
+  c.world.cpg.tau = 0.1234567890123;
+  c.terrain = "rough+slope:14";
+  resolve_world(c, "test");
+  const RunConfig back = parse_config(config_to_toml(c), "back.toml");
+  EXPECT_EQ(config_to_toml(back), config_to_toml(c));
+  EXPECT_EQ(back.world.cpg.tau, c.world.cpg.tau);
+  EXPECT_EQ(back.seed, c.seed);
+}
+
+TEST(Config, UnknownKeyNamesKeyAndChoices) {
+  const std::string e = error_of("[bp]\nclonez = 3\n");
+  EXPECT_NE(e.find("test.toml: bp.clonez"), std::string::npos) << e;
+  EXPECT_NE(e.find("clones"), std::string::npos) << e;
+  EXPECT_NE(error_of("[bq]\nclones = 3\n").find("bq"), std::string::npos);
+  EXPECT_NE(error_of("speed = 3\n").find("speed"), std::string::npos);
+}
+
+TEST(Config, WrongTypeAndRangeNameTheRange) {
+  std::string e = error_of("[bp]\nclones = \"ten\"\n");
+  EXPECT_NE(e.find("bp.clones: expected an integer in [1, 1000], got the string \"ten\""), std::string::npos) << e;
+  e = error_of("[bp]\nclones = 0\n");
+  EXPECT_NE(e.find("bp.clones: expected an integer in [1, 1000], got 0"), std::string::npos) << e;
+  e = error_of("[cpg]\ntau = -1.0\n");
+  EXPECT_NE(e.find("cpg.tau"), std::string::npos) << e;
+  e = error_of("[genome]\njoints_min = 3\njoints_max = 2\n");
+  EXPECT_NE(e.find("genome.joints_max"), std::string::npos) << e;
+  e = error_of("[bp]\nclones = 2.5\n");
+  EXPECT_NE(e.find("bp.clones"), std::string::npos) << e;
+  e = error_of("bp = 3\n");
+  EXPECT_NE(e.find("bp"), std::string::npos) << e;
+}
+
+TEST(Config, SyntaxErrorNamesLine) {
+  const std::string e = error_of("[bp]\nclones = = 3\n");
+  EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
+}
+
+TEST(Config, BadTerrainNamesTheField) {
+  const std::string e = error_of("[world]\nterrain = \"lava\"\n");
+  EXPECT_NE(e.find("world.terrain"), std::string::npos) << e;
+}
+
+TEST(Config, PresetsExistAndShippedFilesMatch) {
+  for (const auto& name : preset_names()) {
+    const RunConfig c = preset_config(name);
+    const auto path = std::filesystem::path(QUADEVO_SOURCE_DIR) / "configs" / (name + ".toml");
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
+    EXPECT_EQ(config_to_toml(load_config_file(path.string())), config_to_toml(c)) << name;
+  }
+  EXPECT_THROW(preset_config("paper-lava"), InputError);
+}
+
+}  // namespace
+}  // namespace quadevo

@@ -1,0 +1,131 @@
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "cli/cli_util.hpp"
+
+namespace quadevo::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The tiny world of the determinism tests: 4 bacteria, 2 generations, 1 s episodes.
+const char* kTinyConfig =
+    "seed = 5\n"
+    "[bp]\nindividuals = 4\ngenerations = 2\nclones = 2\ninfections = 2\n"
+    "[genome]\njoints_max = 2\nneurons_max = 2\n"
+    "[episode]\nseconds = 1.0\n";
+
+// generations.csv without its last column (wall_seconds).
+std::string csv_without_wall(const fs::path& p) {
+  std::istringstream in(slurp(p));
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+fs::path tiny_config(const fs::path& dir) {
+  write_text(dir / "tiny.toml", kTinyConfig);
+  return dir / "tiny.toml";
+}
+
+TEST(Evolve, OneAndTwoWorkersGiveIdenticalRuns) {
+  const fs::path dir = scratch_dir("workers");
+  const fs::path cfg = tiny_config(dir);
+  const auto a = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "w1").string() + " --workers 1");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const auto b = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "w2").string() + " --workers 2");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(csv_without_wall(dir / "w1/generations.csv"), csv_without_wall(dir / "w2/generations.csv"));
+  EXPECT_EQ(slurp(dir / "w1/best.json"), slurp(dir / "w2/best.json"));
+  for (const char* g : {"gen_0000.json", "gen_0001.json", "gen_0002.json"})
+    EXPECT_EQ(slurp(dir / "w1/history" / g), slurp(dir / "w2/history" / g)) << g;
+  // The csv has the documented columns and one row per generation.
+  const std::string csv = slurp(dir / "w1/generations.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "generation,evaluations,best_fitness,mean_fitness,worst_fitness,best_joints,best_neurons_per_joint,"
+            "best_total_neurons,best_distance,best_tilt,wall_seconds");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+  fs::remove_all(dir);
+}
+
+TEST(Evolve, KilledAndResumedEqualsUninterrupted) {
+  const fs::path dir = scratch_dir("resume");
+  const fs::path cfg = tiny_config(dir);
+  const auto whole = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "whole").string() + " --workers 2");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  // Kill at several moments: early, after the first checkpoint, later.
+  for (int delay_ms : {150, 700, 1500}) {
+    const fs::path run = dir / ("killed_" + std::to_string(delay_ms));
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::setpgid(0, 0);
+      const std::string out = run.string();
+      ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "evolve", "--config", cfg.c_str(), "--out", out.c_str(), "--workers", "2",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(-pid, SIGKILL);  // the whole group: the workers too
+    ::kill(pid, SIGKILL);
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    if (!fs::exists(run / "config.toml")) continue;  // killed before it started
+    const auto resumed = run_quadevo("evolve --resume " + run.string() + " --workers 1");
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    EXPECT_EQ(csv_without_wall(run / "generations.csv"), csv_without_wall(dir / "whole/generations.csv")) << delay_ms;
+    EXPECT_EQ(slurp(run / "best.json"), slurp(dir / "whole/best.json")) << delay_ms;
+    for (const auto& e : fs::recursive_directory_iterator(run))
+      EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "torn file left: " << e.path();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Evolve, RefusesForeignNonEmptyDirectory) {
+  const fs::path dir = scratch_dir("foreign");
+  write_text(dir / "thesis.tex", "precious");
+  const auto r = run_quadevo("evolve --preset quick --out " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("holds no quadevo run"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir / "thesis.tex"), "precious");
+  fs::remove_all(dir);
+}
+
+TEST(Evolve, BadConfigExitsWithStatus2AndNamesTheKey) {
+  const fs::path dir = scratch_dir("badcfg");
+  write_text(dir / "bad.toml", "[bp]\nclones = -1\n");
+  const auto r = run_quadevo("evolve --config " + (dir / "bad.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad.toml: bp.clones: expected an integer in [1, 1000], got -1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  const auto p = run_quadevo("evolve --preset nope --out " + (dir / "run").string());
+  EXPECT_EQ(p.status, 2);
+  EXPECT_NE(p.err.find("--preset"), std::string::npos) << p.err;
+  const auto t = run_quadevo("evolve --preset quick --terrain lava --out " + (dir / "run").string());
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("--terrain"), std::string::npos) << t.err;
+  const auto m = run_quadevo("evolve --resume " + dir.string());
+  EXPECT_EQ(m.status, 2);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, HelpAndVersion) {
+  const auto h = run_quadevo("--help");
+  EXPECT_EQ(h.status, 0);
+  for (const char* sub : {"genome", "cpg", "simulate", "evolve", "config"}) {
+    EXPECT_NE(h.out.find(sub), std::string::npos) << sub;
+    EXPECT_EQ(run_quadevo(std::string(sub) + " --help").status, 0) << sub;
+  }
+  const auto v = run_quadevo("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find("quadevo "), std::string::npos);
+  EXPECT_EQ(run_quadevo("no-such-command").status, 2);
+  EXPECT_EQ(run_quadevo("").status, 2);
+}
+
+}  // namespace
+}  // namespace quadevo::test
