@@ -1,6 +1,5 @@
 #include "genome/expand.hpp"
 
-#include <numeric>
 #include <stdexcept>
 
 namespace quadevo {
@@ -54,6 +53,12 @@ Network expand(const Genome& g) {
     for (int j = 0; j < nj; ++j) {
       for (const auto& neuron : g.joints[static_cast<std::size_t>(j)].neurons) {
         for (const auto& syn : neuron.motor) {
+          // A dangling source would silently read another joint's neuron (or
+          // out of bounds); validate() rejects it, this guards unvalidated input.
+          const int rel_leg = static_cast<int>(syn.leg);
+          if (rel_leg < 0 || rel_leg >= kLegs || syn.joint < 0 || syn.joint >= nj || syn.neuron < 0 ||
+              syn.neuron >= first[static_cast<std::size_t>(syn.joint) + 1] - first[static_cast<std::size_t>(syn.joint)])
+            throw std::invalid_argument("expand: motor synapse source does not exist");
           const int src_leg = leg ^ static_cast<int>(syn.leg);
           const int src = src_leg * per_leg + first[static_cast<std::size_t>(syn.joint)] + syn.neuron;
           net.motor_src.push_back(src);
@@ -63,6 +68,7 @@ Network expand(const Genome& g) {
         net.motor_begin.push_back(static_cast<int>(net.motor_src.size()));
         for (const auto& syn : neuron.sensory) {
           const int rel = static_cast<int>(syn.source);
+          if (rel < 0 || rel >= kSensorSources) throw std::invalid_argument("expand: unknown sensor source");
           if (rel == static_cast<int>(SensorSource::kPitch)) {
             net.sensor_src.push_back(kPitch);
             net.sensor_weight.push_back(syn.weight);
