@@ -83,7 +83,14 @@ std::string describe_node(const toml::node& n) {
   }
 }
 
-std::string range_text(double lo, double hi) { return "[" + format_double(lo) + ", " + format_double(hi) + "]"; }
+std::string range_text(double lo, double hi) {
+  std::string s = "[";
+  s += format_double(lo);
+  s += ", ";
+  s += format_double(hi);
+  s += "]";
+  return s;
+}
 
 class Reader {
  public:

@@ -73,7 +73,7 @@ struct GenomeLimits {
   int neurons_min = 1, neurons_max = 4;  // N^neuron per joint
   double weight_min = 0.0, weight_max = 4.0;         // p_min, p_max of motor synapses
   double sensor_min = -1.0, sensor_max = 1.0;        // sensory weights
-  double motor_density = 0.25;   // chance that a possible motor synapse exists in a random neuron
+  double motor_density = 0.1;    // chance that a possible motor synapse exists in a random neuron
   double sensor_density = 0.25;  // chance that a sensory synapse exists in a random neuron
 };
 

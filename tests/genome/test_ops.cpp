@@ -255,7 +255,7 @@ TEST(RandomGenome, GoldenGenomeForSeed42) {
   Rng rng(42);
   const Genome g = random_genome(rng, GenomeLimits{});
   EXPECT_EQ(g.neurons_per_joint_text(), "4;2");
-  EXPECT_EQ(test::motor_synapses(g), 39);
+  EXPECT_EQ(test::motor_synapses(g), 24);
   EXPECT_EQ(g.joints[0].neurons[0].op, -1);
   EXPECT_EQ(g.joints[0].neurons[0].motor[0].weight, 0x1.dc63312ab30e7p+1);
 }
