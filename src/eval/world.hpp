@@ -3,8 +3,10 @@
 // fitness and controller constants. Built once, shared read-only by every
 // worker; all mutable state lives in an EpisodeRunner.
 #include <cstdint>
+#include <string>
 
 #include "cpg/params.hpp"
+#include "sim/engine.hpp"
 #include "sim/robot.hpp"
 #include "sim/terrain.hpp"
 
@@ -17,6 +19,11 @@ struct EpisodeSettings {
   double fall_height = 0.5;  // fall when the body's height above ground < fall_height * stance height
   double fall_tilt_deg = 60.0;  // fall when |pitch| or |roll| exceeds this (deg)
   std::uint64_t seed = 0;    // seeds the engine's solver randomness each reset
+  PhysicsSolver solver = PhysicsSolver::kQuickStep;  // docs/robot.md#physics
+  int quickstep_iterations = 20;                      // QuickStep solver iterations
+
+  // Samples in one episode: round(seconds / control_dt).
+  int sample_count() const;
 };
 
 struct FitnessParams {
@@ -35,5 +42,16 @@ struct World {
   CpgParams cpg;
   JointMapParams joint_map;
 };
+
+// The engine settings an episode uses: physics step = control_dt / physics_substeps.
+EngineSettings engine_settings(const EpisodeSettings& episode);
+
+// The default world: the built-in robot on `terrain` with default settings.
+World default_world(const TerrainSpec& terrain = TerrainSpec{});
+
+// Check every setting (positive times, substeps, thresholds, the fitness
+// ranking guarantee of docs/model.md, the robot); throws InputError naming
+// `where` and the field.
+void validate_world(const World& world, const std::string& where);
 
 }  // namespace quadevo

@@ -1,0 +1,91 @@
+// `quadevo simulate GENOME --terrain SPEC [--robot FILE] [--seconds T]
+//  [--seed S] [--solver NAME] [--trace OUT.csv]`: run one episode of the genome
+// in ODE and print its score as one JSON object (docs/model.md#episode-and-fitness).
+#include <cmath>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "eval/episode.hpp"
+#include "eval/world.hpp"
+#include "genome/expand.hpp"
+#include "genome/json.hpp"
+
+namespace quadevo::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::string genome_file;
+  std::string terrain = "flat";
+  std::string robot_file;  // empty = the built-in paper quadruped
+  double seconds = 10.0;
+  std::uint64_t seed = 0;
+  std::string solver = "quickstep";
+  std::string trace_file;
+};
+
+// The one place where simulate's options become a World (a config file or
+// preset, when added, starts from its World here instead of the default).
+World simulate_world(const SimulateOptions& o) {
+  World w = default_world(parse_terrain(o.terrain, "--terrain"));
+  if (!o.robot_file.empty()) w.robot = load_robot_file(o.robot_file);
+  if (!(o.seconds > 0.0 && o.seconds <= 3600.0)) {
+    throw_input_error("--seconds", "", "a number of seconds in (0, 3600]", format_double(o.seconds));
+  }
+  w.episode.seconds = o.seconds;
+  w.episode.seed = o.seed;
+  w.episode.solver = parse_solver(o.solver, "--solver");
+  validate_world(w, "simulate");
+  return w;
+}
+
+nlohmann::ordered_json result_json(const EpisodeResult& r) {
+  nlohmann::ordered_json j;
+  j["fitness"] = r.fitness;
+  j["tilt"] = r.tilt;
+  j["remaining"] = r.remaining;
+  j["distance"] = r.distance;
+  j["fell"] = r.fell;
+  j["diverged"] = r.diverged;
+  j["samples"] = r.samples;
+  j["sim_seconds"] = r.sim_seconds;
+  return j;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, int& status) {
+  auto opts = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Run one episode of a genome on the simulated quadruped (ODE) and print its score as JSON:\n"
+      "fitness, tilt (deg), remaining (cm/s), distance (m), fell, diverged, samples, sim_seconds");
+  cmd->add_option("genome", opts->genome_file, "Genome JSON file")->required();
+  cmd->add_option("--terrain", opts->terrain,
+                  "Terrain: '+'-joined flat, slope:DEG, rough[:height=M,spacing=M,seed=N], friction=MU")
+      ->capture_default_str();
+  cmd->add_option("--robot", opts->robot_file, "Robot TOML file (default: the built-in paper quadruped)");
+  cmd->add_option("--seconds", opts->seconds, "Episode length (s)")->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Seed of the physics solver's randomness")->capture_default_str();
+  cmd->add_option("--solver", opts->solver, "Physics solver: quickstep or dantzig")->capture_default_str();
+  cmd->add_option("--trace", opts->trace_file, "Write a per-sample CSV trace to this file");
+  cmd->callback([opts, &status] {
+    const World world = simulate_world(*opts);
+    const Network net = expand(load_genome_file(opts->genome_file, file_limits()));
+    EpisodeRunner runner(world);
+    Trace trace;
+    const EpisodeResult result = runner.run(net, opts->trace_file.empty() ? nullptr : &trace);
+    if (!opts->trace_file.empty()) write_file_atomic(opts->trace_file, trace.to_csv());
+    std::cout << result_json(result).dump() << "\n";
+    status = 0;
+  });
+}
+
+}  // namespace quadevo::cli

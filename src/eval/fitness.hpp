@@ -1,0 +1,51 @@
+#pragma once
+// Fitness, paper eqs. (9)-(11), as a pure function of what an episode
+// recorded (docs/model.md#episode-and-fitness):
+//   tilt      beta-bar    = mean over samples of |pitch| + |roll|        (deg)
+//   remaining upsilon-bar = Upsilon - mean forward speed                 (cm/s)
+//   f = alpha1 * tilt + alpha2 * remaining                               (lower is better)
+// A fallen episode adds fall_penalty * (1 + (1 - t_fall / T)); a diverged one
+// scores diverged_fitness.
+#include <string>
+#include <vector>
+
+#include "eval/episode.hpp"
+#include "eval/world.hpp"
+
+namespace quadevo {
+
+// What the fitness needs from one episode. The episode loop fills it without
+// allocating (vectors reserved once per runner).
+struct EpisodeRecord {
+  double control_dt = 0.01;        // s per sample
+  double episode_seconds = 10.0;   // T, the planned length (s)
+  std::vector<double> pitch;       // rad at each sample t_k = k * control_dt, k < samples
+  std::vector<double> roll;        // rad, same samples
+  double forward_start = 0.0;      // m, body x at t = 0
+  double forward_end = 0.0;        // m, body x after the last sample ran
+  bool fell = false;
+  bool diverged = false;
+
+  int samples() const { return static_cast<int>(pitch.size()); }
+  void clear() {
+    pitch.clear();
+    roll.clear();
+    forward_start = forward_end = 0.0;
+    fell = diverged = false;
+  }
+};
+
+// Largest |mean forward speed| (cm/s) the remaining term uses. Physical gaits
+// stay far below it; it bounds every non-fallen score below fall_penalty.
+double speed_clamp(const FitnessParams& params);
+
+// Eqs. 9-11 plus the fall and divergence rules. Pure; fills every field of
+// EpisodeResult (samples, sim_seconds = samples * control_dt).
+EpisodeResult score_episode(const EpisodeRecord& record, const FitnessParams& params);
+
+// Empty when the parameters guarantee that every fallen episode scores above
+// every non-fallen one for tilt thresholds up to `fall_tilt_deg`; otherwise
+// the reason.
+std::string check_fitness_params(const FitnessParams& params, double fall_tilt_deg);
+
+}  // namespace quadevo

@@ -1,0 +1,83 @@
+#pragma once
+// The physics engine interface. An Engine is per-worker mutable state built
+// from a const Robot and TerrainSpec; it knows nothing of oscillators or
+// fitness. No engine library types appear here, so a second engine (MuJoCo)
+// can sit behind the same interface.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "cpg/joint_map.hpp"
+#include "sim/robot.hpp"
+#include "sim/terrain.hpp"
+
+namespace quadevo {
+
+enum class PhysicsSolver {
+  kQuickStep,  // ODE dWorldQuickStep: iterative (PGS), fast; default
+  kDantzig,    // ODE dWorldStep: direct LCP, about half the speed
+};
+const char* to_string(PhysicsSolver solver);
+// "quickstep" or "dantzig"; otherwise throws InputError "<where>: expected ...".
+PhysicsSolver parse_solver(const std::string& text, const std::string& where);
+
+struct EngineSettings {
+  double step_seconds = 0.005;  // one physics step (s)
+  PhysicsSolver solver = PhysicsSolver::kQuickStep;
+  int quickstep_iterations = 20;  // iterations of QuickStep's solver
+};
+
+// What the robot's sensors and the logger see after the last step.
+struct SensorReadings {
+  // Tilt sensor (rad): pitch positive = nose (+x of the body) up; roll
+  // positive = left side (+y of the body) up. yaw positive = counter-clockwise
+  // seen from above. (Z-Y-X Euler angles of the body.)
+  double pitch = 0.0, roll = 0.0, yaw = 0.0;
+  std::array<double, 3> angular_velocity{};  // rad/s, body frame (x fwd, y left, z up)
+  // Ground touch per leg (leg order of cpg/network.hpp): any contact between
+  // that foot's geometry and the terrain in the last physics step.
+  std::array<bool, kLegs> contact{};
+  std::array<double, 3> position{};         // m, torso centre in the world
+  std::array<double, 4> quaternion{};       // torso orientation (w, x, y, z)
+  std::array<double, 3> linear_velocity{};  // m/s, torso centre, world frame
+  double height_above_ground = 0.0;         // m, torso centre above the terrain below it
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+
+  // Put the robot back into its stance pose at the start, at rest, and seed
+  // any solver randomness with `seed`. After reset the same step sequence
+  // gives bit-identical states. Also recovers an engine that diverged.
+  virtual void reset(std::uint64_t seed) = 0;
+
+  // Advance one physics step of EngineSettings::step_seconds with the servos
+  // tracking `targets` (rad, leg-local; clamped into the joint limits). A
+  // non-finite target marks the engine diverged and does not step.
+  virtual void step(const JointAngles& targets) = 0;
+
+  virtual void read_sensors(SensorReadings& out) const = 0;
+  // Measured joint angles (rad, leg-local convention of cpg/joint_map.hpp).
+  virtual void read_joint_angles(JointAngles& out) const = 0;
+
+  // True when the state went non-finite or absurd (|v| > 100 m/s, |w| >
+  // 1000 rad/s, |x| > 1 km) or a target was non-finite. Stays true until reset.
+  virtual bool diverged() const = 0;
+
+  // Terrain height (m, world z) below world (x, y).
+  virtual double ground_height(double x, double y) const = 0;
+
+  // Height of the torso centre above the ground in the initial pose (m).
+  virtual double stance_height() const = 0;
+
+  virtual const EngineSettings& settings() const = 0;
+};
+
+// The ODE engine (sim/ode/). Validates the robot; throws InputError on a bad
+// robot or terrain.
+std::unique_ptr<Engine> make_ode_engine(const Robot& robot, const TerrainSpec& terrain,
+                                        const EngineSettings& settings);
+
+}  // namespace quadevo

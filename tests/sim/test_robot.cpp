@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "sim/robot.hpp"
+
+using namespace quadevo;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_robot_toml(text, "bad.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Robot, BuiltInDefaultEqualsShippedFile) {
+  const Robot file = load_robot_file(std::string(QUADEVO_SOURCE_DIR) + "/robots/paper-quadruped.toml");
+  EXPECT_EQ(file, default_robot()) << robot_to_toml(file);
+}
+
+TEST(Robot, DefaultMatchesThePaper) {
+  const Robot r = default_robot();
+  EXPECT_NEAR(robot_mass(r), 6.0, 0.3);  // Section IV-B: 6 kg
+  // Stance: ankle keeps the sole level, the foot is under the hip.
+  EXPECT_DOUBLE_EQ(r.stance[kAnkle], r.stance[kKnee] - r.stance[kHipX]);
+  const double foot_x = r.thigh_length * std::sin(r.stance[kHipX]) +
+                        r.shank_length * std::sin(r.stance[kHipX] - r.stance[kKnee]);
+  EXPECT_NEAR(foot_x, 0.0, 1e-12);
+  const JointAngles s = stance_angles(r);
+  for (const auto& leg : s) EXPECT_EQ(leg, r.stance);
+}
+
+TEST(Robot, TomlRoundTripIsExact) {
+  Robot r = default_robot();
+  r.name = "odd \"name\"";
+  r.servo.kp = 0.1 + 0.2;  // not a short decimal
+  r.contact.max_contacts = 3;
+  r.limits[kKnee] = {-0.25, 2.5};
+  EXPECT_EQ(parse_robot_toml(robot_to_toml(r), "round-trip"), r);
+}
+
+TEST(Robot, MissingKeysKeepDefaults) {
+  const Robot r = parse_robot_toml("[servo]\nkp = 30\n", "partial.toml");
+  Robot expected = default_robot();
+  expected.servo.kp = 30.0;
+  EXPECT_EQ(r, expected);
+}
+
+TEST(Robot, ErrorsNameFileAndField) {
+  EXPECT_EQ(error_of("[servo]\nkp = -1.0\n"), "bad.toml: servo.kp: expected a positive number, got -1");
+  EXPECT_EQ(error_of("[servo]\nkp = \"fast\"\n"), "bad.toml: servo.kp: expected a number, got \"fast\"");
+  EXPECT_EQ(error_of("[servo]\nkpp = 1.0\n"), "bad.toml: servo.kpp: expected a known key (docs/robot.md), got unknown key");
+  EXPECT_EQ(error_of("[wheels]\nn = 4\n"), "bad.toml: wheels: expected a known key (docs/robot.md), got unknown key");
+  EXPECT_EQ(error_of("[torso]\nsize = [0.4, 0.2]\n"), "bad.toml: torso.size: expected an array of 3 numbers, got an array of 2");
+  EXPECT_EQ(error_of("[torso]\nsize = [0.4, 0.2, \"x\"]\n"), "bad.toml: torso.size[2]: expected a number, got \"x\"");
+  EXPECT_EQ(error_of("[limits]\nknee = [1.0, 0.5]\n"), "bad.toml: limits.knee: expected lo < hi, got 0.5");
+  EXPECT_EQ(error_of("[stance]\nknee = 3.0\n"), "bad.toml: stance.knee: expected an angle within limits.knee, got 3");
+  EXPECT_EQ(error_of("[contact]\nmax_contacts = 2.5\n"), "bad.toml: contact.max_contacts: expected an integer, got 2.5");
+  EXPECT_EQ(error_of("servo = 3\n"), "bad.toml: servo: expected a table, got 3");
+  const std::string syntax = error_of("[servo\nkp = 1\n");
+  EXPECT_EQ(syntax.rfind("bad.toml:1:", 0), 0u) << syntax;
+}
+
+TEST(Robot, MissingFileIsAnInputError) {
+  EXPECT_THROW(load_robot_file("/nonexistent/robot.toml"), InputError);
+}
