@@ -60,9 +60,11 @@ void visit_config(RunConfig& c, V& v) {
   v.real("seconds", c.world.episode.seconds, 0.01, 3600.0, "episode length (s)");
   v.real("control_dt", c.world.episode.control_dt, 1e-4, 1.0, "control sample (s)");
   v.integer("physics_substeps", c.world.episode.physics_substeps, 1, 100, "physics steps per sample");
-  v.real("fall_height", c.world.episode.fall_height, 0.0, 1.0, "fall below this fraction of the stance height");
-  v.real("fall_tilt_deg", c.world.episode.fall_tilt_deg, 1.0, 180.0, "fall beyond this |pitch| or |roll| (deg)");
+  v.real("fall_height", c.world.episode.fall_height, 0.0, 0.99, "fall below this fraction of the stance height");
+  v.real("fall_tilt_deg", c.world.episode.fall_tilt_deg, 1.0, 90.0, "fall beyond this |pitch| or |roll| (deg)");
   v.u64("seed", c.world.episode.seed, "seed of the physics solver's randomness");
+  v.solver("solver", c.world.episode.solver, "physics solver: quickstep (fast) or dantzig (direct LCP)");
+  v.integer("quickstep_iterations", c.world.episode.quickstep_iterations, 1, 1000, "iterations of QuickStep");
 
   v.section("fitness", "eqs. 9-11, lower is better");
   v.real("alpha1", c.world.fitness.alpha1, 0.0, 1e6, "weight of the tilt (deg)");
@@ -153,6 +155,12 @@ class Reader {
     out = std::string(*n->value<std::string_view>());
   }
 
+  void solver(const char* key, PhysicsSolver& out, const char* doc) {
+    std::string text;
+    string(key, text, doc);
+    if (!text.empty()) out = parse_solver(text, file_ + ": " + path(key));
+  }
+
   // Unknown sections and keys are errors: a typo must not be ignored.
   void finish() {
     for (auto&& [k, node] : root_) {
@@ -224,6 +232,7 @@ class Writer {
     line(key, text, std::string(doc) + "; " + range_text(lo, hi));
   }
   void string(const char* key, std::string& v, const char* doc) { line(key, toml_string(v), doc); }
+  void solver(const char* key, PhysicsSolver& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   std::string str() const { return out_.str(); }
 
  private:
@@ -272,6 +281,7 @@ RunConfig parse_config(const std::string& text, const std::string& source_name) 
   reader.finish();
   check_cross_fields(c, source_name);
   resolve_world(c, source_name);
+  validate_world(c.world, source_name);
   return c;
 }
 
