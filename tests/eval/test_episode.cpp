@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <thread>
 
 #include "core/error.hpp"
@@ -15,6 +18,17 @@
 #include "genome/expand.hpp"
 
 using namespace quadevo;
+
+// Count the C++ heap allocations of this test binary (ODE allocates through
+// its own dAlloc, which this does not see).
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -226,6 +240,16 @@ TEST(Episode, DivergenceIsCaughtAndDoesNotPoisonTheNextEpisode) {
   const EpisodeResult h = runner.run(huge);
   EXPECT_TRUE(std::isfinite(h.fitness));
   expect_identical(reference, runner.run(good));
+}
+
+TEST(Episode, RepeatedEpisodesAllocateNothing) {
+  EpisodeRunner runner(default_world(parse_terrain("rough", "t")));
+  const Network net = expand(oscillating_genome());
+  runner.run(net);  // sizes the oscillator's buffers for this network
+  const long before = g_allocations.load();
+  const EpisodeResult r = runner.run(net);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(r.samples, 1000);
 }
 
 TEST(Episode, BadWorldIsAnInputError) {

@@ -104,7 +104,7 @@ TEST_P(BothSolvers, SlopeTiltsNoseUpUphill) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, BothSolvers, ::testing::Values(PhysicsSolver::kQuickStep, PhysicsSolver::kDantzig),
-                         [](const auto& info) { return std::string(to_string(info.param)); });
+                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
 TEST(Engine, GroundHeightFollowsTheTerrain) {
   const Robot r = default_robot();

@@ -1,0 +1,109 @@
+// Simulation throughput (docs/robot.md#performance): raw ODE physics steps of
+// the robot model, and whole episodes with the oscillator and sensors in the
+// loop, per solver. Run: build/quadevo_bench --benchmark_filter=Sim
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "eval/episode.hpp"
+#include "genome/expand.hpp"
+#include "sim/engine.hpp"
+
+namespace quadevo {
+namespace {
+
+PhysicsSolver solver_arg(const benchmark::State& state) {
+  return state.range(0) == 0 ? PhysicsSolver::kQuickStep : PhysicsSolver::kDantzig;
+}
+
+// A trot-like target sequence (rad): swinging legs with feet leaving the ground.
+JointAngles trot_targets(const Robot& r, int step, double dt) {
+  JointAngles t = stance_angles(r);
+  const double phase = 2.0 * M_PI * 1.5 * step * dt;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double sign = (leg == 0 || leg == 3) ? 1.0 : -1.0;
+    auto& a = t[static_cast<std::size_t>(leg)];
+    a[kHipX] += 0.15 * sign * std::sin(phase);
+    a[kKnee] += 0.3 * std::max(0.0, sign * std::cos(phase));
+    a[kAnkle] = a[kKnee] - a[kHipX];
+  }
+  return t;
+}
+
+// Raw physics: one iteration = one 5 ms ODE step (collision + solver + servo
+// update); the robot is reset every 2 s of simulated time outside the timing.
+void SimPhysicsStep(benchmark::State& state, const char* terrain, bool trot) {
+  const Robot robot = default_robot();
+  EngineSettings settings;
+  settings.solver = solver_arg(state);
+  auto engine = make_ode_engine(robot, parse_terrain(terrain, "bench"), settings);
+  const JointAngles stance = stance_angles(robot);
+  constexpr int kStepsPerReset = 400;
+  int i = 0;
+  for (auto _ : state) {
+    engine->step(trot ? trot_targets(robot, i, settings.step_seconds) : stance);
+    if (++i == kStepsPerReset) {
+      state.PauseTiming();
+      engine->reset(0);
+      i = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(to_string(settings.solver)) + ", " + terrain + (trot ? ", trotting" : ", standing"));
+}
+
+// hip_x: a mutually inhibiting pair; knee: one neuron fed by hip_x and its foot.
+// It walks forward on flat ground without falling, so episodes run the full 10 s.
+Genome walking_genome() {
+  Genome g;
+  JointNode hip, knee;
+  NeuronNode a, b, k;
+  a.motor = {{LegRelation::kSame, 0, 1, 2.0}, {LegRelation::kDiagonal, 0, 0, 0.5}};
+  b.motor = {{LegRelation::kSame, 0, 0, 2.0}};
+  k.motor = {{LegRelation::kSame, 0, 0, 1.5}};
+  k.sensory = {{SensorSource::kOwnFoot, 0.3}};
+  hip.neurons = {a, b};
+  knee.neurons = {k};
+  g.joints = {hip, knee};
+  return g;
+}
+
+// No neurons: the robot holds its stance for the whole episode.
+Network stance_network() {
+  Network n;
+  n.joint_begin = {0};
+  n.motor_begin = {0};
+  n.sensor_begin = {0};
+  return n;
+}
+
+// One iteration = one whole 10 s episode (1000 samples, 2000 physics steps;
+// both gaits keep standing, so no episode ends early).
+void SimEpisode(benchmark::State& state, const char* terrain, bool walking) {
+  World world = default_world(parse_terrain(terrain, "bench"));
+  world.episode.solver = solver_arg(state);
+  EpisodeRunner runner(world);
+  const Network net = walking ? expand(walking_genome()) : stance_network();
+  runner.run(net);  // warm-up: sizes every buffer
+  long samples = 0;
+  for (auto _ : state) {
+    const EpisodeResult r = runner.run(net);
+    samples += r.samples;
+    benchmark::DoNotOptimize(r.fitness);
+  }
+  state.counters["episodes/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["physics_steps/s"] = benchmark::Counter(
+      static_cast<double>(samples * world.episode.physics_substeps), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(to_string(world.episode.solver)) + ", " + terrain + (walking ? ", walking" : ", standing"));
+}
+
+BENCHMARK_CAPTURE(SimPhysicsStep, flat_standing, "flat", false)->Arg(0)->Arg(1);
+BENCHMARK_CAPTURE(SimPhysicsStep, flat_trotting, "flat", true)->Arg(0)->Arg(1);
+BENCHMARK_CAPTURE(SimPhysicsStep, rough_trotting, "rough", true)->Arg(0)->Arg(1);
+BENCHMARK_CAPTURE(SimEpisode, flat_walking, "flat", true)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SimEpisode, flat_standing, "flat", false)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SimEpisode, rough_slope14_standing, "rough+slope:14", false)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace quadevo
