@@ -193,6 +193,21 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
   return RunOutcome::kFinished;
 }
 
+// A kill during write_file_atomic leaves its temporary "<name>.tmp.<pid>"
+// behind (the real file is intact); a resumed run clears them.
+void remove_stale_temporaries(const fs::path& dir) {
+  for (const fs::path& d : {dir, dir / kHistoryDir}) {
+    if (!fs::is_directory(d)) continue;
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string name = e.path().filename().string();
+      const auto at = name.rfind(".tmp.");
+      if (at != std::string::npos && at + 5 < name.size() &&
+          name.find_first_not_of("0123456789", at + 5) == std::string::npos)
+        fs::remove(e.path());
+    }
+  }
+}
+
 }  // namespace
 
 std::string generations_csv_header() {
@@ -228,6 +243,7 @@ RunOutcome resume_run(const RunOptions& options, int workers) {
     throw InputError(dir.string() + ": expected a run directory made by `quadevo evolve` (with its config.toml), got none");
   RunConfig config = load_config_file((dir / kConfigFile).string());
   if (workers > 0) config.workers = workers;
+  remove_stale_temporaries(dir);
   RunState st = load_checkpoint(dir, config);
   if (st.next_generation > config.bp.generations) return RunOutcome::kFinished;
   return execute(config, options, std::move(st));

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bp/config.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -29,19 +30,35 @@ struct SimulateOptions {
   std::uint64_t seed = 0;
   std::string solver = "quickstep";
   std::string trace_file;
+  std::string config_file;  // a run's config.toml: replay in that run's world
+  std::string preset;
+  // Which flags were given, so they override a config's values.
+  bool terrain_given = false, robot_given = false, seconds_given = false, seed_given = false, solver_given = false;
 };
 
 // The one place where simulate's options become a World (a config file or
 // preset, when added, starts from its World here instead of the default).
 World simulate_world(const SimulateOptions& o) {
-  World w = default_world(parse_terrain(o.terrain, "--terrain"));
-  if (!o.robot_file.empty()) w.robot = load_robot_file(o.robot_file);
-  if (!(o.seconds > 0.0 && o.seconds <= 3600.0)) {
-    throw_input_error("--seconds", "", "a number of seconds in (0, 3600]", format_double(o.seconds));
+  const bool from_config = !o.config_file.empty() || !o.preset.empty();
+  World w;
+  if (from_config) {
+    RunConfig c = o.config_file.empty() ? preset_config(o.preset) : load_config_file(o.config_file);
+    if (o.terrain_given) c.terrain = o.terrain;
+    if (o.robot_given) c.robot_file = o.robot_file;
+    if (o.terrain_given || o.robot_given) resolve_world(c, "simulate");
+    w = c.world;
+  } else {
+    w = default_world(parse_terrain(o.terrain, "--terrain"));
+    if (!o.robot_file.empty()) w.robot = load_robot_file(o.robot_file);
   }
-  w.episode.seconds = o.seconds;
-  w.episode.seed = o.seed;
-  w.episode.solver = parse_solver(o.solver, "--solver");
+  if (!from_config || o.seconds_given) {
+    if (!(o.seconds > 0.0 && o.seconds <= 3600.0)) {
+      throw_input_error("--seconds", "", "a number of seconds in (0, 3600]", format_double(o.seconds));
+    }
+    w.episode.seconds = o.seconds;
+  }
+  if (!from_config || o.seed_given) w.episode.seed = o.seed;
+  if (!from_config || o.solver_given) w.episode.solver = parse_solver(o.solver, "--solver");
   validate_world(w, "simulate");
   return w;
 }
@@ -68,6 +85,9 @@ void add_simulate_command(CLI::App& app, int& status) {
       "Run one episode of a genome on the simulated quadruped (ODE) and print its score as JSON:\n"
       "fitness, tilt (deg), remaining (cm/s), distance (m), fell, diverged, samples, sim_seconds");
   cmd->add_option("genome", opts->genome_file, "Genome JSON file")->required();
+  auto* config_opt = cmd->add_option("--config", opts->config_file,
+                                     "Run configuration TOML (e.g. DIR/config.toml): replay in that run's world");
+  cmd->add_option("--preset", opts->preset, "Built-in configuration whose world to use")->excludes(config_opt);
   cmd->add_option("--terrain", opts->terrain,
                   "Terrain: '+'-joined flat, slope:DEG, rough[:height=M,spacing=M,seed=N], friction=MU")
       ->capture_default_str();
@@ -76,7 +96,12 @@ void add_simulate_command(CLI::App& app, int& status) {
   cmd->add_option("--seed", opts->seed, "Seed of the physics solver's randomness")->capture_default_str();
   cmd->add_option("--solver", opts->solver, "Physics solver: quickstep or dantzig")->capture_default_str();
   cmd->add_option("--trace", opts->trace_file, "Write a per-sample CSV trace to this file");
-  cmd->callback([opts, &status] {
+  cmd->callback([opts, &status, cmd] {
+    opts->terrain_given = cmd->count("--terrain") > 0;
+    opts->robot_given = cmd->count("--robot") > 0;
+    opts->seconds_given = cmd->count("--seconds") > 0;
+    opts->seed_given = cmd->count("--seed") > 0;
+    opts->solver_given = cmd->count("--solver") > 0;
     const World world = simulate_world(*opts);
     const Network net = expand(load_genome_file(opts->genome_file, file_limits()));
     EpisodeRunner runner(world);

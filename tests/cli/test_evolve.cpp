@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
 #include "cli/cli_util.hpp"
@@ -57,31 +58,49 @@ TEST(Evolve, KilledAndResumedEqualsUninterrupted) {
   const fs::path cfg = tiny_config(dir);
   const auto whole = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "whole").string() + " --workers 2");
   ASSERT_EQ(whole.status, 0) << whole.err;
-  // Kill at several moments: early, after the first checkpoint, later.
-  for (int delay_ms : {150, 700, 1500}) {
-    const fs::path run = dir / ("killed_" + std::to_string(delay_ms));
+  // Kill at several moments: at once, inside generation 1 (after the initial
+  // population was saved), inside generation 2, and inside a checkpoint write.
+  const char* kill_after[] = {"", "history/gen_0000.json", "history/gen_0001.json", "generations.csv"};
+  int resumed_mid_run = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const fs::path run = dir / ("killed_" + std::to_string(trial));
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       ::setpgid(0, 0);
       const std::string out = run.string();
+      std::freopen("/dev/null", "w", stderr);
       ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "evolve", "--config", cfg.c_str(), "--out", out.c_str(), "--workers", "2",
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    if (*kill_after[trial]) {
+      while (!fs::exists(run / kill_after[trial]) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    }
     ::kill(-pid, SIGKILL);  // the whole group: the workers too
     ::kill(pid, SIGKILL);
     int st = 0;
     ::waitpid(pid, &st, 0);
-    if (!fs::exists(run / "config.toml")) continue;  // killed before it started
-    const auto resumed = run_quadevo("evolve --resume " + run.string() + " --workers 1");
-    ASSERT_EQ(resumed.status, 0) << resumed.err;
-    EXPECT_EQ(csv_without_wall(run / "generations.csv"), csv_without_wall(dir / "whole/generations.csv")) << delay_ms;
-    EXPECT_EQ(slurp(run / "best.json"), slurp(dir / "whole/best.json")) << delay_ms;
+    const bool finished = fs::exists(run / "history/gen_0002.json");
+    if (fs::exists(run / "config.toml") && !finished) ++resumed_mid_run;
+    if (!fs::exists(run / "config.toml")) {  // killed before it wrote anything: a fresh start
+      ASSERT_EQ(run_quadevo("evolve --config " + cfg.string() + " --out " + run.string()).status, 0);
+    } else {
+      const auto resumed = run_quadevo("evolve --resume " + run.string() + " --workers 1");
+      ASSERT_EQ(resumed.status, 0) << resumed.err;
+    }
+    EXPECT_EQ(csv_without_wall(run / "generations.csv"), csv_without_wall(dir / "whole/generations.csv")) << trial;
+    EXPECT_EQ(slurp(run / "best.json"), slurp(dir / "whole/best.json")) << trial;
+    for (const char* g : {"gen_0000.json", "gen_0001.json", "gen_0002.json"})
+      EXPECT_EQ(slurp(run / "history" / g), slurp(dir / "whole/history" / g)) << trial << " " << g;
     for (const auto& e : fs::recursive_directory_iterator(run))
       EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "torn file left: " << e.path();
   }
+  EXPECT_GE(resumed_mid_run, 2) << "the kills did not land inside the run";
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,91 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_util.hpp"
+
+namespace quadevo::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+TEST(GenomeCli, RandomIsDeterministicAndChecks) {
+  const fs::path dir = scratch_dir("genome");
+  const auto a = run_quadevo("genome random --seed 9 --joints 2 --neurons-per-joint 2");
+  const auto b = run_quadevo("genome random --seed 9 --joints 2 --neurons-per-joint 2");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, run_quadevo("genome random --seed 10 --joints 2 --neurons-per-joint 2").out);
+  write_text(dir / "g.json", a.out);
+  const auto c = run_quadevo("genome check " + (dir / "g.json").string());
+  EXPECT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.out.find("16"), std::string::npos) << c.out;  // 2 joints x 2 neurons x 4 legs
+  write_text(dir / "bad.json", a.out.substr(0, a.out.size() / 2));
+  const auto d = run_quadevo("genome check " + (dir / "bad.json").string());
+  EXPECT_EQ(d.status, 2);
+  EXPECT_NE(d.err.find("bad.json"), std::string::npos) << d.err;
+  EXPECT_EQ(run_quadevo("genome random --seed 1 --joints 9").status, 2);
+  fs::remove_all(dir);
+}
+
+TEST(CpgCli, SameGenomeSameBytes) {
+  const fs::path dir = scratch_dir("cpg");
+  write_text(dir / "g.json", run_quadevo("genome random --seed 4 --joints 2 --neurons-per-joint 2").out);
+  const auto a = run_quadevo("cpg " + (dir / "g.json").string() + " --seconds 2");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, run_quadevo("cpg " + (dir / "g.json").string() + " --seconds 2").out);
+  // Header: t, 16 neurons, 8 joint signals; then 201 samples.
+  const std::string header = a.out.substr(0, a.out.find('\n'));
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 24) << header;
+  EXPECT_NE(header.find("leg2.knee"), std::string::npos) << header;
+  EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 202);
+  ASSERT_EQ(run_quadevo("cpg " + (dir / "g.json").string() + " --seconds 2 --csv " + (dir / "o.csv").string()).status, 0);
+  EXPECT_EQ(slurp(dir / "o.csv"), a.out);
+  EXPECT_EQ(run_quadevo("cpg " + (dir / "g.json").string() + " --seconds -1").status, 2);
+  EXPECT_EQ(run_quadevo("cpg " + (dir / "missing.json").string()).status, 2);
+  fs::remove_all(dir);
+}
+
+TEST(SimulateCli, ReplaysBestOfARunExactly) {
+  const fs::path dir = scratch_dir("simulate");
+  write_text(dir / "tiny.toml",
+             "seed = 3\n[bp]\nindividuals = 2\ngenerations = 1\nclones = 2\ninfections = 1\n"
+             "[genome]\njoints_max = 2\nneurons_max = 2\n[episode]\nseconds = 1.0\n[world]\nterrain = \"slope:5\"\n");
+  const auto run = run_quadevo("evolve --config " + (dir / "tiny.toml").string() + " --out " + (dir / "run").string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto sim = run_quadevo("simulate " + (dir / "run/best.json").string() + " --config " +
+                               (dir / "run/config.toml").string() + " --trace " + (dir / "t.csv").string());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const json got = json::parse(sim.out);
+  const json want = json::parse(slurp(dir / "run/best.json")).at("meta").at("result");
+  for (const char* key : {"fitness", "tilt", "remaining", "distance", "fell", "diverged", "samples", "sim_seconds"})
+    EXPECT_EQ(got.at(key), want.at(key)) << key;
+  const std::string trace = slurp(dir / "t.csv");
+  EXPECT_EQ(trace.substr(0, 2), "t,");
+  // Without the run's world (flat instead of slope:5) the result differs.
+  const auto flat = run_quadevo("simulate " + (dir / "run/best.json").string() + " --terrain flat --seconds 1");
+  ASSERT_EQ(flat.status, 0) << flat.err;
+  EXPECT_NE(json::parse(flat.out).at("fitness"), want.at("fitness"));
+  fs::remove_all(dir);
+}
+
+TEST(SimulateCli, BadInputExitsWith2) {
+  const fs::path dir = scratch_dir("simbad");
+  write_text(dir / "g.json", run_quadevo("genome random --seed 4").out);
+  const std::string g = (dir / "g.json").string();
+  auto r = run_quadevo("simulate " + g + " --terrain slope:abc");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--terrain"), std::string::npos) << r.err;
+  EXPECT_EQ(run_quadevo("simulate " + g + " --seconds 0").status, 2);
+  EXPECT_EQ(run_quadevo("simulate " + g + " --solver magic").status, 2);
+  EXPECT_EQ(run_quadevo("simulate " + g + " --preset nope").status, 2);
+  write_text(dir / "c.toml", "[episode]\nseconds = \"long\"\n");
+  r = run_quadevo("simulate " + g + " --config " + (dir / "c.toml").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("episode.seconds"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace quadevo::test
