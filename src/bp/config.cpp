@@ -313,10 +313,10 @@ RunConfig preset_config(const std::string& name) {
   } else if (name == "quick") {
     // Small enough for about 3 minutes on 2 cores (docs/results.md).
     c.terrain = "flat";
-    c.bp.individuals = 8;
-    c.bp.generations = 6;
-    c.bp.clones = 4;
-    c.bp.infections = 4;
+    c.bp.individuals = 10;
+    c.bp.generations = 8;
+    c.bp.clones = 5;
+    c.bp.infections = 5;
     c.limits.joints_max = 2;
     c.limits.neurons_max = 2;
   } else {

@@ -28,7 +28,7 @@ struct SimulateOptions {
   std::string robot_file;  // empty = the built-in paper quadruped
   double seconds = 10.0;
   std::uint64_t seed = 0;
-  std::string solver = "quickstep";
+  std::string solver = "dantzig";
   std::string trace_file;
   std::string config_file;  // a run's config.toml: replay in that run's world
   std::string preset;

@@ -15,11 +15,11 @@ namespace quadevo {
 struct EpisodeSettings {
   double seconds = 10.0;     // episode length (s): 1000 samples of 0.01 s (Section III-D)
   double control_dt = 0.01;  // control sample (s)
-  int physics_substeps = 2;  // physics steps per control sample
+  int physics_substeps = 1;  // physics steps per control sample (1: 10 ms steps; docs/performance.md)
   double fall_height = 0.5;  // fall when the body's height above ground < fall_height * stance height
   double fall_tilt_deg = 60.0;  // fall when |pitch| or |roll| exceeds this (deg)
   std::uint64_t seed = 0;    // seeds the engine's solver randomness each reset
-  PhysicsSolver solver = PhysicsSolver::kQuickStep;  // docs/robot.md#physics
+  PhysicsSolver solver = PhysicsSolver::kDantzig;  // direct LCP: robust gaits, no solver RNG (docs/performance.md)
   int quickstep_iterations = 20;                      // QuickStep solver iterations
 
   // Samples in one episode: round(seconds / control_dt).
