@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   quadevo::cli::add_simulate_command(app, status);
   quadevo::cli::add_evolve_command(app, status);
   quadevo::cli::add_config_command(app, status);
+  quadevo::cli::add_bench_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -89,3 +89,25 @@ TEST(SimulateCli, BadInputExitsWith2) {
 
 }  // namespace
 }  // namespace quadevo::test
+
+namespace quadevo::test {
+namespace {
+
+TEST(BenchCli, JsonHasTheDocumentedKeys) {
+  const auto r = run_quadevo("bench --json --seconds 0.2 --individuals 2 --preset quick --workers 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"raw_steps_per_s", "loop_steps_per_s", "loop_to_raw", "evals_per_s_1", "evals_per_s_n",
+                          "workers", "parallel_efficiency", "cpg_ns_per_step", "generation_evaluations",
+                          "generation_seconds", "projected_run_seconds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GT(j.at("raw_steps_per_s").get<double>(), 0.0);
+  EXPECT_GT(j.at("loop_steps_per_s").get<double>(), 0.0);
+  EXPECT_EQ(j.at("workers"), 2);
+  for (const char* n : {"8", "16", "32"}) EXPECT_GT(j.at("cpg_ns_per_step").at(n).get<double>(), 0.0) << n;
+  EXPECT_GT(j.at("generation_evaluations").get<long>(), 2);
+  EXPECT_GT(j.at("projected_run_seconds").get<double>(), j.at("generation_seconds").get<double>());
+}
+
+}  // namespace
+}  // namespace quadevo::test

@@ -135,7 +135,7 @@ TEST(Evolve, BadConfigExitsWithStatus2AndNamesTheKey) {
 TEST(Cli, HelpAndVersion) {
   const auto h = run_quadevo("--help");
   EXPECT_EQ(h.status, 0);
-  for (const char* sub : {"genome", "cpg", "simulate", "evolve", "config"}) {
+  for (const char* sub : {"genome", "cpg", "simulate", "evolve", "config", "bench"}) {
     EXPECT_NE(h.out.find(sub), std::string::npos) << sub;
     EXPECT_EQ(run_quadevo(std::string(sub) + " --help").status, 0) << sub;
   }

@@ -1,0 +1,228 @@
+#include "bp/benchmark.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "bp/bacterial.hpp"
+#include "bp/evaluator.hpp"
+#include "cpg/oscillator.hpp"
+#include "genome/examples.hpp"
+#include "genome/expand.hpp"
+#include "genome/ops.hpp"
+#include "sim/engine.hpp"
+
+namespace quadevo {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The joint targets of the reference gait's episode, one per control sample.
+std::vector<JointAngles> recorded_targets(const World& world) {
+  EpisodeRunner runner(world);
+  Trace trace;
+  runner.run(expand(reference_walking_genome()), &trace);
+  constexpr std::size_t kFirstJointColumn = 14;  // t, pose (6), angular velocity (3), contacts (4)
+  std::vector<JointAngles> out;
+  for (const auto& row : trace.rows) {
+    JointAngles a{};
+    for (std::size_t leg = 0; leg < kLegs; ++leg)
+      for (std::size_t j = 0; j < kJointsPerLeg; ++j) a[leg][j] = row[kFirstJointColumn + 2 * (leg * kJointsPerLeg + j)];
+    out.push_back(a);
+  }
+  return out;
+}
+
+// The engine alone: the same motion as the loop measurement (the reference
+// gait's recorded targets), replayed open loop with no controller, sensors or
+// fitness.
+double raw_steps_per_s(const World& world, double seconds) {
+  const std::vector<JointAngles> targets = recorded_targets(world);
+  auto engine = make_ode_engine(world.robot, world.terrain, engine_settings(world.episode));
+  const int substeps = world.episode.physics_substeps;
+  long steps = 0;
+  double timed = 0.0;
+  while (timed < seconds) {
+    engine->reset(world.episode.seed);
+    const auto t0 = Clock::now();
+    for (const JointAngles& a : targets)
+      for (int k = 0; k < substeps; ++k) engine->step(a);
+    timed += since(t0);
+    steps += static_cast<long>(targets.size()) * substeps;
+  }
+  return static_cast<double>(steps) / timed;
+}
+
+double loop_steps_per_s(const World& world, double seconds) {
+  EpisodeRunner runner(world);
+  const Network net = expand(reference_walking_genome());
+  runner.run(net);  // warm-up: first touches of memory
+  long steps = 0;
+  const auto t0 = Clock::now();
+  do {
+    steps += static_cast<long>(runner.run(net).samples) * world.episode.physics_substeps;
+  } while (since(t0) < seconds);
+  return static_cast<double>(steps) / since(t0);
+}
+
+// Copies of the reference gait with jittered weights: different genomes of
+// realistic cost, all of which walk the whole episode.
+std::vector<Genome> jittered_genomes(int count) {
+  std::vector<Genome> out;
+  Rng rng(2024);
+  for (int i = 0; i < count; ++i) {
+    Genome g = reference_walking_genome();
+    for (auto& j : g.joints)
+      for (auto& n : j.neurons)
+        for (auto& s : n.motor) s.weight *= rng.uniform(0.95, 1.05);
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+double evals_per_s(const World& world, int workers, const std::vector<Genome>& genomes) {
+  auto evaluator = make_process_evaluator(world, workers);
+  std::vector<const Genome*> batch;
+  for (const auto& g : genomes) batch.push_back(&g);
+  std::vector<EpisodeResult> out;
+  const auto t0 = Clock::now();
+  evaluator->evaluate(batch, out);
+  return static_cast<double>(genomes.size()) / since(t0);
+}
+
+double cpg_ns_per_step(int joints, int neurons_per_joint, const CpgParams& params) {
+  GenomeLimits limits;
+  limits.joints_max = 4;
+  limits.neurons_max = 4;
+  Rng rng(7);
+  const Network net = expand(random_genome(rng, limits, joints, neurons_per_joint));
+  OscillatorState state;
+  state.reset(net, params);
+  SensorInputs s{};
+  JointSignals theta{};
+  constexpr int kSteps = 100000;
+  const auto t0 = Clock::now();
+  for (int k = 0; k < kSteps; ++k) {
+    s[kContact0] = (k / 40) % 2;
+    oscillator_step(net, params, s, 0.01, state);
+    joint_signals(net, state, theta);
+  }
+  return since(t0) * 1e9 / kSteps;
+}
+
+std::string machine_text() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+}  // namespace
+
+BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
+  BenchReport r;
+  r.machine = machine_text();
+  r.workers = o.workers > 0 ? o.workers : default_worker_count();
+  const World& world = config.world;
+
+  r.raw_steps_per_s = raw_steps_per_s(world, o.seconds);
+  r.loop_steps_per_s = loop_steps_per_s(world, o.seconds);
+  r.loop_to_raw = r.loop_steps_per_s / r.raw_steps_per_s;
+
+  // Enough episodes that every worker gets several; timed whole.
+  const double episode_s = world.episode.seconds * world.episode.physics_substeps / world.episode.control_dt /
+                           r.loop_steps_per_s;
+  const int count = std::max(4 * r.workers, static_cast<int>(std::ceil(o.seconds / episode_s)) * r.workers);
+  const std::vector<Genome> genomes = jittered_genomes(count);
+  r.evals_per_s_1 = evals_per_s(world, 1, genomes);
+  r.evals_per_s_n = evals_per_s(world, r.workers, genomes);
+  r.parallel_efficiency = r.evals_per_s_n / (r.workers * r.evals_per_s_1);
+
+  for (const auto& [joints, per_joint] : std::vector<std::pair<int, int>>{{1, 2}, {2, 2}, {2, 4}})
+    r.cpg_ns_per_step[kLegs * joints * per_joint] = cpg_ns_per_step(joints, per_joint, world.cpg);
+
+  if (o.generation_individuals > 0) {
+    RunConfig c = config;
+    c.bp.individuals = o.generation_individuals;
+    r.generation_individuals = c.bp.individuals;
+    auto evaluator = make_process_evaluator(c.world, r.workers);
+    BacterialProgramming bp(c, *evaluator);
+    const auto t0 = Clock::now();
+    auto pop = bp.initial_population();
+    const double init_s = since(t0);
+    const auto before = bp.evaluations();
+    const auto t1 = Clock::now();
+    bp.bacterial_mutation(pop, 1);
+    bp.gene_transfer(pop, 1);
+    r.generation_seconds = since(t1);
+    r.generation_evaluations = static_cast<long>(bp.evaluations() - before);
+    r.projected_run_seconds = init_s + c.bp.generations * r.generation_seconds;
+  }
+  return r;
+}
+
+std::string bench_report_json(const BenchReport& r) {
+  nlohmann::ordered_json j;
+  j["raw_steps_per_s"] = r.raw_steps_per_s;
+  j["loop_steps_per_s"] = r.loop_steps_per_s;
+  j["loop_to_raw"] = r.loop_to_raw;
+  j["evals_per_s_1"] = r.evals_per_s_1;
+  j["evals_per_s_n"] = r.evals_per_s_n;
+  j["workers"] = r.workers;
+  j["parallel_efficiency"] = r.parallel_efficiency;
+  nlohmann::ordered_json cpg;
+  for (const auto& [n, ns] : r.cpg_ns_per_step) cpg[std::to_string(n)] = ns;
+  j["cpg_ns_per_step"] = cpg;
+  j["generation_evaluations"] = r.generation_evaluations;
+  j["generation_seconds"] = r.generation_seconds;
+  j["projected_run_seconds"] = r.projected_run_seconds;
+  j["generation_individuals"] = r.generation_individuals;
+  j["machine"] = r.machine;
+  return j.dump(2) + "\n";
+}
+
+std::string bench_report_table(const BenchReport& r) {
+  std::ostringstream s;
+  char buf[160];
+  auto row = [&](const char* name, const std::string& value, const char* what) {
+    std::snprintf(buf, sizeof buf, "%-22s %16s  %s\n", name, value.c_str(), what);
+    s << buf;
+  };
+  auto num = [](double x, const char* fmt) {
+    char b[64];
+    std::snprintf(b, sizeof b, fmt, x);
+    return std::string(b);
+  };
+  s << "machine: " << r.machine << "\n";
+  row("raw", num(r.raw_steps_per_s, "%.0f"), "physics steps/s, the loop's targets replayed with no controller");
+  row("loop", num(r.loop_steps_per_s, "%.0f"), "physics steps/s in full episodes (oscillator, sensors, fitness)");
+  row("loop/raw", num(r.loop_to_raw, "%.3f"), "");
+  row("evals/s, 1 worker", num(r.evals_per_s_1, "%.2f"), "10 s episodes of walking gaits");
+  std::string workers_row = "evals/s, ";
+  workers_row += std::to_string(r.workers);
+  workers_row += " workers";
+  row(workers_row.c_str(), num(r.evals_per_s_n, "%.2f"), "");
+  row("parallel efficiency", num(r.parallel_efficiency, "%.3f"), "");
+  for (const auto& [n, ns] : r.cpg_ns_per_step)
+    row(("cpg, " + std::to_string(n) + " neurons").c_str(), num(ns, "%.0f ns"), "per 0.01 s control step");
+  if (r.generation_individuals > 0) {
+    row("generation", num(static_cast<double>(r.generation_evaluations), "%.0f evals"),
+        ("generation 1 of paper-flat with " + std::to_string(r.generation_individuals) + " bacteria").c_str());
+    row("generation time", num(r.generation_seconds, "%.1f s"), "");
+    row("projected run", num(r.projected_run_seconds / 60.0, "%.1f min"), "initial population + all generations");
+  }
+  return s.str();
+}
+
+}  // namespace quadevo

@@ -1,0 +1,38 @@
+#pragma once
+// `quadevo bench`: the throughput of the evaluation pipeline against the raw
+// engine, its scaling over worker processes, the oscillator's cost, and the
+// time of one Table II generation (docs/performance.md).
+#include <map>
+#include <string>
+
+#include "bp/config.hpp"
+
+namespace quadevo {
+
+struct BenchOptions {
+  int workers = 0;               // 0 = one per core
+  double seconds = 2.0;          // wall time per throughput measurement (s)
+  int generation_individuals = 100;  // N_ind of the generation measurement (Table II: 100); 0 skips it
+};
+
+struct BenchReport {
+  double raw_steps_per_s = 0;    // physics steps/s, fixed open-loop trot, no controller
+  double loop_steps_per_s = 0;   // physics steps/s inside full episodes (controller, sensors, fitness)
+  double loop_to_raw = 0;
+  double evals_per_s_1 = 0;      // episodes/s with 1 worker process
+  double evals_per_s_n = 0;      // episodes/s with `workers` processes
+  int workers = 0;
+  double parallel_efficiency = 0;  // evals_per_s_n / (workers * evals_per_s_1)
+  std::map<int, double> cpg_ns_per_step;  // neurons -> ns per 0.01 s control step
+  long generation_evaluations = 0;  // episodes of generation 1 (mutation + transfer)
+  double generation_seconds = 0;
+  double projected_run_seconds = 0;  // initial population + N_gen generations at that rate
+  int generation_individuals = 0;
+  std::string machine;             // CPU model and core count
+};
+
+BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& options);
+std::string bench_report_json(const BenchReport& r);
+std::string bench_report_table(const BenchReport& r);
+
+}  // namespace quadevo

@@ -1,0 +1,41 @@
+// `quadevo bench [--json] [--workers N] [--seconds S] [--individuals N]
+//  [--preset NAME | --config FILE]`: measure the evaluation pipeline.
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "bp/benchmark.hpp"
+#include "cli/commands.hpp"
+
+namespace quadevo::cli {
+
+void add_bench_command(CLI::App& app, int& status) {
+  struct Options {
+    BenchOptions bench;
+    bool json = false;
+    std::string preset = "paper-flat", config_file;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Measure throughput: raw physics, full episodes, scaling over workers, oscillator cost, one generation");
+  cmd->add_flag("--json", o->json, "Print JSON instead of a table");
+  cmd->add_option("--workers", o->bench.workers, "Worker processes for the scaling and generation runs (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--seconds", o->bench.seconds, "Wall time per throughput measurement (s)")
+      ->check(CLI::Range(0.1, 600.0))
+      ->capture_default_str();
+  cmd->add_option("--individuals", o->bench.generation_individuals,
+                  "Bacteria in the measured generation (Table II: 100; 0 skips it)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  auto* p = cmd->add_option("--preset", o->preset, "World and algorithm to measure")->capture_default_str();
+  cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
+  cmd->callback([o, &status] {
+    const RunConfig config = o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file);
+    const BenchReport r = run_benchmarks(config, o->bench);
+    std::cout << (o->json ? bench_report_json(r) : bench_report_table(r));
+    status = 0;
+  });
+}
+
+}  // namespace quadevo::cli
