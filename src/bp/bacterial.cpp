@@ -52,6 +52,7 @@ void BacterialProgramming::evaluate(const std::vector<const Genome*>& genomes, s
   check_stop();
   evaluator_.evaluate(genomes, out);
   evaluations_ += static_cast<std::int64_t>(genomes.size());
+  if (on_batch_) on_batch_(evaluations_);
 }
 
 std::vector<Bacterium> BacterialProgramming::initial_population() {

@@ -5,6 +5,7 @@
 // how the evaluator spreads the batches.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "bp/config.hpp"
@@ -53,6 +54,9 @@ class BacterialProgramming {
   // Episodes simulated so far (identical genomes are not re-simulated).
   std::int64_t evaluations() const { return evaluations_; }
 
+  // Called after every batch with the episodes simulated so far, for progress displays.
+  void set_batch_callback(std::function<void(std::int64_t)> callback) { on_batch_ = std::move(callback); }
+
  private:
   void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out);
   void check_stop() const;
@@ -61,6 +65,7 @@ class BacterialProgramming {
   BatchEvaluator& evaluator_;
   const std::atomic<bool>* stop_;
   std::int64_t evaluations_ = 0;
+  std::function<void(std::int64_t)> on_batch_;
 };
 
 }  // namespace quadevo

@@ -175,6 +175,15 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
     save_generation(options.dir, config, st, generation);
     if (options.on_generation) options.on_generation(r);
   };
+  int current_generation = st.next_generation;
+  std::int64_t generation_start = 0;
+  if (options.on_batch) {
+    bp.set_batch_callback([&](std::int64_t evaluations) {
+      const double wall = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      options.on_batch(current_generation, evaluations - generation_start,
+                       st.total_evaluations + evaluations - generation_start, wall);
+    });
+  }
   try {
     if (st.next_generation == 0) {
       st.population = bp.initial_population();
@@ -183,6 +192,8 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
     }
     for (int g = st.next_generation; g <= config.bp.generations; ++g) {
       const std::int64_t before = bp.evaluations();
+      current_generation = g;
+      generation_start = before;
       bp.bacterial_mutation(st.population, g);
       bp.gene_transfer(st.population, g);
       finish_generation(g, bp.evaluations() - before);

@@ -31,6 +31,9 @@ struct RunOptions {
   std::filesystem::path dir;
   const std::atomic<bool>* stop = nullptr;  // raised by SIGINT
   std::function<void(const GenerationReport&)> on_generation;
+  // After every batch inside a generation: (generation, episodes in it so far,
+  // episodes in the run so far, wall seconds of the run so far).
+  std::function<void(int, std::int64_t, std::int64_t, double)> on_batch;
 };
 
 enum class RunOutcome { kFinished, kInterrupted };

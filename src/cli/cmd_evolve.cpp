@@ -78,6 +78,14 @@ void add_evolve_command(CLI::App& app, int& status) {
     run.stop = &g_stop;
     const bool tty = ::isatty(STDERR_FILENO) != 0;
     run.on_generation = [tty](const GenerationReport& r) { print_progress(r, tty); };
+    if (tty) {
+      // Inside a long generation, keep the line alive with the episode count.
+      run.on_batch = [](int generation, std::int64_t in_generation, std::int64_t total, double wall) {
+        std::fprintf(stderr, "\r  generation %d: %lld episodes so far  %.1f eval/s\033[K", generation,
+                     static_cast<long long>(in_generation), wall > 0 ? static_cast<double>(total) / wall : 0.0);
+        std::fflush(stderr);
+      };
+    }
     std::signal(SIGINT, on_sigint);
 
     RunOutcome outcome;
