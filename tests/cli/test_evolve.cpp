@@ -104,6 +104,37 @@ TEST(Evolve, KilledAndResumedEqualsUninterrupted) {
   fs::remove_all(dir);
 }
 
+TEST(Evolve, CtrlCStopsAtASafePointAndSaysHowToResume) {
+  const fs::path dir = scratch_dir("sigint");
+  const fs::path cfg = tiny_config(dir);
+  const fs::path run = dir / "run";
+  const fs::path err = dir / "stderr.txt";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(err.c_str(), "w", stderr);
+    const std::string out = run.string();
+    ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "evolve", "--config", cfg.c_str(), "--out", out.c_str(), "--workers", "2",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(run / "history/gen_0000.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, SIGINT);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  if (WEXITSTATUS(st) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  EXPECT_EQ(WEXITSTATUS(st), 130);
+  const std::string text = slurp(err);
+  EXPECT_NE(text.find("quadevo evolve --resume " + run.string()), std::string::npos) << text;
+  const auto resumed = run_quadevo("evolve --resume " + run.string());
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_TRUE(fs::exists(run / "history/gen_0002.json"));
+  fs::remove_all(dir);
+}
+
 TEST(Evolve, RefusesForeignNonEmptyDirectory) {
   const fs::path dir = scratch_dir("foreign");
   write_text(dir / "thesis.tex", "precious");
