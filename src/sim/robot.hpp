@@ -38,7 +38,7 @@ struct ServoModel {
 struct ContactModel {
   double stiffness = 2.0e5;  // N/m
   double damping = 2.0e3;    // N*s/m
-  int max_contacts = 4;      // contact points per (robot geom, terrain geom) pair
+  int max_contacts = 2;      // contact points per (robot geom, terrain geom) pair (docs/performance.md)
   bool operator==(const ContactModel&) const = default;
 };
 
