@@ -12,6 +12,8 @@ void add_cpg_command(CLI::App& app, int& status);
 void add_simulate_command(CLI::App& app, int& status);
 void add_evolve_command(CLI::App& app, int& status);
 void add_config_command(CLI::App& app, int& status);
+void add_report_command(CLI::App& app, int& status);
+void add_replay_command(CLI::App& app, int& status);
 void add_bench_command(CLI::App& app, int& status);
 
 }  // namespace quadevo::cli

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   quadevo::cli::add_simulate_command(app, status);
   quadevo::cli::add_evolve_command(app, status);
   quadevo::cli::add_config_command(app, status);
+  quadevo::cli::add_report_command(app, status);
+  quadevo::cli::add_replay_command(app, status);
   quadevo::cli::add_bench_command(app, status);
   try {
     app.parse(argc, argv);

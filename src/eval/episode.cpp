@@ -86,7 +86,13 @@ struct EpisodeRunner::Impl {
            std::isfinite(s.position[1]) && std::isfinite(s.position[2]) && std::isfinite(s.height_above_ground);
   }
 
-  EpisodeResult run(const Network& net, Trace* trace) {
+  void add_body_frame(double t, BodyTrajectory& bodies) const {
+    bodies.times.push_back(t);
+    bodies.poses.emplace_back();
+    engine->read_body_poses(bodies.poses.back());
+  }
+
+  EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
     const EpisodeSettings& es = world.episode;
     const int samples = es.sample_count();
     const double dt = es.control_dt;
@@ -101,6 +107,14 @@ struct EpisodeRunner::Impl {
     record.episode_seconds = samples * dt;
     record.forward_start = record.forward_end = sensors.position[0];
     if (trace) start_trace(net, *trace);
+    if (bodies) {
+      bodies->bodies = engine->describe_bodies();
+      bodies->times.clear();
+      bodies->poses.clear();
+      bodies->times.reserve(static_cast<std::size_t>(samples) + 1);
+      bodies->poses.reserve(static_cast<std::size_t>(samples) + 1);
+    }
+    int steps_done = 0;
 
     SensorInputs inputs{};
     for (int k = 0; k < samples; ++k) {
@@ -117,9 +131,11 @@ struct EpisodeRunner::Impl {
       joint_signals(net, oscillator, theta);
       map_joint_targets(net, theta, world.joint_map, stance, targets);
       if (trace) add_trace_row(k * dt, *trace);
+      if (bodies) add_body_frame(k * dt, *bodies);
 
       for (int s = 0; s < es.physics_substeps; ++s) engine->step(targets);
       engine->read_sensors(sensors);
+      steps_done = k + 1;
       if (engine->diverged() || !finite(sensors)) {
         record.diverged = true;
         break;
@@ -131,6 +147,7 @@ struct EpisodeRunner::Impl {
         break;
       }
     }
+    if (bodies && !record.diverged) add_body_frame(steps_done * dt, *bodies);
     // A diverged engine rebuilds itself at the next reset (sim/engine.hpp).
     return score_episode(record, world.fitness);
   }
@@ -139,6 +156,12 @@ struct EpisodeRunner::Impl {
 EpisodeRunner::EpisodeRunner(const World& world) : impl_(std::make_unique<Impl>(world)) {}
 EpisodeRunner::~EpisodeRunner() = default;
 
-EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace) { return impl_->run(net, trace); }
+EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace) { return impl_->run(net, trace, nullptr); }
+
+EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
+  return impl_->run(net, trace, bodies);
+}
+
+const Engine& EpisodeRunner::engine() const { return *impl_->engine; }
 
 }  // namespace quadevo

@@ -29,6 +29,15 @@ struct Trace {
   std::string to_csv() const;
 };
 
+// Optional per-sample poses of every rigid body, for the 3D replay: frame k
+// is the state at times[k], the same instants as the trace rows, plus one
+// last frame at the episode's end (after the last step, or the fall).
+struct BodyTrajectory {
+  std::vector<BodyShape> bodies;             // shapes, in the engine's body order
+  std::vector<double> times;                 // s
+  std::vector<std::vector<BodyPose>> poses;  // [frame][body]
+};
+
 class Engine;
 
 class EpisodeRunner {
@@ -42,6 +51,11 @@ class EpisodeRunner {
   // network give bit-identical results. Never throws on a numerical blow-up:
   // that returns diverged = true with the worst fitness.
   EpisodeResult run(const Network& net, Trace* trace = nullptr);
+  // The same episode, also recording every body's pose when `bodies` is set.
+  EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies);
+
+  // The engine (e.g. its ground_height() to draw the terrain).
+  const Engine& engine() const;
 
  private:
   struct Impl;

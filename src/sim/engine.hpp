@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cpg/joint_map.hpp"
 #include "sim/robot.hpp"
@@ -44,6 +45,21 @@ struct SensorReadings {
   double height_above_ground = 0.0;         // m, torso centre above the terrain below it
 };
 
+// A rigid body's shape in its own frame, for drawing (the 3D replay). Capsules
+// lie along their body's local z axis.
+struct BodyShape {
+  enum Kind : int { kBox = 0, kCapsule = 1 };
+  std::string name;                // "torso", "leg1.thigh", "leg1.shank", "leg1.foot", ...
+  Kind kind = kBox;
+  std::array<double, 3> size{};    // m; box: full extents (x, y, z); capsule: (radius, length of the cylinder, 0)
+};
+
+// Where a rigid body is: its frame's origin (the centre of mass) and orientation.
+struct BodyPose {
+  std::array<double, 3> position{};    // m, world
+  std::array<double, 4> quaternion{};  // (w, x, y, z), body to world
+};
+
 class Engine {
  public:
   virtual ~Engine() = default;
@@ -73,6 +89,13 @@ class Engine {
   virtual double stance_height() const = 0;
 
   virtual const EngineSettings& settings() const = 0;
+
+  // Every rigid body, in a fixed order (torso first), for replays.
+  virtual int body_count() const = 0;
+  virtual std::vector<BodyShape> describe_bodies() const = 0;
+  // Poses of all bodies now; `out` is resized to body_count() (no allocation
+  // once it has that size).
+  virtual void read_body_poses(std::vector<BodyPose>& out) const = 0;
 };
 
 // The ODE engine (sim/ode/). Validates the robot; throws InputError on a bad

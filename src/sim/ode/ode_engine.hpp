@@ -42,10 +42,12 @@ class OdeEngine final : public Engine {
   double ground_height(double x, double y) const override;
   double stance_height() const override { return stance_height_; }
   const EngineSettings& settings() const override { return settings_; }
+  int body_count() const override { return static_cast<int>(bodies_.size()); }
+  std::vector<BodyShape> describe_bodies() const override;  // ode_bodies.cpp
+  void read_body_poses(std::vector<BodyPose>& out) const override;
 
   // White-box hooks for tests.
   void set_torso_velocity_for_test(double vx, double vy, double vz);
-  int body_count() const { return static_cast<int>(bodies_.size()); }
   int contact_count() const { return contact_count_; }  // contact joints in the last step
   std::array<double, 3> foot_sole_position(int leg) const;  // m, world, centre of the sole
   std::array<double, 3> body_position(int index) const;     // m, world
