@@ -14,6 +14,8 @@ void add_evolve_command(CLI::App& app, int& status);
 void add_config_command(CLI::App& app, int& status);
 void add_report_command(CLI::App& app, int& status);
 void add_replay_command(CLI::App& app, int& status);
+void add_library_command(CLI::App& app, int& status);
+void add_adapt_command(CLI::App& app, int& status);
 void add_bench_command(CLI::App& app, int& status);
 
 }  // namespace quadevo::cli

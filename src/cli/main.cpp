@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   quadevo::cli::add_config_command(app, status);
   quadevo::cli::add_report_command(app, status);
   quadevo::cli::add_replay_command(app, status);
+  quadevo::cli::add_library_command(app, status);
+  quadevo::cli::add_adapt_command(app, status);
   quadevo::cli::add_bench_command(app, status);
   try {
     app.parse(argc, argv);

@@ -7,8 +7,13 @@
 //                             one sample every S m, from seed N; flat near the start
 //   friction=MU               Coulomb friction coefficient of the ground
 // e.g. "rough+slope:14+friction=0.5".
+//   course:SEG(LENm),SEG(LENm),...
+//                             segments along +x, each a spec of the parts above
+//                             (no course inside), LEN m long (docs/robot.md#courses),
+// e.g. "course:flat(3m),rough(3m),slope:14(3m),flat(3m)".
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace quadevo {
 
@@ -19,11 +24,23 @@ struct RoughSpec {
   bool operator==(const RoughSpec&) const = default;
 };
 
+// One segment of a course: the ground over [start, start + length) in x.
+struct CourseSegment {
+  double length = 1.0;     // m, horizontal extent along +x
+  double slope_deg = 0.0;  // deg; the segment rises length * tan(slope) and the next one continues from there
+  bool rough = false;
+  RoughSpec rough_params;  // used when rough: bumps on top of the segment's base height
+  double friction = 1.0;   // Coulomb mu on this segment
+  bool operator==(const CourseSegment&) const = default;
+};
+
 struct TerrainSpec {
   double slope_deg = 0.0;  // deg, positive = the ground rises along +x
   bool rough = false;
   RoughSpec rough_params;  // used when rough
   double friction = 1.0;   // Coulomb mu, robot vs ground
+  // Non-empty = a course; the four fields above then keep their defaults.
+  std::vector<CourseSegment> course;
   bool operator==(const TerrainSpec&) const = default;
 };
 
@@ -34,5 +51,32 @@ TerrainSpec parse_terrain(const std::string& spec, const std::string& where);
 // Canonical spec: parse_terrain(to_string(t)) == t. Parts in the order
 // rough, slope, friction; defaults left out; "flat" when nothing differs.
 std::string to_string(const TerrainSpec& terrain);
+
+// ---- courses (docs/robot.md#courses) ----------------------------------------
+// Segment 0 starts at x = 0 (the robot's start) and also covers x < 0; the
+// last segment continues beyond the course's end. These are ground truth, for
+// building the terrain and scoring only: a controller must not read them.
+bool is_course(const TerrainSpec& terrain);
+double course_length(const TerrainSpec& terrain);                   // m, sum of the segment lengths
+double course_segment_start(const TerrainSpec& terrain, int index);  // m, x where segment `index` starts
+int course_segment_at(const TerrainSpec& terrain, double x);         // index of the segment under x (0 if no course)
+double course_base_height(const TerrainSpec& terrain, double x);     // m, ground height without bumps
+double ground_friction_at(const TerrainSpec& terrain, double x);     // mu under x (any terrain)
+double spawn_slope_deg(const TerrainSpec& terrain);                  // the slope the robot starts on
+// A segment as a plain terrain spec (for its label and canonical text).
+TerrainSpec segment_terrain(const CourseSegment& segment);
+
+// The course's ground as a regular height grid, what the engine builds:
+// z(ix, iy) at x = x0 + ix * spacing, y = y0 + iy * spacing, row-major in ix.
+// Base heights are exact at the samples; rough segments add bumps drawn on
+// their own grid (spacing S, seed N) and interpolated bilinearly, tapered to
+// 0 over S at the segment's interior ends and flat within 0.4 m of the start.
+struct HeightGrid {
+  double x0 = 0.0, y0 = 0.0, spacing = 0.05;  // m
+  int nx = 0, ny = 0;
+  std::vector<double> z;  // m, nx * ny, index iy * nx + ix
+  double at(int ix, int iy) const { return z[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix)]; }
+};
+HeightGrid course_height_grid(const TerrainSpec& terrain);
 
 }  // namespace quadevo

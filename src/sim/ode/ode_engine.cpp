@@ -198,6 +198,10 @@ void OdeEngine::destroy() {
 }
 
 void OdeEngine::build_terrain() {
+  if (is_course(terrain_)) {
+    build_course_terrain();
+    return;
+  }
   const double theta = terrain_.slope_deg * M_PI / 180.0;
   const double drop = terrain_.rough ? kRoughPlaneDrop : 0.0;
   // Plane n . p = d with n the slope's normal.
@@ -242,6 +246,41 @@ void OdeEngine::build_terrain() {
     dGeomSetCollideBits(heightfield_, kRobotCategory);
   }
 
+  ray_ = dCreateRay(nullptr, 1.0);
+  dGeomSetCategoryBits(ray_, 0);
+  dGeomSetCollideBits(ray_, 0);
+}
+
+// A course (docs/robot.md#courses): one heightfield over the whole course
+// from course_height_grid(), and a level plane 1 mm below its lowest point
+// that catches the robot beside it.
+void OdeEngine::build_course_terrain() {
+  const HeightGrid grid = course_height_grid(terrain_);
+  const double lowest = *std::min_element(grid.z.begin(), grid.z.end());
+  const double highest = *std::max_element(grid.z.begin(), grid.z.end());
+  ground_ = dCreatePlane(terrain_space_, 0.0, 0.0, 1.0, lowest - kRoughPlaneDrop);
+  dGeomSetCategoryBits(ground_, kTerrainCategory);
+  dGeomSetCollideBits(ground_, kRobotCategory);
+  // ODE's heightfield: local y up, sample (ix, iz) at local (ix*s - width/2,
+  // z, iz*s - depth/2); local z maps to world -y, so iz counts down from +y.
+  const int nx = grid.nx, nz = grid.ny;
+  const double width = (nx - 1) * grid.spacing, depth = (nz - 1) * grid.spacing;
+  heights_.assign(grid.z.size(), 0.0);
+  for (int iz = 0; iz < nz; ++iz)
+    for (int ix = 0; ix < nx; ++ix)
+      heights_[static_cast<std::size_t>(iz * nx + ix)] = grid.at(ix, nz - 1 - iz);
+  heightfield_data_ = dGeomHeightfieldDataCreate();
+  dGeomHeightfieldDataBuildDouble(heightfield_data_, heights_.data(), 1, width, depth, nx, nz, 1.0, 0.0,
+                                  0.5 /*thickness, m*/, 0);
+  dGeomHeightfieldDataSetBounds(heightfield_data_, lowest, std::max(highest, lowest + 1e-6));
+  heightfield_ = dCreateHeightfield(terrain_space_, heightfield_data_, 1);
+  const Mat3 to_z_up{1, 0, 0, 0, 0, -1, 0, 1, 0};
+  dMatrix3 r;
+  to_ode(to_z_up, r);
+  dGeomSetRotation(heightfield_, r);
+  dGeomSetPosition(heightfield_, grid.x0 + 0.5 * width, grid.y0 + 0.5 * depth, 0.0);
+  dGeomSetCategoryBits(heightfield_, kTerrainCategory);
+  dGeomSetCollideBits(heightfield_, kRobotCategory);
   ray_ = dCreateRay(nullptr, 1.0);
   dGeomSetCategoryBits(ray_, 0);
   dGeomSetCollideBits(ray_, 0);
@@ -334,7 +373,7 @@ void OdeEngine::build_robot() {
 
 void OdeEngine::place_initial_pose() {
   const Robot& r = robot_;
-  const Mat3 slope = slope_frame(terrain_.slope_deg);
+  const Mat3 slope = slope_frame(spawn_slope_deg(terrain_));
 
   // Leg chain in the body frame at the stance angles.
   struct Pose {
@@ -457,7 +496,7 @@ void OdeEngine::on_pair(dGeomID a, dGeomID b) {
   for (int i = 0; i < n; ++i) {
     dContact& c = contact_scratch_[static_cast<std::size_t>(i)];
     c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-    c.surface.mu = terrain_.friction;
+    c.surface.mu = is_course(terrain_) ? ground_friction_at(terrain_, c.geom.pos[0]) : terrain_.friction;
     c.surface.soft_erp = contact_erp_;
     c.surface.soft_cfm = contact_cfm_;
     dJointID j = dJointCreateContact(world_, contact_group_, &c);
@@ -563,7 +602,7 @@ void OdeEngine::read_joint_angles(JointAngles& out) const {
 }
 
 double OdeEngine::ground_height(double x, double y) const {
-  const double plane = x * std::tan(terrain_.slope_deg * M_PI / 180.0);
+  const double plane = course_base_height(terrain_, x);  // the slope's plane without a course
   if (!std::isfinite(plane) || !std::isfinite(y)) return plane;
   // Cast a ray straight down onto the terrain geoms.
   const double top = plane + 10.0;

@@ -67,6 +67,7 @@ class OdeEngine final : public Engine {
   void build();
   void destroy();
   void build_terrain();
+  void build_course_terrain();
   void build_robot();
   void place_initial_pose();
   void restore_initial_state();

@@ -1,0 +1,207 @@
+#include "adapt/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "genome/expand.hpp"
+
+namespace quadevo {
+
+namespace {
+
+double smoothstep01(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+int first_of(const ControllerLibrary& lib, GroundClass cls) {
+  for (std::size_t i = 0; i < lib.entries.size(); ++i)
+    if (lib.entries[i].condition.cls == cls) return static_cast<int>(i);
+  return -1;
+}
+
+// The slope entry nearest in angle to `deg`, or -1.
+int nearest_slope(const ControllerLibrary& lib, double deg) {
+  int best = -1;
+  double best_d = 0.0;
+  for (std::size_t i = 0; i < lib.entries.size(); ++i) {
+    const Condition& c = lib.entries[i].condition;
+    if (c.cls != GroundClass::kSlope) continue;
+    const double d = std::fabs(c.slope_deg - deg);
+    if (best < 0 || d < best_d) {
+      best = static_cast<int>(i);
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void validate_switch_params(const SwitchParams& p, const std::string& where) {
+  auto fail = [&](const std::string& field, const std::string& expected, double got) {
+    throw_input_error(where, field, expected, format_double(got));
+  };
+  if (!(p.blend_seconds >= 0.0 && p.blend_seconds <= 10.0)) fail("blend_seconds", "a time in [0, 10] s", p.blend_seconds);
+  if (!(p.min_hold_seconds >= 0.0 && p.min_hold_seconds <= 60.0)) {
+    fail("min_hold_seconds", "a time in [0, 60] s", p.min_hold_seconds);
+  }
+  if (!(p.slope_margin_deg >= 0.0 && p.slope_margin_deg <= 45.0)) {
+    fail("slope_margin_deg", "an angle in [0, 45] deg", p.slope_margin_deg);
+  }
+  if (!(p.slope_tolerance_deg >= 0.0 && p.slope_tolerance_deg <= 90.0)) {
+    fail("slope_tolerance_deg", "an angle in [0, 90] deg", p.slope_tolerance_deg);
+  }
+}
+
+int select_entry(const ControllerLibrary& lib, const Condition& c, int current, const SwitchParams& params) {
+  if (lib.entries.empty()) return -1;
+  const double margin = params.slope_margin_deg;
+  if (c.cls == GroundClass::kSlope) {
+    const int best = nearest_slope(lib, c.slope_deg);
+    if (best >= 0 &&
+        std::fabs(lib.entries[static_cast<std::size_t>(best)].condition.slope_deg - c.slope_deg) <= params.slope_tolerance_deg) {
+      if (current >= 0 && current != best &&
+          lib.entries[static_cast<std::size_t>(current)].condition.cls == GroundClass::kSlope) {
+        const double dc = std::fabs(lib.entries[static_cast<std::size_t>(current)].condition.slope_deg - c.slope_deg);
+        const double db = std::fabs(lib.entries[static_cast<std::size_t>(best)].condition.slope_deg - c.slope_deg);
+        if (dc <= db + margin) return current;
+      }
+      return best;
+    }
+  } else if (const int same = first_of(lib, c.cls); same >= 0) {
+    return same;
+  }
+  if (const int flat = first_of(lib, GroundClass::kFlat); flat >= 0) return flat;
+  if (const int rough = first_of(lib, GroundClass::kRough); rough >= 0) return rough;
+  if (const int slope = nearest_slope(lib, 0.0); slope >= 0) return slope;
+  return 0;
+}
+
+AdaptiveController::AdaptiveController(const ControllerLibrary& library, const EstimatorParams& estimator,
+                                       const SwitchParams& switching, const Robot& robot, double control_dt,
+                                       int fixed_entry)
+    : library_(library),
+      switching_(switching),
+      stance_(stance_angles(robot)),
+      dt_(control_dt),
+      fixed_(fixed_entry),
+      estimator_(estimator, robot, control_dt) {
+  validate_switch_params(switching_, "switching");
+  const auto n = library_.entries.size();
+  if (n == 0) throw InputError("controller library: expected at least one entry, got none");
+  if (fixed_ >= static_cast<int>(n)) throw std::invalid_argument("AdaptiveController: fixed entry out of range");
+  nets_.reserve(n);
+  states_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    nets_.push_back(expand(library_.entries[i].genome));
+    states_[i].reset(nets_[i], library_.entries[i].cpg);
+  }
+  // Shared neurons of every ordered pair: (leg, evolved joint, k) in both.
+  shared_.resize(n * n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = 0; b < n; ++b) {
+      auto& pairs = shared_[a * n + b];
+      const Network& A = nets_[a];
+      const Network& B = nets_[b];
+      const int joints = std::min(A.evolved_joints, B.evolved_joints);
+      for (int leg = 0; leg < kLegs; ++leg) {
+        for (int j = 0; j < joints; ++j) {
+          const int a0 = A.joint_begin[static_cast<std::size_t>(leg * A.evolved_joints + j)];
+          const int a1 = A.joint_begin[static_cast<std::size_t>(leg * A.evolved_joints + j + 1)];
+          const int b0 = B.joint_begin[static_cast<std::size_t>(leg * B.evolved_joints + j)];
+          const int b1 = B.joint_begin[static_cast<std::size_t>(leg * B.evolved_joints + j + 1)];
+          for (int k = 0; k < std::min(a1 - a0, b1 - b0); ++k) pairs.emplace_back(a0 + k, b0 + k);
+        }
+      }
+    }
+  }
+  blend_samples_ = std::max(1, static_cast<int>(std::lround(switching_.blend_seconds / dt_)));
+  hold_samples_ = static_cast<int>(std::lround(switching_.min_hold_seconds / dt_));
+  reset(fixed_ >= 0 ? fixed_ : 0);
+}
+
+const std::vector<std::pair<int, int>>& AdaptiveController::shared_neurons(int from, int to) const {
+  return shared_[static_cast<std::size_t>(from) * library_.entries.size() + static_cast<std::size_t>(to)];
+}
+
+void AdaptiveController::reset(int entry) {
+  active_ = entry;
+  previous_ = -1;
+  blend_done_ = 0;
+  blend_weight_ = 1.0;
+  since_switch_ = hold_samples_;  // a switch may come as soon as the estimate asks
+  switches_ = 0;
+  stepped_neurons_ = nets_[static_cast<std::size_t>(entry)].neuron_count();
+  for (std::size_t i = 0; i < nets_.size(); ++i) states_[i].reset(nets_[i], library_.entries[i].cpg);
+  estimator_.reset(library_.entries[static_cast<std::size_t>(entry)].condition);
+}
+
+int AdaptiveController::active_neurons() const { return stepped_neurons_; }
+
+void AdaptiveController::begin_switch(int entry) {
+  if (entry == active_) return;
+  const auto to = static_cast<std::size_t>(entry);
+  const auto from = static_cast<std::size_t>(active_);
+  OscillatorState& dst = states_[to];
+  const OscillatorState& src = states_[from];
+  // The new structure starts from its initial state (same sizes: no
+  // allocation), then takes over the shared neurons' (u, v).
+  dst.reset(nets_[to], library_.entries[to].cpg);
+  for (const auto& [i, k] : shared_neurons(active_, entry)) {
+    const auto si = static_cast<std::size_t>(i), dk = static_cast<std::size_t>(k);
+    dst.u[dk] = src.u[si];
+    dst.v[dk] = src.v[si];
+    dst.y[dk] = std::max(dst.u[dk], 0.0);
+  }
+  dst.time = src.time;
+  previous_ = active_;
+  active_ = entry;
+  blend_done_ = 0;
+  blend_weight_ = 0.0;
+  since_switch_ = 0;
+  ++switches_;
+}
+
+void AdaptiveController::targets_of(int entry, JointAngles& out) {
+  const auto e = static_cast<std::size_t>(entry);
+  joint_signals(nets_[e], states_[e], theta_);
+  map_joint_targets(nets_[e], theta_, library_.entries[e].joint_map, stance_, out);
+}
+
+void AdaptiveController::step(const SensorInputs& inputs, double pitch, const std::array<bool, kLegs>& contact,
+                              const JointAngles& measured, JointAngles& targets) {
+  const Condition& estimate = estimator_.update(pitch, contact, measured);
+  if (fixed_ < 0 && previous_ < 0 && since_switch_ >= hold_samples_) {
+    const int want = select_entry(library_, estimate, active_, switching_);
+    if (want >= 0 && want != active_) begin_switch(want);
+  }
+  ++since_switch_;
+
+  const auto a = static_cast<std::size_t>(active_);
+  oscillator_step(nets_[a], library_.entries[a].cpg, inputs, dt_, states_[a]);
+  targets_of(active_, targets);
+  stepped_neurons_ = nets_[a].neuron_count();
+  if (previous_ >= 0) {
+    const auto p = static_cast<std::size_t>(previous_);
+    oscillator_step(nets_[p], library_.entries[p].cpg, inputs, dt_, states_[p]);
+    targets_of(previous_, scratch_);
+    stepped_neurons_ += nets_[p].neuron_count();
+    ++blend_done_;
+    blend_weight_ = smoothstep01(static_cast<double>(blend_done_) / blend_samples_);
+    for (int leg = 0; leg < kLegs; ++leg) {
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        const auto l = static_cast<std::size_t>(leg), jj = static_cast<std::size_t>(j);
+        targets[l][jj] = (1.0 - blend_weight_) * scratch_[l][jj] + blend_weight_ * targets[l][jj];
+      }
+    }
+    if (blend_done_ >= blend_samples_) previous_ = -1;
+  } else {
+    blend_weight_ = 1.0;
+  }
+}
+
+}  // namespace quadevo

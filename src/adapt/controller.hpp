@@ -1,0 +1,101 @@
+#pragma once
+// The adaptive intelligent control system (paper Section II; docs/adaptive.md):
+// every library genome expanded once into its own Network and OscillatorState;
+// one of them drives the robot. When the estimated condition calls for another
+// entry, the controller switches:
+//   - the oscillator state (u, v) of every shared neuron is carried over:
+//     neuron k of evolved joint j on leg L exists in both structures
+//     (j < both joint counts, k < both neuron counts of joint j); the new
+//     structure's other neurons start from their documented initial state;
+//   - both networks run during blend_seconds and the joint targets are
+//     blended, (1 - a) * old + a * new with a = smoothstep(t / blend_seconds);
+//   - no other switch starts during a blend or within min_hold_seconds of the
+//     last one, on top of the estimator's own hysteresis.
+// Everything is allocated in the constructor; step() allocates nothing.
+#include <array>
+#include <vector>
+
+#include "adapt/estimator.hpp"
+#include "adapt/library.hpp"
+#include "cpg/joint_map.hpp"
+#include "cpg/network.hpp"
+#include "cpg/oscillator.hpp"
+
+namespace quadevo {
+
+struct SwitchParams {
+  double blend_seconds = 0.5;     // joint-target cross-fade after a switch (s)
+  double min_hold_seconds = 1.0;  // no new switch sooner than this after the last one began (s)
+  double slope_margin_deg = 2.0;  // another slope entry must be this much nearer in angle to replace the active one
+  double slope_tolerance_deg = 8.0;  // a slope entry suits an estimated slope only within this angle
+};
+void validate_switch_params(const SwitchParams& params, const std::string& where);
+
+// The entry that suits condition `c` best (docs/adaptive.md): an entry of the
+// same class (for a slope: the nearest in angle, if within
+// slope_tolerance_deg); else the flat entry; else rough; else the slope entry
+// nearest to 0 deg; else entry 0. `current` (or -1) is kept among slope
+// entries unless another is slope_margin_deg nearer.
+int select_entry(const ControllerLibrary& library, const Condition& c, int current, const SwitchParams& params);
+
+class AdaptiveController {
+ public:
+  // `fixed_entry` >= 0 pins that entry (no switching; the estimator still
+  // runs, for its accuracy). The robot gives the stance (the targets' base)
+  // and the leg geometry the estimator's incline needs.
+  AdaptiveController(const ControllerLibrary& library, const EstimatorParams& estimator,
+                     const SwitchParams& switching, const Robot& robot, double control_dt,
+                     int fixed_entry = -1);
+
+  // Start an episode on `entry` with the estimator reset to that entry's condition.
+  void reset(int entry);
+
+  // One control sample: update the estimator with the sensors at t_k
+  // (pitch in rad, foot contacts, measured joint angles), switch if called
+  // for, advance the active network(s) by control_dt and write the joint
+  // targets. `inputs` are the oscillator's 6 sensor inputs.
+  void step(const SensorInputs& inputs, double pitch, const std::array<bool, kLegs>& contact,
+            const JointAngles& measured, JointAngles& targets);
+
+  // Begin a switch to `entry` now (as step() does when the estimate calls for
+  // it). Ignored if it is the active entry. Public for tests.
+  void begin_switch(int entry);
+
+  int active() const { return active_; }
+  int previous() const { return previous_; }  // the entry being faded out, or -1
+  bool blending() const { return previous_ >= 0; }
+  double blend_weight() const { return blend_weight_; }  // a of the current targets (1 = only the active entry)
+  // Neurons integrated in the last step (both networks while blending); before
+  // the first step, those of the active entry.
+  int active_neurons() const;
+  int switch_count() const { return switches_; }
+  const ConditionEstimator& estimator() const { return estimator_; }
+  const ControllerLibrary& library() const { return library_; }
+  const Network& network(int entry) const { return nets_[static_cast<std::size_t>(entry)]; }
+  const OscillatorState& state(int entry) const { return states_[static_cast<std::size_t>(entry)]; }
+  // Shared neurons of (from, to): pairs (index in from, index in to).
+  const std::vector<std::pair<int, int>>& shared_neurons(int from, int to) const;
+
+ private:
+  void targets_of(int entry, JointAngles& out);
+
+  ControllerLibrary library_;  // a copy: the controller owns what it runs
+  SwitchParams switching_;
+  JointAngles stance_{};
+  double dt_ = 0.01;
+  int fixed_ = -1;
+  ConditionEstimator estimator_;
+  std::vector<Network> nets_;
+  std::vector<OscillatorState> states_;
+  std::vector<std::vector<std::pair<int, int>>> shared_;  // [from * n + to]
+  JointSignals theta_{};
+  JointAngles scratch_{};
+  int active_ = 0, previous_ = -1;
+  int blend_samples_ = 0, blend_done_ = 0;  // blend length and progress (samples)
+  int hold_samples_ = 0, since_switch_ = 0;
+  double blend_weight_ = 1.0;
+  int switches_ = 0;
+  int stepped_neurons_ = 0;  // neurons integrated in the last step
+};
+
+}  // namespace quadevo

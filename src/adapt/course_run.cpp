@@ -1,0 +1,201 @@
+#include "adapt/course_run.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "eval/fitness.hpp"
+#include "sim/engine.hpp"
+
+namespace quadevo {
+
+struct AdaptRunner::Impl {
+  World world;
+  AdaptOptions options;
+  std::unique_ptr<Engine> engine;
+  AdaptiveController controller;
+  EpisodeRecord record;
+  SensorReadings sensors;
+  JointAngles targets{};
+  JointAngles measured{};
+
+  Impl(const World& w, const ControllerLibrary& library, const AdaptOptions& o)
+      : world(w),
+        options(o),
+        engine((validate_world(w, "world"), make_ode_engine(w.robot, w.terrain, engine_settings(w.episode)))),
+        controller(library, o.estimator, o.switching, w.robot, w.episode.control_dt, o.fixed_entry) {
+    const auto n = static_cast<std::size_t>(world.episode.sample_count());
+    record.pitch.reserve(n);
+    record.roll.reserve(n);
+  }
+
+  int start_entry(const ControllerLibrary& lib) const {
+    if (options.fixed_entry >= 0) return options.fixed_entry;
+    if (options.start_entry >= 0) return options.start_entry;
+    return select_entry(lib, Condition{}, -1, options.switching);
+  }
+
+  static bool finite(const SensorReadings& s) {
+    return std::isfinite(s.pitch) && std::isfinite(s.roll) && std::isfinite(s.position[0]) &&
+           std::isfinite(s.position[1]) && std::isfinite(s.position[2]) && std::isfinite(s.height_above_ground);
+  }
+
+  void start_trace(Trace& trace) const {
+    trace.columns = {"t", "x", "y", "z", "roll", "pitch", "yaw", "wx", "wy", "wz"};
+    for (int leg = 0; leg < kLegs; ++leg) trace.columns.push_back(std::string(leg_name(leg)) + ".contact");
+    for (const char* c : {"true_segment", "true_class", "estimate_class", "estimate_slope_deg", "candidate_class",
+                          "incline_deg", "mean_pitch_deg", "incline_support", "asymmetry", "active_entry", "previous_entry", "blend", "active_neurons"}) {
+      trace.columns.push_back(c);
+    }
+    for (int leg = 0; leg < kLegs; ++leg) {
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        const std::string base = std::string(leg_name(leg)) + "." + phys_joint_name(j);
+        trace.columns.push_back(base + ".target");
+        trace.columns.push_back(base + ".angle");
+      }
+    }
+    trace.rows.clear();
+    trace.rows.reserve(static_cast<std::size_t>(world.episode.sample_count()));
+  }
+
+  void add_trace_row(double t, int segment, GroundClass truth, Trace& trace) {
+    const SensorReadings& s = sensors;
+    const ConditionEstimator& est = controller.estimator();
+    std::vector<double> row;
+    row.reserve(trace.columns.size());
+    row.insert(row.end(), {t, s.position[0], s.position[1], s.position[2], s.roll, s.pitch, s.yaw,
+                           s.angular_velocity[0], s.angular_velocity[1], s.angular_velocity[2]});
+    for (bool c : s.contact) row.push_back(c ? 1.0 : 0.0);
+    row.insert(row.end(), {static_cast<double>(segment), static_cast<double>(truth),
+                           static_cast<double>(est.estimate().cls), est.estimate().slope_deg,
+                           static_cast<double>(est.candidate().cls), est.features().incline_deg,
+                           est.features().mean_pitch_deg, est.features().incline_support, est.features().asymmetry, static_cast<double>(controller.active()),
+                           static_cast<double>(controller.previous()), controller.blend_weight(),
+                           static_cast<double>(controller.active_neurons())});
+    for (int leg = 0; leg < kLegs; ++leg) {
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        row.push_back(targets[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
+        row.push_back(measured[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
+      }
+    }
+    trace.rows.push_back(std::move(row));
+  }
+
+  AdaptResult run(const ControllerLibrary& lib, Trace* trace) {
+    const EpisodeSettings& es = world.episode;
+    const TerrainSpec& terrain = world.terrain;
+    const int samples = es.sample_count();
+    const double dt = es.control_dt;
+    const double fall_height = es.fall_height * engine->stance_height();
+    const double fall_tilt = es.fall_tilt_deg * M_PI / 180.0;
+    const int segments = is_course(terrain) ? static_cast<int>(terrain.course.size()) : 1;
+
+    AdaptResult out;
+    out.settle_seconds = options.settle_seconds >= 0.0
+                             ? options.settle_seconds
+                             : options.estimator.window_seconds + options.estimator.dwell_seconds;
+    const int settle = static_cast<int>(std::lround(out.settle_seconds / dt));
+    out.segment_seconds.assign(static_cast<std::size_t>(segments), 0.0);
+    out.segment_correct.assign(static_cast<std::size_t>(segments), 0);
+    out.segment_scored.assign(static_cast<std::size_t>(segments), 0);
+    out.switches.reserve(256);
+    out.neurons_per_second.reserve(static_cast<std::size_t>(samples * dt) + 2);
+
+    engine->reset(es.seed);
+    controller.reset(start_entry(lib));
+    engine->read_sensors(sensors);
+    record.clear();
+    record.control_dt = dt;
+    record.episode_seconds = samples * dt;
+    record.forward_start = record.forward_end = sensors.position[0];
+    if (trace) start_trace(*trace);
+
+    const int per_second = std::max(1, static_cast<int>(std::lround(1.0 / dt)));
+    double neuron_sum = 0.0, second_sum = 0.0;
+    int second_count = 0;
+    int last_truth = -1, since_change = 0;
+    SensorInputs inputs{};
+    int k = 0;
+    for (; k < samples; ++k) {
+      record.pitch.push_back(sensors.pitch);
+      record.roll.push_back(sensors.roll);
+      inputs[kPitch] = sensors.pitch;
+      inputs[kRoll] = sensors.roll;
+      for (int leg = 0; leg < kLegs; ++leg) {
+        inputs[static_cast<std::size_t>(kContact0 + leg)] = sensors.contact[static_cast<std::size_t>(leg)] ? 1.0 : 0.0;
+      }
+      const int before = controller.switch_count();
+      const int from = controller.active();
+      engine->read_joint_angles(measured);  // the joint encoders
+      controller.step(inputs, sensors.pitch, sensors.contact, measured, targets);
+      if (controller.switch_count() != before) {
+        out.switches.push_back({k * dt, sensors.position[0], from, controller.active()});
+      }
+
+      // Scoring only: the class of the segment under the torso.
+      const int segment = is_course(terrain) ? course_segment_at(terrain, sensors.position[0]) : 0;
+      const GroundClass truth = is_course(terrain)
+                                    ? condition_of(terrain.course[static_cast<std::size_t>(segment)]).cls
+                                    : condition_of(terrain).cls;
+      const GroundClass said = controller.estimator().estimate().cls;
+      const int t = static_cast<int>(truth), e = static_cast<int>(said);
+      since_change = (t == last_truth) ? since_change + 1 : 0;
+      if (last_truth < 0) since_change = settle;  // the start is not a change
+      last_truth = t;
+      out.confusion[static_cast<std::size_t>(t)][static_cast<std::size_t>(e)]++;
+      out.scored++;
+      out.correct += t == e;
+      if (since_change >= settle) {
+        out.settled_scored++;
+        out.settled_correct += t == e;
+      }
+      const auto sg = static_cast<std::size_t>(segment);
+      out.segment_seconds[sg] += dt;
+      out.segment_scored[sg]++;
+      out.segment_correct[sg] += t == e;
+
+      const double neurons = controller.active_neurons();
+      neuron_sum += neurons;
+      second_sum += neurons;
+      if (++second_count == per_second) {
+        out.neurons_per_second.push_back(second_sum / second_count);
+        second_sum = 0.0;
+        second_count = 0;
+      }
+      if (trace) add_trace_row(k * dt, segment, truth, *trace);
+
+      for (int s = 0; s < es.physics_substeps; ++s) engine->step(targets);
+      engine->read_sensors(sensors);
+      if (engine->diverged() || !finite(sensors)) {
+        record.diverged = true;
+        ++k;
+        break;
+      }
+      record.forward_end = sensors.position[0];
+      if (sensors.height_above_ground < fall_height || std::fabs(sensors.pitch) > fall_tilt ||
+          std::fabs(sensors.roll) > fall_tilt) {
+        record.fell = true;
+        ++k;
+        break;
+      }
+    }
+    if (second_count > 0) out.neurons_per_second.push_back(second_sum / second_count);
+    out.mean_neurons = k > 0 ? neuron_sum / k : 0.0;
+    if (record.fell) out.fall_time = k * dt;
+    out.final_segment = is_course(terrain) ? course_segment_at(terrain, sensors.position[0]) : 0;
+    out.episode = score_episode(record, world.fitness);
+    return out;
+  }
+};
+
+AdaptRunner::AdaptRunner(const World& world, const ControllerLibrary& library, const AdaptOptions& options)
+    : impl_(std::make_unique<Impl>(world, library, options)) {}
+AdaptRunner::~AdaptRunner() = default;
+
+AdaptResult AdaptRunner::run(Trace* trace) {
+  // The controller keeps its own copy of the library.
+  return impl_->run(impl_->controller.library(), trace);
+}
+
+const AdaptiveController& AdaptRunner::controller() const { return impl_->controller; }
+
+}  // namespace quadevo

@@ -1,0 +1,340 @@
+#include "adapt/library.hpp"
+
+#include <cmath>
+#include <initializer_list>
+#include <set>
+#include <string_view>
+#include <vector>
+
+#include "bp/config.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "genome/json.hpp"
+
+// Format: docs/formats.md, section "Controller library".
+namespace quadevo {
+
+namespace {
+
+constexpr const char* kFormat = "quadevo-controller-library";
+constexpr int kVersion = 1;
+
+using nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+// Concatenation by appending (GCC 12 warns falsely on "..." + temporary).
+std::string cat(std::initializer_list<std::string_view> parts) {
+  std::string s;
+  for (std::string_view p : parts) s.append(p);
+  return s;
+}
+
+std::string describe(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    default: break;
+  }
+  std::string text = v.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return (v.is_string() ? "string " : v.is_boolean() ? "boolean " : "number ") + text;
+}
+
+json parse_json(const std::string& text, const std::string& file) {
+  // Duplicate keys are an error, as in genome files.
+  std::vector<std::set<std::string>> keys;
+  std::string duplicate;
+  json::parser_callback_t guard = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    if (event == json::parse_event_t::key && !keys.empty() && duplicate.empty()) {
+      const std::string k = parsed.get<std::string>();
+      if (!keys.back().insert(k).second) duplicate = k;
+    }
+    return true;
+  };
+  json j;
+  try {
+    j = json::parse(text, guard);
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    if (const auto end = what.find("] "); !what.empty() && what.front() == '[' && end != std::string::npos)
+      what = what.substr(end + 2);
+    throw_input_error(file, "", "valid JSON", what);
+  }
+  if (!duplicate.empty()) throw_input_error(file, "", "each key at most once per object", "'" + duplicate + "' twice");
+  return j;
+}
+
+class Reader {
+ public:
+  Reader(std::string file, std::filesystem::path base) : file_(std::move(file)), base_(std::move(base)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& got) const {
+    throw_input_error(file_, path.empty() ? "(root)" : path, expected, got);
+  }
+
+  const json& require(const json& obj, const std::string& path, const char* key, const std::string& expected) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) fail(child(path, key), expected, "nothing (the key is missing)");
+    return *it;
+  }
+
+  void only_keys(const json& obj, const std::string& path, std::initializer_list<const char*> known) const {
+    for (const auto& item : obj.items()) {
+      bool found = false;
+      for (const char* k : known) found = found || item.key() == k;
+      if (found) continue;
+      std::string list;
+      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      fail(child(path, item.key()), "one of the keys " + list, "an unknown key");
+    }
+  }
+
+  static std::string child(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  double real(const json& obj, const std::string& path, const char* key, double lo, double hi) const {
+    const json& v = require(obj, path, key, "a number");
+    const std::string range = "a number in [" + format_double(lo) + ", " + format_double(hi) + "]";
+    if (!v.is_number()) fail(child(path, key), range, describe(v));
+    const double x = v.get<double>();
+    if (!(std::isfinite(x) && x >= lo && x <= hi)) fail(child(path, key), range, describe(v));
+    return x;
+  }
+
+  int integer(const json& obj, const std::string& path, const char* key, int lo, int hi) const {
+    const json& v = require(obj, path, key, "an integer");
+    const std::string range = "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
+    if (!v.is_number_integer()) fail(child(path, key), range, describe(v));
+    const auto x = v.get<long long>();
+    if (x < lo || x > hi) fail(child(path, key), range, describe(v));
+    return static_cast<int>(x);
+  }
+
+  void cpg(const json& j, const std::string& path, LibraryEntry& e) const {
+    if (!j.is_object()) fail(path, "an object", describe(j));
+    only_keys(j, path, {"tau", "tau_adapt", "b", "u0", "tau_f", "substeps", "joint_gain", "hip_y_fallback_gain"});
+    // The ranges of the run configuration (docs/config.md).
+    e.cpg.tau = real(j, path, "tau", 1e-4, 100.0);
+    e.cpg.tau_adapt = real(j, path, "tau_adapt", 1e-4, 100.0);
+    e.cpg.b = real(j, path, "b", 0.0, 100.0);
+    e.cpg.u0 = real(j, path, "u0", 0.0, 100.0);
+    e.cpg.tau_f = real(j, path, "tau_f", 1e-3, 100.0);
+    e.cpg.substeps = integer(j, path, "substeps", 1, 1000);
+    e.joint_map.gain = real(j, path, "joint_gain", -10.0, 10.0);
+    e.joint_map.hip_y_fallback_gain = real(j, path, "hip_y_fallback_gain", -10.0, 10.0);
+  }
+
+  LibraryEntry entry(const json& j, const std::string& path) const {
+    if (!j.is_object()) fail(path, "an object", describe(j));
+    only_keys(j, path, {"label", "genome", "genome_file", "cpg", "source"});
+    LibraryEntry e;
+    const json& label = require(j, path, "label", "a string");
+    if (!label.is_string()) fail(child(path, "label"), "a string", describe(label));
+    e.label = label.get<std::string>();
+    e.condition = parse_label(e.label, file_ + ": " + child(path, "label"));
+    const bool embedded = j.contains("genome"), named = j.contains("genome_file");
+    if (embedded == named) {
+      fail(path, "exactly one of the keys genome (embedded) or genome_file (a path)",
+           embedded ? "both" : "neither");
+    }
+    if (embedded) {
+      const GenomeDocument doc = genome_document_from_json(j.at("genome"), file_ + ": " + child(path, "genome"),
+                                                           library_limits());
+      e.genome = doc.genome;
+      e.genome_meta = doc.meta;
+    } else {
+      const json& f = j.at("genome_file");
+      if (!f.is_string() || f.get<std::string>().empty()) {
+        fail(child(path, "genome_file"), "a non-empty path string", describe(f));
+      }
+      e.genome_file = f.get<std::string>();
+      std::filesystem::path p = e.genome_file;
+      if (p.is_relative()) p = base_ / p;
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(p, ec)) {
+        fail(child(path, "genome_file"), "an existing genome file", cat({"'", p.string(), "' (missing)"}));
+      }
+      const GenomeDocument doc = genome_document_from_text(
+          read_file(p), file_ + ": " + child(path, "genome_file") + ": " + p.string(), library_limits());
+      e.genome = doc.genome;
+      e.genome_meta = doc.meta;
+    }
+    if (j.contains("cpg")) cpg(j.at("cpg"), child(path, "cpg"), e);
+    if (j.contains("source")) {
+      if (!j.at("source").is_object()) fail(child(path, "source"), "an object", describe(j.at("source")));
+      e.source = j.at("source");
+    }
+    return e;
+  }
+
+  ControllerLibrary library(const json& j) const {
+    if (!j.is_object()) fail("", "an object", describe(j));
+    only_keys(j, "", {"format", "version", "entries"});
+    const std::string quoted_format = json(kFormat).dump();
+    const json& format = require(j, "", "format", quoted_format);
+    if (format != kFormat) fail("format", quoted_format, describe(format));
+    const json& version = require(j, "", "version", "1");
+    if (!version.is_number_integer() || version.get<long long>() != kVersion) fail("version", "1", describe(version));
+    const json& entries = require(j, "", "entries", "an array of entries");
+    if (!entries.is_array()) fail("entries", "an array of entries", describe(entries));
+    ControllerLibrary lib;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      std::string path = "entries[";
+      path += std::to_string(i);
+      path += "]";
+      LibraryEntry e = entry(entries[i], path);
+      if (lib.find(e.label) >= 0) {
+        std::string got = "'";
+        got += e.label;
+        got += "' again";
+        fail(child(path, "label"), "a label not used by an earlier entry", got);
+      }
+      lib.entries.push_back(std::move(e));
+    }
+    return lib;
+  }
+
+ private:
+  std::string file_;
+  std::filesystem::path base_;
+};
+
+ojson cpg_json(const LibraryEntry& e) {
+  ojson c;
+  c["tau"] = e.cpg.tau;
+  c["tau_adapt"] = e.cpg.tau_adapt;
+  c["b"] = e.cpg.b;
+  c["u0"] = e.cpg.u0;
+  c["tau_f"] = e.cpg.tau_f;
+  c["substeps"] = e.cpg.substeps;
+  c["joint_gain"] = e.joint_map.gain;
+  c["hip_y_fallback_gain"] = e.joint_map.hip_y_fallback_gain;
+  return c;
+}
+
+}  // namespace
+
+const char* to_string(GroundClass c) {
+  switch (c) {
+    case GroundClass::kFlat: return "flat";
+    case GroundClass::kRough: return "rough";
+    case GroundClass::kSlope: return "slope";
+  }
+  return "?";
+}
+
+Condition condition_of(const TerrainSpec& t) {
+  Condition c;
+  if (t.slope_deg != 0.0) {
+    c.cls = GroundClass::kSlope;
+    c.slope_deg = t.slope_deg;
+  } else if (t.rough) {
+    c.cls = GroundClass::kRough;
+  }
+  return c;
+}
+
+Condition condition_of(const CourseSegment& s) { return condition_of(segment_terrain(s)); }
+
+Condition parse_label(const std::string& label, const std::string& where) {
+  if (label.rfind("course:", 0) == 0) throw_input_error(where, "", "a terrain spec without a course", "'" + label + "'");
+  return condition_of(parse_terrain(label, where));
+}
+
+int ControllerLibrary::find(const std::string& label) const {
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (entries[i].label == label) return static_cast<int>(i);
+  return -1;
+}
+
+GenomeLimits library_limits() {
+  GenomeLimits l = file_limits();
+  l.neurons_max = 8;
+  l.weight_min = -100.0;
+  l.weight_max = 100.0;
+  l.sensor_min = -100.0;
+  l.sensor_max = 100.0;
+  return l;
+}
+
+ControllerLibrary library_from_text(const std::string& text, const std::string& file,
+                                    const std::filesystem::path& base_dir) {
+  const json j = parse_json(text, file);
+  return Reader(file, base_dir).library(j);
+}
+
+ControllerLibrary load_library_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw_input_error(path.string(), "", "an existing controller library file", "nothing (no such file)");
+  }
+  return library_from_text(read_file(path), path.string(), path.parent_path());
+}
+
+std::string library_to_text(const ControllerLibrary& lib) {
+  // Entries one after another; an embedded genome keeps the genome file's
+  // own layout (one synapse per line), indented under its entry.
+  std::string out = "{\n  \"format\": \"" + std::string(kFormat) + "\",\n  \"version\": " + std::to_string(kVersion) +
+                    ",\n  \"entries\": [";
+  for (std::size_t i = 0; i < lib.entries.size(); ++i) {
+    const LibraryEntry& e = lib.entries[i];
+    out += i ? ",\n    {\n" : "\n    {\n";
+    out += "      \"label\": " + json(e.label).dump() + ",\n";
+    out += "      \"cpg\": " + cpg_json(e).dump() + ",\n";
+    if (!e.source.is_null()) out += "      \"source\": " + ojson(e.source).dump() + ",\n";
+    if (!e.genome_file.empty()) {
+      out += "      \"genome_file\": " + json(e.genome_file).dump() + "\n";
+    } else {
+      std::string g = genome_to_text(e.genome, e.genome_meta);
+      while (!g.empty() && g.back() == '\n') g.pop_back();
+      std::string indented;
+      for (char c : g) {
+        indented += c;
+        if (c == '\n') indented += "      ";
+      }
+      out += "      \"genome\": " + indented + "\n";
+    }
+    out += "    }";
+  }
+  out += lib.entries.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
+}
+
+LibraryEntry entry_from_run(const std::filesystem::path& dir, const std::string& label) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw_input_error(dir.string(), "", "a run directory (quadevo evolve --out DIR)", "nothing (no such directory)");
+  }
+  const std::filesystem::path config_path = dir / "config.toml";
+  const std::filesystem::path best_path = dir / "best.json";
+  if (!std::filesystem::is_regular_file(config_path, ec)) {
+    throw_input_error(config_path.string(), "", "the run's configuration", "nothing (no such file)");
+  }
+  if (!std::filesystem::is_regular_file(best_path, ec)) {
+    throw_input_error(best_path.string(), "", "the run's best genome (written after its first generation)",
+                      "nothing (no such file)");
+  }
+  const RunConfig config = load_config_file(config_path.string());
+  const GenomeDocument doc = load_genome_document(best_path, config.limits);
+  LibraryEntry e;
+  e.label = label.empty() ? config.terrain : label;
+  e.condition = parse_label(e.label, label.empty() ? config_path.string() + ": world.terrain" : "--label");
+  e.genome = doc.genome;
+  e.genome_meta = doc.meta;
+  e.cpg = config.world.cpg;
+  e.joint_map = config.world.joint_map;
+  ojson src;
+  src["run"] = std::filesystem::absolute(dir).lexically_normal().string();
+  src["terrain"] = config.terrain;
+  src["seed"] = config.seed;
+  src["solver"] = to_string(config.world.episode.solver);
+  src["physics_substeps"] = config.world.episode.physics_substeps;
+  e.source = json(src);
+  return e;
+}
+
+}  // namespace quadevo

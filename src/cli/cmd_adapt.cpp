@@ -1,0 +1,176 @@
+// `quadevo adapt LIB.json --terrain COURSE [--seconds T] [--trace OUT.csv]`:
+// one episode of the adaptive controller, which switches between the
+// library's genomes as its estimator reads the ground (docs/adaptive.md).
+// Prints one JSON object.
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "adapt/course_run.hpp"
+#include "adapt/library.hpp"
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "eval/world.hpp"
+
+namespace quadevo::cli {
+
+namespace {
+
+struct AdaptCliOptions {
+  std::string library_file;
+  std::string terrain;
+  std::string robot_file;
+  double seconds = 60.0;
+  std::uint64_t seed = 0;
+  std::string solver;  // empty: the default of EpisodeSettings
+  std::string trace_file;
+  std::string only;   // a label: that entry alone
+  std::string start;  // a label: the entry at t = 0
+  AdaptOptions adapt;
+};
+
+int entry_index(const ControllerLibrary& lib, const std::string& label, const std::string& flag,
+                const std::string& file) {
+  const int i = lib.find(label);
+  if (i < 0) {
+    std::string labels;
+    for (const auto& e : lib.entries) labels += (labels.empty() ? "" : ", ") + e.label;
+    throw_input_error(flag, "", "a label of " + file + " (" + labels + ")", "'" + label + "'");
+  }
+  return i;
+}
+
+nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, const ControllerLibrary& lib,
+                                   const AdaptResult& r) {
+  const auto label = [&](int i) { return lib.entries[static_cast<std::size_t>(i)].label; };
+  nlohmann::ordered_json j;
+  j["library"] = o.library_file;
+  j["terrain"] = to_string(w.terrain);
+  j["mode"] = o.adapt.fixed_entry >= 0 ? "single" : "adaptive";
+  if (o.adapt.fixed_entry >= 0) j["only"] = label(o.adapt.fixed_entry);
+  j["seconds"] = w.episode.seconds;
+  j["seed"] = w.episode.seed;
+  j["solver"] = to_string(w.episode.solver);
+  j["distance"] = r.episode.distance;
+  j["tilt"] = r.episode.tilt;
+  j["fell"] = r.episode.fell;
+  j["fall_time"] = r.fall_time >= 0.0 ? nlohmann::ordered_json(r.fall_time) : nlohmann::ordered_json(nullptr);
+  j["diverged"] = r.episode.diverged;
+  j["samples"] = r.episode.samples;
+  j["sim_seconds"] = r.episode.sim_seconds;
+  j["fitness"] = r.episode.fitness;
+  j["final_segment"] = r.final_segment;
+  auto sw = nlohmann::ordered_json::array();
+  for (const SwitchEvent& s : r.switches) {
+    sw.push_back({{"time", s.time}, {"x", s.x}, {"from", label(s.from)}, {"to", label(s.to)}});
+  }
+  j["switches"] = sw;
+  nlohmann::ordered_json est;
+  est["accuracy"] = r.accuracy();
+  est["settled_accuracy"] = r.settled_scored ? nlohmann::ordered_json(r.settled_accuracy()) : nlohmann::ordered_json(nullptr);
+  est["settle_seconds"] = r.settle_seconds;
+  est["samples"] = r.scored;
+  est["settled_samples"] = r.settled_scored;
+  nlohmann::ordered_json conf;
+  for (int t = 0; t < kGroundClasses; ++t) {
+    nlohmann::ordered_json row;
+    for (int e = 0; e < kGroundClasses; ++e) {
+      row[to_string(static_cast<GroundClass>(e))] = r.confusion[static_cast<std::size_t>(t)][static_cast<std::size_t>(e)];
+    }
+    conf[to_string(static_cast<GroundClass>(t))] = row;
+  }
+  est["confusion"] = conf;  // [true class][estimated class], samples
+  auto seg = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < r.segment_seconds.size(); ++i) {
+    nlohmann::ordered_json s;
+    s["segment"] = i;
+    s["ground"] = is_course(w.terrain) ? to_string(segment_terrain(w.terrain.course[i])) : to_string(w.terrain);
+    s["seconds"] = r.segment_seconds[i];
+    s["accuracy"] = r.segment_scored[i] ? nlohmann::ordered_json(static_cast<double>(r.segment_correct[i]) / r.segment_scored[i])
+                                        : nlohmann::ordered_json(nullptr);
+    seg.push_back(s);
+  }
+  est["per_segment"] = seg;
+  j["estimator"] = est;
+  nlohmann::ordered_json neurons;
+  neurons["mean"] = r.mean_neurons;
+  neurons["per_second"] = r.neurons_per_second;
+  auto per_entry = nlohmann::ordered_json::array();
+  for (const auto& e : lib.entries) per_entry.push_back({{"label", e.label}, {"neurons", 4 * e.genome.neurons_per_leg()}});
+  neurons["entries"] = per_entry;
+  j["active_neurons"] = neurons;
+  const EstimatorParams& ep = o.adapt.estimator;
+  const SwitchParams& sp = o.adapt.switching;
+  j["params"] = {{"window_seconds", ep.window_seconds}, {"incline_window_seconds", ep.incline_window_seconds},
+                 {"dwell_seconds", ep.dwell_seconds},
+                 {"slope_enter_deg", ep.slope_enter_deg}, {"slope_exit_deg", ep.slope_exit_deg},
+                 {"rough_enter", ep.rough_enter}, {"rough_exit", ep.rough_exit},
+                 {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
+                 {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg}};
+  return j;
+}
+
+void run_adapt(AdaptCliOptions& o) {
+  const ControllerLibrary lib = load_library_file(o.library_file);
+  World w = default_world(parse_terrain(o.terrain, "--terrain"));
+  if (!o.robot_file.empty()) w.robot = load_robot_file(o.robot_file);
+  if (!(o.seconds > 0.0 && o.seconds <= 3600.0)) {
+    throw_input_error("--seconds", "", "a number of seconds in (0, 3600]", format_double(o.seconds));
+  }
+  w.episode.seconds = o.seconds;
+  w.episode.seed = o.seed;
+  if (!o.solver.empty()) w.episode.solver = parse_solver(o.solver, "--solver");
+  validate_world(w, "adapt");
+  validate_estimator_params(o.adapt.estimator, "adapt");
+  validate_switch_params(o.adapt.switching, "adapt");
+  if (!o.only.empty()) o.adapt.fixed_entry = entry_index(lib, o.only, "--only", o.library_file);
+  if (!o.start.empty()) o.adapt.start_entry = entry_index(lib, o.start, "--start", o.library_file);
+  AdaptRunner runner(w, lib, o.adapt);
+  Trace trace;
+  const AdaptResult r = runner.run(o.trace_file.empty() ? nullptr : &trace);
+  if (!o.trace_file.empty()) write_file_atomic(o.trace_file, trace.to_csv());
+  std::cout << result_json(o, w, lib, r).dump() << "\n";
+}
+
+}  // namespace
+
+void add_adapt_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<AdaptCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "adapt",
+      "Walk a terrain (usually a course) with the adaptive controller: it estimates the ground from the robot's\n"
+      "own sensors and switches between the library's genomes. Prints one JSON object: distance, tilt, fell,\n"
+      "switches, estimator accuracy (scored against the true segment), active neurons (docs/adaptive.md)");
+  cmd->add_option("library", o->library_file, "Controller library JSON (quadevo library add)")->required();
+  cmd->add_option("--terrain", o->terrain,
+                  "Terrain, e.g. course:flat(3m),rough(3m),slope:14(3m),flat(3m) or any quadevo simulate spec")
+      ->required();
+  cmd->add_option("--seconds", o->seconds, "Episode length (s)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the physics solver's randomness")->capture_default_str();
+  cmd->add_option("--solver", o->solver, "Physics solver: quickstep or dantzig (default: the built-in default)");
+  cmd->add_option("--robot", o->robot_file, "Robot TOML file (default: the built-in paper quadruped)");
+  cmd->add_option("--trace", o->trace_file, "Write a per-sample CSV trace (columns: docs/adaptive.md)");
+  cmd->add_option("--only", o->only, "Use this library entry alone for the whole episode (the estimator still runs)");
+  cmd->add_option("--start", o->start, "Entry at t = 0 (default: the library's flat entry)");
+  EstimatorParams& e = o->adapt.estimator;
+  SwitchParams& s = o->adapt.switching;
+  cmd->add_option("--window", e.window_seconds, "Window of the contact asymmetry (s)")->capture_default_str();
+  cmd->add_option("--incline-window", e.incline_window_seconds, "Window of the ground incline (s)")->capture_default_str();
+  cmd->add_option("--dwell", e.dwell_seconds, "Time a new class must hold before it is the estimate (s)")->capture_default_str();
+  cmd->add_option("--slope-enter", e.slope_enter_deg, "Slope when |mean pitch| rises above this (deg)")->capture_default_str();
+  cmd->add_option("--slope-exit", e.slope_exit_deg, "Not a slope any more below this (deg)")->capture_default_str();
+  cmd->add_option("--rough-enter", e.rough_enter, "Rough when the contact asymmetry rises above this")->capture_default_str();
+  cmd->add_option("--rough-exit", e.rough_exit, "Not rough any more below this")->capture_default_str();
+  cmd->add_option("--blend", s.blend_seconds, "Joint-target cross-fade after a switch (s)")->capture_default_str();
+  cmd->add_option("--hold", s.min_hold_seconds, "Minimum time between switches (s)")->capture_default_str();
+  cmd->callback([o, &status] {
+    run_adapt(*o);
+    status = 0;
+  });
+}
+
+}  // namespace quadevo::cli
