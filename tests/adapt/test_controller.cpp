@@ -1,0 +1,232 @@
+// Switching between library structures (adapt/controller.hpp).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+
+#include "adapt/controller.hpp"
+#include "adapt_test_util.hpp"
+#include "genome/expand.hpp"
+#include "genome/ops.hpp"
+
+using namespace quadevo;
+using quadevo::test::entry;
+using quadevo::test::shaped_genome;
+
+// Count this binary's C++ heap allocations.
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+constexpr double kDt = 0.01;
+
+// Entry 0 "flat": 2 joints of 2 and 1 neurons; entry 1 "rough": 3 joints of
+// 1, 2, 2 neurons (a different structure: hip_y activated, knee neuron added,
+// a hip_x neuron removed), and the shared hip_x neuron's operator inverted,
+// so that the same carried state gives a very different hip_x target.
+ControllerLibrary two_structures() {
+  ControllerLibrary lib;
+  lib.entries.push_back(entry("flat", shaped_genome({2, 1})));
+  lib.entries.push_back(entry("rough", shaped_genome({1, 2, 2}, 2.5, -1)));
+  // Slow oscillators (tau 0.25 s, tau' 0.5 s): smooth targets, so that a jump stands out.
+  for (LibraryEntry& e : lib.entries) {
+    e.cpg.tau = 0.25;
+    e.cpg.tau_adapt = 0.5;
+  }
+  return lib;
+}
+
+// Sensors of level ground with every foot down: the estimator says flat.
+struct Level {
+  SensorInputs inputs{0.0, 0.0, 1.0, 1.0, 1.0, 1.0};
+  std::array<bool, kLegs> contact{true, true, true, true};
+  JointAngles angles = stance_angles(default_robot());
+};
+
+double max_abs_diff(const JointAngles& a, const JointAngles& b) {
+  double m = 0.0;
+  for (int l = 0; l < kLegs; ++l)
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      m = std::max(m, std::fabs(a[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)] -
+                                b[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)]));
+  return m;
+}
+
+// Largest per-step target change of an entry running alone for `steps`.
+double own_max_step(const ControllerLibrary& lib, int entry_index, int steps) {
+  AdaptiveController c(lib, EstimatorParams{}, SwitchParams{}, default_robot(), kDt, entry_index);
+  Level s;
+  JointAngles prev{}, t{};
+  double m = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    c.step(s.inputs, 0.0, s.contact, s.angles, t);
+    if (k > 0) m = std::max(m, max_abs_diff(t, prev));
+    prev = t;
+  }
+  return m;
+}
+
+// Run entry 0 for `before` steps, switch to entry 1, run `after` more; the
+// largest per-step change from the switch on, and the jump at the switch step.
+struct SwitchRun {
+  double max_step = 0.0;
+  double first_step = 0.0;
+};
+SwitchRun run_switch(const ControllerLibrary& lib, const SwitchParams& sp, int before, int after) {
+  AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+  Level s;
+  JointAngles prev{}, t{};
+  SwitchRun r;
+  for (int k = 0; k < before + after; ++k) {
+    if (k == before) c.begin_switch(1);
+    c.step(s.inputs, 0.0, s.contact, s.angles, t);
+    if (k >= before) {
+      const double d = max_abs_diff(t, prev);
+      r.max_step = std::max(r.max_step, d);
+      if (k == before) r.first_step = d;
+    }
+    prev = t;
+  }
+  EXPECT_EQ(c.active(), 1);
+  return r;
+}
+
+}  // namespace
+
+TEST(Controller, SharedNeuronsAreSameLegJointAndIndex) {
+  const ControllerLibrary lib = two_structures();
+  AdaptiveController c(lib, EstimatorParams{}, SwitchParams{}, default_robot(), kDt);
+  const Network& a = c.network(0);
+  const Network& b = c.network(1);
+  ASSERT_EQ(a.neuron_count(), 12);
+  ASSERT_EQ(b.neuron_count(), 20);
+  const auto& shared = c.shared_neurons(0, 1);
+  // Per leg: joint 0 shares min(2, 1) = 1 neuron, joint 1 min(1, 2) = 1; joint 2 is only in b.
+  ASSERT_EQ(shared.size(), 8u);
+  for (const auto& [i, k] : shared) {
+    EXPECT_EQ(a.leg[static_cast<std::size_t>(i)], b.leg[static_cast<std::size_t>(k)]);
+    EXPECT_EQ(a.joint[static_cast<std::size_t>(i)], b.joint[static_cast<std::size_t>(k)]);
+    EXPECT_EQ(a.neuron_name(i), b.neuron_name(k));
+  }
+  EXPECT_EQ(c.shared_neurons(1, 0).size(), 8u);
+  EXPECT_EQ(c.shared_neurons(0, 0).size(), 12u);
+}
+
+TEST(Controller, SwitchCarriesTheSharedOscillatorState) {
+  const ControllerLibrary lib = two_structures();
+  AdaptiveController c(lib, EstimatorParams{}, SwitchParams{}, default_robot(), kDt);
+  Level s;
+  JointAngles t{};
+  for (int k = 0; k < 123; ++k) c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  const OscillatorState before = c.state(0);
+  c.begin_switch(1);
+  EXPECT_EQ(c.active(), 1);
+  EXPECT_EQ(c.previous(), 0);
+  const OscillatorState& now = c.state(1);
+  for (const auto& [i, k] : c.shared_neurons(0, 1)) {
+    EXPECT_EQ(now.u[static_cast<std::size_t>(k)], before.u[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(now.v[static_cast<std::size_t>(k)], before.v[static_cast<std::size_t>(i)]);
+  }
+  // Neurons only the new structure has start from the documented initial state.
+  std::vector<bool> carried(static_cast<std::size_t>(c.network(1).neuron_count()), false);
+  for (const auto& [i, k] : c.shared_neurons(0, 1)) carried[static_cast<std::size_t>(k)] = true;
+  for (int k = 0; k < c.network(1).neuron_count(); ++k) {
+    if (carried[static_cast<std::size_t>(k)]) continue;
+    EXPECT_EQ(now.u[static_cast<std::size_t>(k)], initial_inner_state(k, lib.entries[1].cpg));
+    EXPECT_EQ(now.v[static_cast<std::size_t>(k)], 0.0);
+  }
+  // Both networks run during the blend, then only the new one.
+  c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  EXPECT_EQ(c.active_neurons(), 32);
+  for (int k = 0; k < 60; ++k) c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  EXPECT_FALSE(c.blending());
+  EXPECT_EQ(c.active_neurons(), 20);
+}
+
+TEST(Controller, SwitchKeepsJointTargetsContinuous) {
+  const ControllerLibrary lib = two_structures();
+  // The bound: what either structure moves in one step on its own, plus the
+  // blend's share of the gap between them (blend 0.5 s: at most 1.5 * 0.01 / 0.5
+  // = 3 % of it per step; the gap is below 2 rad).
+  const double own = std::max(own_max_step(lib, 0, 400), own_max_step(lib, 1, 400));
+  const double bound = own + 0.03 * 2.0;
+  for (int before : {77, 150, 233}) {  // different oscillator phases
+    const SwitchRun blended = run_switch(lib, SwitchParams{}, before, 100);
+    EXPECT_LE(blended.max_step, bound) << "switch at step " << before;
+    // Without the blend the same switch jumps: the test can tell them apart.
+    SwitchParams instant;
+    instant.blend_seconds = 0.0;
+    const SwitchRun raw = run_switch(lib, instant, before, 100);
+    EXPECT_GT(raw.first_step, bound) << "switch at step " << before;
+    EXPECT_GT(raw.first_step, 4.0 * blended.first_step);
+    std::printf("switch at step %d: bound %.4f rad/step, blended max %.4f (first %.4f), instant first %.4f\n", before,
+                bound, blended.max_step, blended.first_step, raw.first_step);
+  }
+}
+
+TEST(Controller, HoldPreventsChatteringWhenTheEstimateFlips) {
+  ControllerLibrary lib = two_structures();
+  lib.entries[1] = entry("slope:14", lib.entries[1].genome);
+  EstimatorParams ep;
+  ep.dwell_seconds = 0.0;  // let the estimate itself flip
+  ep.incline_window_seconds = 0.05;
+  ep.slope_exit_deg = ep.slope_enter_deg;  // and no Schmitt trigger either
+  SwitchParams sp;  // min_hold_seconds = 1
+  AdaptiveController c(lib, ep, sp, default_robot(), kDt);
+  Level s;
+  JointAngles t{};
+  int flips = 0;
+  GroundClass last = GroundClass::kFlat;
+  for (int k = 0; k < 1000; ++k) {  // 10 s; the body pitch flips 0 <-> 14 deg every 0.2 s
+    const double pitch = ((k / 20) % 2) ? 14.0 * M_PI / 180.0 : 0.0;
+    c.step(s.inputs, pitch, s.contact, s.angles, t);
+    flips += c.estimator().estimate().cls != last;
+    last = c.estimator().estimate().cls;
+  }
+  EXPECT_GE(flips, 40);               // the estimate chatters ...
+  EXPECT_LE(c.switch_count(), 10);    // ... the structure changes at most once a second
+}
+
+TEST(Controller, StepsAllocateNothingAcrossSwitches) {
+  const ControllerLibrary lib = two_structures();
+  AdaptiveController c(lib, EstimatorParams{}, SwitchParams{}, default_robot(), kDt);
+  Level s;
+  JointAngles t{};
+  c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  const long before = g_allocations.load();
+  for (int k = 0; k < 2000; ++k) {
+    if (k % 300 == 100) c.begin_switch(1 - c.active());
+    c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_GE(c.switch_count(), 6);
+}
+
+TEST(Controller, SelectsTheEntryForTheCondition) {
+  ControllerLibrary lib;
+  lib.entries.push_back(entry("rough", shaped_genome({1})));
+  lib.entries.push_back(entry("flat", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:14", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:5", shaped_genome({1})));
+  const SwitchParams sp;
+  auto sel = [&](GroundClass cls, double deg, int current) { return select_entry(lib, Condition{cls, deg}, current, sp); };
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, -1), 1);
+  EXPECT_EQ(sel(GroundClass::kRough, 0.0, -1), 0);
+  EXPECT_EQ(sel(GroundClass::kSlope, 12.0, -1), 2);
+  EXPECT_EQ(sel(GroundClass::kSlope, 7.0, -1), 3);
+  EXPECT_EQ(sel(GroundClass::kSlope, 10.0, 3), 3);   // within the margin: keep the active slope entry
+  EXPECT_EQ(sel(GroundClass::kSlope, 11.0, 3), 2);
+  EXPECT_EQ(sel(GroundClass::kSlope, -14.0, -1), 1);  // no downhill entry within tolerance: flat
+  lib.entries.erase(lib.entries.begin() + 1);         // no flat entry
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, -1), 0);     // rough stands in
+}

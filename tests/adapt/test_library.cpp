@@ -1,0 +1,167 @@
+// The controller library file (adapt/library.hpp, docs/formats.md#controller-library).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "adapt/library.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "genome/json.hpp"
+
+using namespace quadevo;
+namespace fs = std::filesystem;
+
+namespace {
+
+// hip_x: a mutually inhibiting pair; knee: one neuron.
+Genome small_genome() {
+  Genome g;
+  JointNode hip, knee;
+  NeuronNode a, b, k;
+  a.motor = {{LegRelation::kSame, 0, 1, 2.0}};
+  b.motor = {{LegRelation::kSame, 0, 0, 2.0}};
+  b.op = -1;
+  k.motor = {{LegRelation::kSame, 0, 0, 1.5}};
+  k.sensory = {{SensorSource::kPitch, 0.25}};
+  hip.neurons = {a, b};
+  knee.neurons = {k};
+  g.joints = {hip, knee};
+  return g;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("quadevo_adapt_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+// The InputError message of loading `text` as a library in `dir`.
+std::string error_of(const std::string& text, const fs::path& dir = fs::temp_directory_path()) {
+  try {
+    library_from_text(text, "lib.json", dir);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string with_entries(const std::string& entries) {
+  return R"({"format": "quadevo-controller-library", "version": 1, "entries": [)" + entries + "]}";
+}
+
+std::string genome_json() { return genome_to_text(small_genome()); }
+
+}  // namespace
+
+TEST(Library, RoundTripsThroughText) {
+  ControllerLibrary lib;
+  for (const char* label : {"flat", "rough", "slope:14"}) {
+    LibraryEntry e;
+    e.label = label;
+    e.condition = parse_label(label, "t");
+    e.genome = small_genome();
+    e.genome_meta = nlohmann::json{{"seed", 3}};
+    e.cpg.tau = 0.07;
+    e.joint_map.gain = 0.4;
+    e.source = nlohmann::json{{"run", "/runs/x"}, {"terrain", label}};
+    lib.entries.push_back(e);
+  }
+  const std::string text = library_to_text(lib);
+  const ControllerLibrary back = library_from_text(text, "lib.json", ".");
+  ASSERT_EQ(back.entries.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(back.entries[i].label, lib.entries[i].label);
+    EXPECT_EQ(back.entries[i].genome, lib.entries[i].genome);
+    EXPECT_EQ(back.entries[i].genome_meta, lib.entries[i].genome_meta);
+    EXPECT_EQ(back.entries[i].source, lib.entries[i].source);
+    EXPECT_DOUBLE_EQ(back.entries[i].cpg.tau, 0.07);
+    EXPECT_DOUBLE_EQ(back.entries[i].joint_map.gain, 0.4);
+  }
+  EXPECT_EQ(back.entries[1].condition.cls, GroundClass::kRough);
+  EXPECT_EQ(back.entries[2].condition.cls, GroundClass::kSlope);
+  EXPECT_DOUBLE_EQ(back.entries[2].condition.slope_deg, 14.0);
+  EXPECT_EQ(library_to_text(back), text);  // write -> read -> write: same bytes
+  EXPECT_EQ(back.find("rough"), 1);
+  EXPECT_EQ(back.find("slippery"), -1);
+}
+
+TEST(Library, LabelsAreTerrainSpecsWithAClass) {
+  EXPECT_EQ(parse_label("flat", "t").cls, GroundClass::kFlat);
+  EXPECT_EQ(parse_label("friction=0.3", "t").cls, GroundClass::kFlat);  // friction is not sensed
+  EXPECT_EQ(parse_label("rough:height=0.05", "t").cls, GroundClass::kRough);
+  EXPECT_EQ(parse_label("rough+slope:5", "t").cls, GroundClass::kSlope);
+  EXPECT_DOUBLE_EQ(parse_label("slope:-8", "t").slope_deg, -8.0);
+  EXPECT_THROW(parse_label("hills", "t"), InputError);
+  EXPECT_THROW(parse_label("course:flat(1m)", "t"), InputError);
+}
+
+TEST(Library, GenomeFileIsReadRelativeToTheLibrary) {
+  const fs::path dir = scratch("genome_file");
+  write(dir / "g.json", genome_json());
+  const ControllerLibrary lib = library_from_text(with_entries(R"({"label": "flat", "genome_file": "g.json"})"), "lib.json", dir);
+  ASSERT_EQ(lib.entries.size(), 1u);
+  EXPECT_EQ(lib.entries[0].genome, small_genome());
+  EXPECT_EQ(lib.entries[0].genome_file, "g.json");
+  EXPECT_EQ(lib.entries[0].cpg.tau, CpgParams{}.tau);  // cpg is optional
+}
+
+TEST(Library, MalformedFilesNameTheFileAndField) {
+  EXPECT_EQ(error_of("{"), error_of("{"));  // deterministic
+  EXPECT_NE(error_of("{").find("lib.json: expected valid JSON, got "), std::string::npos) << error_of("{");
+  EXPECT_EQ(error_of(R"({"format": "quadevo-genome", "version": 1, "entries": []})"),
+            "lib.json: format: expected \"quadevo-controller-library\", got string \"quadevo-genome\"");
+  EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 2, "entries": []})"),
+            "lib.json: version: expected 1, got number 2");
+  EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 1})"),
+            "lib.json: entries: expected an array of entries, got nothing (the key is missing)");
+  EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 1, "entries": [], "x": 1})"),
+            "lib.json: x: expected one of the keys format, version, entries, got an unknown key");
+  EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "format": "x", "version": 1, "entries": []})"),
+            "lib.json: expected each key at most once per object, got 'format' twice");
+  EXPECT_EQ(error_of(with_entries(R"({"genome_file": "g.json"})")),
+            "lib.json: entries[0].label: expected a string, got nothing (the key is missing)");
+  EXPECT_EQ(error_of(with_entries(R"({"label": "flat"})")),
+            "lib.json: entries[0]: expected exactly one of the keys genome (embedded) or genome_file (a path), got neither");
+  EXPECT_NE(error_of(with_entries(R"({"label": "hills", "genome_file": "g.json"})")).find("lib.json: entries[0].label"),
+            std::string::npos);
+  const std::string g = genome_json();
+  EXPECT_EQ(error_of(with_entries(R"({"label": "flat", "genome": )" + g + "}," + R"({"label": "flat", "genome": )" + g + "}")),
+            "lib.json: entries[1].label: expected a label not used by an earlier entry, got 'flat' again");
+  EXPECT_EQ(error_of(with_entries(R"({"label": "flat", "genome": )" + g + R"(, "cpg": {"tau": -1}})")),
+            "lib.json: entries[0].cpg.tau: expected a number in [1e-04, 100], got number -1");
+}
+
+TEST(Library, MissingOrInvalidGenomeIsAnInputErrorNamingIt) {
+  const fs::path dir = scratch("bad_genome");
+  EXPECT_EQ(error_of(with_entries(R"({"label": "rough", "genome_file": "nope.json"})"), dir),
+            "lib.json: entries[0].genome_file: expected an existing genome file, got '" + (dir / "nope.json").string() +
+                "' (missing)");
+  // An embedded genome with a dangling synapse source.
+  std::string bad = genome_json();
+  const std::size_t at = bad.find("\"neuron\": 1");
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, 11, "\"neuron\": 5");
+  EXPECT_EQ(error_of(with_entries(R"({"label": "flat", "genome": )" + bad + "}")),
+            "lib.json: entries[0].genome: joints[0].neurons[0].motor[0].neuron: expected 0..1, got 5");
+  // The same genome in a file.
+  write(dir / "bad.json", bad);
+  EXPECT_EQ(error_of(with_entries(R"({"label": "flat", "genome_file": "bad.json"})"), dir),
+            "lib.json: entries[0].genome_file: " + (dir / "bad.json").string() +
+                ": joints[0].neurons[0].motor[0].neuron: expected 0..1, got 5");
+  EXPECT_THROW(load_library_file(dir / "no-library.json"), InputError);
+}
+
+TEST(Library, EntryFromRunNeedsARunDirectory) {
+  const fs::path dir = scratch("not_a_run");
+  try {
+    entry_from_run(dir, "flat");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "config.toml").string() + ": expected the run's configuration, got nothing (no such file)");
+  }
+  EXPECT_THROW(entry_from_run(dir / "missing", "flat"), InputError);
+}
