@@ -161,7 +161,7 @@
 
     const scene = new THREE.Scene();
     scene.background = new THREE.Color(0xdfe8f0);
-    scene.fog = new THREE.Fog(0xdfe8f0, 10, 30);
+    scene.fog = new THREE.Fog(0xdfe8f0, 5, 13);  // hides the terrain's edge; follows the zoom
     const camera = new THREE.PerspectiveCamera(42, 16 / 9, 0.02, 200);
     camera.up.set(0, 0, 1);
 
@@ -236,6 +236,8 @@
                           target.y + view.distance * ce * Math.sin(view.azimuth),
                           target.z + view.distance * Math.sin(view.elevation));
       camera.lookAt(target);
+      scene.fog.near = view.distance + 2.5;
+      scene.fog.far = view.distance + 10.5;
       sun.position.set(target.x + 2.0, target.y - 2.5, target.z + 5.0);
       sun.target.position.copy(target);
     }

@@ -127,8 +127,9 @@ std::vector<Peak> section_maxima(const std::vector<double>& x, double dt, double
   const double sd = std::sqrt(var / static_cast<double>(n));
   if (!(sd > 0.0)) return peaks;
   const double hi = m + hysteresis * sd, lo = m - hysteresis * sd;
-  // An excursion counts only once the signal has been below `lo` first.
-  bool armed = false, above = false;
+  // A signal that starts above `hi` is inside an excursion whose start is
+  // unknown: that one does not count (armed once it falls below `lo`).
+  bool armed = !(x[0] > hi), above = false;
   Peak cur;
   for (std::size_t k = 0; k < n; ++k) {
     const double v = x[k];

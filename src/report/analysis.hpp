@@ -39,7 +39,8 @@ struct Peak {
 // starts when x rises above m + h and ends when it falls below m - h, with
 // h = hysteresis * s (a Schmitt trigger, so noise does not split an
 // excursion); its largest sample is the section point. Excursions cut by the
-// start or the end of the signal are dropped. Empty for a constant signal.
+// start (the signal starts above m + h) or by the end (it has not fallen back
+// below m - h) are dropped. Empty for a constant signal.
 std::vector<Peak> section_maxima(const std::vector<double>& x, double dt, double hysteresis = 0.25);
 
 // Least-squares line through the Poincaré pairs (p_k, p_k+1):

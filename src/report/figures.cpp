@@ -181,23 +181,29 @@ std::vector<Figure> write_fig6(const fs::path& dir, const RunData& run) {
         "every generation (from generations.csv), and the network's total neuron count (right axis, 4 legs). "
         "Joint lines are shifted by a few hundredths so that equal counts do not hide each other.";
     fig.width = 1000;
-    fig.height = 520;
+    fig.height = 560;
     fig.data_files = {fig.stem + ".csv"};
     s.write(dir / fig.data_files[0]);
     std::string g = preamble(fig.stem, fig.title, fig.data_files);
     g += "set title " + gq(fig.title) + "\n" + xr;
     g += "set xlabel 'generation'\nset ylabel 'joints per leg / neurons per joint'\nset y2label 'neurons in the network'\n";
-    g += "set yrange [0:" + num(std::max(4, max_joints) + 0.8) + "]\nset ytics 1 nomirror\nset y2tics\nset y2range [0:*]\n";
-    g += "set key top left\n";
-    g += "plot " + gq(fig.data_files[0]) + " using 1:2 with steps lw 4 lc rgb '#222222' title 'joints per leg'";
+    int max_total = 4;
+    for (const auto& r : run.generations) max_total = std::max(max_total, r.total_neurons);
+    g += "set yrange [0:" + num(std::max(4, max_joints) + 0.8) + "]\nset ytics 1 nomirror\nset y2tics nomirror\n";
+    g += "set y2range [0:" + num(1.2 * max_total) + "]\n";
+    g += "set key outside top center horizontal maxrows 2\n";
+    // Each count holds from its generation to the next (steps), with a point at every generation.
+    g += "plot " + gq(fig.data_files[0]) + " using 1:2 with steps lw 4 lc rgb '#222222' title 'joints per leg', " +
+         "'' using 1:2 with points pt 7 ps 0.9 lc rgb '#222222' notitle";
     for (int j = 0; j < max_joints; ++j) {
-      const double shift = 0.06 * (j + 1);
-      g += ", '' using 1:($" + std::to_string(3 + j) + "+" + num(shift) + ") with steps lw 2 dt " +
-           std::to_string(2 + j) + " lc rgb '" + kSeriesColour[j] + "' title " +
-           gq("neurons in joint " + std::to_string(j + 1) + " (" + evolved_joint_label(j) + ")");
+      const std::string y = "($" + std::to_string(3 + j) + "+" + num(0.06 * (j + 1)) + ")";
+      const std::string style = " lc rgb '" + std::string(kSeriesColour[j]) + "'";
+      g += ", '' using 1:" + y + " with steps lw 2.5 dt " + std::to_string(2 + j) + style + " title " +
+           gq("neurons in joint " + std::to_string(j + 1) + " (" + evolved_joint_label(j) + ")") + ", '' using 1:" + y +
+           " with points pt " + std::to_string(5 + 2 * j) + " ps 0.8" + style + " notitle";
     }
     g += ", '' using 1:" + std::to_string(3 + max_joints) +
-         " axes x1y2 with linespoints pt 7 ps 0.6 lw 1 lc rgb '#888888' title 'neurons in the network (right)'\n";
+         " axes x1y2 with steps lw 1.2 lc rgb '#999999' title 'neurons in the network (right axis)'\n";
     write_file_atomic(dir / (fig.stem + ".gp"), g);
     figs.push_back(fig);
   }
@@ -421,7 +427,9 @@ Figure write_fig9(const fs::path& dir, const Network& net, const Episode& on, co
   g += "set multiplot layout 4,1 title " + gq(fig.title) + "\n";
   g += "set lmargin 11\nset rmargin 3\nset yrange [0:" + num(top) + "]\n";
   g += "set xrange [0:" + num(static_cast<double>(rows) * on.dt) + "]\n";
-  g += "set style fill solid 0.25 noborder\nset boxwidth " + num(on.dt) + " absolute\nset key font ',8' maxrows 3\n";
+  // Opaque boxes a little wider than a sample, so that neighbours leave no gaps.
+  g += "set style fill solid 1.0 noborder\nset boxwidth " + num(1.6 * on.dt) + " absolute\n";
+  g += "set key top right font ',8' maxrows 2 opaque\n";
   const int leg_col0 = 2 + 2 * n;
   for (int leg = 0; leg < kLegs; ++leg) {
     g += "set title " + gq(leg_label(leg) + ": differs " +
@@ -429,8 +437,9 @@ Figure write_fig9(const fs::path& dir, const Network& net, const Episode& on, co
          " offset 0,-0.6\n";
     g += "set ylabel " + gq("y " + std::string(leg_label(leg)).substr(0, 2)) + "\n";
     g += leg == kLegs - 1 ? "set xlabel 't (s)'\n" : "unset xlabel\n";
+    g += leg == 0 ? "set key\n" : "unset key\n";  // the legs' neurons are mirrors: one legend
     g += "plot " + gq(fig.data_files[0]) + " using 1:(column(" + std::to_string(leg_col0 + leg) + ") > 0.5 ? " +
-         num(top) + " : NaN) with boxes lc rgb '#2ca02c' title 'differs'";
+         num(top) + " : NaN) with boxes lc rgb '#c7e9c0' title 'differs'";
     int shown = 0;
     for (int i = 0; i < n; ++i) {
       if (net.leg[static_cast<std::size_t>(i)] != leg) continue;

@@ -51,8 +51,8 @@ TerrainMesh sample_terrain(const Engine& engine, const TerrainSpec& terrain, con
       ymax = std::max(ymax, p.position[1]);
     }
   if (!std::isfinite(xmin)) xmin = xmax = ymin = ymax = 0.0;
-  // A margin around the path, at least 6 m x 4 m, at most 40 m x 40 m.
-  const double margin = 1.5;
+  // A margin around the path (the viewer's fog hides the edge), at most 40 m x 40 m.
+  const double margin = 6.0;
   xmin = std::max(xmin - margin, -20.0);
   xmax = std::min(std::max(xmax + margin, xmin + 6.0), xmin + 40.0);
   ymin = std::max(ymin - margin, -20.0);

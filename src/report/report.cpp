@@ -93,9 +93,14 @@ std::string figure_html(const fs::path& dir, const Figure& f, bool rendered, con
 }
 
 std::string table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows) {
-  std::string h = "<table>\n<tr>";
-  for (const auto& c : head) h += "<th>" + c + "</th>";
-  h += "</tr>\n";
+  std::string h = "<table>\n";
+  bool any = false;
+  for (const auto& c : head) any = any || !c.empty();
+  if (any) {  // a key-value table has no header row
+    h += "<tr class=\"qe-head\">";
+    for (const auto& c : head) h += "<th>" + c + "</th>";
+    h += "</tr>\n";
+  }
   for (const auto& r : rows) {
     h += "<tr>";
     for (std::size_t i = 0; i < r.size(); ++i) h += (i == 0 ? "<th>" : "<td>") + r[i] + (i == 0 ? "</th>" : "</td>");
@@ -111,7 +116,7 @@ nav a { margin-right: 1em; }
 table { border-collapse: collapse; margin: 0.6em 0 1em; font-size: 0.93em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
 tr > th:first-child { background: #f4f4f4; font-weight: normal; }
-tr:first-child > th { background: #e8eef4; font-weight: bold; }
+tr.qe-head > th { background: #e8eef4; font-weight: bold; }
 .qe-tables { display: flex; flex-wrap: wrap; gap: 0 2em; }
 .qe-figure { margin: 1.5em 0; }
 .qe-fig-img { max-width: 100%; height: auto; border: 1px solid #ddd; background: white; }

@@ -14,7 +14,8 @@ import { pathToFileURL } from 'node:url';
 const [page_path, shot_path, playwright_dir] = process.argv.slice(2);
 const { chromium } = await import(pathToFileURL(path.join(playwright_dir, 'index.mjs')).href);
 
-const out = { console_errors: [], page_errors: [], requests_blocked: [], figures: [], broken_figures: [] };
+const T0 = Date.now();
+const out = { timings: {}, console_errors: [], page_errors: [], requests_blocked: [], figures: [], broken_figures: [] };
 const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'quadevo-chromium-'));
 let context;
 try {
@@ -26,6 +27,7 @@ try {
            '--disable-background-networking', '--disable-component-update', '--disable-sync',
            '--enable-unsafe-swiftshader'],
   });
+  out.timings.launch = Date.now() - T0;
   const page = context.pages()[0] || await context.newPage();
   page.on('console', (m) => { if (m.type() === 'error') out.console_errors.push(m.text()); });
   page.on('pageerror', (e) => out.page_errors.push(String(e && e.message || e)));
@@ -39,6 +41,7 @@ try {
   const t0 = Date.now();
   await page.goto(pathToFileURL(path.resolve(page_path)).href, { waitUntil: 'load' });
   out.title = await page.title();
+  out.timings.loaded = Date.now() - T0;
 
   // Every figure, and whether its image decoded.
   const figs = await page.$$eval('figure.qe-figure', (els) => els.map((f) => {
@@ -57,6 +60,7 @@ try {
     out.replay_status = await page.$eval('.qe-status', (e) => e.textContent);
     out.replay_ready = await page.evaluate(() => Number(document.documentElement.dataset.replayReady || 0));
     out.load_ms = Date.now() - t0;
+    out.timings.replay_ready = Date.now() - T0;
 
     // Read the canvas back: how much of it differs from the sky colour, and a coarse signature.
     const readCanvas = () => page.evaluate(() => {
@@ -79,7 +83,7 @@ try {
     });
     const api = () => page.evaluate(() => {
       const r = window.quadevoReplays[0];
-      return { time: r.time(), playing: r.isPlaying(), torso: r.torsoPosition(), duration: r.duration, frames: r.frames, bodies: r.bodies };
+      return { time: r.time(), renders: r.renders(), playing: r.isPlaying(), torso: r.torsoPosition(), duration: r.duration, frames: r.frames, bodies: r.bodies };
     });
 
     const before = await readCanvas();
@@ -94,6 +98,7 @@ try {
     await block.scrollIntoViewIfNeeded();
     await page.screenshot({ path: shot_path.replace(/\.png$/, '') + '_replay.png' });
 
+    out.timings.screenshots = Date.now() - T0;
     // Move the slider as a person would: click three quarters along it.
     const box = await page.$eval('.qe-replay .qe-time', (e) => {
       const r = e.getBoundingClientRect();
@@ -119,10 +124,12 @@ try {
     await page.click('.qe-replay .qe-play');
     await page.waitForTimeout(600);
     const a2 = await api();
-    out.play = { playing: a2.playing, advanced: a2.time - a1.time };
+    // Time runs on (it may wrap around: the replay loops).
+    out.play = { playing: a2.playing, advanced: ((a2.time - a1.time) % a2.duration + a2.duration) % a2.duration, renders: a2.renders - a1.renders };
   } else {
     await page.screenshot({ path: shot_path, fullPage: false });
   }
+  out.timings.done = Date.now() - T0;
   out.ok = true;
 } catch (err) {
   out.ok = false;
