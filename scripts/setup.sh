@@ -9,7 +9,13 @@ packages=(
   build-essential cmake pkg-config git
   libode-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox graphviz chromium
 )
+# The report's 3D replay (three.js) and its browser test (playwright-core) come
+# from npm. A node that brings its own npm (NodeSource's nodejs) conflicts with
+# Debian's npm package, so node and npm are installed only when missing.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -22,6 +28,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# viewer/node_modules from the committed lock file, when missing or older than it.
+if [ ! -f viewer/node_modules/.package-lock.json ] || [ viewer/package-lock.json -nt viewer/node_modules/.package-lock.json ]; then
+  echo "setup: npm ci --prefix viewer"
+  npm ci --prefix viewer --no-audit --no-fund --loglevel=error
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
