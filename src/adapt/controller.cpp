@@ -75,8 +75,10 @@ int select_entry(const ControllerLibrary& lib, const Condition& c, int current, 
   } else if (const int same = first_of(lib, c.cls); same >= 0) {
     return same;
   }
-  if (const int flat = first_of(lib, GroundClass::kFlat); flat >= 0) return flat;
+  // No entry for the condition: the rough entry is the generalist (it also
+  // walks flat ground and gentle slopes), then flat.
   if (const int rough = first_of(lib, GroundClass::kRough); rough >= 0) return rough;
+  if (const int flat = first_of(lib, GroundClass::kFlat); flat >= 0) return flat;
   if (const int slope = nearest_slope(lib, 0.0); slope >= 0) return slope;
   return 0;
 }

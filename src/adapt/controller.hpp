@@ -27,14 +27,14 @@ struct SwitchParams {
   double blend_seconds = 0.5;     // joint-target cross-fade after a switch (s)
   double min_hold_seconds = 1.0;  // no new switch sooner than this after the last one began (s)
   double slope_margin_deg = 2.0;  // another slope entry must be this much nearer in angle to replace the active one
-  double slope_tolerance_deg = 8.0;  // a slope entry suits an estimated slope only within this angle
+  double slope_tolerance_deg = 5.0;  // a slope entry suits an estimated slope only within this angle
 };
 void validate_switch_params(const SwitchParams& params, const std::string& where);
 
 // The entry that suits condition `c` best (docs/adaptive.md): an entry of the
 // same class (for a slope: the nearest in angle, if within
-// slope_tolerance_deg); else the flat entry; else rough; else the slope entry
-// nearest to 0 deg; else entry 0. `current` (or -1) is kept among slope
+// slope_tolerance_deg); else the rough entry (the generalist); else flat;
+// else the slope entry nearest to 0 deg; else entry 0. `current` (or -1) is kept among slope
 // entries unless another is slope_margin_deg nearer.
 int select_entry(const ControllerLibrary& library, const Condition& c, int current, const SwitchParams& params);
 

@@ -22,8 +22,8 @@ struct EstimatorParams {
   // kinematics of the measured joint angles), averaged over the samples of
   // the window with a front and a hind foot down. Enter the slope class
   // above slope_enter_deg (absolute), leave it below slope_exit_deg.
-  double slope_enter_deg = 7.0;
-  double slope_exit_deg = 5.0;
+  double slope_enter_deg = 5.0;
+  double slope_exit_deg = 3.5;
   // Contact asymmetry: over the window, the fraction of (sample, leg pair)
   // whose two feet disagree (one down, one up), for the leg pairing that
   // agrees best (lateral, front-back or diagonal). 0 for a symmetric gait on

@@ -82,10 +82,10 @@ void show(const ControllerLibrary& lib, const std::string& file, bool as_json) {
 
 void run_add(const LibraryAddOptions& o) {
   const std::filesystem::path path = o.library_file;
+  LibraryEntry entry = entry_from_run(o.run_dir, o.label);
   ControllerLibrary lib;
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) lib = load_library_file(path);
-  LibraryEntry entry = entry_from_run(o.run_dir, o.label);
   const int existing = lib.find(entry.label);
   if (existing >= 0 && !o.replace) {
     throw_input_error(o.library_file, "entries[" + std::to_string(existing) + "].label",

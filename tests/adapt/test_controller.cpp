@@ -226,7 +226,9 @@ TEST(Controller, SelectsTheEntryForTheCondition) {
   EXPECT_EQ(sel(GroundClass::kSlope, 7.0, -1), 3);
   EXPECT_EQ(sel(GroundClass::kSlope, 10.0, 3), 3);   // within the margin: keep the active slope entry
   EXPECT_EQ(sel(GroundClass::kSlope, 11.0, 3), 2);
-  EXPECT_EQ(sel(GroundClass::kSlope, -14.0, -1), 1);  // no downhill entry within tolerance: flat
+  EXPECT_EQ(sel(GroundClass::kSlope, -14.0, -1), 0);  // no downhill entry within tolerance: the generalist, rough
   lib.entries.erase(lib.entries.begin() + 1);         // no flat entry
   EXPECT_EQ(sel(GroundClass::kFlat, 0.0, -1), 0);     // rough stands in
+  lib.entries.erase(lib.entries.begin());             // no rough entry either
+  EXPECT_EQ(sel(GroundClass::kRough, 0.0, -1), 1);    // the slope entry nearest to level: slope:5
 }

@@ -1,0 +1,133 @@
+// quadevo library add|show and quadevo adapt, run as a user would.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_util.hpp"
+
+namespace quadevo::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 2-generation run of 4 bacteria with 1 s episodes: a run directory to add.
+fs::path tiny_run(const fs::path& dir) {
+  write_text(dir / "tiny.toml",
+             "seed = 3\n[bp]\nindividuals = 4\ngenerations = 1\nclones = 2\ninfections = 1\n"
+             "[genome]\njoints_max = 2\nneurons_max = 2\n[episode]\nseconds = 1.0\n");
+  const auto r = run_quadevo("evolve --config " + (dir / "tiny.toml").string() + " --out " + (dir / "run").string() +
+                             " --workers 1");
+  EXPECT_EQ(r.status, 0) << r.err;
+  return dir / "run";
+}
+
+const char* kCourse = "'course:flat(0.5m),rough(0.5m),slope:14(0.5m)'";
+
+}  // namespace
+
+TEST(LibraryCli, AddShowAndAdapt) {
+  const fs::path dir = scratch_dir("library");
+  const fs::path run = tiny_run(dir);
+  const std::string lib = (dir / "lib.json").string();
+  auto a = run_quadevo("library add " + lib + " " + run.string() + " --label flat");
+  ASSERT_EQ(a.status, 0) << a.err;
+  a = run_quadevo("library add " + lib + " " + run.string() + " --label rough");
+  ASSERT_EQ(a.status, 0) << a.err;
+  // The same label again needs --replace.
+  a = run_quadevo("library add " + lib + " " + run.string() + " --label rough");
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find(lib + ": entries[1].label: expected a label that is not in the library yet (or --replace)"),
+            std::string::npos)
+      << a.err;
+  EXPECT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label rough --replace").status, 0);
+  a = run_quadevo("library add " + lib + " " + run.string() + " --label hills");
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find("--label: expected"), std::string::npos) << a.err;
+
+  const auto show = run_quadevo("library show " + lib + " --json");
+  ASSERT_EQ(show.status, 0) << show.err;
+  const auto j = nlohmann::json::parse(show.out);
+  ASSERT_EQ(j.at("entries").size(), 2u);
+  EXPECT_EQ(j["entries"][1]["label"], "rough");
+  EXPECT_EQ(j["entries"][1]["class"], "rough");
+  EXPECT_GT(j["entries"][0]["neurons"].get<int>(), 0);
+  EXPECT_EQ(run_quadevo("library show " + lib).status, 0);
+
+  const std::string trace = (dir / "trace.csv").string();
+  const auto ad = run_quadevo("adapt " + lib + " --terrain " + kCourse + " --seconds 3 --trace " + trace);
+  ASSERT_EQ(ad.status, 0) << ad.err;
+  const auto r = nlohmann::json::parse(ad.out);
+  for (const char* key : {"distance", "tilt", "fell", "switches", "estimator", "active_neurons"}) {
+    EXPECT_TRUE(r.contains(key)) << key;
+  }
+  EXPECT_TRUE(r["switches"].is_array());
+  EXPECT_TRUE(r["estimator"].contains("accuracy"));
+  EXPECT_EQ(r["estimator"]["per_segment"].size(), 3u);
+  EXPECT_GT(r["active_neurons"]["mean"].get<double>(), 0.0);
+  EXPECT_EQ(r["active_neurons"]["per_second"].size(), 3u);
+  const std::string csv = slurp(trace);
+  EXPECT_EQ(csv.substr(0, 6), "t,x,y,");
+  EXPECT_NE(csv.find("estimate_class"), std::string::npos);
+
+  const auto only = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --only rough");
+  ASSERT_EQ(only.status, 0) << only.err;
+  EXPECT_EQ(nlohmann::json::parse(only.out)["mode"], "single");
+  fs::remove_all(dir);
+}
+
+TEST(LibraryCli, BadLibrariesExitWithStatus2AndTheirMessage) {
+  const fs::path dir = scratch_dir("bad_library");
+  const std::string lib = (dir / "lib.json").string();
+  write_text(lib, "{\"format\": \"quadevo-controller-library\", \"version\": 1, \"entries\": [");
+  auto r = run_quadevo("library show " + lib);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("quadevo: error: " + lib + ": expected valid JSON"), std::string::npos) << r.err;
+
+  write_text(lib, R"({"format": "quadevo-controller-library", "version": 1,
+                     "entries": [{"label": "rough", "genome_file": "missing.json"}]})");
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(lib + ": entries[0].genome_file: expected an existing genome file, got '" +
+                       (dir / "missing.json").string() + "' (missing)"),
+            std::string::npos)
+      << r.err;
+
+  write_text(dir / "bad.json", R"({"format": "quadevo-genome", "version": 1, "joints": []})");
+  write_text(lib, R"({"format": "quadevo-controller-library", "version": 1,
+                     "entries": [{"label": "rough", "genome_file": "bad.json"}]})");
+  r = run_quadevo("library show " + lib);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(lib + ": entries[0].genome_file: " + (dir / "bad.json").string() + ": joints: expected"),
+            std::string::npos)
+      << r.err;
+
+  r = run_quadevo("adapt " + (dir / "nothing.json").string() + " --terrain flat");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nothing.json: expected an existing controller library file"), std::string::npos) << r.err;
+
+  r = run_quadevo("library add " + lib + " " + (dir / "no-run").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no-run: expected a run directory"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(LibraryCli, AdaptRejectsBadFlags) {
+  const fs::path dir = scratch_dir("adapt_flags");
+  const fs::path run = tiny_run(dir);
+  const std::string lib = (dir / "lib.json").string();
+  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label flat").status, 0);
+  auto r = run_quadevo("adapt " + lib + " --terrain 'course:flat(3m),hills(2m)'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--terrain: course segment 2: expected"), std::string::npos) << r.err;
+  r = run_quadevo("adapt " + lib + " --terrain flat --only rough");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--only: expected a label of " + lib + " (flat), got 'rough'"), std::string::npos) << r.err;
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 0");
+  EXPECT_EQ(r.status, 2);
+  r = run_quadevo("adapt " + lib + " --terrain flat --rough-enter 0.1 --rough-exit 0.2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("rough_exit"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+}  // namespace quadevo::test
