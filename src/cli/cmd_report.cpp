@@ -60,6 +60,7 @@ void add_report_command(CLI::App& app, int& status) {
     opts->out_dir = *out;
     opts->viewer_dir = viewer_dir(*viewer);
     const report::ReportResult r = report::write_report(*opts);
+    for (const std::string& h : r.highlights) std::cerr << "report: " << h << "\n";
     for (const std::string& m : r.missing) std::cerr << "report: missing: " << m << "\n";
     std::cerr << "report: " << r.figures.size() << " figures" << (r.replay ? " and the 3D replay" : ", no 3D replay") << "\n";
     std::cout << r.index_html.string() << "\n";

@@ -258,7 +258,8 @@ std::string replay_css() {
 std::string replay_page_html(const std::string& title, const std::string& summary_html, const json& data,
                              const ViewerAssets& assets) {
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escape(title) +
-                  "</title>\n<style>\nbody { font-family: 'DejaVu Sans', Arial, sans-serif; margin: 1.5em auto; max-width: 1000px; padding: 0 1em; color: #222; }\n" +
+                  "</title>\n<style>\nbody { font-family: 'DejaVu Sans', Arial, sans-serif; margin: 1.5em auto; max-width: 1000px; padding: 0 1em; color: #222; }\n"
+                  "h1 { font-size: 1.6em; overflow-wrap: anywhere; }\n" +
                   replay_css() + "</style>\n</head>\n<body>\n<h1>" + html_escape(title) + "</h1>\n" + summary_html +
                   replay_block_html(data) + replay_scripts_html(assets) + "</body>\n</html>\n";
   return h;

@@ -110,7 +110,7 @@ std::string table(const std::vector<std::string>& head, const std::vector<std::v
 }
 
 const char* kPageCss = R"(body { font-family: 'DejaVu Sans', Arial, sans-serif; margin: 0 auto; max-width: 1100px; padding: 1em 1.5em 3em; color: #222; line-height: 1.4; }
-h1 { margin-bottom: 0.2em; }
+h1 { margin-bottom: 0.2em; overflow-wrap: anywhere; }
 h2 { border-bottom: 2px solid #ddd; padding-bottom: 0.2em; margin-top: 1.8em; }
 nav a { margin-right: 1em; }
 table { border-collapse: collapse; margin: 0.6em 0 1em; font-size: 0.93em; }
@@ -208,6 +208,8 @@ ReportResult write_report(const ReportOptions& o) {
                               : "<span class=\"qe-warn\">The replayed episode's fitness differs from the recorded one (a changed simulator or configuration).</span>")
                       : "The genome file records no fitness.") +
                 "</p>\n" + table({"", "recorded by evolve", "replayed for this report"}, rows);
+    res.highlights.push_back("best (" + run.best_source + ") on " + run_ep.terrain + ": " + result_summary(now) +
+                             (then ? (same ? ", reproduced bit for bit" : ", NOT the recorded fitness " + fmt("%.6g", then->fitness)) : ""));
     summary["best"] = {{"source", run.best_source},
                        {"generation", run.best_generation},
                        {"recorded", then ? json(result_json(*then)) : json(nullptr)},
@@ -270,6 +272,13 @@ ReportResult write_report(const ReportOptions& o) {
           if (d > 0.5) d -= 1.0;
           return fmt("%+.3f", d);
         };
+        std::string line = "phases on flat ground (" + evolved_joint_label(phases.joint) + ", period " +
+                           fmt("%.3f", *phases.period) + " s), cycles after P1:";
+        for (int leg = 1; leg < kLegs; ++leg) {
+          const auto& p = phases.legs[static_cast<std::size_t>(leg)];
+          line += " P" + std::to_string(leg + 1) + " " + (p ? fmt("%.2f", p->cycles) : std::string("–"));
+        }
+        res.highlights.push_back(line);
         extra = "<p>Relative phases of Θ " + evolved_joint_label(phases.joint) + " on flat ground (period " +
                 fmt("%.3f", *phases.period) + " s, " + fmt("%.2f", 1.0 / *phases.period) +
                 " Hz; the paper: P1 and P3 in phase, P2 and P4 almost in phase). P3 − P1 = " + diff(0, 2) +

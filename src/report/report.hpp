@@ -25,6 +25,7 @@ struct ReportResult {
   std::vector<std::string> figures;  // stems of the rendered figures
   std::vector<std::string> missing;  // what the run lacks, and what the report could not make
   bool replay = false;               // index.html has the 3D replay
+  std::vector<std::string> highlights;  // a few lines for the terminal: best fitness, phases
 };
 
 // Throws InputError when run_dir is no run (the CLI's exit status 2) or gnuplot
