@@ -312,13 +312,14 @@ Figure write_fig7(const fs::path& dir, const Network& net, const Episode& flat, 
   } else {
     caption += "No leg signal oscillates after the start-up transient, so no phase is defined.";
   }
-  fig.caption = caption;
-
   std::string g = preamble(fig.stem, fig.title, fig.data_files);
   const double pad = 0.1 * std::max(hi - lo, 1e-3);
   g += "set multiplot layout 4,1 title " + gq(fig.title) + "\n";
   g += "set lmargin 11\nset rmargin 3\nset yrange [" + num(lo - pad) + ":" + num(hi + pad) + "]\n";
-  if (!t.empty()) g += "set xrange [0:" + num(t.back()) + "]\n";
+  // Show the transient and a few cycles after it, readable at any frequency; the CSV has the whole episode.
+  double shown = t.empty() ? 0.0 : t.back();
+  if (phases.period) shown = std::min(shown, phases.from_seconds + std::max(3.0, 6.0 * *phases.period));
+  if (!t.empty()) g += "set xrange [0:" + num(shown) + "]\n";
   g += "set arrow 1 from " + num(phases.from_seconds) + ", graph 0 to " + num(phases.from_seconds) +
        ", graph 1 nohead dt 3 lc rgb '#888888'\n";
   for (int leg = 0; leg < kLegs; ++leg) {
@@ -339,6 +340,10 @@ Figure write_fig7(const fs::path& dir, const Network& net, const Episode& flat, 
   }
   g += "unset multiplot\n";
   write_file_atomic(dir / (fig.stem + ".gp"), g);
+  if (!t.empty() && shown < t.back())
+    caption += " The plot shows the first " + fmt("%.1f", shown) + " s of " + fmt("%.1f", t.back() + flat.dt) +
+               " s; the CSV holds the whole episode.";
+  fig.caption = caption;
   return fig;
 }
 
