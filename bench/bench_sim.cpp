@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "eval/episode.hpp"
+#include "genome/examples.hpp"
 #include "genome/expand.hpp"
 #include "sim/engine.hpp"
 
@@ -53,22 +54,6 @@ void SimPhysicsStep(benchmark::State& state, const char* terrain, bool trot) {
   state.SetLabel(std::string(to_string(settings.solver)) + ", " + terrain + (trot ? ", trotting" : ", standing"));
 }
 
-// hip_x: a mutually inhibiting pair; knee: one neuron fed by hip_x and its foot.
-// It walks forward on flat ground without falling, so episodes run the full 10 s.
-Genome walking_genome() {
-  Genome g;
-  JointNode hip, knee;
-  NeuronNode a, b, k;
-  a.motor = {{LegRelation::kSame, 0, 1, 2.0}, {LegRelation::kDiagonal, 0, 0, 0.5}};
-  b.motor = {{LegRelation::kSame, 0, 0, 2.0}};
-  k.motor = {{LegRelation::kSame, 0, 0, 1.5}};
-  k.sensory = {{SensorSource::kOwnFoot, 0.3}};
-  hip.neurons = {a, b};
-  knee.neurons = {k};
-  g.joints = {hip, knee};
-  return g;
-}
-
 // No neurons: the robot holds its stance for the whole episode.
 Network stance_network() {
   Network n;
@@ -84,7 +69,7 @@ void SimEpisode(benchmark::State& state, const char* terrain, bool walking) {
   World world = default_world(parse_terrain(terrain, "bench"));
   world.episode.solver = solver_arg(state);
   EpisodeRunner runner(world);
-  const Network net = walking ? expand(walking_genome()) : stance_network();
+  const Network net = walking ? expand(reference_walking_genome()) : stance_network();
   runner.run(net);  // warm-up: sizes every buffer
   long samples = 0;
   for (auto _ : state) {

@@ -15,6 +15,7 @@
 #include "cpg/joint_map.hpp"
 #include "eval/episode.hpp"
 #include "eval/fitness.hpp"
+#include "genome/examples.hpp"
 #include "genome/expand.hpp"
 
 using namespace quadevo;
@@ -43,19 +44,7 @@ Network stance_network() {
 
 // hip_x: a mutually inhibiting '+' pair (Matsuoka, oscillates at ~1 Hz);
 // knee: one '+' neuron inhibited by hip_x's first neuron, fed by its own foot.
-Genome oscillating_genome() {
-  Genome g;
-  JointNode hip, knee;
-  NeuronNode a, b, k;
-  a.motor = {{LegRelation::kSame, 0, 1, 2.0}, {LegRelation::kDiagonal, 0, 0, 0.5}};
-  b.motor = {{LegRelation::kSame, 0, 0, 2.0}};
-  k.motor = {{LegRelation::kSame, 0, 0, 1.5}};
-  k.sensory = {{SensorSource::kOwnFoot, 0.3}};
-  hip.neurons = {a, b};
-  knee.neurons = {k};
-  g.joints = {hip, knee};
-  return g;
-}
+Genome oscillating_genome() { return reference_walking_genome(); }
 
 void expect_identical(const EpisodeResult& a, const EpisodeResult& b) {
   // Bitwise: the determinism contract is bit-identical results.
