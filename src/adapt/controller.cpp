@@ -174,9 +174,10 @@ void AdaptiveController::targets_of(int entry, JointAngles& out) {
   map_joint_targets(nets_[e], theta_, library_.entries[e].joint_map, stance_, out);
 }
 
-void AdaptiveController::step(const SensorInputs& inputs, double pitch, const std::array<bool, kLegs>& contact,
-                              const JointAngles& measured, JointAngles& targets) {
-  const Condition& estimate = estimator_.update(pitch, contact, measured);
+void AdaptiveController::step(const SensorInputs& inputs, double pitch, double roll,
+                              const std::array<bool, kLegs>& contact, const JointAngles& measured,
+                              JointAngles& targets) {
+  const Condition& estimate = estimator_.update(pitch, roll, contact, measured);
   if (fixed_ < 0 && previous_ < 0 && since_switch_ >= hold_samples_) {
     const int want = select_entry(library_, estimate, active_, switching_);
     if (want >= 0 && want != active_) begin_switch(want);

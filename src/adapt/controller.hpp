@@ -51,10 +51,10 @@ class AdaptiveController {
   void reset(int entry);
 
   // One control sample: update the estimator with the sensors at t_k
-  // (pitch in rad, foot contacts, measured joint angles), switch if called
-  // for, advance the active network(s) by control_dt and write the joint
-  // targets. `inputs` are the oscillator's 6 sensor inputs.
-  void step(const SensorInputs& inputs, double pitch, const std::array<bool, kLegs>& contact,
+  // (pitch and roll in rad, foot contacts, measured joint angles), switch if
+  // called for, advance the active network(s) by control_dt and write the
+  // joint targets. `inputs` are the oscillator's 6 sensor inputs.
+  void step(const SensorInputs& inputs, double pitch, double roll, const std::array<bool, kLegs>& contact,
             const JointAngles& measured, JointAngles& targets);
 
   // Begin a switch to `entry` now (as step() does when the estimate calls for

@@ -1,5 +1,6 @@
 #include "adapt/course_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -43,7 +44,7 @@ struct AdaptRunner::Impl {
     trace.columns = {"t", "x", "y", "z", "roll", "pitch", "yaw", "wx", "wy", "wz"};
     for (int leg = 0; leg < kLegs; ++leg) trace.columns.push_back(std::string(leg_name(leg)) + ".contact");
     for (const char* c : {"true_segment", "true_class", "estimate_class", "estimate_slope_deg", "candidate_class",
-                          "incline_deg", "mean_pitch_deg", "incline_support", "asymmetry", "active_entry", "previous_entry", "blend", "active_neurons"}) {
+                          "incline_deg", "roughness_deg", "sample_incline_deg", "sample_bank_deg", "active_entry", "previous_entry", "blend", "active_neurons"}) {
       trace.columns.push_back(c);
     }
     for (int leg = 0; leg < kLegs; ++leg) {
@@ -68,7 +69,8 @@ struct AdaptRunner::Impl {
     row.insert(row.end(), {static_cast<double>(segment), static_cast<double>(truth),
                            static_cast<double>(est.estimate().cls), est.estimate().slope_deg,
                            static_cast<double>(est.candidate().cls), est.features().incline_deg,
-                           est.features().mean_pitch_deg, est.features().incline_support, est.features().asymmetry, static_cast<double>(controller.active()),
+                           est.features().roughness_deg, est.features().sample_incline_deg,
+                           est.features().sample_bank_deg, static_cast<double>(controller.active()),
                            static_cast<double>(controller.previous()), controller.blend_weight(),
                            static_cast<double>(controller.active_neurons())});
     for (int leg = 0; leg < kLegs; ++leg) {
@@ -92,7 +94,8 @@ struct AdaptRunner::Impl {
     AdaptResult out;
     out.settle_seconds = options.settle_seconds >= 0.0
                              ? options.settle_seconds
-                             : options.estimator.window_seconds + options.estimator.dwell_seconds;
+                             : std::max(options.estimator.incline_window_seconds, options.estimator.rough_window_seconds) +
+                                   options.estimator.dwell_seconds;
     const int settle = static_cast<int>(std::lround(out.settle_seconds / dt));
     out.segment_seconds.assign(static_cast<std::size_t>(segments), 0.0);
     out.segment_correct.assign(static_cast<std::size_t>(segments), 0);
@@ -126,7 +129,7 @@ struct AdaptRunner::Impl {
       const int before = controller.switch_count();
       const int from = controller.active();
       engine->read_joint_angles(measured);  // the joint encoders
-      controller.step(inputs, sensors.pitch, sensors.contact, measured, targets);
+      controller.step(inputs, sensors.pitch, sensors.roll, sensors.contact, measured, targets);
       if (controller.switch_count() != before) {
         out.switches.push_back({k * dt, sensors.position[0], from, controller.active()});
       }

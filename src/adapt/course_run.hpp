@@ -21,7 +21,7 @@ struct AdaptOptions {
   int fixed_entry = -1;  // >= 0: that entry alone for the whole episode (no switching)
   int start_entry = -1;  // entry at t = 0; -1: the one select_entry() gives for flat ground
   // Samples within this long after the class under the torso changed are
-  // left out of the "settled" accuracy (s); < 0: window + dwell of the estimator.
+  // left out of the "settled" accuracy (s); < 0: the estimator's longer window + its dwell.
   double settle_seconds = -1.0;
 };
 

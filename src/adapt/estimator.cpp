@@ -11,14 +11,8 @@ namespace quadevo {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-// Re-add a ring's sum from scratch once per lap, so that add/subtract
-// rounding cannot drift over a long episode.
-double resum(const std::vector<double>& ring) {
-  double s = 0.0;
-  for (double x : ring) s += x;
-  return s;
-}
+// A window's feature counts once this fraction of its samples is supported.
+constexpr double kMinSupport = 0.1;
 
 }  // namespace
 
@@ -26,149 +20,183 @@ void validate_estimator_params(const EstimatorParams& p, const std::string& wher
   auto fail = [&](const std::string& field, const std::string& expected, double got) {
     throw_input_error(where, field, expected, format_double(got));
   };
-  if (!(p.window_seconds >= 0.05 && p.window_seconds <= 60.0)) fail("window_seconds", "a time in [0.05, 60] s", p.window_seconds);
   if (!(p.incline_window_seconds >= 0.05 && p.incline_window_seconds <= 60.0)) {
     fail("incline_window_seconds", "a time in [0.05, 60] s", p.incline_window_seconds);
+  }
+  if (!(p.rough_window_seconds >= 0.05 && p.rough_window_seconds <= 60.0)) {
+    fail("rough_window_seconds", "a time in [0.05, 60] s", p.rough_window_seconds);
   }
   if (!(p.dwell_seconds >= 0.0 && p.dwell_seconds <= 60.0)) fail("dwell_seconds", "a time in [0, 60] s", p.dwell_seconds);
   if (!(p.slope_enter_deg > 0.0 && p.slope_enter_deg < 45.0)) fail("slope_enter_deg", "an angle in (0, 45) deg", p.slope_enter_deg);
   if (!(p.slope_exit_deg >= 0.0 && p.slope_exit_deg <= p.slope_enter_deg)) {
     fail("slope_exit_deg", "an angle in [0, slope_enter_deg] deg", p.slope_exit_deg);
   }
-  if (!(p.rough_enter > 0.0 && p.rough_enter <= 1.0)) fail("rough_enter", "a fraction in (0, 1]", p.rough_enter);
-  if (!(p.rough_exit >= 0.0 && p.rough_exit <= p.rough_enter)) fail("rough_exit", "a fraction in [0, rough_enter]", p.rough_exit);
+  if (!(p.rough_enter_deg > 0.0 && p.rough_enter_deg < 45.0)) fail("rough_enter_deg", "an angle in (0, 45) deg", p.rough_enter_deg);
+  if (!(p.rough_exit_deg >= 0.0 && p.rough_exit_deg <= p.rough_enter_deg)) {
+    fail("rough_exit_deg", "an angle in [0, rough_enter_deg] deg", p.rough_exit_deg);
+  }
 }
 
 Condition classify_features(const EstimatorFeatures& f, const Condition& current, const EstimatorParams& p) {
-  Condition c;
   if (!f.valid) return current;
-  const double rough_threshold = current.cls == GroundClass::kRough ? p.rough_exit : p.rough_enter;
+  Condition c;
   const double slope_threshold = current.cls == GroundClass::kSlope ? p.slope_exit_deg : p.slope_enter_deg;
+  const double rough_threshold = current.cls == GroundClass::kRough ? p.rough_exit_deg : p.rough_enter_deg;
   if (std::fabs(f.incline_deg) >= slope_threshold) {
     c.cls = GroundClass::kSlope;
     c.slope_deg = f.incline_deg;
-  } else if (f.asymmetry >= rough_threshold) {
+  } else if (f.roughness_deg >= rough_threshold) {
     c.cls = GroundClass::kRough;
   }
   return c;
 }
 
-SolePoint sole_in_body(const Robot& r, int leg, const std::array<double, kJointsPerLeg>& a) {
-  // Sagittal chain (docs/robot.md, frames): a segment at angle q from the
-  // downward vertical, positive forward, points along (sin q, -cos q).
+FootPoint foot_in_level_frame(const Robot& r, int leg, const std::array<double, kJointsPerLeg>& a, double pitch,
+                              double roll) {
+  // Sagittal chain below the hip pivot (docs/robot.md, frames): a segment at
+  // angle q from the downward vertical, positive forward, points along
+  // (sin q, -cos q); the knee flexes the shank backward; the sole's pitch is
+  // hip_x - knee + ankle (positive = toe up).
   const double hx = a[kHipX];
-  const double shank = hx - a[kKnee];          // the knee flexes the shank backward
-  const double sole = shank + a[kAnkle];       // sole pitch = hip_x - knee + ankle
+  const double shank = hx - a[kKnee];
+  const double sole = shank + a[kAnkle];
   const double fx = is_hind(leg) ? -1.0 : 1.0;
-  SolePoint p;
-  p.x = fx * r.hip_offset[0] + r.thigh_length * std::sin(hx) + r.shank_length * std::sin(shank);
-  p.z = r.hip_offset[2] - r.thigh_length * std::cos(hx) - r.shank_length * std::cos(shank);
-  // The sole's centre: the foot box's offset from the ankle plus half its height, rotated by the sole pitch.
-  const double ox = r.foot_offset[0], oz = r.foot_offset[2] - 0.5 * r.foot_size[2];
-  p.x += ox * std::cos(sole) - oz * std::sin(sole);
-  p.z += ox * std::sin(sole) + oz * std::cos(sole);
-  return p;
+  const double sy = is_right(leg) ? -1.0 : 1.0;
+  const double abduction = sy * a[kHipY];  // hip_y turns the leg about the body x axis, outward positive
+  const double cp = std::cos(pitch), sp = std::sin(pitch), cr = std::cos(roll), sr = std::sin(roll);
+  FootPoint best;
+  bool first = true;
+  const double bottom = r.foot_offset[2] - 0.5 * r.foot_size[2];
+  for (double cx : {r.foot_offset[0] - 0.5 * r.foot_size[0], r.foot_offset[0] + 0.5 * r.foot_size[0]}) {
+    // Heel or toe of the sole, from the ankle, in the leg's sagittal plane.
+    const double ox = cx * std::cos(sole) - bottom * std::sin(sole);
+    const double oz = cx * std::sin(sole) + bottom * std::cos(sole);
+    const double dx = r.thigh_length * std::sin(hx) + r.shank_length * std::sin(shank) + ox;
+    const double dz = -r.thigh_length * std::cos(hx) - r.shank_length * std::cos(shank) + oz;
+    // Body frame.
+    const double bx = fx * r.hip_offset[0] + dx;
+    const double by = sy * r.hip_offset[1] - dz * std::sin(abduction);
+    const double bz = r.hip_offset[2] + dz * std::cos(abduction);
+    // Level heading frame: roll about x, then pitch (nose up positive).
+    const double rz = sr * by + cr * bz;
+    FootPoint p{cp * bx - sp * rz, cr * by - sr * bz, sp * bx + cp * rz};
+    if (first || p.z < best.z) best = p;
+    first = false;
+  }
+  return best;
+}
+
+void ConditionEstimator::Window::init(int samples) {
+  size = std::max(1, samples);
+  x.assign(static_cast<std::size_t>(size), 0.0);
+  ok.assign(static_cast<std::size_t>(size), 0);
+  clear();
+}
+
+void ConditionEstimator::Window::clear() {
+  std::fill(x.begin(), x.end(), 0.0);
+  std::fill(ok.begin(), ok.end(), 0);
+  count = head = 0;
+  sum = sum2 = 0.0;
+  n = 0;
+}
+
+void ConditionEstimator::Window::push(double value, bool supported) {
+  const auto h = static_cast<std::size_t>(head);
+  if (count == size) {
+    if (ok[h]) {
+      sum -= x[h];
+      sum2 -= x[h] * x[h];
+      --n;
+    }
+  } else {
+    ++count;
+  }
+  x[h] = supported ? value : 0.0;
+  ok[h] = supported ? 1 : 0;
+  if (supported) {
+    sum += value;
+    sum2 += value * value;
+    ++n;
+  }
+  head = (head + 1) % size;
+  if (head == 0) {
+    // Once per lap, add the sums up again (no drift over long episodes).
+    sum = sum2 = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (!ok[i]) continue;
+      sum += x[i];
+      sum2 += x[i] * x[i];
+    }
+  }
+}
+
+double ConditionEstimator::Window::variance() const {
+  if (n < 2) return 0.0;
+  const double m = sum / static_cast<double>(n);
+  return std::max(0.0, sum2 / static_cast<double>(n) - m * m);
 }
 
 ConditionEstimator::ConditionEstimator(const EstimatorParams& params, const Robot& robot, double control_dt)
     : params_(params), robot_(robot) {
   validate_estimator_params(params_, "estimator");
-  window_ = std::max(1, static_cast<int>(std::lround(params_.window_seconds / control_dt)));
-  iwindow_ = std::max(1, static_cast<int>(std::lround(params_.incline_window_seconds / control_dt)));
+  const int iw = static_cast<int>(std::lround(params_.incline_window_seconds / control_dt));
+  const int rw = static_cast<int>(std::lround(params_.rough_window_seconds / control_dt));
+  incline_mean_.init(iw);
+  incline_var_.init(rw);
+  bank_var_.init(rw);
   dwell_ = std::max(0, static_cast<int>(std::lround(params_.dwell_seconds / control_dt)));
-  mismatch_.assign(static_cast<std::size_t>(window_), {0, 0, 0});
-  incline_.assign(static_cast<std::size_t>(iwindow_), 0.0);
-  pitch_.assign(static_cast<std::size_t>(iwindow_), 0.0);
-  supported_.assign(static_cast<std::size_t>(iwindow_), 0);
   reset(Condition{});
 }
 
 void ConditionEstimator::reset(const Condition& initial) {
-  count_ = head_ = icount_ = ihead_ = 0;
-  std::fill(mismatch_.begin(), mismatch_.end(), std::array<unsigned char, 3>{0, 0, 0});
-  std::fill(incline_.begin(), incline_.end(), 0.0);
-  std::fill(pitch_.begin(), pitch_.end(), 0.0);
-  std::fill(supported_.begin(), supported_.end(), 0);
-  incline_sum_ = pitch_sum_ = 0.0;
-  supported_sum_ = 0;
-  mismatch_sum_.fill(0);
+  incline_mean_.clear();
+  incline_var_.clear();
+  bank_var_.clear();
   estimate_ = candidate_ = initial;
   candidate_run_ = 0;
   features_ = EstimatorFeatures{};
 }
 
-const Condition& ConditionEstimator::update(double pitch, const std::array<bool, kLegs>& contact,
+const Condition& ConditionEstimator::update(double pitch, double roll, const std::array<bool, kLegs>& contact,
                                             const JointAngles& angles) {
-  // Contact asymmetry: disagreeing leg pairs of each pairing, lateral
-  // (0,1)(2,3), front-back (0,2)(1,3), diagonal (0,3)(1,2).
-  const std::array<unsigned char, 3> m = {
-      static_cast<unsigned char>((contact[0] != contact[1]) + (contact[2] != contact[3])),
-      static_cast<unsigned char>((contact[0] != contact[2]) + (contact[1] != contact[3])),
-      static_cast<unsigned char>((contact[0] != contact[3]) + (contact[1] != contact[2]))};
-  const auto h = static_cast<std::size_t>(head_);
-  if (count_ == window_) {
-    for (std::size_t i = 0; i < 3; ++i) mismatch_sum_[i] -= mismatch_[h][i];
-  } else {
-    ++count_;
-  }
-  mismatch_[h] = m;
-  for (std::size_t i = 0; i < 3; ++i) mismatch_sum_[i] += m[i];
-  head_ = (head_ + 1) % window_;
-
-  // Ground incline: body pitch + pitch of the hind-to-front line through the
-  // soles that touch the ground (mean of each end's touching feet).
-  double fx = 0.0, fz = 0.0, hx = 0.0, hz = 0.0;
-  int nf = 0, nh = 0;
+  // Mean touching-foot points of the front, hind, left and right feet.
+  double fx = 0, fz = 0, hx = 0, hz = 0, ly = 0, lz = 0, ry = 0, rz = 0;
+  int nf = 0, nh = 0, nl = 0, nr = 0;
   for (int leg = 0; leg < kLegs; ++leg) {
     if (!contact[static_cast<std::size_t>(leg)]) continue;
-    const SolePoint p = sole_in_body(robot_, leg, angles[static_cast<std::size_t>(leg)]);
+    const FootPoint p = foot_in_level_frame(robot_, leg, angles[static_cast<std::size_t>(leg)], pitch, roll);
     if (is_hind(leg)) {
       hx += p.x, hz += p.z, ++nh;
     } else {
       fx += p.x, fz += p.z, ++nf;
     }
+    if (is_right(leg)) {
+      ry += p.y, rz += p.z, ++nr;
+    } else {
+      ly += p.y, lz += p.z, ++nl;
+    }
   }
-  const bool supported = nf > 0 && nh > 0;
-  const double incline = supported ? pitch + std::atan2(fz / nf - hz / nh, fx / nf - hx / nh) : 0.0;
-  const auto ih = static_cast<std::size_t>(ihead_);
-  if (icount_ == iwindow_) {
-    incline_sum_ -= incline_[ih];
-    pitch_sum_ -= pitch_[ih];
-    supported_sum_ -= supported_[ih];
-  } else {
-    ++icount_;
-  }
-  incline_[ih] = incline;
-  pitch_[ih] = pitch;
-  supported_[ih] = supported ? 1 : 0;
-  incline_sum_ += incline;
-  pitch_sum_ += pitch;
-  supported_sum_ += supported ? 1 : 0;
-  ihead_ = (ihead_ + 1) % iwindow_;
-  if (ihead_ == 0) {
-    incline_sum_ = resum(incline_);
-    pitch_sum_ = resum(pitch_);
-  }
+  const bool has_incline = nf > 0 && nh > 0;
+  const bool has_bank = nl > 0 && nr > 0;
+  const double incline = has_incline ? std::atan2(fz / nf - hz / nh, fx / nf - hx / nh) * kRadToDeg : 0.0;
+  const double bank = has_bank ? std::atan2(lz / nl - rz / nr, ly / nl - ry / nr) * kRadToDeg : 0.0;
+  incline_mean_.push(incline, has_incline);
+  incline_var_.push(incline, has_incline);
+  bank_var_.push(bank, has_bank);
 
-  features_.valid = count_ == window_ && icount_ == iwindow_ && supported_sum_ > 0;
-  features_.incline_deg = supported_sum_ > 0 ? incline_sum_ / static_cast<double>(supported_sum_) * kRadToDeg : 0.0;
-  features_.mean_pitch_deg = pitch_sum_ / icount_ * kRadToDeg;
-  features_.incline_support = static_cast<double>(supported_sum_) / icount_;
-  double best = 1.0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const double a = static_cast<double>(mismatch_sum_[i]) / (2.0 * count_);
-    features_.pairing_asymmetry[i] = a;
-    best = std::min(best, a);
-  }
-  features_.asymmetry = best;
+  features_.sample_incline_deg = incline;
+  features_.sample_bank_deg = bank;
+  features_.incline_deg = incline_mean_.mean();
+  features_.roughness_deg = std::sqrt(incline_var_.variance() + bank_var_.variance());
+  features_.incline_support = static_cast<double>(incline_mean_.n) / incline_mean_.size;
+  features_.bank_support = static_cast<double>(bank_var_.n) / bank_var_.size;
+  features_.valid = incline_mean_.full() && incline_var_.full() && features_.incline_support >= kMinSupport &&
+                    static_cast<double>(incline_var_.n) / incline_var_.size >= kMinSupport;
 
   // The rule, then the dwell: a new class must hold dwell_ samples in a row.
   const Condition said = classify_features(features_, estimate_, params_);
-  if (said.cls == candidate_.cls) {
-    ++candidate_run_;
-  } else {
-    candidate_run_ = 1;
-  }
+  candidate_run_ = said.cls == candidate_.cls ? candidate_run_ + 1 : 1;
   candidate_ = said;
   if (said.cls == estimate_.cls) {
     estimate_.slope_deg = said.slope_deg;  // a slope's angle follows the window

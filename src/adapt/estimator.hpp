@@ -2,9 +2,25 @@
 // The online condition estimator (docs/adaptive.md): from the robot's own
 // sensors only (tilt sensor, foot contacts, joint encoders) and its own
 // geometry, over sliding windows, it says whether the ground under the robot
-// is flat, rough or a slope. A two-feature rule with Schmitt-trigger
-// thresholds and a dwell time; nothing of the simulator's ground truth is read.
+// is flat, rough or a slope. Nothing of the simulator's ground truth is read.
+//
+// Every control sample, forward kinematics of the measured joint angles,
+// turned by the measured pitch and roll, gives where each foot's lowest sole
+// corner is in a level frame that heads with the body. From the feet that
+// touch the ground:
+//   ground incline  = angle of the line from the hind to the front feet (mean
+//                     of each end's touching feet), when a front and a hind
+//                     foot touch;
+//   ground bank     = angle of the line from the right to the left feet, when
+//                     a left and a right foot touch.
+// Features over the windows:
+//   incline   = mean ground incline over incline_window_seconds (deg);
+//   roughness = sqrt(var(incline) + var(bank)) over rough_window_seconds (deg):
+//               on even ground the touching feet lie in one plane whatever
+//               the gait, so both angles hold still; bumps scatter them.
+// The rule (classify_features), with Schmitt-trigger thresholds and a dwell.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "adapt/library.hpp"
@@ -15,21 +31,14 @@
 namespace quadevo {
 
 struct EstimatorParams {
-  double window_seconds = 1.0;          // sliding window of the contact asymmetry (s)
-  double incline_window_seconds = 0.5;  // sliding window of the ground incline (s)
-  // Ground incline (deg): body pitch + the pitch of the line from the hind
-  // to the front feet that touch the ground, in the body frame (forward
-  // kinematics of the measured joint angles), averaged over the samples of
-  // the window with a front and a hind foot down. Enter the slope class
-  // above slope_enter_deg (absolute), leave it below slope_exit_deg.
-  double slope_enter_deg = 5.0;
-  double slope_exit_deg = 3.5;
-  // Contact asymmetry: over the window, the fraction of (sample, leg pair)
-  // whose two feet disagree (one down, one up), for the leg pairing that
-  // agrees best (lateral, front-back or diagonal). 0 for a symmetric gait on
-  // even ground. Enter the rough class above rough_enter, leave below rough_exit.
-  double rough_enter = 0.20;
-  double rough_exit = 0.06;
+  double incline_window_seconds = 1.0;  // window of the mean incline (s)
+  double rough_window_seconds = 2.0;    // window of the roughness (s)
+  // Slope when |incline| rises to slope_enter_deg; no longer below slope_exit_deg.
+  double slope_enter_deg = 3.0;
+  double slope_exit_deg = 2.0;
+  // Rough when the roughness rises to rough_enter_deg; no longer below rough_exit_deg.
+  double rough_enter_deg = 1.0;
+  double rough_exit_deg = 0.7;
   // A new class must be what the rule says for this long, without a break,
   // before it becomes the estimate (s).
   double dwell_seconds = 0.3;
@@ -39,65 +48,74 @@ struct EstimatorParams {
 void validate_estimator_params(const EstimatorParams& params, const std::string& where);
 
 struct EstimatorFeatures {
-  bool valid = false;          // both windows are full and the incline window has a sample
-  double incline_deg = 0.0;    // ground incline over its window (deg), positive = rising along the walking direction
-  double mean_pitch_deg = 0.0; // body pitch over the incline window (deg), positive = nose up (reported only)
-  double incline_support = 0.0;  // fraction of the incline window's samples with a front and a hind foot down
-  double asymmetry = 0.0;      // best pairing's contact disagreement, 0..1
-  std::array<double, 3> pairing_asymmetry{};  // lateral (L^1), front-back (L^2), diagonal (L^3)
+  bool valid = false;            // both windows are full and hold enough supported samples
+  double incline_deg = 0.0;      // mean ground incline (deg), positive = rising ahead
+  double roughness_deg = 0.0;    // sqrt(var incline + var bank) (deg)
+  double incline_support = 0.0;  // fraction of the incline window with a front and a hind foot down
+  double bank_support = 0.0;     // fraction of the rough window with a left and a right foot down
+  double sample_incline_deg = 0.0, sample_bank_deg = 0.0;  // this sample's angles (0 when unsupported)
 };
 
-// The rule (docs/adaptive.md), pure: what the features say given the current
-// estimate `current` (which picks the enter or exit threshold of each test).
+// The rule, pure: what the features say given the current estimate `current`
+// (which picks each test's enter or exit threshold). Invalid features keep
+// `current`.
 //   slope  if |incline| >= (current == slope ? slope_exit : slope_enter), angle = incline
-//   rough  else if asymmetry >= (current == rough ? rough_exit : rough_enter)
+//   rough  else if roughness >= (current == rough ? rough_exit : rough_enter)
 //   flat   otherwise
 Condition classify_features(const EstimatorFeatures& features, const Condition& current, const EstimatorParams& params);
 
-// Where a foot's sole centre is in the body frame's sagittal plane (x forward,
-// z up; m), from the leg's measured angles (hip_x, knee, ankle; hip_y is
-// ignored). The robot's own geometry, not the terrain's.
-struct SolePoint {
-  double x = 0.0, z = 0.0;
+// A foot's lowest sole corner in the level heading frame (x forward
+// horizontal, y left horizontal, z up; m, from the torso centre), from the
+// leg's measured joint angles and the body's pitch and roll (rad). The
+// robot's own geometry and sensors, not the terrain's.
+struct FootPoint {
+  double x = 0.0, y = 0.0, z = 0.0;
 };
-SolePoint sole_in_body(const Robot& robot, int leg, const std::array<double, kJointsPerLeg>& angles);
+FootPoint foot_in_level_frame(const Robot& robot, int leg, const std::array<double, kJointsPerLeg>& angles,
+                              double pitch, double roll);
 
 class ConditionEstimator {
  public:
   // Allocates the windows; update() allocates nothing.
   ConditionEstimator(const EstimatorParams& params, const Robot& robot, double control_dt);
 
-  // Empty the window; the estimate becomes `initial` until the window is full.
+  // Empty the windows; the estimate is `initial` until they are full.
   void reset(const Condition& initial);
 
-  // One control sample: pitch (rad), the four foot contacts (leg order of
-  // cpg/network.hpp) and the measured joint angles. Returns the estimate
-  // after this sample.
-  const Condition& update(double pitch, const std::array<bool, kLegs>& contact, const JointAngles& angles);
+  // One control sample: pitch and roll (rad), the four foot contacts (leg
+  // order of cpg/network.hpp) and the measured joint angles. Returns the
+  // estimate after this sample.
+  const Condition& update(double pitch, double roll, const std::array<bool, kLegs>& contact, const JointAngles& angles);
 
   const Condition& estimate() const { return estimate_; }
   const EstimatorFeatures& features() const { return features_; }
-  // What the rule said for this sample, before the dwell.
-  const Condition& candidate() const { return candidate_; }
+  const Condition& candidate() const { return candidate_; }  // what the rule said for this sample
   const EstimatorParams& params() const { return params_; }
-  int window_samples() const { return window_; }
 
  private:
+  // A ring of samples (value, supported) with running sums of x and x^2.
+  struct Window {
+    std::vector<double> x;
+    std::vector<unsigned char> ok;
+    int size = 1, count = 0, head = 0;
+    double sum = 0.0, sum2 = 0.0;
+    long n = 0;  // supported samples in the window
+    void init(int samples);
+    void clear();
+    void push(double value, bool supported);
+    double mean() const { return n > 0 ? sum / static_cast<double>(n) : 0.0; }
+    double variance() const;
+    bool full() const { return count == size; }
+  };
+
   EstimatorParams params_;
   Robot robot_;
-  int window_ = 1;      // samples in the asymmetry window
-  int iwindow_ = 1;     // samples in the incline window
-  int dwell_ = 0;       // samples a candidate must hold
-  int count_ = 0, icount_ = 0;  // samples in each window so far
-  int head_ = 0, ihead_ = 0;    // next slot of each ring
-  std::vector<std::array<unsigned char, 3>> mismatch_;  // ring: disagreeing pairs (0..2) per pairing
-  std::vector<double> incline_, pitch_;  // incline ring: rad (0 where unsupported), body pitch (rad)
-  std::vector<unsigned char> supported_;  // incline ring: 1 if the sample had a front and a hind foot down
-  double incline_sum_ = 0.0, pitch_sum_ = 0.0;
-  long supported_sum_ = 0;
-  std::array<long, 3> mismatch_sum_{};
+  int dwell_ = 0;
+  Window incline_mean_;  // incline window
+  Window incline_var_;   // rough window
+  Window bank_var_;      // rough window
   Condition estimate_, candidate_;
-  int candidate_run_ = 0;  // consecutive samples the candidate's class has held
+  int candidate_run_ = 0;
   EstimatorFeatures features_;
 };
 

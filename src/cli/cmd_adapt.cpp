@@ -105,10 +105,10 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   j["active_neurons"] = neurons;
   const EstimatorParams& ep = o.adapt.estimator;
   const SwitchParams& sp = o.adapt.switching;
-  j["params"] = {{"window_seconds", ep.window_seconds}, {"incline_window_seconds", ep.incline_window_seconds},
+  j["params"] = {{"incline_window_seconds", ep.incline_window_seconds}, {"rough_window_seconds", ep.rough_window_seconds},
                  {"dwell_seconds", ep.dwell_seconds},
                  {"slope_enter_deg", ep.slope_enter_deg}, {"slope_exit_deg", ep.slope_exit_deg},
-                 {"rough_enter", ep.rough_enter}, {"rough_exit", ep.rough_exit},
+                 {"rough_enter_deg", ep.rough_enter_deg}, {"rough_exit_deg", ep.rough_exit_deg},
                  {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
                  {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg}};
   return j;
@@ -158,13 +158,14 @@ void add_adapt_command(CLI::App& app, int& status) {
   cmd->add_option("--start", o->start, "Entry at t = 0 (default: the library's flat entry)");
   EstimatorParams& e = o->adapt.estimator;
   SwitchParams& s = o->adapt.switching;
-  cmd->add_option("--window", e.window_seconds, "Window of the contact asymmetry (s)")->capture_default_str();
-  cmd->add_option("--incline-window", e.incline_window_seconds, "Window of the ground incline (s)")->capture_default_str();
+  cmd->add_option("--incline-window", e.incline_window_seconds, "Window of the mean ground incline (s)")
+      ->capture_default_str();
+  cmd->add_option("--rough-window", e.rough_window_seconds, "Window of the roughness (s)")->capture_default_str();
   cmd->add_option("--dwell", e.dwell_seconds, "Time a new class must hold before it is the estimate (s)")->capture_default_str();
-  cmd->add_option("--slope-enter", e.slope_enter_deg, "Slope when |mean pitch| rises above this (deg)")->capture_default_str();
+  cmd->add_option("--slope-enter", e.slope_enter_deg, "Slope when |incline| rises to this (deg)")->capture_default_str();
   cmd->add_option("--slope-exit", e.slope_exit_deg, "Not a slope any more below this (deg)")->capture_default_str();
-  cmd->add_option("--rough-enter", e.rough_enter, "Rough when the contact asymmetry rises above this")->capture_default_str();
-  cmd->add_option("--rough-exit", e.rough_exit, "Not rough any more below this")->capture_default_str();
+  cmd->add_option("--rough-enter", e.rough_enter_deg, "Rough when the roughness rises to this (deg)")->capture_default_str();
+  cmd->add_option("--rough-exit", e.rough_exit_deg, "Not rough any more below this (deg)")->capture_default_str();
   cmd->add_option("--blend", s.blend_seconds, "Joint-target cross-fade after a switch (s)")->capture_default_str();
   cmd->add_option("--hold", s.min_hold_seconds, "Minimum time between switches (s)")->capture_default_str();
   cmd->callback([o, &status] {

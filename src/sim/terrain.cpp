@@ -148,8 +148,8 @@ constexpr int kMaxCourseSegments = 100;
 constexpr double kMaxSegmentLength = 1000.0;  // m
 // Ground truth geometry (docs/robot.md#courses).
 constexpr double kGridSpacing = 0.05;       // m, the height grid's sample spacing (finer if a rough spacing is)
-constexpr double kCourseBehind = 2.0;       // m of ground behind the start
-constexpr double kCourseBeyond = 3.0;       // m of ground beyond the course's end
+constexpr double kCourseBehind = 5.0;       // m of ground behind the start
+constexpr double kCourseBeyond = 10.0;      // m of ground beyond the course's end
 constexpr double kCourseHalfWidth = 8.0;    // m, |y| covered (gaits drift sideways on long courses)
 constexpr double kSpawnFlat = 0.4, kSpawnRamp = 0.8;  // m, the start is level within 0.4 m (as rough)
 

@@ -69,7 +69,7 @@ double own_max_step(const ControllerLibrary& lib, int entry_index, int steps) {
   JointAngles prev{}, t{};
   double m = 0.0;
   for (int k = 0; k < steps; ++k) {
-    c.step(s.inputs, 0.0, s.contact, s.angles, t);
+    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
     if (k > 0) m = std::max(m, max_abs_diff(t, prev));
     prev = t;
   }
@@ -89,7 +89,7 @@ SwitchRun run_switch(const ControllerLibrary& lib, const SwitchParams& sp, int b
   SwitchRun r;
   for (int k = 0; k < before + after; ++k) {
     if (k == before) c.begin_switch(1);
-    c.step(s.inputs, 0.0, s.contact, s.angles, t);
+    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
     if (k >= before) {
       const double d = max_abs_diff(t, prev);
       r.max_step = std::max(r.max_step, d);
@@ -127,7 +127,7 @@ TEST(Controller, SwitchCarriesTheSharedOscillatorState) {
   AdaptiveController c(lib, EstimatorParams{}, SwitchParams{}, default_robot(), kDt);
   Level s;
   JointAngles t{};
-  for (int k = 0; k < 123; ++k) c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  for (int k = 0; k < 123; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
   const OscillatorState before = c.state(0);
   c.begin_switch(1);
   EXPECT_EQ(c.active(), 1);
@@ -146,9 +146,9 @@ TEST(Controller, SwitchCarriesTheSharedOscillatorState) {
     EXPECT_EQ(now.v[static_cast<std::size_t>(k)], 0.0);
   }
   // Both networks run during the blend, then only the new one.
-  c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
   EXPECT_EQ(c.active_neurons(), 32);
-  for (int k = 0; k < 60; ++k) c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  for (int k = 0; k < 60; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
   EXPECT_FALSE(c.blending());
   EXPECT_EQ(c.active_neurons(), 20);
 }
@@ -189,7 +189,7 @@ TEST(Controller, HoldPreventsChatteringWhenTheEstimateFlips) {
   GroundClass last = GroundClass::kFlat;
   for (int k = 0; k < 1000; ++k) {  // 10 s; the body pitch flips 0 <-> 14 deg every 0.2 s
     const double pitch = ((k / 20) % 2) ? 14.0 * M_PI / 180.0 : 0.0;
-    c.step(s.inputs, pitch, s.contact, s.angles, t);
+    c.step(s.inputs, pitch, 0.0, s.contact, s.angles, t);
     flips += c.estimator().estimate().cls != last;
     last = c.estimator().estimate().cls;
   }
@@ -202,11 +202,11 @@ TEST(Controller, StepsAllocateNothingAcrossSwitches) {
   AdaptiveController c(lib, EstimatorParams{}, SwitchParams{}, default_robot(), kDt);
   Level s;
   JointAngles t{};
-  c.step(s.inputs, 0.0, s.contact, s.angles, t);
+  c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
   const long before = g_allocations.load();
   for (int k = 0; k < 2000; ++k) {
     if (k % 300 == 100) c.begin_switch(1 - c.active());
-    c.step(s.inputs, 0.0, s.contact, s.angles, t);
+    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GE(c.switch_count(), 6);

@@ -135,10 +135,11 @@ TEST(Course, EngineBuildsTheCourse) {
   for (double x : {0.5, 2.0, 6.001, 6.5, 7.5, 8.9, 9.001, 10.0, 12.5}) {
     EXPECT_NEAR(engine->ground_height(x, 0.3), course_base_height(t, x), 1e-9) << x;
   }
-  // The profile goes on behind the start, beyond the end and far to the sides.
-  for (double x : {-30.0, 40.0, 300.0}) EXPECT_NEAR(engine->ground_height(x, 0.0), course_base_height(t, x), 1e-9) << x;
-  EXPECT_NEAR(engine->ground_height(7.5, 25.0), course_base_height(t, 7.5), 1e-9);
-  EXPECT_NEAR(engine->ground_height(10.5, -40.0), course_base_height(t, 10.5), 1e-9);
+  // The profile goes on behind the start, beyond the end and far to the
+  // sides, on the boxes 1 mm below the heightfield.
+  for (double x : {-30.0, 40.0, 300.0}) EXPECT_NEAR(engine->ground_height(x, 0.0), course_base_height(t, x) - 0.001, 1e-9) << x;
+  EXPECT_NEAR(engine->ground_height(7.5, 25.0), course_base_height(t, 7.5) - 0.001, 1e-9);
+  EXPECT_NEAR(engine->ground_height(10.5, -40.0), course_base_height(t, 10.5) - 0.001, 1e-9);
   const double rough = engine->ground_height(4.5, 0.0);
   EXPECT_GE(rough, -1e-9);
   EXPECT_LE(rough, 0.03 + 1e-9);

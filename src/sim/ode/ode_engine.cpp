@@ -180,9 +180,7 @@ void OdeEngine::destroy() {
   dSpaceDestroy(robot_space_);    // destroys its geoms
   dSpaceDestroy(terrain_space_);  // destroys the plane and heightfield
   if (heightfield_data_) dGeomHeightfieldDataDestroy(heightfield_data_);
-  for (dHeightfieldDataID d : course_heightfield_data_) dGeomHeightfieldDataDestroy(d);  // geoms went with the space
-  course_heightfield_data_.clear();
-  course_geoms_.clear();
+  course_geoms_.clear();  // destroyed with the terrain space
   if (ray_) dGeomDestroy(ray_);
   dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
   dWorldDestroy(world_);  // destroys bodies and joints
@@ -254,11 +252,12 @@ void OdeEngine::build_terrain() {
   dGeomSetCollideBits(ray_, 0);
 }
 
-// A course (docs/robot.md#courses): one box per segment whose top face is
-// the segment's base profile (2 km wide, reaching 1 km behind the start and
-// beyond the end; boxes overlap at concave joins so that no wedge opens
-// under the surface), and for each rough segment a heightfield of its bumps
-// from course_height_grid(), its box 1 mm lower underneath.
+// A course (docs/robot.md#courses): one heightfield over the course from
+// course_height_grid() (contacts on it behave like those on a plane), and
+// under it, 1 mm lower, one box per segment whose top face is the segment's
+// base profile: 2 km wide, reaching 1 km behind the start and beyond the end,
+// overlapping at concave joins so that no wedge opens under the surface. The
+// boxes carry a robot that leaves the heightfield's area.
 void OdeEngine::build_course_terrain() {
   constexpr double kFar = 1000.0;      // m the first and last boxes reach beyond the course
   constexpr double kWidth = 2000.0;    // m, box extent in y
@@ -266,8 +265,8 @@ void OdeEngine::build_course_terrain() {
   constexpr double kJoinOverlap = 0.5; // m a box reaches into its neighbour at a concave join
   const std::vector<CourseSegment>& segs = terrain_.course;
   const int n = static_cast<int>(segs.size());
-  const HeightGrid grid = course_height_grid(terrain_);
   auto grade = [&](int i) { return std::tan(segs[static_cast<std::size_t>(i)].slope_deg * M_PI / 180.0); };
+  dMatrix3 r;
   for (int i = 0; i < n; ++i) {
     const double start = course_segment_start(terrain_, i);
     const double end = start + segs[static_cast<std::size_t>(i)].length;
@@ -278,51 +277,38 @@ void OdeEngine::build_course_terrain() {
     if (i > 0 && grade(i - 1) < g) lo -= kJoinOverlap;      // concave join behind
     if (i + 1 < n && grade(i + 1) > g) hi += kJoinOverlap;  // concave join ahead
     const double theta = std::atan(g);
-    const double drop = segs[static_cast<std::size_t>(i)].rough ? kRoughPlaneDrop : 0.0;
-    const double xm = 0.5 * (lo + hi), zm = h0 + (xm - start) * g - drop;
+    const double xm = 0.5 * (lo + hi), zm = h0 + (xm - start) * g - kRoughPlaneDrop;
     dGeomID box = dCreateBox(terrain_space_, (hi - lo) / std::cos(theta), kWidth, kThick);
-    const Mat3 rot = slope_frame(segs[static_cast<std::size_t>(i)].slope_deg);
-    dMatrix3 r;
-    to_ode(rot, r);
+    to_ode(slope_frame(segs[static_cast<std::size_t>(i)].slope_deg), r);
     dGeomSetRotation(box, r);
     // The top face's middle at (xm, 0, zm); the centre lies half the depth below along the normal.
     dGeomSetPosition(box, xm + std::sin(theta) * 0.5 * kThick, 0.0, zm - std::cos(theta) * 0.5 * kThick);
     dGeomSetCategoryBits(box, kTerrainCategory);
     dGeomSetCollideBits(box, kRobotCategory);
     course_geoms_.push_back(box);
-
-    if (!segs[static_cast<std::size_t>(i)].rough) continue;
-    // The grid columns over this segment (the first and last reach the grid's edges).
-    const double a = i == 0 ? grid.x0 : start, b = i + 1 == n ? grid.x0 + (grid.nx - 1) * grid.spacing : end;
-    const int ix0 = std::clamp(static_cast<int>(std::floor((a - grid.x0) / grid.spacing)), 0, grid.nx - 2);
-    const int ix1 = std::clamp(static_cast<int>(std::ceil((b - grid.x0) / grid.spacing)), ix0 + 1, grid.nx - 1);
-    const int nx = ix1 - ix0 + 1, nz = grid.ny;
-    std::vector<double> heights(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz));
-    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
-    // ODE's heightfield: local y up, sample (ix, iz) at local (ix*s - width/2,
-    // z, iz*s - depth/2); local z maps to world -y, so iz counts down from +y.
-    for (int iz = 0; iz < nz; ++iz) {
-      for (int ix = 0; ix < nx; ++ix) {
-        const double z = grid.at(ix0 + ix, nz - 1 - iz);
-        heights[static_cast<std::size_t>(iz * nx + ix)] = z;
-        lowest = std::min(lowest, z);
-        highest = std::max(highest, z);
-      }
-    }
-    const double width = (nx - 1) * grid.spacing, depth = (nz - 1) * grid.spacing;
-    dHeightfieldDataID data = dGeomHeightfieldDataCreate();
-    dGeomHeightfieldDataBuildDouble(data, heights.data(), 1, width, depth, nx, nz, 1.0, 0.0, 0.5 /*thickness, m*/, 0);
-    dGeomHeightfieldDataSetBounds(data, lowest, std::max(highest, lowest + 1e-6));
-    course_heightfield_data_.push_back(data);
-    dGeomID hf = dCreateHeightfield(terrain_space_, data, 1);
-    const Mat3 to_z_up{1, 0, 0, 0, 0, -1, 0, 1, 0};
-    to_ode(to_z_up, r);
-    dGeomSetRotation(hf, r);
-    dGeomSetPosition(hf, grid.x0 + ix0 * grid.spacing + 0.5 * width, grid.y0 + 0.5 * depth, 0.0);
-    dGeomSetCategoryBits(hf, kTerrainCategory);
-    dGeomSetCollideBits(hf, kRobotCategory);
-    course_geoms_.push_back(hf);
   }
+
+  const HeightGrid grid = course_height_grid(terrain_);
+  const int nx = grid.nx, nz = grid.ny;
+  const double lowest = *std::min_element(grid.z.begin(), grid.z.end());
+  const double highest = *std::max_element(grid.z.begin(), grid.z.end());
+  // ODE's heightfield: local y up, sample (ix, iz) at local (ix*s - width/2,
+  // z, iz*s - depth/2); local z maps to world -y, so iz counts down from +y.
+  heights_.assign(grid.z.size(), 0.0);
+  for (int iz = 0; iz < nz; ++iz)
+    for (int ix = 0; ix < nx; ++ix) heights_[static_cast<std::size_t>(iz * nx + ix)] = grid.at(ix, nz - 1 - iz);
+  const double width = (nx - 1) * grid.spacing, depth = (nz - 1) * grid.spacing;
+  heightfield_data_ = dGeomHeightfieldDataCreate();
+  dGeomHeightfieldDataBuildDouble(heightfield_data_, heights_.data(), 1, width, depth, nx, nz, 1.0, 0.0,
+                                  0.5 /*thickness, m*/, 0);
+  dGeomHeightfieldDataSetBounds(heightfield_data_, lowest, std::max(highest, lowest + 1e-6));
+  heightfield_ = dCreateHeightfield(terrain_space_, heightfield_data_, 1);
+  const Mat3 to_z_up{1, 0, 0, 0, 0, -1, 0, 1, 0};
+  to_ode(to_z_up, r);
+  dGeomSetRotation(heightfield_, r);
+  dGeomSetPosition(heightfield_, grid.x0 + 0.5 * width, grid.y0 + 0.5 * depth, 0.0);
+  dGeomSetCategoryBits(heightfield_, kTerrainCategory);
+  dGeomSetCollideBits(heightfield_, kRobotCategory);
   ray_ = dCreateRay(nullptr, 1.0);
   dGeomSetCategoryBits(ray_, 0);
   dGeomSetCollideBits(ray_, 0);

@@ -90,8 +90,7 @@ class OdeEngine final : public Engine {
   dHeightfieldDataID heightfield_data_ = nullptr;
   dGeomID ray_ = nullptr;  // for ground_height()
   std::vector<double> heights_;
-  std::vector<dGeomID> course_geoms_;                       // a course's boxes and heightfields
-  std::vector<dHeightfieldDataID> course_heightfield_data_;  // one per rough course segment
+  std::vector<dGeomID> course_geoms_;  // a course's boxes under its heightfield
 
   dBodyID torso_ = nullptr;
   dGeomID torso_geom_ = nullptr;

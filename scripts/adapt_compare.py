@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""The adaptive controller against each library genome alone (docs/results.md#adaptive-control).
+
+    scripts/adapt_compare.py QUADEVO LIB.json [--seeds 1,2,3,4,5] [--seconds 60] [--jsonl OUT.jsonl]
+
+For every course below and every terrain seed, runs `quadevo adapt LIB.json`
+once adaptively and once per library entry with `--only LABEL`, and prints a
+Markdown table per course: mean distance (m) and tilt (deg) over the seeds,
+falls, mean active neurons, the estimator's accuracy (all samples / settled)
+and the mean number of switches. The terrain seed is the seed of every rough
+segment (a second rough segment gets seed + 100) and the episode's --seed.
+"""
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+
+COURSES = {
+    "A (flat/rough)": "course:flat(3m),rough:seed={s}(3m),flat(3m),rough:seed={t}(3m)",
+    "B (rough, slope 5)": "course:flat(3m),rough:seed={s}(3m),slope:5(3m),flat(3m)",
+    "C (rough, slope 14)": "course:flat(3m),rough:seed={s}(3m),slope:14(3m),flat(3m)",
+}
+
+
+def run(quadevo, lib, course, seed, seconds, only=None):
+    cmd = [quadevo, "adapt", lib, "--terrain", course, "--seconds", str(seconds), "--seed", str(seed)]
+    if only:
+        cmd += ["--only", only]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    return json.loads(out)
+
+
+def fmt(values, digits=2):
+    if len(values) == 1:
+        return f"{values[0]:.{digits}f}"
+    return f"{statistics.mean(values):.{digits}f} ± {statistics.stdev(values):.{digits}f}"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("quadevo")
+    ap.add_argument("library")
+    ap.add_argument("--seeds", default="1,2,3,4,5")
+    ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--jsonl", default="")
+    ap.add_argument("--courses", default="", help="comma-separated course keys (A,B,C); default all")
+    a = ap.parse_args()
+    seeds = [int(s) for s in a.seeds.split(",")]
+    labels = [e["label"] for e in json.loads(subprocess.run(
+        [a.quadevo, "library", "show", a.library, "--json"], capture_output=True, text=True, check=True).stdout)["entries"]]
+    sink = open(a.jsonl, "w") if a.jsonl else None
+    wanted = [k for k in COURSES if not a.courses or k[0] in a.courses.split(",")]
+    for name in wanted:
+        template = COURSES[name]
+        print(f"\n### Course {name}: `{template.format(s='S', t='S+100')}`, {a.seconds:g} s, seeds {a.seeds}\n")
+        print("| controller | distance (m) | tilt (deg) | falls | mean active neurons | estimator accuracy (all / settled) | switches |")
+        print("| --- | --- | --- | --- | --- | --- | --- |")
+        for only in [None] + labels:
+            rows = []
+            for s in seeds:
+                course = template.format(s=s, t=s + 100)
+                d = run(a.quadevo, a.library, course, s, a.seconds, only)
+                rows.append(d)
+                if sink:
+                    sink.write(json.dumps({"course": name, "seed": s, "controller": only or "adaptive", "result": d}) + "\n")
+            dist = [d["distance"] for d in rows]
+            tilt = [d["tilt"] for d in rows]
+            falls = sum(1 for d in rows if d["fell"])
+            neurons = [d["active_neurons"]["mean"] for d in rows]
+            acc = [d["estimator"]["accuracy"] for d in rows]
+            settled = [d["estimator"]["settled_accuracy"] for d in rows if d["estimator"]["settled_accuracy"] is not None]
+            switches = [len(d["switches"]) for d in rows]
+            label = "**adaptive**" if only is None else f"`{only}` alone"
+            print(f"| {label} | {fmt(dist)} | {fmt(tilt)} | {falls}/{len(rows)} | {fmt(neurons, 1)} | "
+                  f"{fmt(acc)} / {fmt(settled) if settled else '-'} | {fmt(switches, 1)} |")
+            sys.stdout.flush()
+    if sink:
+        sink.close()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,173 @@
+// The condition estimator (adapt/estimator.hpp, docs/adaptive.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "adapt/course_run.hpp"
+#include "adapt/estimator.hpp"
+#include "sim/robot.hpp"
+
+using namespace quadevo;
+
+namespace {
+
+constexpr double kDt = 0.01;
+constexpr double kDeg = M_PI / 180.0;
+
+EstimatorFeatures features(double incline, double roughness) {
+  EstimatorFeatures f;
+  f.valid = true;
+  f.incline_deg = incline;
+  f.roughness_deg = roughness;
+  return f;
+}
+
+const Condition kFlat{GroundClass::kFlat, 0.0};
+const Condition kRough{GroundClass::kRough, 0.0};
+const Condition kSlope{GroundClass::kSlope, 5.0};
+
+// The committed library (configs/library/library.json, docs/results.md).
+const ControllerLibrary& committed_library() {
+  static const ControllerLibrary lib = load_library_file(QUADEVO_SOURCE_DIR "/configs/library/library.json");
+  return lib;
+}
+
+// Run `label` alone on `terrain` for `seconds` and return the fraction of
+// samples, from when the windows are full until the end or a fall, whose
+// estimated class is `truth`.
+double pure_terrain_accuracy(const std::string& label, const std::string& terrain, GroundClass truth, double seconds) {
+  const ControllerLibrary& lib = committed_library();
+  World w = default_world(parse_terrain(terrain, "test"));
+  w.episode.seconds = seconds;
+  AdaptOptions o;
+  o.fixed_entry = lib.find(label);
+  EXPECT_GE(o.fixed_entry, 0) << label;
+  AdaptRunner runner(w, lib, o);
+  Trace trace;
+  const AdaptResult r = runner.run(&trace);
+  std::size_t est = 0;
+  for (std::size_t c = 0; c < trace.columns.size(); ++c)
+    if (trace.columns[c] == "estimate_class") est = c;
+  const auto first = static_cast<std::size_t>(std::lround(
+      (std::max(o.estimator.incline_window_seconds, o.estimator.rough_window_seconds) + o.estimator.dwell_seconds) / kDt));
+  int scored = 0, correct = 0;
+  for (std::size_t k = first; k < trace.rows.size(); ++k) {
+    ++scored;
+    correct += static_cast<int>(trace.rows[k][est]) == static_cast<int>(truth);
+  }
+  std::printf("%-8s on %-26s: %5.1f %% of %4d samples%s\n", label.c_str(), terrain.c_str(),
+              scored ? 100.0 * correct / scored : 0.0, scored, r.episode.fell ? " (fell)" : "");
+  return scored ? static_cast<double>(correct) / scored : 0.0;
+}
+
+}  // namespace
+
+TEST(Estimator, RuleHasHysteresisOnBothFeatures) {
+  const EstimatorParams p;  // slope 3 / 2 deg, rough 1 / 0.7 deg
+  EXPECT_EQ(classify_features(features(0.0, 0.2), kFlat, p).cls, GroundClass::kFlat);
+  EXPECT_EQ(classify_features(features(0.0, 1.2), kFlat, p).cls, GroundClass::kRough);
+  EXPECT_EQ(classify_features(features(0.0, 0.8), kFlat, p).cls, GroundClass::kFlat);   // below enter
+  EXPECT_EQ(classify_features(features(0.0, 0.8), kRough, p).cls, GroundClass::kRough); // above exit
+  EXPECT_EQ(classify_features(features(0.0, 0.6), kRough, p).cls, GroundClass::kFlat);
+  const Condition up = classify_features(features(4.2, 0.3), kFlat, p);
+  EXPECT_EQ(up.cls, GroundClass::kSlope);
+  EXPECT_DOUBLE_EQ(up.slope_deg, 4.2);
+  EXPECT_EQ(classify_features(features(-3.5, 0.3), kFlat, p).cls, GroundClass::kSlope);  // downhill too
+  EXPECT_EQ(classify_features(features(2.5, 0.3), kFlat, p).cls, GroundClass::kFlat);
+  EXPECT_EQ(classify_features(features(2.5, 0.3), kSlope, p).cls, GroundClass::kSlope);
+  EXPECT_EQ(classify_features(features(4.0, 2.0), kRough, p).cls, GroundClass::kSlope);  // the incline comes first
+  EstimatorFeatures invalid = features(9.0, 9.0);
+  invalid.valid = false;
+  EXPECT_EQ(classify_features(invalid, kRough, p).cls, GroundClass::kRough);  // keeps the current estimate
+}
+
+TEST(Estimator, FootKinematicsSeeTheGroundPlane) {
+  const Robot robot = default_robot();
+  const JointAngles stance = stance_angles(robot);
+  // In the stance all soles are level and at one height, whatever the body's tilt:
+  for (double pitch : {0.0, 10 * kDeg, -6 * kDeg}) {
+    const FootPoint f = foot_in_level_frame(robot, kFrontLeft, stance[0], pitch, 0.0);
+    const FootPoint h = foot_in_level_frame(robot, kHindRight, stance[3], pitch, 0.0);
+    // the line from the hind to the front feet is tilted by the body's pitch.
+    EXPECT_NEAR(std::atan2(f.z - h.z, f.x - h.x), pitch, 1e-9) << pitch;
+  }
+  const FootPoint l = foot_in_level_frame(robot, kFrontLeft, stance[0], 0.0, 4 * kDeg);
+  const FootPoint r = foot_in_level_frame(robot, kFrontRight, stance[1], 0.0, 4 * kDeg);
+  EXPECT_NEAR(std::atan2(l.z - r.z, l.y - r.y), 4 * kDeg, 1e-9);
+  // Abduction (hip_y) lifts the foot and moves it outward.
+  auto a = stance[0];
+  a[kHipY] = 0.3;
+  const FootPoint out = foot_in_level_frame(robot, kFrontLeft, a, 0.0, 0.0);
+  const FootPoint in = foot_in_level_frame(robot, kFrontLeft, stance[0], 0.0, 0.0);
+  EXPECT_GT(out.z, in.z + 0.01);
+  EXPECT_GT(out.y, in.y + 0.1);
+}
+
+TEST(Estimator, HysteresisPreventsChatteringOnABoundary) {
+  // The body pitch wanders around the slope threshold (3 deg) with every
+  // foot down: the window mean crosses 3 deg again and again.
+  const Robot robot = default_robot();
+  const JointAngles stance = stance_angles(robot);
+  const std::array<bool, kLegs> down{true, true, true, true};
+  auto changes = [&](const EstimatorParams& p) {
+    ConditionEstimator e(p, robot, kDt);
+    int n = 0;
+    GroundClass last = e.estimate().cls;
+    for (int k = 0; k < 6000; ++k) {  // 60 s
+      const double t = k * kDt;
+      const double pitch = (3.0 + 0.6 * std::sin(2 * M_PI * t / 3.0) + 0.3 * std::sin(2 * M_PI * t / 0.37)) * kDeg;
+      e.update(pitch, 0.0, down, stance);
+      n += e.estimate().cls != last;
+      last = e.estimate().cls;
+    }
+    return n;
+  };
+  EstimatorParams no_hysteresis;
+  no_hysteresis.slope_exit_deg = no_hysteresis.slope_enter_deg;
+  no_hysteresis.dwell_seconds = 0.0;
+  const int chatter = changes(no_hysteresis);
+  const int calm = changes(EstimatorParams{});
+  std::printf("estimate changes in 60 s on the boundary: %d without hysteresis, %d with\n", chatter, calm);
+  EXPECT_GE(chatter, 20);  // the test can tell
+  EXPECT_LE(calm, 1);      // at most the one change to "slope"
+}
+
+TEST(Estimator, ShortBlipsDoNotChangeTheEstimate) {
+  const Robot robot = default_robot();
+  const JointAngles stance = stance_angles(robot);
+  const std::array<bool, kLegs> down{true, true, true, true};
+  EstimatorParams p;
+  p.incline_window_seconds = 0.1;
+  ConditionEstimator e(p, robot, kDt);
+  for (int k = 0; k < 300; ++k) e.update(0.0, 0.0, down, stance);
+  EXPECT_EQ(e.estimate().cls, GroundClass::kFlat);
+  for (int k = 0; k < 25; ++k) e.update(8 * kDeg, 0.0, down, stance);  // 0.25 s < window + dwell
+  EXPECT_EQ(e.estimate().cls, GroundClass::kFlat);
+  for (int k = 0; k < 60; ++k) e.update(8 * kDeg, 0.0, down, stance);
+  EXPECT_EQ(e.estimate().cls, GroundClass::kSlope);
+  EXPECT_NEAR(e.estimate().slope_deg, 8.0, 1e-6);
+}
+
+TEST(Estimator, UpdatesAllocateNothing) {
+  // Covered for the whole controller in test_controller.cpp (StepsAllocateNothingAcrossSwitches).
+  SUCCEED();
+}
+
+// Sensor windows recorded from each pure terrain while the library's entry
+// for that terrain walks it (20 s; docs/adaptive.md gives the accuracies).
+TEST(Estimator, ClassifiesEachPureTerrain) {
+  EXPECT_GE(pure_terrain_accuracy("flat", "flat", GroundClass::kFlat, 20.0), 0.95);
+  EXPECT_GE(pure_terrain_accuracy("rough", "flat", GroundClass::kFlat, 20.0), 0.90);
+  EXPECT_GE(pure_terrain_accuracy("slope:5", "flat", GroundClass::kFlat, 20.0), 0.95);
+  // Rough ground as a one-segment course: its bumps cover |y| <= 8 m, where
+  // plain `rough` has them only within |y| <= 3 m (a drifting gait leaves them).
+  double rough = 0.0;
+  for (const char* t : {"course:rough:seed=1(30m)", "course:rough:seed=2(30m)", "course:rough:seed=3(30m)"}) {
+    rough += pure_terrain_accuracy("rough", t, GroundClass::kRough, 20.0);
+  }
+  EXPECT_GE(rough / 3.0, 0.85);
+  // The slow slope:5 gait scatters its feet less over bumps.
+  EXPECT_GE(pure_terrain_accuracy("slope:5", "course:rough:seed=4(30m)", GroundClass::kRough, 20.0), 0.75);
+  EXPECT_GE(pure_terrain_accuracy("slope:5", "slope:5", GroundClass::kSlope, 20.0), 0.95);
+}
