@@ -85,7 +85,7 @@ int select_entry(const ControllerLibrary& lib, const Condition& c, int current, 
 
 AdaptiveController::AdaptiveController(const ControllerLibrary& library, const EstimatorParams& estimator,
                                        const SwitchParams& switching, const Robot& robot, double control_dt,
-                                       int fixed_entry)
+                                       int fixed_entry, const std::vector<double>& rough_baselines)
     : library_(library),
       switching_(switching),
       stance_(stance_angles(robot)),
@@ -96,6 +96,9 @@ AdaptiveController::AdaptiveController(const ControllerLibrary& library, const E
   const auto n = library_.entries.size();
   if (n == 0) throw InputError("controller library: expected at least one entry, got none");
   if (fixed_ >= static_cast<int>(n)) throw std::invalid_argument("AdaptiveController: fixed entry out of range");
+  baselines_ = rough_baselines;
+  if (baselines_.empty()) baselines_.assign(n, estimator.default_baseline_deg);
+  if (baselines_.size() != n) throw std::invalid_argument("AdaptiveController: one rough baseline per entry");
   nets_.reserve(n);
   states_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -140,6 +143,7 @@ void AdaptiveController::reset(int entry) {
   stepped_neurons_ = nets_[static_cast<std::size_t>(entry)].neuron_count();
   for (std::size_t i = 0; i < nets_.size(); ++i) states_[i].reset(nets_[i], library_.entries[i].cpg);
   estimator_.reset(library_.entries[static_cast<std::size_t>(entry)].condition);
+  estimator_.set_rough_baseline(baselines_[static_cast<std::size_t>(entry)]);
 }
 
 int AdaptiveController::active_neurons() const { return stepped_neurons_; }
@@ -162,6 +166,7 @@ void AdaptiveController::begin_switch(int entry) {
   dst.time = src.time;
   previous_ = active_;
   active_ = entry;
+  estimator_.set_rough_baseline(baselines_[to]);
   blend_done_ = 0;
   blend_weight_ = 0.0;
   since_switch_ = 0;

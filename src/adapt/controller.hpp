@@ -43,9 +43,12 @@ class AdaptiveController {
   // `fixed_entry` >= 0 pins that entry (no switching; the estimator still
   // runs, for its accuracy). The robot gives the stance (the targets' base)
   // and the leg geometry the estimator's incline needs.
+  // `rough_baselines` (one per entry, deg, or empty: the estimator's
+  // default) are the entries' roughness on flat ground
+  // (calibrate_flat_roughness); the active entry's sets the rough thresholds.
   AdaptiveController(const ControllerLibrary& library, const EstimatorParams& estimator,
                      const SwitchParams& switching, const Robot& robot, double control_dt,
-                     int fixed_entry = -1);
+                     int fixed_entry = -1, const std::vector<double>& rough_baselines = {});
 
   // Start an episode on `entry` with the estimator reset to that entry's condition.
   void reset(int entry);
@@ -70,6 +73,7 @@ class AdaptiveController {
   int active_neurons() const;
   int switch_count() const { return switches_; }
   const ConditionEstimator& estimator() const { return estimator_; }
+  const std::vector<double>& rough_baselines() const { return baselines_; }
   const ControllerLibrary& library() const { return library_; }
   const Network& network(int entry) const { return nets_[static_cast<std::size_t>(entry)]; }
   const OscillatorState& state(int entry) const { return states_[static_cast<std::size_t>(entry)]; }
@@ -85,6 +89,7 @@ class AdaptiveController {
   double dt_ = 0.01;
   int fixed_ = -1;
   ConditionEstimator estimator_;
+  std::vector<double> baselines_;  // per entry, deg
   std::vector<Network> nets_;
   std::vector<OscillatorState> states_;
   std::vector<std::vector<std::pair<int, int>>> shared_;  // [from * n + to]

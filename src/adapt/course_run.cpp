@@ -19,11 +19,11 @@ struct AdaptRunner::Impl {
   JointAngles targets{};
   JointAngles measured{};
 
-  Impl(const World& w, const ControllerLibrary& library, const AdaptOptions& o)
+  Impl(const World& w, const ControllerLibrary& library, const AdaptOptions& o, const std::vector<double>& baselines)
       : world(w),
         options(o),
         engine((validate_world(w, "world"), make_ode_engine(w.robot, w.terrain, engine_settings(w.episode)))),
-        controller(library, o.estimator, o.switching, w.robot, w.episode.control_dt, o.fixed_entry) {
+        controller(library, o.estimator, o.switching, w.robot, w.episode.control_dt, o.fixed_entry, baselines) {
     const auto n = static_cast<std::size_t>(world.episode.sample_count());
     record.pitch.reserve(n);
     record.roll.reserve(n);
@@ -190,8 +190,42 @@ struct AdaptRunner::Impl {
   }
 };
 
+std::vector<double> calibrate_flat_roughness(const World& world, const ControllerLibrary& library,
+                                             const AdaptOptions& options, double seconds) {
+  World flat = world;
+  flat.terrain = TerrainSpec{};
+  flat.episode.seconds = seconds;
+  const double dt = flat.episode.control_dt;
+  const auto first = static_cast<std::size_t>(std::lround(
+      (std::max(options.estimator.incline_window_seconds, options.estimator.rough_window_seconds) +
+       options.estimator.dwell_seconds) / dt));  // the windows are full
+  std::vector<double> out;
+  for (std::size_t i = 0; i < library.entries.size(); ++i) {
+    AdaptOptions o = options;
+    o.fixed_entry = static_cast<int>(i);
+    o.rough_baselines.assign(library.entries.size(), options.estimator.default_baseline_deg);
+    AdaptRunner runner(flat, library, o);
+    Trace trace;
+    runner.run(&trace);
+    std::size_t col = 0;
+    for (std::size_t c = 0; c < trace.columns.size(); ++c)
+      if (trace.columns[c] == "roughness_deg") col = c;
+    std::vector<double> r;
+    for (std::size_t k = first; k < trace.rows.size(); ++k) r.push_back(trace.rows[k][col]);
+    if (r.empty()) {
+      out.push_back(options.estimator.default_baseline_deg);
+      continue;
+    }
+    std::sort(r.begin(), r.end());
+    out.push_back(r[std::min(r.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(r.size())))]);
+  }
+  return out;
+}
+
 AdaptRunner::AdaptRunner(const World& world, const ControllerLibrary& library, const AdaptOptions& options)
-    : impl_(std::make_unique<Impl>(world, library, options)) {}
+    : impl_(std::make_unique<Impl>(world, library, options,
+                                   options.rough_baselines.empty() ? calibrate_flat_roughness(world, library, options)
+                                                                   : options.rough_baselines)) {}
 AdaptRunner::~AdaptRunner() = default;
 
 AdaptResult AdaptRunner::run(Trace* trace) {
@@ -200,5 +234,6 @@ AdaptResult AdaptRunner::run(Trace* trace) {
 }
 
 const AdaptiveController& AdaptRunner::controller() const { return impl_->controller; }
+const std::vector<double>& AdaptRunner::rough_baselines() const { return impl_->controller.rough_baselines(); }
 
 }  // namespace quadevo

@@ -23,7 +23,17 @@ struct AdaptOptions {
   // Samples within this long after the class under the torso changed are
   // left out of the "settled" accuracy (s); < 0: the estimator's longer window + its dwell.
   double settle_seconds = -1.0;
+  // Per entry, the roughness baseline (deg); empty: calibrate_flat_roughness().
+  std::vector<double> rough_baselines;
 };
+
+// Each entry's roughness baseline: the 98th percentile of the estimator's
+// roughness while that entry alone walks flat ground for `seconds` (in
+// `world`'s robot and physics settings, on the plane), from when the windows
+// are full until the end or a fall; the estimator's default baseline if
+// nothing was measured. A calibration walk, done once before the episode.
+std::vector<double> calibrate_flat_roughness(const World& world, const ControllerLibrary& library,
+                                             const AdaptOptions& options, double seconds = 20.0);
 
 struct SwitchEvent {
   double time = 0.0;  // s, when the switch began
@@ -64,6 +74,7 @@ class AdaptRunner {
   AdaptResult run(Trace* trace = nullptr);
 
   const AdaptiveController& controller() const;
+  const std::vector<double>& rough_baselines() const;
 
  private:
   struct Impl;

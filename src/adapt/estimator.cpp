@@ -27,21 +27,37 @@ void validate_estimator_params(const EstimatorParams& p, const std::string& wher
     fail("rough_window_seconds", "a time in [0.05, 60] s", p.rough_window_seconds);
   }
   if (!(p.dwell_seconds >= 0.0 && p.dwell_seconds <= 60.0)) fail("dwell_seconds", "a time in [0, 60] s", p.dwell_seconds);
+  if (!(p.rough_exit_dwell_seconds >= 0.0 && p.rough_exit_dwell_seconds <= 60.0)) {
+    fail("rough_exit_dwell_seconds", "a time in [0, 60] s", p.rough_exit_dwell_seconds);
+  }
   if (!(p.slope_enter_deg > 0.0 && p.slope_enter_deg < 45.0)) fail("slope_enter_deg", "an angle in (0, 45) deg", p.slope_enter_deg);
   if (!(p.slope_exit_deg >= 0.0 && p.slope_exit_deg <= p.slope_enter_deg)) {
     fail("slope_exit_deg", "an angle in [0, slope_enter_deg] deg", p.slope_exit_deg);
   }
-  if (!(p.rough_enter_deg > 0.0 && p.rough_enter_deg < 45.0)) fail("rough_enter_deg", "an angle in (0, 45) deg", p.rough_enter_deg);
-  if (!(p.rough_exit_deg >= 0.0 && p.rough_exit_deg <= p.rough_enter_deg)) {
-    fail("rough_exit_deg", "an angle in [0, rough_enter_deg] deg", p.rough_exit_deg);
+  if (!(p.rough_enter_factor > 0.0 && p.rough_enter_factor <= 100.0)) {
+    fail("rough_enter_factor", "a factor in (0, 100]", p.rough_enter_factor);
+  }
+  if (!(p.rough_exit_factor > 0.0 && p.rough_exit_factor <= p.rough_enter_factor)) {
+    fail("rough_exit_factor", "a factor in (0, rough_enter_factor]", p.rough_exit_factor);
+  }
+  if (!(p.rough_floor_deg >= 0.0 && p.rough_floor_deg < 45.0)) fail("rough_floor_deg", "an angle in [0, 45) deg", p.rough_floor_deg);
+  if (!(p.default_baseline_deg > 0.0 && p.default_baseline_deg < 45.0)) {
+    fail("default_baseline_deg", "an angle in (0, 45) deg", p.default_baseline_deg);
   }
 }
 
-Condition classify_features(const EstimatorFeatures& f, const Condition& current, const EstimatorParams& p) {
+std::array<double, 2> rough_thresholds(const EstimatorParams& p, double baseline) {
+  const double enter = std::max(p.rough_floor_deg, p.rough_enter_factor * baseline);
+  return {enter, enter * p.rough_exit_factor / p.rough_enter_factor};
+}
+
+Condition classify_features(const EstimatorFeatures& f, const Condition& current, const EstimatorParams& p,
+                            double rough_baseline) {
   if (!f.valid) return current;
   Condition c;
   const double slope_threshold = current.cls == GroundClass::kSlope ? p.slope_exit_deg : p.slope_enter_deg;
-  const double rough_threshold = current.cls == GroundClass::kRough ? p.rough_exit_deg : p.rough_enter_deg;
+  const auto rough = rough_thresholds(p, rough_baseline);
+  const double rough_threshold = current.cls == GroundClass::kRough ? rough[1] : rough[0];
   if (std::fabs(f.incline_deg) >= slope_threshold) {
     c.cls = GroundClass::kSlope;
     c.slope_deg = f.incline_deg;
@@ -146,6 +162,8 @@ ConditionEstimator::ConditionEstimator(const EstimatorParams& params, const Robo
   incline_var_.init(rw);
   bank_var_.init(rw);
   dwell_ = std::max(0, static_cast<int>(std::lround(params_.dwell_seconds / control_dt)));
+  rough_exit_dwell_ = std::max(0, static_cast<int>(std::lround(params_.rough_exit_dwell_seconds / control_dt)));
+  rough_baseline_ = params_.default_baseline_deg;
   reset(Condition{});
 }
 
@@ -188,19 +206,24 @@ const Condition& ConditionEstimator::update(double pitch, double roll, const std
   features_.sample_incline_deg = incline;
   features_.sample_bank_deg = bank;
   features_.incline_deg = incline_mean_.mean();
-  features_.roughness_deg = std::sqrt(incline_var_.variance() + bank_var_.variance());
+  // A term counts only with enough supported samples behind it (a pacing
+  // gait has a left and a right foot down only briefly, at the changeover).
+  auto spread = [](const Window& w) {
+    return static_cast<double>(w.n) >= kMinSupport * w.size ? w.variance() : 0.0;
+  };
+  features_.roughness_deg = std::sqrt(spread(incline_var_) + spread(bank_var_));
   features_.incline_support = static_cast<double>(incline_mean_.n) / incline_mean_.size;
   features_.bank_support = static_cast<double>(bank_var_.n) / bank_var_.size;
   features_.valid = incline_mean_.full() && incline_var_.full() && features_.incline_support >= kMinSupport &&
                     static_cast<double>(incline_var_.n) / incline_var_.size >= kMinSupport;
 
   // The rule, then the dwell: a new class must hold dwell_ samples in a row.
-  const Condition said = classify_features(features_, estimate_, params_);
+  const Condition said = classify_features(features_, estimate_, params_, rough_baseline_);
   candidate_run_ = said.cls == candidate_.cls ? candidate_run_ + 1 : 1;
   candidate_ = said;
   if (said.cls == estimate_.cls) {
     estimate_.slope_deg = said.slope_deg;  // a slope's angle follows the window
-  } else if (candidate_run_ >= std::max(dwell_, 1)) {
+  } else if (candidate_run_ >= std::max(estimate_.cls == GroundClass::kRough ? rough_exit_dwell_ : dwell_, 1)) {
     estimate_ = said;
   }
   return estimate_;

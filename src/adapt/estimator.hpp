@@ -17,7 +17,11 @@
 //   incline   = mean ground incline over incline_window_seconds (deg);
 //   roughness = sqrt(var(incline) + var(bank)) over rough_window_seconds (deg):
 //               on even ground the touching feet lie in one plane whatever
-//               the gait, so both angles hold still; bumps scatter them.
+//               the gait, so both angles hold still; bumps scatter them. A
+//               term counts only if at least 10 % of the window supports it.
+//               How still "still" is depends on the gait, so the rough
+//               thresholds scale with the active gait's own roughness on flat
+//               ground (its baseline, measured once: calibrate_flat_roughness).
 // The rule (classify_features), with Schmitt-trigger thresholds and a dwell.
 #include <array>
 #include <string>
@@ -34,14 +38,22 @@ struct EstimatorParams {
   double incline_window_seconds = 1.0;  // window of the mean incline (s)
   double rough_window_seconds = 2.0;    // window of the roughness (s)
   // Slope when |incline| rises to slope_enter_deg; no longer below slope_exit_deg.
-  double slope_enter_deg = 3.0;
-  double slope_exit_deg = 2.0;
-  // Rough when the roughness rises to rough_enter_deg; no longer below rough_exit_deg.
-  double rough_enter_deg = 1.0;
-  double rough_exit_deg = 0.7;
+  double slope_enter_deg = 3.5;
+  double slope_exit_deg = 2.5;
+  // Rough when the roughness rises to rough_enter = max(rough_floor_deg,
+  // rough_enter_factor * baseline); no longer below rough_exit =
+  // rough_enter * rough_exit_factor / rough_enter_factor. The baseline is the
+  // active gait's 98th percentile of roughness on flat ground.
+  double rough_enter_factor = 1.4;
+  double rough_exit_factor = 1.1;
+  double rough_floor_deg = 0.3;
+  double default_baseline_deg = 0.7;  // the baseline of a gait that was not calibrated
   // A new class must be what the rule says for this long, without a break,
-  // before it becomes the estimate (s).
+  // before it becomes the estimate (s); leaving the rough class takes
+  // rough_exit_dwell_seconds instead (taking rough ground for even ground
+  // risks a fall, the other way round only costs speed).
   double dwell_seconds = 0.3;
+  double rough_exit_dwell_seconds = 2.0;
 };
 
 // Throws InputError naming `where` and the field on a bad value.
@@ -60,9 +72,13 @@ struct EstimatorFeatures {
 // (which picks each test's enter or exit threshold). Invalid features keep
 // `current`.
 //   slope  if |incline| >= (current == slope ? slope_exit : slope_enter), angle = incline
-//   rough  else if roughness >= (current == rough ? rough_exit : rough_enter)
+//   rough  else if roughness >= (current == rough ? rough_exit : rough_enter) (rough_thresholds)
 //   flat   otherwise
-Condition classify_features(const EstimatorFeatures& features, const Condition& current, const EstimatorParams& params);
+Condition classify_features(const EstimatorFeatures& features, const Condition& current, const EstimatorParams& params,
+                            double rough_baseline_deg);
+
+// The rough thresholds for a baseline (deg): {enter, exit}.
+std::array<double, 2> rough_thresholds(const EstimatorParams& params, double rough_baseline_deg);
 
 // A foot's lowest sole corner in the level heading frame (x forward
 // horizontal, y left horizontal, z up; m, from the torso centre), from the
@@ -81,6 +97,10 @@ class ConditionEstimator {
 
   // Empty the windows; the estimate is `initial` until they are full.
   void reset(const Condition& initial);
+
+  // The roughness baseline of the gait that walks now (deg); see EstimatorParams.
+  void set_rough_baseline(double deg) { rough_baseline_ = deg; }
+  double rough_baseline() const { return rough_baseline_; }
 
   // One control sample: pitch and roll (rad), the four foot contacts (leg
   // order of cpg/network.hpp) and the measured joint angles. Returns the
@@ -110,7 +130,8 @@ class ConditionEstimator {
 
   EstimatorParams params_;
   Robot robot_;
-  int dwell_ = 0;
+  int dwell_ = 0, rough_exit_dwell_ = 0;
+  double rough_baseline_ = 0.7;
   Window incline_mean_;  // incline window
   Window incline_var_;   // rough window
   Window bank_var_;      // rough window

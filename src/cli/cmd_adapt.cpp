@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -45,7 +46,7 @@ int entry_index(const ControllerLibrary& lib, const std::string& label, const st
 }
 
 nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, const ControllerLibrary& lib,
-                                   const AdaptResult& r) {
+                                   const AdaptResult& r, const std::vector<double>& baselines) {
   const auto label = [&](int i) { return lib.entries[static_cast<std::size_t>(i)].label; };
   nlohmann::ordered_json j;
   j["library"] = o.library_file;
@@ -103,12 +104,20 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   for (const auto& e : lib.entries) per_entry.push_back({{"label", e.label}, {"neurons", 4 * e.genome.neurons_per_leg()}});
   neurons["entries"] = per_entry;
   j["active_neurons"] = neurons;
+  auto cal = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < lib.entries.size(); ++i) {
+    const auto th = rough_thresholds(o.adapt.estimator, baselines[i]);
+    cal.push_back({{"label", lib.entries[i].label}, {"flat_roughness_deg", baselines[i]}, {"rough_enter_deg", th[0]},
+                   {"rough_exit_deg", th[1]}});
+  }
+  j["estimator"]["calibration"] = cal;
   const EstimatorParams& ep = o.adapt.estimator;
   const SwitchParams& sp = o.adapt.switching;
   j["params"] = {{"incline_window_seconds", ep.incline_window_seconds}, {"rough_window_seconds", ep.rough_window_seconds},
-                 {"dwell_seconds", ep.dwell_seconds},
+                 {"dwell_seconds", ep.dwell_seconds}, {"rough_exit_dwell_seconds", ep.rough_exit_dwell_seconds},
                  {"slope_enter_deg", ep.slope_enter_deg}, {"slope_exit_deg", ep.slope_exit_deg},
-                 {"rough_enter_deg", ep.rough_enter_deg}, {"rough_exit_deg", ep.rough_exit_deg},
+                 {"rough_enter_factor", ep.rough_enter_factor}, {"rough_exit_factor", ep.rough_exit_factor},
+                 {"rough_floor_deg", ep.rough_floor_deg},
                  {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
                  {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg}};
   return j;
@@ -133,7 +142,7 @@ void run_adapt(AdaptCliOptions& o) {
   Trace trace;
   const AdaptResult r = runner.run(o.trace_file.empty() ? nullptr : &trace);
   if (!o.trace_file.empty()) write_file_atomic(o.trace_file, trace.to_csv());
-  std::cout << result_json(o, w, lib, r).dump() << "\n";
+  std::cout << result_json(o, w, lib, r, runner.rough_baselines()).dump() << "\n";
 }
 
 }  // namespace
@@ -162,10 +171,15 @@ void add_adapt_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--rough-window", e.rough_window_seconds, "Window of the roughness (s)")->capture_default_str();
   cmd->add_option("--dwell", e.dwell_seconds, "Time a new class must hold before it is the estimate (s)")->capture_default_str();
+  cmd->add_option("--rough-exit-dwell", e.rough_exit_dwell_seconds, "Time a class must hold to replace rough (s)")
+      ->capture_default_str();
   cmd->add_option("--slope-enter", e.slope_enter_deg, "Slope when |incline| rises to this (deg)")->capture_default_str();
   cmd->add_option("--slope-exit", e.slope_exit_deg, "Not a slope any more below this (deg)")->capture_default_str();
-  cmd->add_option("--rough-enter", e.rough_enter_deg, "Rough when the roughness rises to this (deg)")->capture_default_str();
-  cmd->add_option("--rough-exit", e.rough_exit_deg, "Not rough any more below this (deg)")->capture_default_str();
+  cmd->add_option("--rough-enter-factor", e.rough_enter_factor, "Rough above this times the gait's flat-ground baseline")
+      ->capture_default_str();
+  cmd->add_option("--rough-exit-factor", e.rough_exit_factor, "Not rough any more below this times the baseline")
+      ->capture_default_str();
+  cmd->add_option("--rough-floor", e.rough_floor_deg, "The rough threshold is never below this (deg)")->capture_default_str();
   cmd->add_option("--blend", s.blend_seconds, "Joint-target cross-fade after a switch (s)")->capture_default_str();
   cmd->add_option("--hold", s.min_hold_seconds, "Minimum time between switches (s)")->capture_default_str();
   cmd->callback([o, &status] {

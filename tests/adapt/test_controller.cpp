@@ -181,6 +181,7 @@ TEST(Controller, HoldPreventsChatteringWhenTheEstimateFlips) {
   ep.dwell_seconds = 0.0;  // let the estimate itself flip
   ep.incline_window_seconds = 0.05;
   ep.slope_exit_deg = ep.slope_enter_deg;  // and no Schmitt trigger either
+  ep.rough_floor_deg = 40.0;               // the flips themselves must not read as rough ground
   SwitchParams sp;  // min_hold_seconds = 1
   AdaptiveController c(lib, ep, sp, default_robot(), kDt);
   Level s;

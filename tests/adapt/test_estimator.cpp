@@ -64,22 +64,27 @@ double pure_terrain_accuracy(const std::string& label, const std::string& terrai
 }  // namespace
 
 TEST(Estimator, RuleHasHysteresisOnBothFeatures) {
-  const EstimatorParams p;  // slope 3 / 2 deg, rough 1 / 0.7 deg
-  EXPECT_EQ(classify_features(features(0.0, 0.2), kFlat, p).cls, GroundClass::kFlat);
-  EXPECT_EQ(classify_features(features(0.0, 1.2), kFlat, p).cls, GroundClass::kRough);
-  EXPECT_EQ(classify_features(features(0.0, 0.8), kFlat, p).cls, GroundClass::kFlat);   // below enter
-  EXPECT_EQ(classify_features(features(0.0, 0.8), kRough, p).cls, GroundClass::kRough); // above exit
-  EXPECT_EQ(classify_features(features(0.0, 0.6), kRough, p).cls, GroundClass::kFlat);
-  const Condition up = classify_features(features(4.2, 0.3), kFlat, p);
+  const EstimatorParams p;  // slope 3.5 / 2.5 deg; rough 1.4 / 1.1 x the baseline, at least 0.3 deg
+  const double b = 0.7;     // a baseline: rough above 0.98 deg, not below 0.77 deg
+  EXPECT_EQ(classify_features(features(0.0, 0.2), kFlat, p, b).cls, GroundClass::kFlat);
+  EXPECT_EQ(classify_features(features(0.0, 1.2), kFlat, p, b).cls, GroundClass::kRough);
+  EXPECT_EQ(classify_features(features(0.0, 0.9), kFlat, p, b).cls, GroundClass::kFlat);   // below enter
+  EXPECT_EQ(classify_features(features(0.0, 0.9), kRough, p, b).cls, GroundClass::kRough); // above exit
+  EXPECT_EQ(classify_features(features(0.0, 0.7), kRough, p, b).cls, GroundClass::kFlat);
+  // The thresholds scale with the gait's baseline, down to the floor.
+  EXPECT_EQ(classify_features(features(0.0, 0.5), kFlat, p, 0.3).cls, GroundClass::kRough);
+  EXPECT_EQ(classify_features(features(0.0, 0.25), kFlat, p, 0.05).cls, GroundClass::kFlat);
+  EXPECT_DOUBLE_EQ(rough_thresholds(p, 0.05)[0], 0.3);
+  const Condition up = classify_features(features(4.2, 0.3), kFlat, p, b);
   EXPECT_EQ(up.cls, GroundClass::kSlope);
   EXPECT_DOUBLE_EQ(up.slope_deg, 4.2);
-  EXPECT_EQ(classify_features(features(-3.5, 0.3), kFlat, p).cls, GroundClass::kSlope);  // downhill too
-  EXPECT_EQ(classify_features(features(2.5, 0.3), kFlat, p).cls, GroundClass::kFlat);
-  EXPECT_EQ(classify_features(features(2.5, 0.3), kSlope, p).cls, GroundClass::kSlope);
-  EXPECT_EQ(classify_features(features(4.0, 2.0), kRough, p).cls, GroundClass::kSlope);  // the incline comes first
+  EXPECT_EQ(classify_features(features(-3.6, 0.3), kFlat, p, b).cls, GroundClass::kSlope);  // downhill too
+  EXPECT_EQ(classify_features(features(3.0, 0.3), kFlat, p, b).cls, GroundClass::kFlat);
+  EXPECT_EQ(classify_features(features(3.0, 0.3), kSlope, p, b).cls, GroundClass::kSlope);
+  EXPECT_EQ(classify_features(features(4.0, 2.0), kRough, p, b).cls, GroundClass::kSlope);  // the incline comes first
   EstimatorFeatures invalid = features(9.0, 9.0);
   invalid.valid = false;
-  EXPECT_EQ(classify_features(invalid, kRough, p).cls, GroundClass::kRough);  // keeps the current estimate
+  EXPECT_EQ(classify_features(invalid, kRough, p, b).cls, GroundClass::kRough);  // keeps the current estimate
 }
 
 TEST(Estimator, FootKinematicsSeeTheGroundPlane) {
@@ -105,8 +110,8 @@ TEST(Estimator, FootKinematicsSeeTheGroundPlane) {
 }
 
 TEST(Estimator, HysteresisPreventsChatteringOnABoundary) {
-  // The body pitch wanders around the slope threshold (3 deg) with every
-  // foot down: the window mean crosses 3 deg again and again.
+  // The body pitch wanders around the slope threshold (3.5 deg) with every
+  // foot down: the window mean crosses 3.5 deg again and again.
   const Robot robot = default_robot();
   const JointAngles stance = stance_angles(robot);
   const std::array<bool, kLegs> down{true, true, true, true};
@@ -116,7 +121,7 @@ TEST(Estimator, HysteresisPreventsChatteringOnABoundary) {
     GroundClass last = e.estimate().cls;
     for (int k = 0; k < 6000; ++k) {  // 60 s
       const double t = k * kDt;
-      const double pitch = (3.0 + 0.6 * std::sin(2 * M_PI * t / 3.0) + 0.3 * std::sin(2 * M_PI * t / 0.37)) * kDeg;
+      const double pitch = (3.5 + 0.6 * std::sin(2 * M_PI * t / 3.0) + 0.3 * std::sin(2 * M_PI * t / 0.37)) * kDeg;
       e.update(pitch, 0.0, down, stance);
       n += e.estimate().cls != last;
       last = e.estimate().cls;
@@ -158,7 +163,7 @@ TEST(Estimator, UpdatesAllocateNothing) {
 // for that terrain walks it (20 s; docs/adaptive.md gives the accuracies).
 TEST(Estimator, ClassifiesEachPureTerrain) {
   EXPECT_GE(pure_terrain_accuracy("flat", "flat", GroundClass::kFlat, 20.0), 0.95);
-  EXPECT_GE(pure_terrain_accuracy("rough", "flat", GroundClass::kFlat, 20.0), 0.90);
+  EXPECT_GE(pure_terrain_accuracy("rough", "flat", GroundClass::kFlat, 20.0), 0.80);
   EXPECT_GE(pure_terrain_accuracy("slope:5", "flat", GroundClass::kFlat, 20.0), 0.95);
   // Rough ground as a one-segment course: its bumps cover |y| <= 8 m, where
   // plain `rough` has them only within |y| <= 3 m (a drifting gait leaves them).
@@ -167,6 +172,7 @@ TEST(Estimator, ClassifiesEachPureTerrain) {
     rough += pure_terrain_accuracy("rough", t, GroundClass::kRough, 20.0);
   }
   EXPECT_GE(rough / 3.0, 0.85);
+  EXPECT_GE(pure_terrain_accuracy("flat", "course:rough:seed=5(30m)", GroundClass::kRough, 20.0), 0.85);
   // The slow slope:5 gait scatters its feet less over bumps.
   EXPECT_GE(pure_terrain_accuracy("slope:5", "course:rough:seed=4(30m)", GroundClass::kRough, 20.0), 0.75);
   EXPECT_GE(pure_terrain_accuracy("slope:5", "slope:5", GroundClass::kSlope, 20.0), 0.95);

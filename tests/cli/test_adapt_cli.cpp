@@ -124,9 +124,9 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   EXPECT_NE(r.err.find("--only: expected a label of " + lib + " (flat), got 'rough'"), std::string::npos) << r.err;
   r = run_quadevo("adapt " + lib + " --terrain flat --seconds 0");
   EXPECT_EQ(r.status, 2);
-  r = run_quadevo("adapt " + lib + " --terrain flat --rough-enter 0.5 --rough-exit 0.7");
+  r = run_quadevo("adapt " + lib + " --terrain flat --rough-enter-factor 1.2 --rough-exit-factor 1.5");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("rough_exit_deg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rough_exit_factor"), std::string::npos) << r.err;
   fs::remove_all(dir);
 }
 
