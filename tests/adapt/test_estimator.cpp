@@ -154,11 +154,6 @@ TEST(Estimator, ShortBlipsDoNotChangeTheEstimate) {
   EXPECT_NEAR(e.estimate().slope_deg, 8.0, 1e-6);
 }
 
-TEST(Estimator, UpdatesAllocateNothing) {
-  // Covered for the whole controller in test_controller.cpp (StepsAllocateNothingAcrossSwitches).
-  SUCCEED();
-}
-
 // Sensor windows recorded from each pure terrain while the library's entry
 // for that terrain walks it (20 s; docs/adaptive.md gives the accuracies).
 TEST(Estimator, ClassifiesEachPureTerrain) {
