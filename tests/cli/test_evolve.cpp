@@ -87,7 +87,10 @@ TEST(Evolve, KilledAndResumedEqualsUninterrupted) {
     ::waitpid(pid, &st, 0);
     const bool finished = fs::exists(run / "history/gen_0002.json");
     if (fs::exists(run / "config.toml") && !finished) ++resumed_mid_run;
-    if (!fs::exists(run / "config.toml")) {  // killed before it wrote anything: a fresh start
+    if (!fs::exists(run / "config.toml")) {
+      // Killed before config.toml was in place (at most its temporary is
+      // there): no run to resume, so start afresh as a user would.
+      fs::remove_all(run);
       ASSERT_EQ(run_quadevo("evolve --config " + cfg.string() + " --out " + run.string()).status, 0);
     } else {
       const auto resumed = run_quadevo("evolve --resume " + run.string() + " --workers 1");
