@@ -122,7 +122,10 @@ try {
 
     // Play for a moment: time must advance.
     await page.click('.qe-replay .qe-play');
-    await page.waitForTimeout(600);
+    if (!(await api()).playing) await page.click('.qe-replay .qe-play');  // it was playing: the click paused it
+    // On a loaded machine frames come late: wait up to 5 s for the clock to move.
+    await page.waitForFunction((t) => Math.abs(window.quadevoReplays[0].time() - t) > 0.06, a1.time,
+                               { timeout: 5000 }).catch(() => {});
     const a2 = await api();
     // Time runs on (it may wrap around: the replay loops).
     out.play = { playing: a2.playing, advanced: ((a2.time - a1.time) % a2.duration + a2.duration) % a2.duration, renders: a2.renders - a1.renders };
