@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "eval/result_json.hpp"
 #include "genome/json.hpp"
 #include "report/report.hpp"
 
@@ -109,14 +110,7 @@ void add_replay_command(CLI::App& app, int& status) {
     ro.html = o->html;
     ro.viewer_dir = viewer_dir(o->viewer);
     const EpisodeResult r = report::write_replay(ro);
-    nlohmann::ordered_json j;
-    j["fitness"] = r.fitness;
-    j["tilt"] = r.tilt;
-    j["remaining"] = r.remaining;
-    j["distance"] = r.distance;
-    j["fell"] = r.fell;
-    j["diverged"] = r.diverged;
-    j["samples"] = r.samples;
+    nlohmann::ordered_json j = episode_result_json(r);
     j["html"] = o->html;
     std::cout << j.dump() << "\n";
     status = 0;

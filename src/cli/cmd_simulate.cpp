@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/episode.hpp"
+#include "eval/result_json.hpp"
 #include "eval/world.hpp"
 #include "genome/expand.hpp"
 #include "genome/json.hpp"
@@ -63,19 +64,6 @@ World simulate_world(const SimulateOptions& o) {
   return w;
 }
 
-nlohmann::ordered_json result_json(const EpisodeResult& r) {
-  nlohmann::ordered_json j;
-  j["fitness"] = r.fitness;
-  j["tilt"] = r.tilt;
-  j["remaining"] = r.remaining;
-  j["distance"] = r.distance;
-  j["fell"] = r.fell;
-  j["diverged"] = r.diverged;
-  j["samples"] = r.samples;
-  j["sim_seconds"] = r.sim_seconds;
-  return j;
-}
-
 }  // namespace
 
 void add_simulate_command(CLI::App& app, int& status) {
@@ -108,7 +96,7 @@ void add_simulate_command(CLI::App& app, int& status) {
     Trace trace;
     const EpisodeResult result = runner.run(net, opts->trace_file.empty() ? nullptr : &trace);
     if (!opts->trace_file.empty()) write_file_atomic(opts->trace_file, trace.to_csv());
-    std::cout << result_json(result).dump() << "\n";
+    std::cout << episode_result_json(result).dump() << "\n";
     status = 0;
   });
 }
