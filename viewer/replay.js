@@ -10,7 +10,10 @@
 // Each <div class="qe-replay"> holds a canvas, the controls and its data in
 // <script type="application/json" class="qe-replay-data">: bodies (name,
 // kind box|capsule, size), times (s), frames (7 numbers per body and time:
-// x y z qw qx qy qz, world frame, z up) and terrain (a height grid).
+// x y z qw qx qy qz, world frame, z up) and terrain (a height grid), and
+// optionally a timeline (`quadevo adapt --html`): rows of labelled spans over
+// time (which controller drives, what the estimator says, the true ground)
+// and marks (the controller switches), drawn under the slider.
 (function () {
   'use strict';
 
@@ -138,6 +141,94 @@
     return mesh;
   }
 
+  // Span colours by ground class; unknown kinds take the next of OTHER.
+  const KIND_COLOURS = { flat: '#9ccf7c', rough: '#c79a62', slope: '#7fa7d9' };
+  const OTHER_COLOURS = ['#c6a0d8', '#e3c35a', '#8fd0c8', '#e39a9a'];
+
+  // The timeline under the slider: one track per row, a mark per switch, a
+  // playhead. Click a track to go to that time, a mark to go to its switch.
+  function buildTimeline(root, timeline, duration, seek) {
+    const box = document.createElement('div');
+    box.className = 'qe-timeline';
+    const others = {};
+    const colourOf = (kind) => KIND_COLOURS[kind] ||
+      (others[kind] = others[kind] || OTHER_COLOURS[Object.keys(others).length % OTHER_COLOURS.length]);
+    const pct = (t) => (100 * Math.min(Math.max(t / duration, 0), 1)).toFixed(3) + '%';
+    const tracks = [];
+    const addTrack = (name) => {
+      const row = document.createElement('div');
+      row.className = 'qe-tl-row';
+      const label = document.createElement('span');
+      label.className = 'qe-tl-name';
+      label.textContent = name;
+      const track = document.createElement('div');
+      track.className = 'qe-tl-track';
+      track.addEventListener('click', (e) => {
+        if (e.target.closest('.qe-tl-mark')) return;
+        const r = track.getBoundingClientRect();
+        seek((e.clientX - r.left) / Math.max(r.width, 1) * duration);
+      });
+      const head = document.createElement('div');
+      head.className = 'qe-tl-head';
+      track.appendChild(head);
+      row.append(label, track);
+      box.appendChild(row);
+      tracks.push({ track, head });
+      return track;
+    };
+    const rows = (timeline.rows || []).map((r) => {
+      const track = addTrack(r.name);
+      for (const s of r.spans) {
+        const el = document.createElement('div');
+        el.className = 'qe-tl-span';
+        el.style.left = pct(s.start);
+        el.style.width = 'calc(' + pct(s.end) + ' - ' + pct(s.start) + ')';
+        el.style.background = colourOf(s.kind);
+        el.title = r.name + ': ' + s.label + ' (' + s.start.toFixed(2) + '\u2013' + s.end.toFixed(2) + ' s)';
+        el.textContent = s.label;
+        track.insertBefore(el, track.lastChild);
+      }
+      return r;
+    });
+    const marks = timeline.marks || [];
+    const markTrack = addTrack('switches (' + marks.length + ')');
+    markTrack.classList.add('qe-tl-marks');
+    const markEls = marks.map((m, i) => {
+      const blend = document.createElement('div');
+      blend.className = 'qe-tl-blend';
+      blend.style.left = pct(m.time);
+      blend.style.width = 'calc(' + pct(m.blend_end) + ' - ' + pct(m.time) + ')';
+      markTrack.insertBefore(blend, markTrack.lastChild);
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'qe-tl-mark';
+      b.style.left = pct(m.time);
+      b.dataset.index = String(i);
+      b.title = 'switch ' + (i + 1) + ': ' + m.label + ' at ' + m.time.toFixed(2) + ' s, x = ' + m.x.toFixed(2) + ' m';
+      b.setAttribute('aria-label', b.title);
+      b.addEventListener('click', () => seek(m.time));
+      markTrack.insertBefore(b, markTrack.lastChild);
+      return b;
+    });
+    const now = document.createElement('div');
+    now.className = 'qe-tl-now';
+    box.appendChild(now);
+    root.querySelector('.qe-controls').after(box);
+
+    const spanAt = (spans, t) => spans.find((s) => t >= s.start && t < s.end) || spans[spans.length - 1];
+    return {
+      marks: markEls,
+      show(t) {
+        for (const { head } of tracks) head.style.left = pct(t);
+        const parts = rows.map((r) => { const s = spanAt(r.spans, t); return r.name + ': ' + (s ? s.label : '\u2013'); });
+        const m = marks.find((x) => t >= x.time && t < x.blend_end);
+        if (m) parts.push('blending ' + m.label);
+        now.textContent = parts.join(' \u00b7 ');
+        markEls.forEach((b, i) => b.classList.toggle('qe-tl-current', marks[i] === m));
+      },
+    };
+  }
+
   function start(THREE, root, data) {
     const canvas = root.querySelector('.qe-canvas');
     const playBtn = root.querySelector('.qe-play');
@@ -193,6 +284,24 @@
     scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints([
       new THREE.Vector3(0, y0, groundAt(data.terrain, 0, y0) + 0.004), new THREE.Vector3(0, y1, groundAt(data.terrain, 0, y1) + 0.004)]),
     new THREE.LineBasicMaterial({ color: 0xffffff })));
+
+    // A post where each switch began, in the colour of the controller switched to.
+    const timeline = data.timeline || null;
+    if (timeline) {
+      const kindOf = {};
+      for (const r of timeline.rows || []) if (r.name === 'controller') for (const s of r.spans) kindOf[s.label] = s.kind;
+      for (const m of timeline.marks || []) {
+        const k = Math.min(nf - 1, Math.max(0, frameAt(m.time)[0]));
+        const o = (k * nb + torsoIndex) * 7;
+        const x = frames[o], y = frames[o + 1], g = groundAt(data.terrain, x, y);
+        const post = new THREE.Mesh(new THREE.CylinderGeometry(0.012, 0.012, 0.5, 8),
+                                    new THREE.MeshStandardMaterial({ color: KIND_COLOURS[kindOf[m.to]] || '#c6a0d8', roughness: 0.5 }));
+        post.rotateX(Math.PI / 2);  // three's cylinder stands along y
+        post.position.set(x, y, g + 0.25);
+        post.name = 'switch';
+        scene.add(post);
+      }
+    }
 
     // The view: orbit around the target (the torso when following).
     const view = { azimuth: -1.05, elevation: 0.38, distance: 2.3 };
@@ -255,6 +364,7 @@
 
     function showTime() {
       clock.textContent = t.toFixed(2) + ' s / ' + duration.toFixed(2) + ' s';
+      if (bar) bar.show(t);
       if (document.activeElement !== slider || !slider.matches(':active')) slider.value = String(t);
       playBtn.innerHTML = playing ? '&#10074;&#10074; Pause' : '&#9654; Play';
     }
@@ -318,6 +428,8 @@
     }, { passive: false });
     window.addEventListener('resize', () => { dirty = true; });
 
+    const bar = timeline ? buildTimeline(root, timeline, duration, (x) => { setTime(x); draw(); }) : null;
+
     const info = data.info || {};
     status.textContent = (info.summary || '') + (info.summary ? ' · ' : '') + nf + ' frames of ' + nb +
       ' bodies · drag to turn the view, wheel to zoom, space to play/pause';
@@ -332,6 +444,8 @@
       isPlaying: () => playing,
       torsoPosition: () => meshes[torsoIndex].position.toArray(),
       renders: () => renders,
+      switchTimes: () => (timeline ? (timeline.marks || []).map((m) => m.time) : []),
+      timelineText: () => (bar ? root.querySelector('.qe-tl-now').textContent : ''),
     };
     root.quadevoReplay = api;
     return api;

@@ -82,7 +82,7 @@ struct AdaptRunner::Impl {
     trace.rows.push_back(std::move(row));
   }
 
-  AdaptResult run(const ControllerLibrary& lib, Trace* trace) {
+  AdaptResult run(const ControllerLibrary& lib, Trace* trace, BodyTrajectory* bodies) {
     const EpisodeSettings& es = world.episode;
     const TerrainSpec& terrain = world.terrain;
     const int samples = es.sample_count();
@@ -111,6 +111,7 @@ struct AdaptRunner::Impl {
     record.episode_seconds = samples * dt;
     record.forward_start = record.forward_end = sensors.position[0];
     if (trace) start_trace(*trace);
+    if (bodies) begin_body_trajectory(*engine, samples + 1, *bodies);
 
     const int per_second = std::max(1, static_cast<int>(std::lround(1.0 / dt)));
     double neuron_sum = 0.0, second_sum = 0.0;
@@ -165,6 +166,7 @@ struct AdaptRunner::Impl {
         second_count = 0;
       }
       if (trace) add_trace_row(k * dt, segment, truth, *trace);
+      if (bodies) add_body_frame(*engine, k * dt, *bodies);
 
       for (int s = 0; s < es.physics_substeps; ++s) engine->step(targets);
       engine->read_sensors(sensors);
@@ -181,6 +183,7 @@ struct AdaptRunner::Impl {
         break;
       }
     }
+    if (bodies && !record.diverged) add_body_frame(*engine, k * dt, *bodies);
     if (second_count > 0) out.neurons_per_second.push_back(second_sum / second_count);
     out.mean_neurons = k > 0 ? neuron_sum / k : 0.0;
     if (record.fell) out.fall_time = k * dt;
@@ -228,10 +231,12 @@ AdaptRunner::AdaptRunner(const World& world, const ControllerLibrary& library, c
                                                                    : options.rough_baselines)) {}
 AdaptRunner::~AdaptRunner() = default;
 
-AdaptResult AdaptRunner::run(Trace* trace) {
+AdaptResult AdaptRunner::run(Trace* trace, BodyTrajectory* bodies) {
   // The controller keeps its own copy of the library.
-  return impl_->run(impl_->controller.library(), trace);
+  return impl_->run(impl_->controller.library(), trace, bodies);
 }
+
+const Engine& AdaptRunner::engine() const { return *impl_->engine; }
 
 const AdaptiveController& AdaptRunner::controller() const { return impl_->controller; }
 const std::vector<double>& AdaptRunner::rough_baselines() const { return impl_->controller.rough_baselines(); }

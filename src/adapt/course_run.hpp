@@ -70,10 +70,13 @@ class AdaptRunner {
   AdaptRunner& operator=(const AdaptRunner&) = delete;
 
   // One episode of world.episode.seconds. `trace`: one row per sample
-  // (columns in docs/adaptive.md).
-  AdaptResult run(Trace* trace = nullptr);
+  // (columns in docs/adaptive.md). `bodies`: every body's pose at the same
+  // instants plus the last state, for the 3D replay (as EpisodeRunner::run).
+  AdaptResult run(Trace* trace = nullptr, BodyTrajectory* bodies = nullptr);
 
   const AdaptiveController& controller() const;
+  // The engine of the episodes (e.g. to sample the ground for a replay).
+  const Engine& engine() const;
   const std::vector<double>& rough_baselines() const;
 
  private:

@@ -1,8 +1,10 @@
-// `quadevo adapt LIB.json --terrain COURSE [--seconds T] [--trace OUT.csv]`:
-// one episode of the adaptive controller, which switches between the
-// library's genomes as its estimator reads the ground (docs/adaptive.md).
-// Prints one JSON object.
+// `quadevo adapt LIB.json --terrain COURSE [--seconds T] [--trace OUT.csv]
+// [--html OUT.html]`: one episode of the adaptive controller, which switches
+// between the library's genomes as its estimator reads the ground
+// (docs/adaptive.md). Prints one JSON object; --html writes the 3D replay with
+// the switches marked on its timeline.
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -12,10 +14,12 @@
 
 #include "adapt/course_run.hpp"
 #include "adapt/library.hpp"
+#include "adapt/timeline.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/world.hpp"
+#include "report/replay.hpp"
 
 namespace quadevo::cli {
 
@@ -29,6 +33,8 @@ struct AdaptCliOptions {
   std::uint64_t seed = 0;
   std::string solver;  // empty: the default of EpisodeSettings
   std::string trace_file;
+  std::string html_file;
+  std::string viewer;
   std::string only;   // a label: that entry alone
   std::string start;  // a label: the entry at t = 0
   AdaptOptions adapt;
@@ -123,6 +129,47 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   return j;
 }
 
+std::string fmt_buf(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// The replay page: the recorded episode, its timeline (controller, estimate,
+// true ground, switches) and a summary with the table of switches.
+void write_adapt_replay(const AdaptCliOptions& o, const World& w, const ControllerLibrary& lib, const AdaptRunner& runner,
+                        const AdaptResult& r, const Trace& trace, const BodyTrajectory& bodies,
+                        const report::ViewerAssets& assets) {
+  using report::html_escape;
+  const double end = bodies.times.empty() ? 0.0 : bodies.times.back();
+  const std::string terrain = to_string(w.terrain);
+  const std::string mode = o.adapt.fixed_entry >= 0 ? lib.entries[static_cast<std::size_t>(o.adapt.fixed_entry)].label + " alone"
+                                                    : "adaptive";
+  std::string sum = std::string("distance ") + fmt_buf("%.2f m", r.episode.distance) + ", tilt " +
+                    fmt_buf("%.2f deg", r.episode.tilt) + (r.episode.fell ? std::string(", fell at ") + fmt_buf("%.2f s", r.fall_time) : "") +
+                    ", " + std::to_string(r.switches.size()) + " switches, " + fmt_buf("%.1f", r.mean_neurons) +
+                    " active neurons on average, estimator " + fmt_buf("%.0f %%", 100.0 * r.accuracy()) + " right";
+  nlohmann::json info = {{"summary", mode + " on " + terrain + ": " + sum}};
+  nlohmann::json data = report::replay_data(bodies, report::sample_terrain(runner.engine(), w.terrain, bodies), info);
+  data["timeline"] = adapt_timeline(r, trace, lib, w.terrain, o.adapt.switching.blend_seconds, end);
+
+  std::string h = "<p>" + html_escape(o.library_file) + " (" + html_escape(mode) + "), " +
+                  html_escape(fmt_buf("%.0f s", w.episode.seconds)) + ": " + html_escape(sum) + ".</p>\n";
+  h += "<p>Under the slider: the library entry that drives the robot, the estimator's class and the ground really "
+       "under the torso (for scoring only), with every switch marked; click a mark to jump to it.</p>\n";
+  if (!r.switches.empty()) {
+    h += "<table class=\"qe-switches\"><tr><th>#</th><th>time (s)</th><th>x (m)</th><th>from</th><th>to</th></tr>\n";
+    for (std::size_t i = 0; i < r.switches.size(); ++i) {
+      const SwitchEvent& s = r.switches[i];
+      h += "<tr><td>" + std::to_string(i + 1) + "</td><td>" + fmt_buf("%.2f", s.time) + "</td><td>" + fmt_buf("%.2f", s.x) +
+           "</td><td>" + html_escape(lib.entries[static_cast<std::size_t>(s.from)].label) + "</td><td>" +
+           html_escape(lib.entries[static_cast<std::size_t>(s.to)].label) + "</td></tr>\n";
+    }
+    h += "</table>\n";
+  }
+  write_file_atomic(o.html_file, report::replay_page_html("quadevo adapt: " + mode + " on " + terrain, h, data, assets));
+}
+
 void run_adapt(AdaptCliOptions& o) {
   const ControllerLibrary lib = load_library_file(o.library_file);
   World w = default_world(parse_terrain(o.terrain, "--terrain"));
@@ -138,11 +185,19 @@ void run_adapt(AdaptCliOptions& o) {
   validate_switch_params(o.adapt.switching, "adapt");
   if (!o.only.empty()) o.adapt.fixed_entry = entry_index(lib, o.only, "--only", o.library_file);
   if (!o.start.empty()) o.adapt.start_entry = entry_index(lib, o.start, "--start", o.library_file);
+  // Before the episode: a missing viewer is an input error, not a lost run.
+  report::ViewerAssets assets;
+  if (!o.html_file.empty()) assets = report::load_viewer_assets(viewer_dir(o.viewer));
   AdaptRunner runner(w, lib, o.adapt);
   Trace trace;
-  const AdaptResult r = runner.run(o.trace_file.empty() ? nullptr : &trace);
+  BodyTrajectory bodies;
+  const bool want_trace = !o.trace_file.empty() || !o.html_file.empty();
+  const AdaptResult r = runner.run(want_trace ? &trace : nullptr, o.html_file.empty() ? nullptr : &bodies);
   if (!o.trace_file.empty()) write_file_atomic(o.trace_file, trace.to_csv());
-  std::cout << result_json(o, w, lib, r, runner.rough_baselines()).dump() << "\n";
+  if (!o.html_file.empty()) write_adapt_replay(o, w, lib, runner, r, trace, bodies, assets);
+  auto j = result_json(o, w, lib, r, runner.rough_baselines());
+  if (!o.html_file.empty()) j["html"] = o.html_file;
+  std::cout << j.dump() << "\n";
 }
 
 }  // namespace
@@ -163,6 +218,9 @@ void add_adapt_command(CLI::App& app, int& status) {
   cmd->add_option("--solver", o->solver, "Physics solver: quickstep or dantzig (default: the built-in default)");
   cmd->add_option("--robot", o->robot_file, "Robot TOML file (default: the built-in paper quadruped)");
   cmd->add_option("--trace", o->trace_file, "Write a per-sample CSV trace (columns: docs/adaptive.md)");
+  cmd->add_option("--html", o->html_file,
+                  "Write a self-contained HTML page with the 3D replay, the switches marked on its timeline");
+  cmd->add_option("--viewer", o->viewer, "Directory with replay.js and node_modules/three (default: the source tree's viewer/)");
   cmd->add_option("--only", o->only, "Use this library entry alone for the whole episode (the estimator still runs)");
   cmd->add_option("--start", o->start, "Entry at t = 0 (default: the library's flat entry)");
   EstimatorParams& e = o->adapt.estimator;

@@ -18,15 +18,13 @@
 
 namespace quadevo::cli {
 
-namespace {
-
-// Where three.js (node_modules/three) and replay.js are: --viewer, else
-// $QUADEVO_VIEWER_DIR, else the source tree's viewer/.
 std::string viewer_dir(const std::string& flag) {
   if (!flag.empty()) return flag;
   if (const char* env = std::getenv("QUADEVO_VIEWER_DIR"); env && *env) return env;
   return std::string(QUADEVO_SOURCE_DIR) + "/viewer";
 }
+
+namespace {
 
 struct ReplayCliOptions {
   std::string genome_file;

@@ -3,6 +3,8 @@
 // and a callback that fills a config struct, calls the library and stores the
 // process exit status in `status`. Input errors are thrown as InputError and
 // become exit status 2 in main().
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace quadevo::cli {
@@ -17,5 +19,9 @@ void add_replay_command(CLI::App& app, int& status);
 void add_library_command(CLI::App& app, int& status);
 void add_adapt_command(CLI::App& app, int& status);
 void add_bench_command(CLI::App& app, int& status);
+
+// Where three.js (node_modules/three) and replay.js are: the --viewer flag,
+// else $QUADEVO_VIEWER_DIR, else the source tree's viewer/.
+std::string viewer_dir(const std::string& flag);
 
 }  // namespace quadevo::cli

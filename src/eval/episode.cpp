@@ -86,12 +86,6 @@ struct EpisodeRunner::Impl {
            std::isfinite(s.position[1]) && std::isfinite(s.position[2]) && std::isfinite(s.height_above_ground);
   }
 
-  void add_body_frame(double t, BodyTrajectory& bodies) const {
-    bodies.times.push_back(t);
-    bodies.poses.emplace_back();
-    engine->read_body_poses(bodies.poses.back());
-  }
-
   EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
     const EpisodeSettings& es = world.episode;
     const int samples = es.sample_count();
@@ -107,13 +101,7 @@ struct EpisodeRunner::Impl {
     record.episode_seconds = samples * dt;
     record.forward_start = record.forward_end = sensors.position[0];
     if (trace) start_trace(net, *trace);
-    if (bodies) {
-      bodies->bodies = engine->describe_bodies();
-      bodies->times.clear();
-      bodies->poses.clear();
-      bodies->times.reserve(static_cast<std::size_t>(samples) + 1);
-      bodies->poses.reserve(static_cast<std::size_t>(samples) + 1);
-    }
+    if (bodies) begin_body_trajectory(*engine, samples + 1, *bodies);
     int steps_done = 0;
 
     SensorInputs inputs{};
@@ -131,7 +119,7 @@ struct EpisodeRunner::Impl {
       joint_signals(net, oscillator, theta);
       map_joint_targets(net, theta, world.joint_map, stance, targets);
       if (trace) add_trace_row(k * dt, *trace);
-      if (bodies) add_body_frame(k * dt, *bodies);
+      if (bodies) add_body_frame(*engine, k * dt, *bodies);
 
       for (int s = 0; s < es.physics_substeps; ++s) engine->step(targets);
       engine->read_sensors(sensors);
@@ -147,7 +135,7 @@ struct EpisodeRunner::Impl {
         break;
       }
     }
-    if (bodies && !record.diverged) add_body_frame(steps_done * dt, *bodies);
+    if (bodies && !record.diverged) add_body_frame(*engine, steps_done * dt, *bodies);
     // A diverged engine rebuilds itself at the next reset (sim/engine.hpp).
     return score_episode(record, world.fitness);
   }
@@ -157,6 +145,20 @@ EpisodeRunner::EpisodeRunner(const World& world) : impl_(std::make_unique<Impl>(
 EpisodeRunner::~EpisodeRunner() = default;
 
 EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace) { return impl_->run(net, trace, nullptr); }
+
+void begin_body_trajectory(const Engine& engine, int frames, BodyTrajectory& trajectory) {
+  trajectory.bodies = engine.describe_bodies();
+  trajectory.times.clear();
+  trajectory.poses.clear();
+  trajectory.times.reserve(static_cast<std::size_t>(frames));
+  trajectory.poses.reserve(static_cast<std::size_t>(frames));
+}
+
+void add_body_frame(const Engine& engine, double t, BodyTrajectory& trajectory) {
+  trajectory.times.push_back(t);
+  trajectory.poses.emplace_back();
+  engine.read_body_poses(trajectory.poses.back());
+}
 
 EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
   return impl_->run(net, trace, bodies);

@@ -40,6 +40,11 @@ struct BodyTrajectory {
 
 class Engine;
 
+// Empty `trajectory`, take the engine's body shapes and make room for `frames`.
+void begin_body_trajectory(const Engine& engine, int frames, BodyTrajectory& trajectory);
+// Append the engine's current poses as the frame at time t (s).
+void add_body_frame(const Engine& engine, double t, BodyTrajectory& trajectory);
+
 class EpisodeRunner {
  public:
   explicit EpisodeRunner(const World& world);

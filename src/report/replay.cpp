@@ -252,6 +252,19 @@ std::string replay_css() {
 .qe-clock { font-variant-numeric: tabular-nums; min-width: 9em; }
 .qe-status { color: #555; font-size: 0.9em; }
 .qe-status.qe-error { color: #b00; font-weight: bold; }
+.qe-timeline { margin: 0.2em 0 0.6em; font-size: 0.8em; }
+.qe-tl-row { display: flex; align-items: center; gap: 0.5em; margin: 2px 0; }
+.qe-tl-name { flex: 0 0 9.5em; color: #444; text-align: right; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
+.qe-tl-track { position: relative; flex: 1 1 auto; height: 1.5em; background: #eef0f2; border-radius: 3px; cursor: pointer; overflow: hidden; }
+.qe-tl-span { position: absolute; top: 0; bottom: 0; box-sizing: border-box; border-right: 1px solid #fff; padding: 0 3px; overflow: hidden; white-space: nowrap; text-overflow: clip; line-height: 1.5em; color: #222; }
+.qe-tl-marks { overflow: visible; background: #f6f6f6; }
+.qe-tl-blend { position: absolute; top: 0; bottom: 0; background: rgba(122, 61, 184, 0.18); }
+.qe-tl-mark { position: absolute; top: 0; bottom: 0; width: 9px; min-width: 0; margin-left: -4px; padding: 0; border: 0; background: #7a3db8; border-radius: 2px; cursor: pointer; }
+.qe-tl-mark:hover, .qe-tl-mark.qe-tl-current { background: #d62728; }
+.qe-tl-head { position: absolute; top: -2px; bottom: -2px; width: 2px; margin-left: -1px; background: #111; pointer-events: none; z-index: 2; }
+.qe-tl-now { color: #333; margin: 0.3em 0 0 10em; font-variant-numeric: tabular-nums; }
+table.qe-switches { border-collapse: collapse; font-size: 0.9em; margin: 0.5em 0; }
+table.qe-switches td, table.qe-switches th { border: 1px solid #ccc; padding: 0.15em 0.6em; text-align: right; }
 )";
 }
 

@@ -124,6 +124,13 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   EXPECT_NE(r.err.find("--only: expected a label of " + lib + " (flat), got 'rough'"), std::string::npos) << r.err;
   r = run_quadevo("adapt " + lib + " --terrain flat --seconds 0");
   EXPECT_EQ(r.status, 2);
+  // A replay page without the viewer's files: status 2, saying how to install them, and no page.
+  const std::string html = (dir / "adapt.html").string();
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --html " + html + " --viewer " + (dir / "no-viewer").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("expected three.js for the 3D replay"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("npm ci --prefix"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(html));
   r = run_quadevo("adapt " + lib + " --terrain flat --rough-enter-factor 1.2 --rough-exit-factor 1.5");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("rough_exit_factor"), std::string::npos) << r.err;

@@ -6,6 +6,8 @@
 // recorded; console errors and uncaught exceptions are collected; every
 // <figure class="qe-figure"> image must have loaded; the 3D canvas is read
 // back; the time slider is clicked with the mouse and the robot must move.
+// A page with a timeline (quadevo adapt --html): its marks are counted and the
+// last one is clicked with the mouse.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -119,6 +121,32 @@ try {
       clock: await page.$eval('.qe-replay .qe-clock', (e) => e.textContent),
     };
     await page.screenshot({ path: shot_path.replace(/\.png$/, '') + '_after_slider.png' });
+
+    // The timeline, if any: count what is drawn, click the last switch mark.
+    if (await page.$('.qe-replay .qe-timeline')) {
+      const switchTimes = await page.evaluate(() => window.quadevoReplays[0].switchTimes());
+      const marks = await page.$$('.qe-replay .qe-tl-mark');
+      out.timeline = {
+        switch_times: switchTimes,
+        drawn_marks: marks.length,
+        rows: await page.$$eval('.qe-replay .qe-tl-name', (els) => els.map((e) => e.textContent)),
+        spans: await page.$$eval('.qe-replay .qe-tl-span', (els) => els.length),
+      };
+      if (marks.length) {
+        const last = marks[marks.length - 1];
+        await last.scrollIntoViewIfNeeded();
+        const b = await last.boundingBox();
+        await page.mouse.click(b.x + b.width / 2, b.y + b.height / 2);
+        await page.waitForTimeout(200);
+        out.timeline.clicked = {
+          time: await page.evaluate(() => window.quadevoReplays[0].time()),
+          text: await page.evaluate(() => window.quadevoReplays[0].timelineText()),
+          title: await last.getAttribute('title'),
+          current: await last.evaluate((e) => e.classList.contains('qe-tl-current')),
+        };
+        await page.screenshot({ path: shot_path.replace(/\.png$/, '') + '_switch.png' });
+      }
+    }
 
     // Play for a moment: time must advance.
     await page.click('.qe-replay .qe-play');

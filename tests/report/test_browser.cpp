@@ -128,5 +128,41 @@ TEST(Browser, ReplayPageOfAnyGenome) {
   EXPECT_EQ(png_size(shot), std::make_pair(1200, 900));
 }
 
+TEST(Browser, AdaptReplayMarksTheSwitchesOnItsTimeline) {
+  if (const std::string why = skip_reason(); !why.empty()) GTEST_SKIP() << why;
+  const fs::path dir = artifacts();
+  const fs::path html = dir / "adapt.html";
+  fs::remove(html);
+  // Course B of docs/results.md: the committed library switches on it.
+  const CommandResult c = run_quadevo("adapt " + (fs::path(QUADEVO_SOURCE_DIR) / "configs/library/library.json").string() +
+                                      " --terrain 'course:flat(3m),rough:seed=1(3m),slope:5(3m),flat(3m)' --seconds 36 --html " +
+                                      html.string());
+  ASSERT_EQ(c.status, 0) << c.err;
+  const json printed = json::parse(c.out);
+  EXPECT_EQ(printed["html"], html.string());
+  const auto& switches = printed["switches"];
+  ASSERT_GE(switches.size(), 2u) << printed.dump();
+
+  const json r = open_in_chromium(html, dir / "adapt.png");
+  expect_replay_works(r);
+  ASSERT_TRUE(r.contains("timeline")) << "the page shows no timeline";
+  const json& tl = r["timeline"];
+  // One mark per switch that `adapt` printed, at its time.
+  ASSERT_EQ(tl["drawn_marks"].get<std::size_t>(), switches.size());
+  for (std::size_t i = 0; i < switches.size(); ++i)
+    EXPECT_NEAR(tl["switch_times"][i].get<double>(), switches[i]["time"].get<double>(), 1e-6);
+  EXPECT_EQ(tl["rows"].size(), 4u) << tl["rows"];  // controller, estimate, ground, switches
+  EXPECT_GE(tl["spans"].get<int>(), static_cast<int>(switches.size()) + 1 + 3);
+  // Clicking the last mark jumps to that switch, and the page says who drives now.
+  const json& last = switches.back();
+  EXPECT_NEAR(tl["clicked"]["time"].get<double>(), last["time"].get<double>(), 1e-6) << tl;
+  EXPECT_TRUE(tl["clicked"]["current"].get<bool>()) << tl;
+  const std::string text = tl["clicked"]["text"];
+  EXPECT_NE(text.find("controller: " + last["to"].get<std::string>()), std::string::npos) << text;
+  EXPECT_NE(text.find("blending " + last["from"].get<std::string>()), std::string::npos) << text;
+  EXPECT_NE(tl["clicked"]["title"].get<std::string>().find(last["from"].get<std::string>()), std::string::npos);
+  EXPECT_EQ(png_size(dir / "adapt_switch.png"), std::make_pair(1200, 900));
+}
+
 }  // namespace
 }  // namespace quadevo::test
