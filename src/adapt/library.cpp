@@ -116,7 +116,7 @@ class Reader {
 
   void cpg(const json& j, const std::string& path, LibraryEntry& e) const {
     if (!j.is_object()) fail(path, "an object", describe(j));
-    only_keys(j, path, {"tau", "tau_adapt", "b", "u0", "tau_f", "substeps", "joint_gain", "hip_y_fallback_gain"});
+    only_keys(j, path, {"tau", "tau_adapt", "b", "u0", "tau_f", "substeps", "coupling", "joint_gain", "hip_y_fallback_gain"});
     // The ranges of the run configuration (docs/config.md).
     e.cpg.tau = real(j, path, "tau", 1e-4, 100.0);
     e.cpg.tau_adapt = real(j, path, "tau_adapt", 1e-4, 100.0);
@@ -124,6 +124,12 @@ class Reader {
     e.cpg.u0 = real(j, path, "u0", 0.0, 100.0);
     e.cpg.tau_f = real(j, path, "tau_f", 1e-3, 100.0);
     e.cpg.substeps = integer(j, path, "substeps", 1, 1000);
+    // Optional: libraries written before the option have the paper's coupling.
+    if (j.contains("coupling")) {
+      const json& c = j.at("coupling");
+      if (!c.is_string()) fail(child(path, "coupling"), "\"paper\" or \"inhibitory\"", describe(c));
+      e.cpg.coupling = parse_coupling(c.get<std::string>(), file_ + ": " + child(path, "coupling"));
+    }
     e.joint_map.gain = real(j, path, "joint_gain", -10.0, 10.0);
     e.joint_map.hip_y_fallback_gain = real(j, path, "hip_y_fallback_gain", -10.0, 10.0);
   }
@@ -211,6 +217,7 @@ ojson cpg_json(const LibraryEntry& e) {
   c["u0"] = e.cpg.u0;
   c["tau_f"] = e.cpg.tau_f;
   c["substeps"] = e.cpg.substeps;
+  c["coupling"] = to_string(e.cpg.coupling);
   c["joint_gain"] = e.joint_map.gain;
   c["hip_y_fallback_gain"] = e.joint_map.hip_y_fallback_gain;
   return c;

@@ -48,6 +48,8 @@ void visit_config(RunConfig& c, V& v) {
   v.real("u0", c.world.cpg.u0, 0.0, 100.0, "tonic input");
   v.real("tau_f", c.world.cpg.tau_f, 1e-3, 100.0, "frequency factor");
   v.integer("substeps", c.world.cpg.substeps, 1, 1000, "RK4 steps per control sample");
+  v.coupling("coupling", c.world.cpg.coupling,
+             "J in eq. 1: paper (as written, w*J: a J=-1 source excites) or inhibitory (w alone; J only in eq. 4)");
   v.real("joint_gain", c.world.joint_map.gain, -10.0, 10.0, "joint angle per unit Theta (rad)");
   v.real("hip_y_fallback_gain", c.world.joint_map.hip_y_fallback_gain, -10.0, 10.0,
          "scale of eq. 5's left-right hip difference");
@@ -161,6 +163,12 @@ class Reader {
     if (!text.empty()) out = parse_solver(text, file_ + ": " + path(key));
   }
 
+  void coupling(const char* key, CouplingMode& out, const char* doc) {
+    std::string text;
+    string(key, text, doc);
+    if (!text.empty()) out = parse_coupling(text, file_ + ": " + path(key));
+  }
+
   // Unknown sections and keys are errors: a typo must not be ignored.
   void finish() {
     for (auto&& [k, node] : root_) {
@@ -233,6 +241,7 @@ class Writer {
   }
   void string(const char* key, std::string& v, const char* doc) { line(key, toml_string(v), doc); }
   void solver(const char* key, PhysicsSolver& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
+  void coupling(const char* key, CouplingMode& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   std::string str() const { return out_.str(); }
 
  private:

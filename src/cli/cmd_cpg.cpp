@@ -21,6 +21,7 @@ struct CpgOptions {
   std::string genome_file;
   double seconds = 10.0;
   std::string csv;
+  std::string coupling = "paper";
 };
 
 std::string run_cpg_csv(const Network& net, const CpgParams& params, double seconds) {
@@ -63,12 +64,16 @@ void add_cpg_command(CLI::App& app, int& status) {
   cmd->add_option("genome", opts->genome_file, "Genome JSON file")->required();
   cmd->add_option("--seconds", opts->seconds, "Seconds to integrate (s)")->capture_default_str();
   cmd->add_option("--csv", opts->csv, "Write the CSV to this file instead of stdout");
+  cmd->add_option("--coupling", opts->coupling, "J in eq. 1: paper (w*J) or inhibitory (w; J only in eq. 4)")
+      ->capture_default_str();
   cmd->callback([opts, &status] {
     if (!(opts->seconds > 0.0) || opts->seconds > 1.0e6)
       throw_input_error("--seconds", "", "a number of seconds in (0, 1e6]", std::to_string(opts->seconds));
     const Genome genome = load_genome_file(opts->genome_file, file_limits());
     const Network net = expand(genome);
-    const std::string csv = run_cpg_csv(net, CpgParams{}, opts->seconds);
+    CpgParams params;
+    params.coupling = parse_coupling(opts->coupling, "--coupling");
+    const std::string csv = run_cpg_csv(net, params, opts->seconds);
     if (opts->csv.empty()) {
       std::cout << csv;
     } else {

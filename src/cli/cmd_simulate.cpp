@@ -30,11 +30,13 @@ struct SimulateOptions {
   double seconds = 10.0;
   std::uint64_t seed = 0;
   std::string solver = "dantzig";
+  std::string coupling = "paper";
   std::string trace_file;
   std::string config_file;  // a run's config.toml: replay in that run's world
   std::string preset;
   // Which flags were given, so they override a config's values.
-  bool terrain_given = false, robot_given = false, seconds_given = false, seed_given = false, solver_given = false;
+  bool terrain_given = false, robot_given = false, seconds_given = false, seed_given = false, solver_given = false,
+       coupling_given = false;
 };
 
 // The one place where simulate's options become a World (a config file or
@@ -60,6 +62,7 @@ World simulate_world(const SimulateOptions& o) {
   }
   if (!from_config || o.seed_given) w.episode.seed = o.seed;
   if (!from_config || o.solver_given) w.episode.solver = parse_solver(o.solver, "--solver");
+  if (!from_config || o.coupling_given) w.cpg.coupling = parse_coupling(o.coupling, "--coupling");
   validate_world(w, "simulate");
   return w;
 }
@@ -83,8 +86,12 @@ void add_simulate_command(CLI::App& app, int& status) {
   cmd->add_option("--seconds", opts->seconds, "Episode length (s)")->capture_default_str();
   cmd->add_option("--seed", opts->seed, "Seed of the physics solver's randomness")->capture_default_str();
   cmd->add_option("--solver", opts->solver, "Physics solver: quickstep or dantzig")->capture_default_str();
+  cmd->add_option("--coupling", opts->coupling,
+                  "J in eq. 1: paper (w*J) or inhibitory (w; J only in eq. 4), as the genome was evolved with")
+      ->capture_default_str();
   cmd->add_option("--trace", opts->trace_file, "Write a per-sample CSV trace to this file");
   cmd->callback([opts, &status, cmd] {
+    opts->coupling_given = cmd->count("--coupling") > 0;
     opts->terrain_given = cmd->count("--terrain") > 0;
     opts->robot_given = cmd->count("--robot") > 0;
     opts->seconds_given = cmd->count("--seconds") > 0;

@@ -3,7 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
+
 namespace quadevo {
+
+const char* to_string(CouplingMode mode) { return mode == CouplingMode::kInhibitory ? "inhibitory" : "paper"; }
+
+CouplingMode parse_coupling(const std::string& text, const std::string& where) {
+  if (text == "paper") return CouplingMode::kPaper;
+  if (text == "inhibitory") return CouplingMode::kInhibitory;
+  throw_input_error(where, "", "\"paper\" or \"inhibitory\"", "'" + text + "'");
+}
 
 double initial_inner_state(int neuron, const CpgParams& params) {
   // Golden-ratio sequence in [0, 1): well spread, distinct for every index.
@@ -34,7 +44,8 @@ inline void derivatives(const Network& net, const CpgParams& p, const SensorInpu
   const double kv = p.tau_f / p.tau_adapt;
   const int* mb = net.motor_begin.data();
   const int* ms = net.motor_src.data();
-  const double* mg = net.motor_gain.data();
+  // kPaper: the folded gain w * J_src; kInhibitory: w alone.
+  const double* mg = p.coupling == CouplingMode::kInhibitory ? net.motor_weight.data() : net.motor_gain.data();
   const int* sb = net.sensor_begin.data();
   const int* ss = net.sensor_src.data();
   const double* sw = net.sensor_weight.data();

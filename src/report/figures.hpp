@@ -84,7 +84,9 @@ Figure write_fig11(const std::filesystem::path& dir, const Episode& flat, const 
                    std::vector<StabilityStats>& stats);
 
 // ---- Fig. 8 ------------------------------------------------------------------
-std::vector<Figure> write_fig8(const std::filesystem::path& dir, const Genome& genome, const Network& net);
+// The CSV's `gain` is the synapse's factor in eq. 1 under `coupling` (w * J_src, or w).
+std::vector<Figure> write_fig8(const std::filesystem::path& dir, const Genome& genome, const Network& net,
+                               CouplingMode coupling);
 
 // Names for captions and labels.
 std::string evolved_joint_label(int joint);  // "hip-x", "knee", "hip-y", "ankle"

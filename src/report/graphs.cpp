@@ -72,7 +72,7 @@ std::string csv_field(const std::string& s) {
 
 }  // namespace
 
-std::vector<Figure> write_fig8(const fs::path& dir, const Genome& genome, const Network& net) {
+std::vector<Figure> write_fig8(const fs::path& dir, const Genome& genome, const Network& net, CouplingMode coupling) {
   std::vector<Figure> figs;
   // (a) the tree of one leg.
   {
@@ -169,7 +169,7 @@ std::vector<Figure> write_fig8(const fs::path& dir, const Genome& genome, const 
         d += "  n" + std::to_string(net.motor_src[um]) + " -> n" + std::to_string(i) + " [color=black, penwidth=" +
              w2(0.5 + 0.6 * std::fabs(w)) + (labels ? ", label=" + q(w2(w)) : std::string()) + "];\n";
         csv += "motor," + csv_field(net.neuron_name(i)) + "," + csv_field(net.neuron_name(net.motor_src[um])) + "," +
-               format_double(w) + "," + format_double(net.motor_gain[um]) + "\n";
+               format_double(w) + "," + format_double(coupling == CouplingMode::kInhibitory ? w : net.motor_gain[um]) + "\n";
       }
       for (int s = net.sensor_begin[ui]; s < net.sensor_begin[ui + 1]; ++s) {
         const auto us = static_cast<std::size_t>(s);

@@ -294,7 +294,7 @@ ReportResult write_report(const ReportOptions& o) {
       items.push_back({write_fig7(out, net, flat_ep, phases), extra});
     }
     // Fig. 8.
-    for (Figure& f : write_fig8(out, genome, net)) items.push_back({f, ""});
+    for (Figure& f : write_fig8(out, genome, net, world.cpg.coupling)) items.push_back({f, ""});
     // Fig. 9.
     {
       SensoryEffect eff;

@@ -7,6 +7,7 @@
 #include <new>
 #include <vector>
 
+#include "core/error.hpp"
 #include "cpg/oscillator.hpp"
 #include "genome/expand.hpp"
 
@@ -130,6 +131,75 @@ TEST(Oscillator, WeakInhibitionSettlesToFixedPoint) {
   EXPECT_NEAR(st.u[0], fixed, 1e-6);
   EXPECT_NEAR(st.u[1], fixed, 1e-6);
   EXPECT_NEAR(st.v[0], fixed, 1e-6);
+}
+
+// A flexor/extensor pair: operators (+, -), mutual weight a.
+Genome flexor_extensor_genome(double a) {
+  Genome g = pair_genome(a);
+  g.joints[0].neurons[1].op = -1;
+  return g;
+}
+
+TEST(Oscillator, PaperCouplingLetsAMinusSourceExcite) {
+  // Eq. 1 as written: n0 reads n1 through w * J = -2, i.e. it is excited, and
+  // the pair does not alternate: it is not the independent pair's wave.
+  const CpgParams p;  // coupling = paper
+  ASSERT_EQ(p.coupling, CouplingMode::kPaper);
+  const Network net = expand(flexor_extensor_genome(2.0));
+  OscillatorState st;
+  const Wave w = measure(simulate_leg0(net, p, 20.0, 0.01, st), 0.01);
+  const Wave ref = measure(reference_pair(p, 2.0, initial_inner_state(0, p), initial_inner_state(1, p), 20.0, 0.01), 0.01);
+  EXPECT_FALSE(std::fabs(w.period - ref.period) < 0.01 * ref.period && std::fabs(w.amplitude - ref.amplitude) < 0.01 * ref.amplitude)
+      << "period " << w.period << " amplitude " << w.amplitude;
+}
+
+TEST(Oscillator, InhibitoryCouplingMakesFlexorExtensorPairsOscillate) {
+  // J only in eq. 4: the (+, -) pair inhibits mutually like Matsuoka's pair
+  // and matches the independent solution; its joint signal swings both ways.
+  CpgParams p;
+  p.coupling = CouplingMode::kInhibitory;
+  const Network net = expand(flexor_extensor_genome(2.0));
+  OscillatorState st;
+  const auto ours = simulate_leg0(net, p, 20.0, 0.01, st);
+  const Wave w = measure(ours, 0.01);
+  const Wave ref = measure(reference_pair(p, 2.0, initial_inner_state(0, p), initial_inner_state(1, p), 20.0, 0.01), 0.01);
+  ASSERT_GT(ref.period, 0.5);
+  EXPECT_NEAR(w.period, ref.period, 0.01 * ref.period);
+  EXPECT_NEAR(w.amplitude, ref.amplitude, 0.01 * ref.amplitude);
+  // Theta = y0 - y1 (eq. 4 with J = +1, -1) takes both signs.
+  JointSignals theta{};
+  double lo = 0.0, hi = 0.0;
+  st.reset(net, p);
+  for (int k = 0; k < 2000; ++k) {
+    oscillator_step(net, p, SensorInputs{}, 0.01, st);
+    joint_signals(net, st, theta);
+    if (k > 1000) {
+      lo = std::min(lo, theta[0][0]);
+      hi = std::max(hi, theta[0][0]);
+    }
+  }
+  EXPECT_LT(lo, -0.3);
+  EXPECT_GT(hi, 0.3);
+}
+
+TEST(Oscillator, CouplingModesAgreeWhenEveryOperatorIsPlus) {
+  // With J = +1 everywhere w * J = w: both readings give the same bits.
+  CpgParams paper, inhibitory;
+  inhibitory.coupling = CouplingMode::kInhibitory;
+  const Network net = expand(pair_genome(2.0));
+  OscillatorState a, b;
+  EXPECT_EQ(simulate_leg0(net, paper, 5.0, 0.01, a), simulate_leg0(net, inhibitory, 5.0, 0.01, b));
+}
+
+TEST(Oscillator, CouplingNamesRoundTripAndBadOnesAreInputErrors) {
+  for (CouplingMode m : {CouplingMode::kPaper, CouplingMode::kInhibitory}) EXPECT_EQ(parse_coupling(to_string(m), "t"), m);
+  try {
+    parse_coupling("excitatory", "cfg.toml: cpg.coupling");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cfg.toml: cpg.coupling"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"paper\" or \"inhibitory\""), std::string::npos) << e.what();
+  }
 }
 
 TEST(Oscillator, MirroredLegsGiveMirroredSignalsUnderRoll) {
