@@ -78,6 +78,15 @@ TEST(Config, WrongTypeAndRangeNameTheRange) {
   EXPECT_NE(e.find("bp"), std::string::npos) << e;
 }
 
+TEST(Config, CouplingIsReadWrittenAndChecked) {
+  EXPECT_EQ(parse_config("", "t.toml").world.cpg.coupling, CouplingMode::kPaper);
+  RunConfig c = parse_config("[cpg]\ncoupling = \"inhibitory\"\n", "t.toml");
+  EXPECT_EQ(c.world.cpg.coupling, CouplingMode::kInhibitory);
+  EXPECT_EQ(parse_config(config_to_toml(c), "back.toml").world.cpg.coupling, CouplingMode::kInhibitory);
+  const std::string e = error_of("[cpg]\ncoupling = \"excitatory\"\n");
+  EXPECT_NE(e.find("test.toml: cpg.coupling: expected \"paper\" or \"inhibitory\", got 'excitatory'"), std::string::npos) << e;
+}
+
 TEST(Config, SyntaxErrorNamesLine) {
   const std::string e = error_of("[bp]\nclones = = 3\n");
   EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
