@@ -270,7 +270,8 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
 }  // namespace
 
 void resolve_world(RunConfig& c, const std::string& source_name) {
-  c.world.robot = c.robot_file.empty() ? default_robot() : load_robot_file(c.robot_file);
+  c.world.robot = c.embedded_robot ? *c.embedded_robot
+                                   : c.robot_file.empty() ? default_robot() : load_robot_file(c.robot_file);
   c.world.terrain = parse_terrain(c.terrain, source_name + ": world.terrain");
 }
 
@@ -285,6 +286,16 @@ RunConfig parse_config(const std::string& text, const std::string& source_name) 
     throw InputError(msg.str());
   }
   RunConfig c;
+  // [robot]: an embedded robot (a run's config.toml). Its keys are the robot
+  // file's (docs/robot.md), checked by the robot's own reader.
+  if (const toml::node* robot = root.get("robot")) {
+    if (!robot->is_table())
+      throw_input_error(source_name, "robot", "a table [robot] (an embedded robot, docs/robot.md)", describe_node(*robot));
+    std::ostringstream text;
+    text << *robot->as_table();
+    c.embedded_robot = parse_robot_toml(text.str(), source_name + ": robot");
+    root.erase("robot");
+  }
   Reader reader(root, source_name);
   visit_config(c, reader);
   reader.finish();
@@ -300,7 +311,17 @@ std::string config_to_toml(const RunConfig& config) {
   RunConfig copy = config;
   Writer w;
   visit_config(copy, w);
-  return "# quadevo run configuration (docs/config.md)\n" + w.str();
+  std::string out = "# quadevo run configuration (docs/config.md)\n" + w.str();
+  if (config.embedded_robot) {
+    // The robot file's text with its tables moved under [robot].
+    out += "\n[robot]  # the robot this run was made with (docs/robot.md); it overrides world.robot\n";
+    std::istringstream in(robot_to_toml(*config.embedded_robot));
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line[0] == '[') line = "[robot." + line.substr(1);
+      out += line + "\n";
+    }
+  }
+  return out;
 }
 
 std::vector<std::string> preset_names() {

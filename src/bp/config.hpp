@@ -3,6 +3,7 @@
 // RunConfig is a plain struct with defaults (Table II); presets are named
 // overrides of it. The CLI only fills this struct.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,13 @@ struct RunConfig {
   BpParams bp;
   GenomeLimits limits;
   std::string robot_file;    // empty = the built-in paper quadruped
+  // The robot itself, from a [robot] table: a run's config.toml embeds the
+  // robot it was evolved with, so that it replays the same after robot_file
+  // or the built-in robot changed. When set, it is the robot and robot_file
+  // only says where it came from. Clear it to load robot_file again.
+  std::optional<Robot> embedded_robot;
   std::string terrain = "flat";
-  World world;               // robot and terrain are resolved from the two strings above
+  World world;               // robot and terrain are resolved from the fields above
 };
 
 // Defaults, then the TOML file's values; every key is checked. Throws
@@ -39,11 +45,11 @@ RunConfig parse_config(const std::string& toml_text, const std::string& source_n
 RunConfig preset_config(const std::string& name);
 std::vector<std::string> preset_names();
 
-// Re-load robot and terrain after robot_file / terrain changed.
+// Re-load robot and terrain after robot_file / embedded_robot / terrain changed.
 void resolve_world(RunConfig& config, const std::string& source_name);
 
-// The resolved configuration as TOML, every key present; parse_config of the
-// result gives back the same config.
+// The resolved configuration as TOML, every key present (and a [robot] table
+// when embedded_robot is set); parse_config of the result gives back the same config.
 std::string config_to_toml(const RunConfig& config);
 
 }  // namespace quadevo

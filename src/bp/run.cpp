@@ -244,8 +244,12 @@ RunOutcome start_run(const RunConfig& config, const RunOptions& options) {
     }
   }
   fs::create_directories(dir);
-  write_file_atomic(dir / kConfigFile, config_to_toml(config));
-  return execute(config, options, RunState{});
+  // The run's config embeds its robot: a later change of the robot file or
+  // of the built-in robot must not change how this run replays or resumes.
+  RunConfig saved = config;
+  saved.embedded_robot = config.world.robot;
+  write_file_atomic(dir / kConfigFile, config_to_toml(saved));
+  return execute(saved, options, RunState{});
 }
 
 RunOutcome resume_run(const RunOptions& options, int workers) {

@@ -87,7 +87,10 @@ void add_replay_command(CLI::App& app, int& status) {
     if (from_config) {
       RunConfig c = o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file);
       if (cmd->count("--terrain")) c.terrain = o->terrain;
-      if (cmd->count("--robot")) c.robot_file = o->robot_file;
+      if (cmd->count("--robot")) {
+        c.robot_file = o->robot_file;
+        c.embedded_robot.reset();
+      }
       if (cmd->count("--terrain") || cmd->count("--robot")) resolve_world(c, "replay");
       w = c.world;
     } else {

@@ -47,7 +47,10 @@ World simulate_world(const SimulateOptions& o) {
   if (from_config) {
     RunConfig c = o.config_file.empty() ? preset_config(o.preset) : load_config_file(o.config_file);
     if (o.terrain_given) c.terrain = o.terrain;
-    if (o.robot_given) c.robot_file = o.robot_file;
+    if (o.robot_given) {
+      c.robot_file = o.robot_file;
+      c.embedded_robot.reset();
+    }
     if (o.terrain_given || o.robot_given) resolve_world(c, "simulate");
     w = c.world;
   } else {

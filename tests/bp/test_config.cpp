@@ -87,6 +87,36 @@ TEST(Config, CouplingIsReadWrittenAndChecked) {
   EXPECT_NE(e.find("test.toml: cpg.coupling: expected \"paper\" or \"inhibitory\", got 'excitatory'"), std::string::npos) << e;
 }
 
+TEST(Config, EmbeddedRobotIsTheRobotAndRoundTrips) {
+  RunConfig c = preset_config("quick");
+  Robot r = default_robot();
+  r.name = "heavier";
+  r.torso_mass = 3.123456789012345;
+  r.servo.kp = 17.0;
+  c.robot_file = "robots/no-such-file.toml";  // only where it came from
+  c.embedded_robot = r;
+  resolve_world(c, "test");
+  EXPECT_EQ(c.world.robot, r);
+  const std::string text = config_to_toml(c);
+  EXPECT_NE(text.find("\n[robot]"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n[robot.torso]\n"), std::string::npos) << text;
+  const RunConfig back = parse_config(text, "run/config.toml");
+  ASSERT_TRUE(back.embedded_robot.has_value());
+  EXPECT_EQ(*back.embedded_robot, r);
+  EXPECT_EQ(back.world.robot, r);  // the file named by world.robot is not read
+  EXPECT_EQ(config_to_toml(back), text);
+  // Without the table, the config names its robot file as before.
+  EXPECT_FALSE(parse_config(config_to_toml(preset_config("quick")), "t.toml").embedded_robot.has_value());
+}
+
+TEST(Config, BadEmbeddedRobotNamesTheTableAndKey) {
+  std::string e = error_of("robot = 3\n");
+  EXPECT_NE(e.find("test.toml: robot: expected a table [robot]"), std::string::npos) << e;
+  e = error_of("[robot]\nname = \"x\"\n[robot.torso]\nmass = -1.0\n");
+  EXPECT_NE(e.find("test.toml: robot"), std::string::npos) << e;
+  EXPECT_NE(e.find("torso.mass"), std::string::npos) << e;
+}
+
 TEST(Config, SyntaxErrorNamesLine) {
   const std::string e = error_of("[bp]\nclones = = 3\n");
   EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;

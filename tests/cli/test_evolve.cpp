@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/cli_util.hpp"
 
 namespace quadevo::test {
@@ -50,6 +52,33 @@ TEST(Evolve, OneAndTwoWorkersGiveIdenticalRuns) {
             "generation,evaluations,best_fitness,mean_fitness,worst_fitness,best_joints,best_neurons_per_joint,"
             "best_total_neurons,best_distance,best_tilt,wall_seconds");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+  fs::remove_all(dir);
+}
+
+TEST(Evolve, RunEmbedsItsRobotAndReplaysAfterTheRobotFileChanged) {
+  const fs::path dir = scratch_dir("embedded_robot");
+  std::string robot = slurp(fs::path(QUADEVO_SOURCE_DIR) / "robots/paper-quadruped.toml");
+  const std::string from = "mass = 3.0", to = "mass = 3.4";
+  ASSERT_NE(robot.find(from), std::string::npos);
+  write_text(dir / "my-robot.toml", robot.replace(robot.find(from), from.size(), to));
+  write_text(dir / "cfg.toml", std::string(kTinyConfig) + "[world]\nrobot = \"" + (dir / "my-robot.toml").string() + "\"\n");
+  const fs::path run = dir / "run";
+  const auto a = run_quadevo("evolve --config " + (dir / "cfg.toml").string() + " --out " + run.string() + " --workers 1");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const std::string cfg = slurp(run / "config.toml");
+  EXPECT_NE(cfg.find("\n[robot.torso]\n"), std::string::npos) << cfg;
+  EXPECT_NE(cfg.find("mass = 3.4"), std::string::npos) << cfg;
+  // The robot file goes away: the run still replays its recorded score exactly.
+  fs::remove(dir / "my-robot.toml");
+  const auto replay = run_quadevo("simulate " + (run / "best.json").string() + " --config " + (run / "config.toml").string());
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const auto recorded = nlohmann::json::parse(slurp(run / "best.json"))["meta"]["result"];
+  const auto replayed = nlohmann::json::parse(replay.out);
+  EXPECT_EQ(replayed["fitness"], recorded["fitness"]);
+  EXPECT_EQ(replayed["distance"], recorded["distance"]);
+  // --robot still overrides it (and here names the file that is gone).
+  EXPECT_EQ(run_quadevo("simulate " + (run / "best.json").string() + " --config " + (run / "config.toml").string() +
+                        " --robot " + (dir / "my-robot.toml").string()).status, 2);
   fs::remove_all(dir);
 }
 
