@@ -62,7 +62,11 @@ TerrainMesh sample_terrain(const Engine& engine, const TerrainSpec& terrain, con
   ymax = std::max(ymax, cy + 2.0);
 
   TerrainMesh m;
-  m.step = terrain.rough ? std::clamp(0.5 * terrain.rough_params.spacing, 0.02, 0.1) : 0.1;
+  // Half the finest heightfield spacing (a course's rough segments included).
+  double spacing = terrain.rough ? terrain.rough_params.spacing : std::numeric_limits<double>::infinity();
+  for (const CourseSegment& seg : terrain.course)
+    if (seg.rough) spacing = std::min(spacing, seg.rough_params.spacing);
+  m.step = std::isfinite(spacing) ? std::clamp(0.5 * spacing, 0.02, 0.1) : 0.1;
   while (((xmax - xmin) / m.step + 1) * ((ymax - ymin) / m.step + 1) > 90000.0) m.step *= 1.25;
   m.x0 = std::floor(xmin / m.step) * m.step;
   m.y0 = std::floor(ymin / m.step) * m.step;
