@@ -17,6 +17,13 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(mujoco REQUIRED)  # Debian libmujoco-dev 2.2
+# Debian's mujoco target lists /usr/include/libqhull_r/, which its headers do
+# not need and which is absent unless libqhull-dev is installed; CMake refuses
+# a non-existent include path, so drop it.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _mujoco_includes EXCLUDE REGEX "libqhull_r")
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_includes}")
 find_package(Threads REQUIRED)
 
 set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -43,7 +50,7 @@ quadevo_module(quadevo_core core nlohmann_json::nlohmann_json tomlplusplus::toml
 target_include_directories(quadevo_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 quadevo_module(quadevo_cpg cpg quadevo_core)
 quadevo_module(quadevo_genome genome quadevo_cpg)
-quadevo_module(quadevo_sim sim quadevo_core PkgConfig::ODE)
+quadevo_module(quadevo_sim sim quadevo_core PkgConfig::ODE mujoco::mujoco)
 quadevo_module(quadevo_eval eval quadevo_genome quadevo_sim)
 quadevo_module(quadevo_bp bp quadevo_eval Threads::Threads)
 quadevo_module(quadevo_report report quadevo_bp)

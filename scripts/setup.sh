@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake pkg-config git
-  libode-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
+  libode-dev libmujoco-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox graphviz chromium
 )

@@ -1,8 +1,8 @@
 #pragma once
 // The physics engine interface. An Engine is per-worker mutable state built
 // from a const Robot and TerrainSpec; it knows nothing of oscillators or
-// fitness. No engine library types appear here, so a second engine (MuJoCo)
-// can sit behind the same interface.
+// fitness. No engine library types appear here: ODE (sim/ode/, the paper's
+// engine and the default) and MuJoCo (sim/mujoco/) sit behind it.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -23,10 +23,19 @@ const char* to_string(PhysicsSolver solver);
 // "quickstep" or "dantzig"; otherwise throws InputError "<where>: expected ...".
 PhysicsSolver parse_solver(const std::string& text, const std::string& where);
 
+enum class PhysicsEngine {
+  kOde,     // ODE 0.16 (sim/ode/): the paper's engine; default
+  kMuJoCo,  // MuJoCo 2.2 (sim/mujoco/): faster; the same robot, servos and terrains (docs/robot.md#mujoco)
+};
+const char* to_string(PhysicsEngine engine);
+// "ode" or "mujoco"; otherwise throws InputError "<where>: expected ...".
+PhysicsEngine parse_engine(const std::string& text, const std::string& where);
+
 struct EngineSettings {
+  PhysicsEngine engine = PhysicsEngine::kOde;
   double step_seconds = 0.005;  // one physics step (s)
-  PhysicsSolver solver = PhysicsSolver::kQuickStep;
-  int quickstep_iterations = 20;  // iterations of QuickStep's solver
+  PhysicsSolver solver = PhysicsSolver::kQuickStep;  // ODE only
+  int quickstep_iterations = 20;  // iterations of QuickStep's solver (ODE only)
 };
 
 // What the robot's sensors and the logger see after the last step.
@@ -98,9 +107,17 @@ class Engine {
   virtual void read_body_poses(std::vector<BodyPose>& out) const = 0;
 };
 
-// The ODE engine (sim/ode/). Validates the robot; throws InputError on a bad
-// robot or terrain.
+// The engine that settings.engine names. Validates the robot; throws
+// InputError on a bad robot or terrain.
+std::unique_ptr<Engine> make_engine(const Robot& robot, const TerrainSpec& terrain, const EngineSettings& settings);
+
+// The ODE engine (sim/ode/), whatever settings.engine says.
 std::unique_ptr<Engine> make_ode_engine(const Robot& robot, const TerrainSpec& terrain,
                                         const EngineSettings& settings);
+
+// The MuJoCo engine (sim/mujoco/), whatever settings.engine says; ignores
+// settings.solver and quickstep_iterations.
+std::unique_ptr<Engine> make_mujoco_engine(const Robot& robot, const TerrainSpec& terrain,
+                                           const EngineSettings& settings);
 
 }  // namespace quadevo

@@ -329,4 +329,34 @@ HeightGrid course_height_grid(const TerrainSpec& t) {
   return g;
 }
 
+HeightGrid rough_height_grid(const TerrainSpec& t) {
+  HeightGrid g;
+  if (!t.rough || is_course(t)) return g;
+  const RoughSpec& rs = t.rough_params;
+  const double s = rs.spacing;
+  const int nx = static_cast<int>(std::lround((kRoughXMax - kRoughXMin) / s)) + 1;
+  const int ny = static_cast<int>(std::lround(2.0 * kRoughYHalf / s)) + 1;
+  const double width = (nx - 1) * s, depth = (ny - 1) * s;
+  const double cx = 0.5 * (kRoughXMin + kRoughXMax);
+  g.spacing = s;
+  g.nx = nx;
+  g.ny = ny;
+  g.x0 = cx - 0.5 * width;
+  g.y0 = -0.5 * depth;
+  g.z.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0.0);
+  // Drawn from +y to -y (row r = ny - 1 - iy), x fastest: the order the
+  // heights have always been drawn in, so a seed keeps its terrain.
+  Rng rng = Rng::stream(rs.seed, {0x726f756768ULL});  // "rough"
+  for (int r = 0; r < ny; ++r) {
+    for (int ix = 0; ix < nx; ++ix) {
+      const double x = cx + ix * s - 0.5 * width;
+      const double y = -(r * s - 0.5 * depth);
+      const double bump = rng.uniform(0.0, rs.height);
+      const double ramp = smooth(kRoughSpawnFlat, kRoughSpawnRamp, std::hypot(x, y));
+      g.z[static_cast<std::size_t>((ny - 1 - r) * nx + ix)] = bump * ramp;
+    }
+  }
+  return g;
+}
+
 }  // namespace quadevo

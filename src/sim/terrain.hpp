@@ -79,4 +79,17 @@ struct HeightGrid {
 };
 HeightGrid course_height_grid(const TerrainSpec& terrain);
 
+// ---- the plain rough terrain (not a course) ---------------------------------
+// Its heightfield covers x in [kRoughXMin, kRoughXMax], |y| <= kRoughYHalf of
+// the slope's own frame (x up the slope, z along its normal), m; it is flat
+// within kRoughSpawnFlat of the start and reaches full height at kRoughSpawnRamp.
+inline constexpr double kRoughXMin = -2.0, kRoughXMax = 8.0, kRoughYHalf = 3.0;
+inline constexpr double kRoughSpawnFlat = 0.4, kRoughSpawnRamp = 0.8;
+// The bumps every engine builds, tilted with the slope: z(ix, iy) (m, along the
+// normal) at slope-frame x = x0 + ix * spacing, y = y0 + iy * spacing, with
+// nx = round((kRoughXMax - kRoughXMin) / S) + 1 samples centred on the area's
+// middle; heights uniform in [0, H] from the stream (seed, "rough"). Empty
+// when the terrain is not rough or is a course.
+HeightGrid rough_height_grid(const TerrainSpec& terrain);
+
 }  // namespace quadevo

@@ -76,11 +76,7 @@ constexpr double kWorldErp = 0.2;             // joint error reduction per step
 constexpr double kWorldCfm = 1e-6;            // joint softness
 constexpr double kContactSurfaceLayer = 0.0005;  // m of allowed penetration (no jitter at rest)
 constexpr double kSpawnClearance = 0.002;     // m between the soles and the ground at reset
-// The rough heightfield covers x in [kRoughXMin, kRoughXMax], |y| <= kRoughYHalf
-// (slope frame, m); it is flat within kSpawnFlatRadius of the start and reaches
-// full height at kSpawnRampRadius.
-constexpr double kRoughXMin = -2.0, kRoughXMax = 8.0, kRoughYHalf = 3.0;
-constexpr double kSpawnFlatRadius = 0.4, kSpawnRampRadius = 0.8;
+// The rough heightfield's area and heights: rough_height_grid() (sim/terrain.hpp).
 constexpr double kRoughPlaneDrop = 0.001;     // m the base plane sits below a rough heightfield
 // Divergence thresholds.
 constexpr double kMaxPosition = 1000.0;       // m
@@ -111,11 +107,6 @@ Vec3 ode_axis(int leg, int joint) {
 Mat3 slope_frame(double slope_deg) {
   // Nose-up rotation: +x tilts towards +z, a rotation about -y.
   return axis_angle({0.0, -1.0, 0.0}, slope_deg * M_PI / 180.0);
-}
-
-double smoothstep(double e0, double e1, double x) {
-  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
 }
 
 }  // namespace
@@ -212,24 +203,15 @@ void OdeEngine::build_terrain() {
 
   if (terrain_.rough) {
     const RoughSpec& rs = terrain_.rough_params;
-    const double s = rs.spacing;
-    const int nx = static_cast<int>(std::lround((kRoughXMax - kRoughXMin) / s)) + 1;
-    const int nz = static_cast<int>(std::lround(2.0 * kRoughYHalf / s)) + 1;
-    const double width = (nx - 1) * s, depth = (nz - 1) * s;
+    const HeightGrid grid = rough_height_grid(terrain_);
+    const int nx = grid.nx, nz = grid.ny;
+    const double width = (nx - 1) * grid.spacing, depth = (nz - 1) * grid.spacing;
     const double cx = 0.5 * (kRoughXMin + kRoughXMax);
-    heights_.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz), 0.0);
-    Rng rng = Rng::stream(rs.seed, {0x726f756768ULL});  // "rough"
-    for (int iz = 0; iz < nz; ++iz) {
-      for (int ix = 0; ix < nx; ++ix) {
-        // Sample (ix, iz) sits at local (ix*s - width/2, h, iz*s - depth/2);
-        // local z maps to slope-frame -y (rotation below).
-        const double x = cx + ix * s - 0.5 * width;
-        const double y = -(iz * s - 0.5 * depth);
-        const double bump = rng.uniform(0.0, rs.height);
-        const double ramp = smoothstep(kSpawnFlatRadius, kSpawnRampRadius, std::hypot(x, y));
-        heights_[static_cast<std::size_t>(iz * nx + ix)] = bump * ramp;
-      }
-    }
+    // ODE's sample (ix, iz) sits at local (ix*s - width/2, h, iz*s - depth/2);
+    // local z maps to slope-frame -y (rotation below), so iz counts down from +y.
+    heights_.assign(grid.z.size(), 0.0);
+    for (int iz = 0; iz < nz; ++iz)
+      for (int ix = 0; ix < nx; ++ix) heights_[static_cast<std::size_t>(iz * nx + ix)] = grid.at(ix, nz - 1 - iz);
     heightfield_data_ = dGeomHeightfieldDataCreate();
     dGeomHeightfieldDataBuildDouble(heightfield_data_, heights_.data(), 1, width, depth, nx, nz, 1.0, 0.0,
                                     0.5 /*thickness, m*/, 0);

@@ -1,0 +1,657 @@
+#include "sim/mujoco/mujoco_engine.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iomanip>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace quadevo {
+
+namespace {
+
+// ---- process-wide MuJoCo state ----------------------------------------------
+
+// What mju_error raised; thrown out of MuJoCo so that an error inside a step
+// marks the engine diverged instead of exiting the process.
+struct MujocoError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::atomic<long> g_mujoco_warnings{0};
+
+void throw_mujoco_error(const char* message) { throw MujocoError(message); }
+
+void count_mujoco_warning(const char*) {
+  // Warnings (bad qacc, full contact buffer ...) are counted in mjData and
+  // read as divergence by step(); they are not printed or logged to a file.
+  g_mujoco_warnings.fetch_add(1, std::memory_order_relaxed);
+}
+
+void mujoco_init() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = &throw_mujoco_error;
+    mju_user_warning = &count_mujoco_warning;
+  });
+}
+
+// Serializes MuJoCo's XML compiler (not documented as thread-safe in 2.2).
+std::mutex g_mujoco_compile_mutex;
+
+// ---- model constants (docs/robot.md#mujoco) ------------------------------------
+
+constexpr double kGravity = 9.81;                // m/s^2
+constexpr double kSpawnClearance = 0.002;        // m between the soles and the ground at reset (as ODE)
+constexpr double kRoughPlaneDrop = 0.001;        // m the base plane sits below a heightfield (as ODE)
+constexpr double kHeightfieldBase = 0.5;         // m, thickness of a heightfield below its lowest sample
+// Servo: a velocity actuator force = kv * (command - rate), clamped to the
+// servo's torque. ODE's motor reaches its commanded rate within a step when
+// the torque allows; kv is high enough for that on every joint of this robot
+// (the lightest, the ankle, has ~2.4e-4 kg m^2: kv * h / I >> 1), and the
+// implicit integrator keeps such a stiff damper stable.
+constexpr double kServoGain = 20.0;              // N*m*s/rad
+// Contact: MuJoCo's soft constraint with time constant 2 physics steps (the
+// stiffest MuJoCo resolves; its default is 0.02 s) and critical damping.
+constexpr double kContactDampingRatio = 1.0;
+constexpr int kSolverIterations = 50;            // Newton iterations at most (it converges in a few)
+constexpr double kSolverTolerance = 1e-10;
+constexpr int kMaxContacts = 300;                // contact buffer (nconmax)
+constexpr int kMaxConstraintRows = 1500;         // constraint buffer (njmax)
+// Course terrain (as ODE's boxes under the course's heightfield).
+constexpr double kCourseFar = 1000.0;      // m the first and last boxes reach beyond the course
+constexpr double kCourseBoxWidth = 2000.0; // m, box extent in y
+constexpr double kCourseBoxThick = 50.0;   // m, box depth below its top face
+constexpr double kCourseJoinOverlap = 0.5; // m a box reaches into its neighbour at a concave join
+// Divergence thresholds (as ODE).
+constexpr double kMaxPosition = 1000.0;  // m
+constexpr double kMaxSpeed = 100.0;      // m/s
+constexpr double kMaxSpin = 1000.0;      // rad/s
+
+// Positive leg-local rotation axes in the body frame (cpg/joint_map.hpp):
+// hip_y abducts (foot outward), hip_x swings the foot forward (+x), the knee
+// flexes (shank rotates backward), the ankle pitches the sole like hip_x.
+// A MuJoCo hinge's angle is the child's rotation about its axis, so these go
+// into the model as they are.
+Vec3 positive_axis(int leg, int joint) {
+  switch (joint) {
+    case kHipY: return {is_right(leg) ? -1.0 : 1.0, 0.0, 0.0};
+    case kHipX: return {0.0, -1.0, 0.0};
+    case kKnee: return {0.0, 1.0, 0.0};
+    default: return {0.0, -1.0, 0.0};  // ankle
+  }
+}
+
+// "leg1".."leg4" (= leg_name(), which lives in cpg/, not linked by sim/).
+std::string leg_tag(int leg) { return "leg" + std::to_string(leg + 1); }
+
+const char* kJointTag[kJointsPerLeg] = {"hip_y", "hip_x", "knee", "ankle"};
+
+// Nose-up rotation of a slope (+x tilts towards +z: a rotation about -y), as a quaternion (w, x, y, z).
+std::array<double, 4> slope_quat(double slope_deg) {
+  const double half = 0.5 * slope_deg * M_PI / 180.0;
+  return {std::cos(half), 0.0, -std::sin(half), 0.0};
+}
+
+// Slope frame -> world.
+Vec3 slope_rotate(double slope_deg, const Vec3& v) {
+  const double t = slope_deg * M_PI / 180.0, c = std::cos(t), s = std::sin(t);
+  return {c * v[0] - s * v[2], v[1], s * v[0] + c * v[2]};
+}
+
+// MJCF text with every number written exactly (17 significant digits).
+class Xml {
+ public:
+  Xml() { out_ << std::setprecision(17); }
+  Xml& operator<<(const char* s) {
+    out_ << s;
+    return *this;
+  }
+  Xml& operator<<(const std::string& s) {
+    out_ << s;
+    return *this;
+  }
+  Xml& operator<<(double v) {
+    out_ << v;
+    return *this;
+  }
+  Xml& operator<<(char c) {
+    out_ << c;
+    return *this;
+  }
+  Xml& operator<<(int v) {
+    out_ << v;
+    return *this;
+  }
+  Xml& vec(const Vec3& v) {
+    out_ << v[0] << ' ' << v[1] << ' ' << v[2];
+    return *this;
+  }
+  Xml& quat(const std::array<double, 4>& q) {
+    out_ << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3];
+    return *this;
+  }
+  std::string str() const { return out_.str(); }
+
+ private:
+  std::ostringstream out_;
+};
+
+Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+
+// One heightfield of the terrain: a block of columns [col_lo, col_hi] of a
+// HeightGrid, placed in the world (docs/robot.md#mujoco).
+struct HeightfieldBlock {
+  int col_lo = 0, col_hi = 0;
+  double friction = 1.0;
+  double lowest = 0.0, range = 1e-6;  // m, the block's lowest sample and height span
+};
+
+// The course's blocks: one per segment (MuJoCo has one friction per geom),
+// from the column at or before the segment's start to the one at or after its
+// end, so that neighbours share a column and the surface has no gap.
+std::vector<HeightfieldBlock> course_blocks(const TerrainSpec& t, const HeightGrid& g) {
+  std::vector<HeightfieldBlock> out;
+  const int n = static_cast<int>(t.course.size());
+  for (int i = 0; i < n; ++i) {
+    const double start = course_segment_start(t, i);
+    const double end = start + t.course[static_cast<std::size_t>(i)].length;
+    HeightfieldBlock b;
+    b.col_lo = i == 0 ? 0 : std::clamp(static_cast<int>(std::floor((start - g.x0) / g.spacing + 1e-9)), 0, g.nx - 2);
+    b.col_hi = i + 1 == n ? g.nx - 1
+                          : std::clamp(static_cast<int>(std::ceil((end - g.x0) / g.spacing - 1e-9)), b.col_lo + 1, g.nx - 1);
+    b.friction = t.course[static_cast<std::size_t>(i)].friction;
+    out.push_back(b);
+  }
+  return out;
+}
+
+void set_block_range(HeightfieldBlock& b, const HeightGrid& g) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int iy = 0; iy < g.ny; ++iy)
+    for (int ix = b.col_lo; ix <= b.col_hi; ++ix) {
+      lo = std::min(lo, g.at(ix, iy));
+      hi = std::max(hi, g.at(ix, iy));
+    }
+  b.lowest = lo;
+  b.range = std::max(hi - lo, 1e-6);
+}
+
+void terrain_xml(Xml& assets, Xml& world, const TerrainSpec& t, const EngineSettings&) {
+  auto geom_common = [&](double friction) {
+    world << " friction=\"" << friction << " 0 0\"";
+  };
+  if (is_course(t)) {
+    const HeightGrid g = course_height_grid(t);
+    std::vector<HeightfieldBlock> blocks = course_blocks(t, g);
+    const int n = static_cast<int>(blocks.size());
+    for (int i = 0; i < n; ++i) {
+      HeightfieldBlock& b = blocks[static_cast<std::size_t>(i)];
+      set_block_range(b, g);
+      const int ncol = b.col_hi - b.col_lo + 1;
+      const double rx = 0.5 * (ncol - 1) * g.spacing, ry = 0.5 * (g.ny - 1) * g.spacing;
+      assets << "    <hfield name=\"course" << i << "\" nrow=\"" << g.ny << "\" ncol=\"" << ncol << "\" size=\"" << rx
+             << ' ' << ry << ' ' << b.range << ' ' << kHeightfieldBase << "\"/>\n";
+      world << "    <geom name=\"course" << i << "\" type=\"hfield\" hfield=\"course" << i << "\" pos=\""
+            << g.x0 + b.col_lo * g.spacing + rx << ' ' << g.y0 + ry << ' ' << b.lowest << "\"";
+      geom_common(b.friction);
+      world << "/>\n";
+    }
+    // Under the heightfields, 1 mm lower, one box per segment whose top face
+    // is the segment's base profile (as ODE): it carries a robot that leaves
+    // the heightfields' area.
+    const std::vector<CourseSegment>& segs = t.course;
+    auto grade = [&](int i) { return std::tan(segs[static_cast<std::size_t>(i)].slope_deg * M_PI / 180.0); };
+    for (int i = 0; i < n; ++i) {
+      const double start = course_segment_start(t, i);
+      const double end = start + segs[static_cast<std::size_t>(i)].length;
+      const double gi = grade(i);
+      const double h0 = course_base_height(t, start);
+      double lo = i == 0 ? start - kCourseFar : start;
+      double hi = i + 1 == n ? end + kCourseFar : end;
+      if (i > 0 && grade(i - 1) < gi) lo -= kCourseJoinOverlap;
+      if (i + 1 < n && grade(i + 1) > gi) hi += kCourseJoinOverlap;
+      const double theta = std::atan(gi);
+      const double xm = 0.5 * (lo + hi), zm = h0 + (xm - start) * gi - kRoughPlaneDrop;
+      world << "    <geom name=\"course_base" << i << "\" type=\"box\" size=\"" << 0.5 * (hi - lo) / std::cos(theta) << ' '
+            << 0.5 * kCourseBoxWidth << ' ' << 0.5 * kCourseBoxThick << "\" pos=\""
+            << xm + std::sin(theta) * 0.5 * kCourseBoxThick << " 0 " << zm - std::cos(theta) * 0.5 * kCourseBoxThick
+            << "\" quat=\"";
+      world.quat(slope_quat(segs[static_cast<std::size_t>(i)].slope_deg));
+      world << "\"";
+      geom_common(segs[static_cast<std::size_t>(i)].friction);
+      world << "/>\n";
+    }
+    return;
+  }
+  // The slope's plane (1 mm lower under a rough heightfield, as ODE).
+  const double drop = t.rough ? kRoughPlaneDrop : 0.0;
+  world << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" pos=\"";
+  world.vec(slope_rotate(t.slope_deg, {0.0, 0.0, -drop}));
+  world << "\" quat=\"";
+  world.quat(slope_quat(t.slope_deg));
+  world << "\"";
+  geom_common(t.friction);
+  world << "/>\n";
+  if (t.rough) {
+    const HeightGrid g = rough_height_grid(t);
+    HeightfieldBlock b;
+    b.col_hi = g.nx - 1;
+    set_block_range(b, g);
+    const double rx = 0.5 * (g.nx - 1) * g.spacing, ry = 0.5 * (g.ny - 1) * g.spacing;
+    assets << "    <hfield name=\"rough\" nrow=\"" << g.ny << "\" ncol=\"" << g.nx << "\" size=\"" << rx << ' ' << ry << ' '
+           << b.range << ' ' << kHeightfieldBase << "\"/>\n";
+    // Centred on the area's middle in the slope frame (as ODE), lifted to its lowest sample.
+    const double cx = 0.5 * (kRoughXMin + kRoughXMax);
+    world << "    <geom name=\"rough\" type=\"hfield\" hfield=\"rough\" pos=\"";
+    world.vec(slope_rotate(t.slope_deg, {cx, 0.0, b.lowest}));
+    world << "\" quat=\"";
+    world.quat(slope_quat(t.slope_deg));
+    world << "\"";
+    geom_common(t.friction);
+    world << "/>\n";
+  }
+}
+
+}  // namespace
+
+std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, const EngineSettings& settings) {
+  const double h = settings.step_seconds;
+  const double contact_time = std::max(2.0 * h, 0.02);  // s
+  Xml x, assets, world;
+  x << "<mujoco model=\"quadevo\">\n";
+  x << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
+  x << "  <option timestep=\"" << h << "\" gravity=\"0 0 " << -kGravity
+    << "\" integrator=\"implicit\" solver=\"Newton\" cone=\"pyramidal\" iterations=\"" << kSolverIterations
+    << "\" tolerance=\"" << kSolverTolerance << "\"/>\n";
+  x << "  <size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows << "\"/>\n";
+  // Terrain geoms: group 0, collide with the robot only. Robot geoms: group 1,
+  // friction 0 (a contact takes the larger of its two geoms': the ground's).
+  x << "  <default>\n";
+  x << "    <geom contype=\"0\" conaffinity=\"1\" group=\"0\" condim=\"3\" solref=\"" << contact_time << ' '
+    << kContactDampingRatio << "\"/>\n";
+  x << "    <default class=\"robot\">\n";
+  x << "      <geom contype=\"1\" conaffinity=\"0\" group=\"1\" friction=\"0 0 0\"/>\n";
+  x << "      <joint type=\"hinge\" limited=\"true\" damping=\"0\" armature=\"0\"/>\n";
+  x << "    </default>\n";
+  x << "  </default>\n";
+  terrain_xml(assets, world, terrain, settings);
+
+  // Zero pose: torso at the origin, every leg straight down, all angles 0;
+  // every body frame is world-aligned and sits at its centre of mass.
+  world << "    <body name=\"torso\">\n";
+  world << "      <freejoint name=\"torso\"/>\n";
+  world << "      <geom name=\"torso\" class=\"robot\" type=\"box\" size=\"";
+  world.vec({0.5 * r.torso_size[0], 0.5 * r.torso_size[1], 0.5 * r.torso_size[2]});
+  world << "\" mass=\"" << r.torso_mass << "\"/>\n";
+  Xml actuators;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const std::string name = leg_tag(leg);
+    const double fx = is_hind(leg) ? -1.0 : 1.0;
+    const double sy = is_right(leg) ? -1.0 : 1.0;
+    const Vec3 hip{fx * r.hip_offset[0], sy * r.hip_offset[1], r.hip_offset[2]};
+    const Vec3 foot_offset{r.foot_offset[0], sy * r.foot_offset[1], r.foot_offset[2]};
+    auto joint = [&](int j, const Vec3& pos) {
+      world << "<joint name=\"" << name << "." << kJointTag[j] << "\" pos=\"";
+      world.vec(pos);
+      world << "\" axis=\"";
+      world.vec(positive_axis(leg, j));
+      world << "\" range=\"" << r.limits[static_cast<std::size_t>(j)].lo << ' ' << r.limits[static_cast<std::size_t>(j)].hi
+            << "\"/>\n";
+      actuators << "    <velocity name=\"" << name << "." << kJointTag[j] << "\" joint=\"" << name << "." << kJointTag[j]
+                << "\" kv=\"" << kServoGain << "\" ctrllimited=\"true\" ctrlrange=\"" << -r.servo.max_speed << ' '
+                << r.servo.max_speed << "\" forcelimited=\"true\" forcerange=\"" << -r.servo.max_torque << ' '
+                << r.servo.max_torque << "\"/>\n";
+    };
+    // Thigh: the universal hip is two hinges at the hip pivot, hip_y first
+    // (on the torso side), then hip_x (as ODE's axis 1, axis 2).
+    world << "      <body name=\"" << name << ".thigh\" childclass=\"robot\" pos=\"";
+    world.vec(add(hip, {0, 0, -0.5 * r.thigh_length}));
+    world << "\">\n        ";
+    joint(kHipY, {0, 0, 0.5 * r.thigh_length});
+    world << "        ";
+    joint(kHipX, {0, 0, 0.5 * r.thigh_length});
+    world << "        <geom name=\"" << name << ".thigh\" type=\"capsule\" size=\"" << r.thigh_radius << ' '
+          << 0.5 * (r.thigh_length - 2 * r.thigh_radius) << "\" mass=\"" << r.thigh_mass << "\"/>\n";
+    world << "        <body name=\"" << name << ".shank\" pos=\"0 0 " << -0.5 * r.thigh_length - 0.5 * r.shank_length
+          << "\">\n          ";
+    joint(kKnee, {0, 0, 0.5 * r.shank_length});
+    world << "          <geom name=\"" << name << ".shank\" type=\"capsule\" size=\"" << r.shank_radius << ' '
+          << 0.5 * (r.shank_length - 2 * r.shank_radius) << "\" mass=\"" << r.shank_mass << "\"/>\n";
+    world << "          <body name=\"" << name << ".foot\" pos=\"";
+    world.vec(add({0, 0, -0.5 * r.shank_length}, foot_offset));
+    world << "\">\n            ";
+    joint(kAnkle, {-foot_offset[0], -foot_offset[1], -foot_offset[2]});
+    world << "            <geom name=\"" << name << ".foot\" type=\"box\" size=\"";
+    world.vec({0.5 * r.foot_size[0], 0.5 * r.foot_size[1], 0.5 * r.foot_size[2]});
+    world << "\" mass=\"" << r.foot_mass << "\"/>\n";
+    world << "          </body>\n        </body>\n      </body>\n";
+  }
+  world << "    </body>\n";
+
+  x << "  <asset>\n" << assets.str() << "  </asset>\n";
+  x << "  <worldbody>\n" << world.str() << "  </worldbody>\n";
+  x << "  <actuator>\n" << actuators.str() << "  </actuator>\n";
+  x << "</mujoco>\n";
+  return x.str();
+}
+
+MujocoEngine::MujocoEngine(const Robot& robot, const TerrainSpec& terrain, const EngineSettings& settings)
+    : robot_(robot), terrain_(terrain), settings_(settings) {
+  validate_robot(robot_, "robot");
+  if (!(settings_.step_seconds > 0.0 && std::isfinite(settings_.step_seconds))) {
+    throw_input_error("engine settings", "step_seconds", "a positive time (s)", std::to_string(settings_.step_seconds));
+  }
+  mujoco_init();
+  build();
+  reset(0);
+}
+
+MujocoEngine::~MujocoEngine() {
+  if (pose_data_) mj_deleteData(pose_data_);
+  if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
+}
+
+void MujocoEngine::build() {
+  const std::string xml = model_xml(robot_, terrain_, settings_);
+  constexpr const char* kFileName = "quadevo.xml";
+  auto vfs = std::make_unique<mjVFS>();  // ~2 MB of file table: not on the stack
+  char error[1000] = "";
+  {
+    std::lock_guard<std::mutex> lock(g_mujoco_compile_mutex);
+    mj_defaultVFS(vfs.get());
+    if (mj_makeEmptyFileVFS(vfs.get(), kFileName, static_cast<int>(xml.size())) != 0) {
+      throw InputError("mujoco: could not make the in-memory model file");
+    }
+    const int index = mj_findFileVFS(vfs.get(), kFileName);
+    std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+    try {
+      model_ = mj_loadXML(kFileName, vfs.get(), error, sizeof(error));
+    } catch (const MujocoError& e) {
+      std::snprintf(error, sizeof(error), "%s", e.what());
+      model_ = nullptr;
+    }
+    mj_deleteVFS(vfs.get());
+  }
+  if (!model_) {
+    throw InputError("mujoco: the model of robot '" + robot_.name + "' on terrain '" + to_string(terrain_) +
+                     "' does not compile: " + error);
+  }
+  write_heightfields();
+  data_ = mj_makeData(model_);
+  pose_data_ = mj_makeData(model_);
+  if (!data_ || !pose_data_) throw InputError("mujoco: could not allocate the simulation state");
+  find_ids();
+  compute_stance_pose();
+}
+
+// The heightfields' samples, normalized to [0, 1] of each block's span (the
+// geom sits at the block's lowest sample). MuJoCo's sample (row r, column c)
+// lies at local (c * dx - size_x, r * dy - size_y): rows go along +y.
+void MujocoEngine::write_heightfields() {
+  auto fill = [&](int hfield, const HeightGrid& g, const HeightfieldBlock& b) {
+    float* data = model_->hfield_data + model_->hfield_adr[hfield];
+    const int ncol = model_->hfield_ncol[hfield];
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int c = 0; c < ncol; ++c) {
+        data[iy * ncol + c] = static_cast<float>((g.at(b.col_lo + c, iy) - b.lowest) / b.range);
+      }
+  };
+  if (is_course(terrain_)) {
+    const HeightGrid g = course_height_grid(terrain_);
+    std::vector<HeightfieldBlock> blocks = course_blocks(terrain_, g);
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      set_block_range(blocks[i], g);
+      fill(mj_name2id(model_, mjOBJ_HFIELD, ("course" + std::to_string(i)).c_str()), g, blocks[i]);
+    }
+  } else if (terrain_.rough) {
+    const HeightGrid g = rough_height_grid(terrain_);
+    HeightfieldBlock b;
+    b.col_hi = g.nx - 1;
+    set_block_range(b, g);
+    fill(mj_name2id(model_, mjOBJ_HFIELD, "rough"), g, b);
+  }
+}
+
+void MujocoEngine::find_ids() {
+  auto id = [&](mjtObj type, const std::string& name) {
+    const int i = mj_name2id(model_, type, name.c_str());
+    if (i < 0) throw InputError("mujoco: the generated model lacks '" + name + "'");
+    return i;
+  };
+  torso_body_ = id(mjOBJ_BODY, "torso");
+  bodies_ = {torso_body_};
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const std::string name = leg_tag(leg);
+    for (const char* part : {".thigh", ".shank", ".foot"}) bodies_.push_back(id(mjOBJ_BODY, name + part));
+    foot_geom_[static_cast<std::size_t>(leg)] = id(mjOBJ_GEOM, name + ".foot");
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const std::string joint = name + "." + kJointTag[j];
+      const int jid = id(mjOBJ_JOINT, joint);
+      qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = model_->jnt_qposadr[jid];
+      dof_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = model_->jnt_dofadr[jid];
+      actuator_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = id(mjOBJ_ACTUATOR, joint);
+    }
+  }
+}
+
+// The stance on the terrain, as ODE places it: joints at the stance angles,
+// the lowest sole corner kSpawnClearance above the (slope) plane, the whole
+// robot tilted with the slope it starts on.
+void MujocoEngine::compute_stance_pose() {
+  mj_resetData(model_, data_);
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      data_->qpos[qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] =
+          robot_.stance[static_cast<std::size_t>(j)];
+  mj_kinematics(model_, data_);  // torso at the origin, unrotated
+  double lowest = std::numeric_limits<double>::infinity();  // body frame z
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const int g = foot_geom_[static_cast<std::size_t>(leg)];
+    const mjtNum* p = data_->geom_xpos + 3 * g;
+    const mjtNum* R = data_->geom_xmat + 9 * g;
+    for (int corner = 0; corner < 8; ++corner) {
+      const double c[3] = {(corner & 1 ? 0.5 : -0.5) * robot_.foot_size[0], (corner & 2 ? 0.5 : -0.5) * robot_.foot_size[1],
+                           (corner & 4 ? 0.5 : -0.5) * robot_.foot_size[2]};
+      lowest = std::min(lowest, p[2] + R[6] * c[0] + R[7] * c[1] + R[8] * c[2]);
+    }
+  }
+  const double slope = spawn_slope_deg(terrain_);
+  const Vec3 torso_pos = slope_rotate(slope, {0.0, 0.0, -lowest + kSpawnClearance});
+  const std::array<double, 4> q = slope_quat(slope);
+  initial_qpos_.assign(data_->qpos, data_->qpos + model_->nq);
+  const int adr = model_->jnt_qposadr[model_->body_jntadr[torso_body_]];
+  for (int k = 0; k < 3; ++k) initial_qpos_[static_cast<std::size_t>(adr + k)] = torso_pos[static_cast<std::size_t>(k)];
+  for (int k = 0; k < 4; ++k) initial_qpos_[static_cast<std::size_t>(adr + 3 + k)] = q[static_cast<std::size_t>(k)];
+  stance_height_ = torso_pos[2] - ground_height(torso_pos[0], torso_pos[1]);
+}
+
+void MujocoEngine::reset(std::uint64_t) {
+  // MuJoCo has no solver randomness: the seed changes nothing.
+  mj_resetData(model_, data_);
+  std::copy(initial_qpos_.begin(), initial_qpos_.end(), data_->qpos);
+  diverged_ = false;
+  try {
+    mj_forward(model_, data_);  // contacts and sensors for t = 0, without stepping
+  } catch (const MujocoError&) {
+    diverged_ = true;
+  }
+  update_contacts();
+}
+
+void MujocoEngine::update_contacts() {
+  foot_contact_.fill(false);
+  // Robot geoms only collide with terrain geoms (contype/conaffinity).
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    for (int leg = 0; leg < kLegs; ++leg) {
+      const int g = foot_geom_[static_cast<std::size_t>(leg)];
+      if (c.geom1 == g || c.geom2 == g) foot_contact_[static_cast<std::size_t>(leg)] = true;
+    }
+  }
+}
+
+void MujocoEngine::step(const JointAngles& targets) {
+  if (diverged_) return;
+  const ServoModel& servo = robot_.servo;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const auto& t = targets[static_cast<std::size_t>(leg)];
+    for (double v : t) {
+      if (!std::isfinite(v)) {
+        diverged_ = true;
+        return;
+      }
+    }
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const JointLimit& lim = robot_.limits[static_cast<std::size_t>(j)];
+      const double target = std::clamp(t[static_cast<std::size_t>(j)], lim.lo, lim.hi);
+      const double angle = data_->qpos[qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]];
+      data_->ctrl[actuator_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] =
+          std::clamp(servo.kp * (target - angle), -servo.max_speed, servo.max_speed);
+    }
+  }
+  try {
+    mj_step(model_, data_);
+  } catch (const MujocoError&) {
+    diverged_ = true;
+    return;
+  }
+  update_contacts();
+  if (!state_is_sane()) diverged_ = true;
+}
+
+bool MujocoEngine::state_is_sane() const {
+  // Any warning (bad qpos/qvel/qacc, after which MuJoCo resets the state
+  // itself; a full contact or constraint buffer) counts as divergence.
+  for (int i = 0; i < mjNWARNING; ++i)
+    if (data_->warning[i].number > 0) return false;
+  for (int i = 0; i < model_->nq; ++i)
+    if (!std::isfinite(data_->qpos[i])) return false;
+  for (int i = 0; i < model_->nv; ++i)
+    if (!std::isfinite(data_->qvel[i])) return false;
+  // The state after the step: the torso's free joint (position, world linear
+  // velocity, body-frame angular velocity) and the hinge rates.
+  const int qadr = model_->jnt_qposadr[model_->body_jntadr[torso_body_]];
+  const int vadr = model_->jnt_dofadr[model_->body_jntadr[torso_body_]];
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::fabs(data_->qpos[qadr + k]) < kMaxPosition)) return false;
+    if (!(std::fabs(data_->qvel[vadr + k]) < kMaxSpeed)) return false;
+    if (!(std::fabs(data_->qvel[vadr + 3 + k]) < kMaxSpin)) return false;
+  }
+  for (const auto& leg : dof_adr_)
+    for (int adr : leg)
+      if (!(std::fabs(data_->qvel[adr]) < kMaxSpin)) return false;
+  // Every body as of the step's start (MuJoCo's kinematics there; the same
+  // rule as ODE's, one step later).
+  for (int b : bodies_) {
+    mjtNum v[6];  // (angular, linear), world frame
+    mj_objectVelocity(model_, data_, mjOBJ_BODY, b, v, 0);
+    for (int k = 0; k < 3; ++k) {
+      if (!(std::fabs(data_->xpos[3 * b + k]) < kMaxPosition)) return false;
+      if (!(std::fabs(v[k]) < kMaxSpin) || !(std::fabs(v[3 + k]) < kMaxSpeed)) return false;
+    }
+  }
+  return true;
+}
+
+void MujocoEngine::read_sensors(SensorReadings& out) const {
+  const int qadr = model_->jnt_qposadr[model_->body_jntadr[torso_body_]];
+  const int vadr = model_->jnt_dofadr[model_->body_jntadr[torso_body_]];
+  const mjtNum* p = data_->qpos + qadr;
+  const mjtNum* q = data_->qpos + qadr + 3;
+  mjtNum R[9];  // row-major, body to world
+  mju_quat2Mat(R, q);
+  out.pitch = std::asin(std::clamp(static_cast<double>(R[6]), -1.0, 1.0));
+  out.roll = std::atan2(R[7], R[8]);
+  out.yaw = std::atan2(R[3], R[0]);
+  // A free joint's rotational velocity is in the body frame already.
+  out.angular_velocity = {data_->qvel[vadr + 3], data_->qvel[vadr + 4], data_->qvel[vadr + 5]};
+  out.contact = foot_contact_;
+  out.position = {p[0], p[1], p[2]};
+  out.quaternion = {q[0], q[1], q[2], q[3]};
+  out.linear_velocity = {data_->qvel[vadr], data_->qvel[vadr + 1], data_->qvel[vadr + 2]};
+  out.height_above_ground = p[2] - ground_height(p[0], p[1]);
+}
+
+void MujocoEngine::read_joint_angles(JointAngles& out) const {
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      out[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] =
+          data_->qpos[qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]];
+}
+
+double MujocoEngine::ground_height(double x, double y) const {
+  const double plane = course_base_height(terrain_, x);  // the slope's plane without a course
+  if (!std::isfinite(plane) || !std::isfinite(y)) return plane;
+  // A ray straight down onto the terrain geoms (group 0) only.
+  const mjtNum start[3] = {x, y, plane + 10.0};
+  const mjtNum down[3] = {0.0, 0.0, -1.0};
+  const mjtByte terrain_group[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+  int geom = -1;
+  const mjtNum distance = mj_ray(model_, data_, start, down, terrain_group, 1, -1, &geom);
+  return distance >= 0.0 ? start[2] - distance : plane;
+}
+
+std::vector<BodyShape> MujocoEngine::describe_bodies() const {
+  std::vector<BodyShape> out;
+  out.reserve(bodies_.size());
+  for (int b : bodies_) {
+    BodyShape s;
+    s.name = mj_id2name(model_, mjOBJ_BODY, b);  // "torso", "leg1.thigh", ... as ODE's
+    const int g = model_->body_geomadr[b];
+    const mjtNum* size = model_->geom_size + 3 * g;
+    if (model_->geom_type[g] == mjGEOM_CAPSULE) {
+      s.kind = BodyShape::kCapsule;
+      s.size = {size[0], 2.0 * size[1], 0.0};
+    } else {
+      s.kind = BodyShape::kBox;
+      s.size = {2.0 * size[0], 2.0 * size[1], 2.0 * size[2]};
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+void MujocoEngine::read_body_poses(std::vector<BodyPose>& out) const {
+  // mjData's poses are as of the last step's start: take the kinematics of
+  // the current qpos in the scratch data (the simulation state is untouched).
+  std::copy(data_->qpos, data_->qpos + model_->nq, pose_data_->qpos);
+  mj_kinematics(model_, pose_data_);
+  out.resize(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const int b = bodies_[i];
+    out[i].position = {pose_data_->xpos[3 * b], pose_data_->xpos[3 * b + 1], pose_data_->xpos[3 * b + 2]};
+    out[i].quaternion = {pose_data_->xquat[4 * b], pose_data_->xquat[4 * b + 1], pose_data_->xquat[4 * b + 2],
+                         pose_data_->xquat[4 * b + 3]};
+  }
+}
+
+std::array<double, 3> MujocoEngine::body_position(int index) const {
+  std::vector<BodyPose> poses;
+  read_body_poses(poses);
+  return poses[static_cast<std::size_t>(index)].position;
+}
+
+void MujocoEngine::set_torso_velocity_for_test(double vx, double vy, double vz) {
+  const int vadr = model_->jnt_dofadr[model_->body_jntadr[torso_body_]];
+  data_->qvel[vadr] = vx;
+  data_->qvel[vadr + 1] = vy;
+  data_->qvel[vadr + 2] = vz;
+}
+
+std::unique_ptr<Engine> make_mujoco_engine(const Robot& robot, const TerrainSpec& terrain,
+                                           const EngineSettings& settings) {
+  return std::make_unique<MujocoEngine>(robot, terrain, settings);
+}
+
+}  // namespace quadevo
