@@ -54,17 +54,28 @@ constexpr double kGravity = 9.81;                // m/s^2
 constexpr double kSpawnClearance = 0.002;        // m between the soles and the ground at reset (as ODE)
 constexpr double kRoughPlaneDrop = 0.001;        // m the base plane sits below a heightfield (as ODE)
 constexpr double kHeightfieldBase = 0.5;         // m, thickness of a heightfield below its lowest sample
-// Servo: a velocity actuator force = kv * (command - rate), clamped to the
-// servo's torque. ODE's motor reaches its commanded rate within a step when
-// the torque allows; kv is high enough for that on every joint of this robot
-// (the lightest, the ankle, has ~2.4e-4 kg m^2: kv * h / I >> 1), and the
-// implicit integrator keeps such a stiff damper stable.
-constexpr double kServoGain = 20.0;              // N*m*s/rad
-// Contact: MuJoCo's soft constraint with time constant 2 physics steps (the
-// stiffest MuJoCo resolves; its default is 0.02 s) and critical damping.
-constexpr double kContactDampingRatio = 1.0;
+// Servo (ODE: a velocity motor that reaches clamp(kp * error, +-max_speed)
+// within the step unless that needs more than max_torque): a velocity
+// actuator, force = clamp(kv * (command - rate), +-max_torque), with the same
+// command computed each step from the measured angle. It is a damper towards
+// the commanded rate, which the implicit integrator treats implicitly, so it
+// is stable on the light foot (~2.4e-4 kg m^2 about the ankle). Unlike ODE's
+// motor constraint it holds a load with a small error (stiffness kv * kp =
+// 100 N*m/rad: ~0.01 rad under a standing leg's ~1 N*m), and while saturated
+// its implicit treatment slows the joint's acceleration by I / (I + h kv).
+// kv = 5 was the best of 3..20 for a quiet stance at 10 ms steps
+// (docs/performance.md#mujoco).
+constexpr double kServoGain = 5.0;               // N*m*s/rad
+// Contact: MuJoCo's soft constraint, time constant 3 physics steps (2 is
+// MuJoCo's stability limit; at 2 the standing robot rocked and crept) and
+// over-critical damping (ODE's spring-damper contact is overdamped too:
+// ratio c / (2 sqrt(k m)) ~ 1.8 for a foot's share of the mass).
+constexpr double kContactTimeSteps = 3.0;
+constexpr double kContactDampingRatio = 2.0;
 constexpr int kSolverIterations = 50;            // Newton iterations at most (it converges in a few)
 constexpr double kSolverTolerance = 1e-10;
+constexpr int kNoslipIterations = 0;             // MuJoCo's no-slip pass: slower, and no steadier here
+constexpr double kImpRatio = 1.0;                // MuJoCo's default; 5-10 made slopes worse
 constexpr int kMaxContacts = 300;                // contact buffer (nconmax)
 constexpr int kMaxConstraintRows = 1500;         // constraint buffer (njmax)
 // Course terrain (as ODE's boxes under the course's heightfield).
@@ -266,13 +277,13 @@ void terrain_xml(Xml& assets, Xml& world, const TerrainSpec& t, const EngineSett
 
 std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, const EngineSettings& settings) {
   const double h = settings.step_seconds;
-  const double contact_time = std::max(2.0 * h, 0.02);  // s
+  const double contact_time = kContactTimeSteps * h;  // s
   Xml x, assets, world;
   x << "<mujoco model=\"quadevo\">\n";
   x << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
   x << "  <option timestep=\"" << h << "\" gravity=\"0 0 " << -kGravity
-    << "\" integrator=\"implicit\" solver=\"Newton\" cone=\"pyramidal\" iterations=\"" << kSolverIterations
-    << "\" tolerance=\"" << kSolverTolerance << "\"/>\n";
+    << "\" integrator=\"" << "implicit" << "\" solver=\"Newton\" cone=\"" << "pyramidal" << "\" iterations=\"" << kSolverIterations
+    << "\" tolerance=\"" << kSolverTolerance << "\" noslip_iterations=\"" << kNoslipIterations << "\" impratio=\"" << kImpRatio << "\"/>\n";
   x << "  <size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows << "\"/>\n";
   // Terrain geoms: group 0, collide with the robot only. Robot geoms: group 1,
   // friction 0 (a contact takes the larger of its two geoms': the ground's).
@@ -280,7 +291,7 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
   x << "    <geom contype=\"0\" conaffinity=\"1\" group=\"0\" condim=\"3\" solref=\"" << contact_time << ' '
     << kContactDampingRatio << "\"/>\n";
   x << "    <default class=\"robot\">\n";
-  x << "      <geom contype=\"1\" conaffinity=\"0\" group=\"1\" friction=\"0 0 0\"/>\n";
+  x << "      <geom contype=\"1\" conaffinity=\"0\" group=\"1\" friction=\"" << "0 0 0" << "\"/>\n";
   x << "      <joint type=\"hinge\" limited=\"true\" damping=\"0\" armature=\"0\"/>\n";
   x << "    </default>\n";
   x << "  </default>\n";
@@ -308,8 +319,7 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
       world << "\" range=\"" << r.limits[static_cast<std::size_t>(j)].lo << ' ' << r.limits[static_cast<std::size_t>(j)].hi
             << "\"/>\n";
       actuators << "    <velocity name=\"" << name << "." << kJointTag[j] << "\" joint=\"" << name << "." << kJointTag[j]
-                << "\" kv=\"" << kServoGain << "\" ctrllimited=\"true\" ctrlrange=\"" << -r.servo.max_speed << ' '
-                << r.servo.max_speed << "\" forcelimited=\"true\" forcerange=\"" << -r.servo.max_torque << ' '
+                << "\" kv=\"" << kServoGain << "\" ctrllimited=\"false\" forcelimited=\"true\" forcerange=\"" << -r.servo.max_torque << ' '
                 << r.servo.max_torque << "\"/>\n";
     };
     // Thigh: the universal hip is two hinges at the hip pivot, hip_y first
@@ -516,8 +526,8 @@ void MujocoEngine::step(const JointAngles& targets) {
       const JointLimit& lim = robot_.limits[static_cast<std::size_t>(j)];
       const double target = std::clamp(t[static_cast<std::size_t>(j)], lim.lo, lim.hi);
       const double angle = data_->qpos[qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]];
-      data_->ctrl[actuator_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] =
-          std::clamp(servo.kp * (target - angle), -servo.max_speed, servo.max_speed);
+      const double command = std::clamp(servo.kp * (target - angle), -servo.max_speed, servo.max_speed);
+      data_->ctrl[actuator_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] = command;
     }
   }
   try {
@@ -593,8 +603,10 @@ void MujocoEngine::read_joint_angles(JointAngles& out) const {
 double MujocoEngine::ground_height(double x, double y) const {
   const double plane = course_base_height(terrain_, x);  // the slope's plane without a course
   if (!std::isfinite(plane) || !std::isfinite(y)) return plane;
-  // A ray straight down onto the terrain geoms (group 0) only.
-  const mjtNum start[3] = {x, y, plane + 10.0};
+  // A ray straight down onto the terrain geoms (group 0) only, 0.1 nm off the
+  // query point: MuJoCo's ray misses a heightfield exactly along a sample line.
+  constexpr double kNudge = 1e-10;  // m
+  const mjtNum start[3] = {x + kNudge, y + kNudge, plane + 10.0};
   const mjtNum down[3] = {0.0, 0.0, -1.0};
   const mjtByte terrain_group[mjNGROUP] = {1, 0, 0, 0, 0, 0};
   int geom = -1;
