@@ -22,7 +22,7 @@ struct AdaptRunner::Impl {
   Impl(const World& w, const ControllerLibrary& library, const AdaptOptions& o, const std::vector<double>& baselines)
       : world(w),
         options(o),
-        engine((validate_world(w, "world"), make_ode_engine(w.robot, w.terrain, engine_settings(w.episode)))),
+        engine((validate_world(w, "world"), make_engine(w.robot, w.terrain, engine_settings(w.episode)))),
         controller(library, o.estimator, o.switching, w.robot, w.episode.control_dt, o.fixed_entry, baselines) {
     const auto n = static_cast<std::size_t>(world.episode.sample_count());
     record.pitch.reserve(n);

@@ -45,7 +45,7 @@ std::vector<JointAngles> recorded_targets(const World& world) {
 // fitness.
 double raw_steps_per_s(const World& world, double seconds) {
   const std::vector<JointAngles> targets = recorded_targets(world);
-  auto engine = make_ode_engine(world.robot, world.terrain, engine_settings(world.episode));
+  auto engine = make_engine(world.robot, world.terrain, engine_settings(world.episode));
   const int substeps = world.episode.physics_substeps;
   long steps = 0;
   double timed = 0.0;
@@ -133,6 +133,9 @@ std::string machine_text() {
 BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
   BenchReport r;
   r.machine = machine_text();
+  r.engine = config.world.episode.engine == PhysicsEngine::kOde
+                 ? std::string("ode/") + to_string(config.world.episode.solver)
+                 : std::string(to_string(config.world.episode.engine));
   r.workers = o.workers > 0 ? o.workers : default_worker_count();
   const World& world = config.world;
 
@@ -189,6 +192,7 @@ std::string bench_report_json(const BenchReport& r) {
   j["projected_run_seconds"] = r.projected_run_seconds;
   j["generation_individuals"] = r.generation_individuals;
   j["machine"] = r.machine;
+  j["engine"] = r.engine;
   return j.dump(2) + "\n";
 }
 
@@ -205,6 +209,7 @@ std::string bench_report_table(const BenchReport& r) {
     return std::string(b);
   };
   s << "machine: " << r.machine << "\n";
+  s << "engine: " << r.engine << "\n";
   row("raw", num(r.raw_steps_per_s, "%.0f"), "physics steps/s, the loop's targets replayed with no controller");
   row("loop", num(r.loop_steps_per_s, "%.0f"), "physics steps/s in full episodes (oscillator, sensors, fitness)");
   row("loop/raw", num(r.loop_to_raw, "%.3f"), "");

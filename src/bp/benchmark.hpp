@@ -29,6 +29,7 @@ struct BenchReport {
   double projected_run_seconds = 0;  // initial population + N_gen generations at that rate
   int generation_individuals = 0;
   std::string machine;             // CPU model and core count
+  std::string engine;              // physics engine measured ("ode" with its solver, or "mujoco")
 };
 
 BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& options);

@@ -63,7 +63,8 @@ void visit_config(RunConfig& c, V& v) {
   v.real("fall_height", c.world.episode.fall_height, 0.0, 0.99, "fall below this fraction of the stance height");
   v.real("fall_tilt_deg", c.world.episode.fall_tilt_deg, 1.0, 90.0, "fall beyond this |pitch| or |roll| (deg)");
   v.u64("seed", c.world.episode.seed, "seed of the physics solver's randomness");
-  v.solver("solver", c.world.episode.solver, "physics solver: quickstep (fast) or dantzig (direct LCP)");
+  v.engine("engine", c.world.episode.engine, "physics engine: ode (the paper's) or mujoco (faster)");
+  v.solver("solver", c.world.episode.solver, "ODE's solver (ode only): quickstep (fast) or dantzig (direct LCP)");
   v.integer("quickstep_iterations", c.world.episode.quickstep_iterations, 1, 1000, "iterations of QuickStep");
 
   v.section("fitness", "eqs. 9-11, lower is better");
@@ -161,6 +162,12 @@ class Reader {
     if (!text.empty()) out = parse_solver(text, file_ + ": " + path(key));
   }
 
+  void engine(const char* key, PhysicsEngine& out, const char* doc) {
+    std::string text;
+    string(key, text, doc);
+    if (!text.empty()) out = parse_engine(text, file_ + ": " + path(key));
+  }
+
   // Unknown sections and keys are errors: a typo must not be ignored.
   void finish() {
     for (auto&& [k, node] : root_) {
@@ -233,6 +240,7 @@ class Writer {
   }
   void string(const char* key, std::string& v, const char* doc) { line(key, toml_string(v), doc); }
   void solver(const char* key, PhysicsSolver& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
+  void engine(const char* key, PhysicsEngine& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   std::string str() const { return out_.str(); }
 
  private:

@@ -1,5 +1,5 @@
 // `quadevo bench [--json] [--workers N] [--seconds S] [--individuals N]
-//  [--preset NAME | --config FILE]`: measure the evaluation pipeline.
+//  [--preset NAME | --config FILE] [--engine ode|mujoco]`: measure the evaluation pipeline.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,6 +14,7 @@ void add_bench_command(CLI::App& app, int& status) {
     BenchOptions bench;
     bool json = false;
     std::string preset = "paper-flat", config_file;
+    std::string engine;  // empty: the configuration's
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -30,8 +31,10 @@ void add_bench_command(CLI::App& app, int& status) {
       ->capture_default_str();
   auto* p = cmd->add_option("--preset", o->preset, "World and algorithm to measure")->capture_default_str();
   cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
+  cmd->add_option("--engine", o->engine, "Physics engine to measure: ode or mujoco (default: the configuration's)");
   cmd->callback([o, &status] {
-    const RunConfig config = o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file);
+    RunConfig config = o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file);
+    if (!o->engine.empty()) config.world.episode.engine = parse_engine(o->engine, "--engine");
     const BenchReport r = run_benchmarks(config, o->bench);
     std::cout << (o->json ? bench_report_json(r) : bench_report_table(r));
     status = 0;

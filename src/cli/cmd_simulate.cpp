@@ -1,6 +1,6 @@
 // `quadevo simulate GENOME --terrain SPEC [--robot FILE] [--seconds T]
-//  [--seed S] [--solver NAME] [--trace OUT.csv]`: run one episode of the genome
-// in ODE and print its score as one JSON object (docs/model.md#episode-and-fitness).
+//  [--seed S] [--engine ode|mujoco] [--solver NAME] [--trace OUT.csv]`: run one
+// episode of the genome in ODE (or MuJoCo) and print its score as one JSON object (docs/model.md#episode-and-fitness).
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -30,11 +30,13 @@ struct SimulateOptions {
   double seconds = 10.0;
   std::uint64_t seed = 0;
   std::string solver = "dantzig";
+  std::string engine = "ode";
   std::string trace_file;
   std::string config_file;  // a run's config.toml: replay in that run's world
   std::string preset;
   // Which flags were given, so they override a config's values.
-  bool terrain_given = false, robot_given = false, seconds_given = false, seed_given = false, solver_given = false;
+  bool terrain_given = false, robot_given = false, seconds_given = false, seed_given = false, solver_given = false,
+       engine_given = false;
 };
 
 // The one place where simulate's options become a World (a config file or
@@ -60,6 +62,7 @@ World simulate_world(const SimulateOptions& o) {
   }
   if (!from_config || o.seed_given) w.episode.seed = o.seed;
   if (!from_config || o.solver_given) w.episode.solver = parse_solver(o.solver, "--solver");
+  if (!from_config || o.engine_given) w.episode.engine = parse_engine(o.engine, "--engine");
   validate_world(w, "simulate");
   return w;
 }
@@ -70,7 +73,7 @@ void add_simulate_command(CLI::App& app, int& status) {
   auto opts = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate",
-      "Run one episode of a genome on the simulated quadruped (ODE) and print its score as JSON:\n"
+      "Run one episode of a genome on the simulated quadruped (ODE or MuJoCo) and print its score as JSON:\n"
       "fitness, tilt (deg), remaining (cm/s), distance (m), fell, diverged, samples, sim_seconds");
   cmd->add_option("genome", opts->genome_file, "Genome JSON file")->required();
   auto* config_opt = cmd->add_option("--config", opts->config_file,
@@ -82,7 +85,8 @@ void add_simulate_command(CLI::App& app, int& status) {
   cmd->add_option("--robot", opts->robot_file, "Robot TOML file (default: the built-in paper quadruped)");
   cmd->add_option("--seconds", opts->seconds, "Episode length (s)")->capture_default_str();
   cmd->add_option("--seed", opts->seed, "Seed of the physics solver's randomness")->capture_default_str();
-  cmd->add_option("--solver", opts->solver, "Physics solver: quickstep or dantzig")->capture_default_str();
+  cmd->add_option("--engine", opts->engine, "Physics engine: ode (the paper's) or mujoco")->capture_default_str();
+  cmd->add_option("--solver", opts->solver, "ODE's solver: quickstep or dantzig (ode only)")->capture_default_str();
   cmd->add_option("--trace", opts->trace_file, "Write a per-sample CSV trace to this file");
   cmd->callback([opts, &status, cmd] {
     opts->terrain_given = cmd->count("--terrain") > 0;
@@ -90,6 +94,7 @@ void add_simulate_command(CLI::App& app, int& status) {
     opts->seconds_given = cmd->count("--seconds") > 0;
     opts->seed_given = cmd->count("--seed") > 0;
     opts->solver_given = cmd->count("--solver") > 0;
+    opts->engine_given = cmd->count("--engine") > 0;
     const World world = simulate_world(*opts);
     const Network net = expand(load_genome_file(opts->genome_file, file_limits()));
     EpisodeRunner runner(world);

@@ -41,7 +41,7 @@ struct EpisodeRunner::Impl {
 
   explicit Impl(const World& w) : world(w) {
     validate_world(world, "world");
-    engine = make_ode_engine(world.robot, world.terrain, engine_settings(world.episode));
+    engine = make_engine(world.robot, world.terrain, engine_settings(world.episode));
     stance = stance_angles(world.robot);
     const auto n = static_cast<std::size_t>(world.episode.sample_count());
     record.pitch.reserve(n);

@@ -14,6 +14,7 @@ int EpisodeSettings::sample_count() const {
 
 EngineSettings engine_settings(const EpisodeSettings& e) {
   EngineSettings s;
+  s.engine = e.engine;
   s.step_seconds = e.control_dt / e.physics_substeps;
   s.solver = e.solver;
   s.quickstep_iterations = e.quickstep_iterations;

@@ -19,7 +19,8 @@ struct EpisodeSettings {
   double fall_height = 0.5;  // fall when the body's height above ground < fall_height * stance height
   double fall_tilt_deg = 60.0;  // fall when |pitch| or |roll| exceeds this (deg)
   std::uint64_t seed = 0;    // seeds the engine's solver randomness each reset
-  PhysicsSolver solver = PhysicsSolver::kDantzig;  // direct LCP: robust gaits, no solver RNG (docs/performance.md)
+  PhysicsEngine engine = PhysicsEngine::kOde;  // ODE (the paper's) or MuJoCo (faster; docs/performance.md#mujoco)
+  PhysicsSolver solver = PhysicsSolver::kDantzig;  // ODE only; direct LCP: robust gaits, no solver RNG (docs/performance.md)
   int quickstep_iterations = 20;                      // QuickStep solver iterations
 
   // Samples in one episode: round(seconds / control_dt).

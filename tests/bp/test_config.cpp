@@ -88,6 +88,25 @@ TEST(Config, BadTerrainNamesTheField) {
   EXPECT_NE(e.find("world.terrain"), std::string::npos) << e;
 }
 
+TEST(Config, EngineRoundTripsAndOdeIsTheDefault) {
+  EXPECT_EQ(parse_config("", "empty.toml").world.episode.engine, PhysicsEngine::kOde);
+  const RunConfig c = parse_config("[episode]\nengine = \"mujoco\"\n", "mj.toml");
+  EXPECT_EQ(c.world.episode.engine, PhysicsEngine::kMuJoCo);
+  const std::string text = config_to_toml(c);
+  EXPECT_NE(text.find("engine = \"mujoco\""), std::string::npos) << text;
+  EXPECT_EQ(parse_config(text, "back.toml").world.episode.engine, PhysicsEngine::kMuJoCo);
+  EXPECT_EQ(engine_settings(c.world.episode).engine, PhysicsEngine::kMuJoCo);
+}
+
+TEST(Config, BadEngineNamesTheKeyAndTheChoices) {
+  std::string e = error_of("[episode]\nengine = \"bullet\"\n");
+  EXPECT_NE(e.find("test.toml: episode.engine"), std::string::npos) << e;
+  EXPECT_NE(e.find("ode or mujoco"), std::string::npos) << e;
+  EXPECT_NE(e.find("bullet"), std::string::npos) << e;
+  e = error_of("[episode]\nengine = 3\n");
+  EXPECT_NE(e.find("episode.engine: expected a string"), std::string::npos) << e;
+}
+
 TEST(Config, PresetsExistAndShippedFilesMatch) {
   for (const auto& name : preset_names()) {
     const RunConfig c = preset_config(name);
