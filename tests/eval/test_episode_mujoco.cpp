@@ -10,7 +10,7 @@
 
 using namespace quadevo;
 
-TEST(EpisodeMujoco, ReferenceGaitRunsTheWholeEpisodeWithoutDiverging) {
+TEST(EpisodeMujoco, ReferenceGaitWalksForwardWithoutDiverging) {
   World ode_world = default_world();
   World mj_world = default_world();
   mj_world.episode.engine = PhysicsEngine::kMuJoCo;
@@ -20,10 +20,11 @@ TEST(EpisodeMujoco, ReferenceGaitRunsTheWholeEpisodeWithoutDiverging) {
   EXPECT_FALSE(b.diverged);
   EXPECT_FALSE(b.fell);
   EXPECT_EQ(b.samples, mj_world.episode.sample_count());
-  // Known difference (docs/performance.md#mujoco): with the MuJoCo servo
-  // emulation this gait, tuned in ODE, does not walk forward (ODE 0.81 m,
-  // MuJoCo -0.48 m in 10 s); it must still move its body measurably.
-  EXPECT_GT(std::fabs(b.distance), 0.1) << "ODE " << a.distance << " m, MuJoCo " << b.distance << " m";
+  // The same gait, another engine: forward, and the same order of magnitude
+  // (ODE 0.81 m, MuJoCo 0.42 m in 10 s; docs/performance.md#mujoco).
+  EXPECT_GT(b.distance, 0.2) << "ODE " << a.distance << " m";
+  EXPECT_GT(b.distance, 0.25 * a.distance) << "ODE " << a.distance << " m, MuJoCo " << b.distance << " m";
+  EXPECT_LT(b.distance, 4.0 * a.distance) << "ODE " << a.distance << " m, MuJoCo " << b.distance << " m";
   std::printf("reference gait 10 s on flat: ODE %.3f m (tilt %.3f deg), MuJoCo %.3f m (tilt %.3f deg)\n", a.distance,
               a.tilt, b.distance, b.tilt);
   // Deterministic: a repeat gives the same bits.

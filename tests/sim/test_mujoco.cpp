@@ -101,9 +101,7 @@ TEST(Mujoco, StandsOnFlatGroundForFiveSeconds) {
 
 TEST(Mujoco, StandsOnSlopesWithoutSliding) {
   const Robot r = default_robot();
-  // Uphill only: facing down a 14 deg slope the MuJoCo robot tips over
-  // forward within 3 s (docs/performance.md#mujoco, a known difference).
-  for (double deg : {5.0, 14.0}) {
+  for (double deg : {5.0, 14.0, -14.0}) {
     auto e = make_engine(r, parse_terrain("slope:" + std::to_string(deg), "t"), mujoco_settings());
     SensorReadings s0, s;
     e->read_sensors(s0);
@@ -114,8 +112,8 @@ TEST(Mujoco, StandsOnSlopesWithoutSliding) {
     EXPECT_NEAR(s.pitch, deg * kDeg, 1.5 * kDeg) << deg;
     EXPECT_LT(std::fabs(s.roll), 0.5 * kDeg) << deg;
     EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height()) << deg;
-    // MuJoCo's soft friction creeps: ~2.3 cm down slope:14 in 3 s (ODE: none).
-    EXPECT_LT(std::hypot(s.position[0] - s0.position[0], s.position[1] - s0.position[1]), 0.05) << deg << ": slid";
+    // MuJoCo's soft friction creeps a little: ~2 mm down slope:14 in 3 s.
+    EXPECT_LT(std::hypot(s.position[0] - s0.position[0], s.position[1] - s0.position[1]), 0.01) << deg << ": slid";
     for (bool c : s.contact) EXPECT_TRUE(c) << deg;
   }
 }

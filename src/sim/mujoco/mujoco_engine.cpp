@@ -54,24 +54,31 @@ constexpr double kGravity = 9.81;                // m/s^2
 constexpr double kSpawnClearance = 0.002;        // m between the soles and the ground at reset (as ODE)
 constexpr double kRoughPlaneDrop = 0.001;        // m the base plane sits below a heightfield (as ODE)
 constexpr double kHeightfieldBase = 0.5;         // m, thickness of a heightfield below its lowest sample
-// Servo (ODE: a velocity motor that reaches clamp(kp * error, +-max_speed)
-// within the step unless that needs more than max_torque): a velocity
-// actuator, force = clamp(kv * (command - rate), +-max_torque), with the same
-// command computed each step from the measured angle. It is a damper towards
-// the commanded rate, which the implicit integrator treats implicitly, so it
-// is stable on the light foot (~2.4e-4 kg m^2 about the ankle). Unlike ODE's
-// motor constraint it holds a load with a small error (stiffness kv * kp =
-// 100 N*m/rad: ~0.01 rad under a standing leg's ~1 N*m), and while saturated
-// its implicit treatment slows the joint's acceleration by I / (I + h kv).
-// kv = 5 was the best of 3..20 for a quiet stance at 10 ms steps
-// (docs/performance.md#mujoco).
-constexpr double kServoGain = 5.0;               // N*m*s/rad
+// Servo, as ODE's: a velocity motor, a constraint that makes the joint's rate
+// clamp(kp * error, +-max_speed) within the step, with at most max_torque.
+// MuJoCo has no velocity motor, but its friction loss is such a bounded
+// constraint towards a rate of 0. Each joint gets a rotor: a free hinge of
+// its own (a body in the world, no geoms) with a huge armature, coupled to
+// the joint by a fixed tendon (joint - rotor) whose friction loss is
+// max_torque. step() sets the rotor's rate to the command; the tendon's
+// friction then drives the joint's rate to the rotor's with at most
+// max_torque, and the reaction barely changes the rotor (armature: rate
+// change h * max_torque / kRotorArmature ~ 6e-5 rad/s per step).
+constexpr double kRotorArmature = 1000.0;        // kg*m^2
+// The friction loss is a soft constraint: under a load f the joint slips at
+// a rate ~ f * R with R = (1 - d) / d of the constraint's inverse inertia, so
+// a held load leaves an angle error of f * R / kp. d = 0.999 (MuJoCo's
+// default: 0.9) makes that ~1e-3 rad under a standing leg's load.
+constexpr double kServoImpedance = 0.999;
+constexpr double kRotorMass = 1e-6;              // kg, MuJoCo needs a mass on a moving body
+constexpr double kRotorInertia = 1e-9;           // kg*m^2
 // Contact: MuJoCo's soft constraint, time constant 3 physics steps (2 is
 // MuJoCo's stability limit; at 2 the standing robot rocked and crept) and
 // over-critical damping (ODE's spring-damper contact is overdamped too:
 // ratio c / (2 sqrt(k m)) ~ 1.8 for a foot's share of the mass).
 constexpr double kContactTimeSteps = 3.0;
 constexpr double kContactDampingRatio = 2.0;
+constexpr double kContactImpedance[3] = {0.99, 0.999, 0.001};  // solimp (dmin, dmax, width m)
 constexpr int kSolverIterations = 50;            // Newton iterations at most (it converges in a few)
 constexpr double kSolverTolerance = 1e-10;
 constexpr int kNoslipIterations = 0;             // MuJoCo's no-slip pass: slower, and no steadier here
@@ -282,14 +289,15 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
   x << "<mujoco model=\"quadevo\">\n";
   x << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
   x << "  <option timestep=\"" << h << "\" gravity=\"0 0 " << -kGravity
-    << "\" integrator=\"" << "implicit" << "\" solver=\"Newton\" cone=\"" << "pyramidal" << "\" iterations=\"" << kSolverIterations
+    << "\" integrator=\"Euler\" solver=\"Newton\" cone=\"" << "pyramidal" << "\" iterations=\"" << kSolverIterations
     << "\" tolerance=\"" << kSolverTolerance << "\" noslip_iterations=\"" << kNoslipIterations << "\" impratio=\"" << kImpRatio << "\"/>\n";
   x << "  <size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows << "\"/>\n";
   // Terrain geoms: group 0, collide with the robot only. Robot geoms: group 1,
   // friction 0 (a contact takes the larger of its two geoms': the ground's).
   x << "  <default>\n";
   x << "    <geom contype=\"0\" conaffinity=\"1\" group=\"0\" condim=\"3\" solref=\"" << contact_time << ' '
-    << kContactDampingRatio << "\"/>\n";
+    << kContactDampingRatio << "\" solimp=\"" << kContactImpedance[0] << ' ' << kContactImpedance[1] << ' '
+    << kContactImpedance[2] << "\"/>\n";
   x << "    <default class=\"robot\">\n";
   x << "      <geom contype=\"1\" conaffinity=\"0\" group=\"1\" friction=\"" << "0 0 0" << "\"/>\n";
   x << "      <joint type=\"hinge\" limited=\"true\" damping=\"0\" armature=\"0\"/>\n";
@@ -304,7 +312,7 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
   world << "      <geom name=\"torso\" class=\"robot\" type=\"box\" size=\"";
   world.vec({0.5 * r.torso_size[0], 0.5 * r.torso_size[1], 0.5 * r.torso_size[2]});
   world << "\" mass=\"" << r.torso_mass << "\"/>\n";
-  Xml actuators;
+  Xml rotors, tendons;
   for (int leg = 0; leg < kLegs; ++leg) {
     const std::string name = leg_tag(leg);
     const double fx = is_hind(leg) ? -1.0 : 1.0;
@@ -318,9 +326,14 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
       world.vec(positive_axis(leg, j));
       world << "\" range=\"" << r.limits[static_cast<std::size_t>(j)].lo << ' ' << r.limits[static_cast<std::size_t>(j)].hi
             << "\"/>\n";
-      actuators << "    <velocity name=\"" << name << "." << kJointTag[j] << "\" joint=\"" << name << "." << kJointTag[j]
-                << "\" kv=\"" << kServoGain << "\" ctrllimited=\"false\" forcelimited=\"true\" forcerange=\"" << -r.servo.max_torque << ' '
-                << r.servo.max_torque << "\"/>\n";
+      const std::string servo = name + "." + kJointTag[j];
+      rotors << "    <body name=\"" << servo << ".rotor\"><inertial pos=\"0 0 0\" mass=\"" << kRotorMass
+             << "\" diaginertia=\"" << kRotorInertia << ' ' << kRotorInertia << ' ' << kRotorInertia << "\"/><joint name=\""
+             << servo << ".rotor\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" armature=\"" << kRotorArmature
+             << "\"/></body>\n";
+      tendons << "    <fixed name=\"" << servo << "\" frictionloss=\"" << r.servo.max_torque << "\" solimpfriction=\""
+              << kServoImpedance << ' ' << kServoImpedance << " 0.001\"><joint joint=\"" << servo
+              << "\" coef=\"1\"/><joint joint=\"" << servo << ".rotor\" coef=\"-1\"/></fixed>\n";
     };
     // Thigh: the universal hip is two hinges at the hip pivot, hip_y first
     // (on the torso side), then hip_x (as ODE's axis 1, axis 2).
@@ -347,10 +360,11 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
     world << "          </body>\n        </body>\n      </body>\n";
   }
   world << "    </body>\n";
+  world << rotors.str();
 
   x << "  <asset>\n" << assets.str() << "  </asset>\n";
   x << "  <worldbody>\n" << world.str() << "  </worldbody>\n";
-  x << "  <actuator>\n" << actuators.str() << "  </actuator>\n";
+  x << "  <tendon>\n" << tendons.str() << "  </tendon>\n";
   x << "</mujoco>\n";
   return x.str();
 }
@@ -450,7 +464,8 @@ void MujocoEngine::find_ids() {
       const int jid = id(mjOBJ_JOINT, joint);
       qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = model_->jnt_qposadr[jid];
       dof_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = model_->jnt_dofadr[jid];
-      actuator_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = id(mjOBJ_ACTUATOR, joint);
+      rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] =
+          model_->jnt_dofadr[id(mjOBJ_JOINT, joint + ".rotor")];
     }
   }
 }
@@ -527,7 +542,7 @@ void MujocoEngine::step(const JointAngles& targets) {
       const double target = std::clamp(t[static_cast<std::size_t>(j)], lim.lo, lim.hi);
       const double angle = data_->qpos[qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]];
       const double command = std::clamp(servo.kp * (target - angle), -servo.max_speed, servo.max_speed);
-      data_->ctrl[actuator_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] = command;
+      data_->qvel[rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] = command;
     }
   }
   try {

@@ -71,7 +71,7 @@ class MujocoEngine final : public Engine {
   std::vector<int> bodies_;                  // body ids, torso first (ODE's order)
   std::array<std::array<int, kJointsPerLeg>, kLegs> qpos_adr_{};  // hinge angle in qpos
   std::array<std::array<int, kJointsPerLeg>, kLegs> dof_adr_{};   // hinge rate in qvel
-  std::array<std::array<int, kJointsPerLeg>, kLegs> actuator_{};  // velocity servo
+  std::array<std::array<int, kJointsPerLeg>, kLegs> rotor_dof_{};  // the servo's rotor rate in qvel
   std::array<int, kLegs> foot_geom_{};
   int torso_body_ = -1;
 
