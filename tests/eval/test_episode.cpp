@@ -11,6 +11,8 @@
 #include <new>
 #include <thread>
 
+#include <mujoco/mujoco.h>
+
 #include "core/error.hpp"
 #include "cpg/joint_map.hpp"
 #include "eval/episode.hpp"
@@ -239,6 +241,33 @@ TEST(Episode, RepeatedEpisodesAllocateNothing) {
   const EpisodeResult r = runner.run(net);
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_EQ(r.samples, 1000);
+}
+
+// MuJoCo allocates through mju_malloc (C malloc), which operator new above
+// does not see: count it through MuJoCo's own allocation hook.
+static std::atomic<long> g_mujoco_allocations{0};
+static void* counting_mujoco_malloc(std::size_t n) {
+  g_mujoco_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(n);
+}
+
+TEST(Episode, RepeatedMujocoEpisodesAllocateNothing) {
+  World w = default_world(parse_terrain("rough", "t"));
+  w.episode.engine = PhysicsEngine::kMuJoCo;
+  EpisodeRunner runner(w);
+  const Network net = expand(oscillating_genome());
+  runner.run(net);
+  mju_user_malloc = &counting_mujoco_malloc;  // mju_free still frees with free()
+  const long before = g_allocations.load(), mujoco_before = g_mujoco_allocations.load();
+  const EpisodeResult r = runner.run(net);
+  const long news = g_allocations.load() - before, mallocs = g_mujoco_allocations.load() - mujoco_before;
+  EpisodeRunner another(w);  // building an engine does allocate: the hook sees it
+  EXPECT_GT(g_mujoco_allocations.load() - mujoco_before, 0);
+  mju_user_malloc = nullptr;
+  EXPECT_EQ(news, 0);
+  EXPECT_EQ(mallocs, 0);
+  EXPECT_EQ(r.samples, 1000);
+  EXPECT_FALSE(r.diverged);
 }
 
 TEST(Episode, BadWorldIsAnInputError) {
