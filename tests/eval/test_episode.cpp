@@ -248,7 +248,7 @@ TEST(Episode, RepeatedEpisodesAllocateNothing) {
 static std::atomic<long> g_mujoco_allocations{0};
 static void* counting_mujoco_malloc(std::size_t n) {
   g_mujoco_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(n);
+  return std::aligned_alloc(64, (n + 63) / 64 * 64);  // MuJoCo's own alignment
 }
 
 TEST(Episode, RepeatedMujocoEpisodesAllocateNothing) {
