@@ -80,7 +80,7 @@ constexpr double kContactTimeSteps = 3.0;
 constexpr double kContactDampingRatio = 2.0;
 constexpr double kContactImpedance[3] = {0.99, 0.999, 0.001};  // solimp (dmin, dmax, width m)
 constexpr int kSolverIterations = 50;            // Newton iterations at most (it converges in a few)
-constexpr double kSolverTolerance = 1e-10;
+constexpr double kSolverTolerance = 1e-8;
 constexpr int kNoslipIterations = 0;             // MuJoCo's no-slip pass: slower, and no steadier here
 constexpr double kImpRatio = 1.0;                // MuJoCo's default; 5-10 made slopes worse
 constexpr int kMaxContacts = 300;                // contact buffer (nconmax)
@@ -289,7 +289,7 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
   x << "<mujoco model=\"quadevo\">\n";
   x << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
   x << "  <option timestep=\"" << h << "\" gravity=\"0 0 " << -kGravity
-    << "\" integrator=\"Euler\" solver=\"Newton\" cone=\"" << "pyramidal" << "\" iterations=\"" << kSolverIterations
+    << "\" integrator=\"Euler\" jacobian=\"sparse\" solver=\"Newton\" cone=\"" << "pyramidal" << "\" iterations=\"" << kSolverIterations
     << "\" tolerance=\"" << kSolverTolerance << "\" noslip_iterations=\"" << kNoslipIterations << "\" impratio=\"" << kImpRatio << "\"/>\n";
   x << "  <size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows << "\"/>\n";
   // Terrain geoms: group 0, collide with the robot only. Robot geoms: group 1,

@@ -45,6 +45,7 @@ class MujocoEngine final : public Engine {
   // White-box hooks for tests.
   const mjModel& model() const { return *model_; }
   int contact_count() const { return data_->ncon; }  // contacts in the last step
+  const mjData& data() const { return *data_; }
   std::array<double, 3> body_position(int index) const;  // m, world, now (not as of the last step's start)
   void set_torso_velocity_for_test(double vx, double vy, double vz);
 
