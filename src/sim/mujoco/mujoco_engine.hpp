@@ -9,7 +9,7 @@
 //  - reset() is mj_resetData + the stance pose + mj_forward, so a reset engine
 //    replays bit-identically (MuJoCo has no solver randomness; the seed is
 //    unused).
-//  - step() sets the servo commands and calls mj_step: no heap allocation
+//  - step() sets the servo rotors' rates (the commands) and calls mj_step: no heap allocation
 //    (MuJoCo works in mjData's preallocated stack).
 //  - Errors inside MuJoCo (mju_user_error) throw instead of exiting; step()
 //    turns them and every MuJoCo warning into diverged().
