@@ -32,6 +32,7 @@ struct AdaptCliOptions {
   double seconds = 60.0;
   std::uint64_t seed = 0;
   std::string solver;  // empty: the default of EpisodeSettings
+  std::string engine;  // empty: the default of EpisodeSettings (ode)
   std::string trace_file;
   std::string html_file;
   std::string viewer;
@@ -61,6 +62,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   if (o.adapt.fixed_entry >= 0) j["only"] = label(o.adapt.fixed_entry);
   j["seconds"] = w.episode.seconds;
   j["seed"] = w.episode.seed;
+  j["engine"] = to_string(w.episode.engine);
   j["solver"] = to_string(w.episode.solver);
   j["distance"] = r.episode.distance;
   j["tilt"] = r.episode.tilt;
@@ -180,6 +182,7 @@ void run_adapt(AdaptCliOptions& o) {
   w.episode.seconds = o.seconds;
   w.episode.seed = o.seed;
   if (!o.solver.empty()) w.episode.solver = parse_solver(o.solver, "--solver");
+  if (!o.engine.empty()) w.episode.engine = parse_engine(o.engine, "--engine");
   validate_world(w, "adapt");
   validate_estimator_params(o.adapt.estimator, "adapt");
   validate_switch_params(o.adapt.switching, "adapt");
@@ -215,7 +218,8 @@ void add_adapt_command(CLI::App& app, int& status) {
       ->required();
   cmd->add_option("--seconds", o->seconds, "Episode length (s)")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the physics solver's randomness")->capture_default_str();
-  cmd->add_option("--solver", o->solver, "Physics solver: quickstep or dantzig (default: the built-in default)");
+  cmd->add_option("--engine", o->engine, "Physics engine: ode (default, the paper's) or mujoco");
+  cmd->add_option("--solver", o->solver, "ODE's solver: quickstep or dantzig (default: the built-in default)");
   cmd->add_option("--robot", o->robot_file, "Robot TOML file (default: the built-in paper quadruped)");
   cmd->add_option("--trace", o->trace_file, "Write a per-sample CSV trace (columns: docs/adaptive.md)");
   cmd->add_option("--html", o->html_file,

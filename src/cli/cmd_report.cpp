@@ -36,6 +36,7 @@ struct ReplayCliOptions {
   double seconds = 10.0;
   std::uint64_t seed = 0;
   std::string viewer;
+  std::string engine;  // empty: the world's
 };
 
 }  // namespace
@@ -80,6 +81,7 @@ void add_replay_command(CLI::App& app, int& status) {
   cmd->add_option("--robot", o->robot_file, "Robot TOML file (default: the built-in paper quadruped)");
   cmd->add_option("--seconds", o->seconds, "Episode length (s)")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the physics solver's randomness")->capture_default_str();
+  cmd->add_option("--engine", o->engine, "Physics engine: ode or mujoco (default: the config's, else ode)");
   cmd->add_option("--viewer", o->viewer, "Directory with replay.js and node_modules/three (default: the source tree's viewer/)");
   cmd->callback([o, cmd, &status] {
     const bool from_config = !o->config_file.empty() || !o->preset.empty();
@@ -103,6 +105,7 @@ void add_replay_command(CLI::App& app, int& status) {
       w.episode.seconds = o->seconds;
     }
     if (!from_config || cmd->count("--seed")) w.episode.seed = o->seed;
+    if (!o->engine.empty()) w.episode.engine = parse_engine(o->engine, "--engine");
     validate_world(w, "replay");
     report::ReplayOptions ro;
     ro.world = w;

@@ -122,6 +122,12 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   r = run_quadevo("adapt " + lib + " --terrain flat --only rough");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--only: expected a label of " + lib + " (flat), got 'rough'"), std::string::npos) << r.err;
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --engine bullet");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--engine: expected ode or mujoco, got 'bullet'"), std::string::npos) << r.err;
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --engine mujoco");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["engine"], "mujoco");
   r = run_quadevo("adapt " + lib + " --terrain flat --seconds 0");
   EXPECT_EQ(r.status, 2);
   // A replay page without the viewer's files: status 2, saying how to install them, and no page.
