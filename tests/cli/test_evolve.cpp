@@ -55,6 +55,26 @@ TEST(Evolve, OneAndTwoWorkersGiveIdenticalRuns) {
   fs::remove_all(dir);
 }
 
+TEST(Evolve, MujocoRunsAreIdenticalForOneAndTwoWorkersAndReplay) {
+  const fs::path dir = scratch_dir("mujoco_workers");
+  std::string cfg = kTinyConfig;
+  cfg.replace(cfg.find("[episode]\n"), 10, "[episode]\nengine = \"mujoco\"\n");
+  write_text(dir / "mj.toml", cfg);
+  const auto a = run_quadevo("evolve --config " + (dir / "mj.toml").string() + " --out " + (dir / "w1").string() + " --workers 1");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const auto b = run_quadevo("evolve --config " + (dir / "mj.toml").string() + " --out " + (dir / "w2").string() + " --workers 2");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(slurp(dir / "w1/config.toml").find("engine = \"mujoco\""), std::string::npos);
+  EXPECT_EQ(csv_without_wall(dir / "w1/generations.csv"), csv_without_wall(dir / "w2/generations.csv"));
+  EXPECT_EQ(slurp(dir / "w1/best.json"), slurp(dir / "w2/best.json"));
+  // The best genome replays its recorded score in the run's (MuJoCo) world.
+  const auto replay = run_quadevo("simulate " + (dir / "w1/best.json").string() + " --config " + (dir / "w1/config.toml").string());
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const auto recorded = nlohmann::json::parse(slurp(dir / "w1/best.json"))["meta"]["result"];
+  EXPECT_EQ(nlohmann::json::parse(replay.out)["fitness"], recorded["fitness"]);
+  fs::remove_all(dir);
+}
+
 TEST(Evolve, RunEmbedsItsRobotAndReplaysAfterTheRobotFileChanged) {
   const fs::path dir = scratch_dir("embedded_robot");
   std::string robot = slurp(fs::path(QUADEVO_SOURCE_DIR) / "robots/paper-quadruped.toml");
