@@ -55,11 +55,12 @@ quadevo_module(quadevo_eval eval quadevo_genome quadevo_sim)
 quadevo_module(quadevo_bp bp quadevo_eval Threads::Threads)
 quadevo_module(quadevo_report report quadevo_bp)
 quadevo_module(quadevo_adapt adapt quadevo_bp)
+quadevo_module(quadevo_deploy deploy quadevo_eval)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(quadevo ${cli_srcs})
 target_compile_options(quadevo PRIVATE ${QUADEVO_WARNINGS})
-target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_report quadevo_adapt CLI11::CLI11)
+target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_report quadevo_adapt quadevo_deploy CLI11::CLI11)
 target_compile_definitions(quadevo PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(QUADEVO_BUILD_TESTS)
@@ -67,7 +68,7 @@ if(QUADEVO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # One test binary per module, so that a module's tests build without the rest.
-  foreach(mod core cpg genome sim eval bp report adapt cli)
+  foreach(mod core cpg genome sim eval bp report adapt deploy cli)
     file(GLOB tsrcs CONFIGURE_DEPENDS tests/${mod}/*.cpp)
     if(tsrcs)
       add_executable(test_${mod} ${tsrcs})
@@ -77,6 +78,10 @@ if(QUADEVO_BUILD_TESTS)
         add_dependencies(test_${mod} quadevo)
       elseif(mod STREQUAL "report")  # report tests also run the CLI and headless Chromium
         target_link_libraries(test_${mod} PRIVATE quadevo_report)
+        target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
+        add_dependencies(test_${mod} quadevo)
+      elseif(mod STREQUAL "deploy")  # deploy tests compile the exported header with the system's C compiler
+        target_link_libraries(test_${mod} PRIVATE quadevo_deploy quadevo_bp)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
       elseif(mod STREQUAL "cpg")  # cpg tests build networks from genomes

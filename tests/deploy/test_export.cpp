@@ -1,0 +1,225 @@
+// The exported C controller (deploy/export_c.hpp, docs/deploy.md): compiled
+// with the system's C compiler, fed the sensor readings of a recorded
+// closed-loop episode, it must send the joint targets the simulator's
+// controller sent, bit for bit.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bp/config.hpp"
+#include "core/error.hpp"
+#include "deploy/export_c.hpp"
+#include "eval/episode.hpp"
+#include "genome/examples.hpp"
+#include "genome/expand.hpp"
+#include "genome/json.hpp"
+
+namespace quadevo {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("quadevo_test_deploy_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& cmd) {
+  const int raw = std::system(cmd.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+// A driver that reads 6 sensor values per line (hex floats) and prints the
+// 16 targets of every step as hex floats.
+std::string driver_source(const std::string& name) {
+  return "#include <stdio.h>\n#include <stdlib.h>\n#include \"gait.h\"\n"
+         "int main(void) {\n"
+         "  " + name + "_state st;\n  double s[6], t[4][4];\n  char line[4096];\n"
+         "  " + name + "_reset(&st);\n"
+         "  while (fgets(line, sizeof line, stdin)) {\n"
+         "    char *p = line;\n    int k, leg, j;\n"
+         "    for (k = 0; k < 6; ++k) s[k] = strtod(p, &p);\n"
+         "    " + name + "_step(&st, s, t);\n"
+         "    for (leg = 0; leg < 4; ++leg) for (j = 0; j < 4; ++j) printf(\"%a \", t[leg][j]);\n"
+         "    printf(\"\\n\");\n"
+         "  }\n  return 0;\n}\n";
+}
+
+std::string hex(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", x);
+  return buf;
+}
+
+std::size_t column(const Trace& t, const std::string& name) {
+  for (std::size_t c = 0; c < t.columns.size(); ++c)
+    if (t.columns[c] == name) return c;
+  ADD_FAILURE() << "no trace column " << name;
+  return 0;
+}
+
+struct Compared {
+  int samples = 0;
+  int mismatches = 0;
+  std::string first_mismatch;
+};
+
+// Episode of `genome` in `world` (traced), the header exported from the same
+// network, compiled as `compiler` and run on the trace's sensors.
+Compared compare_with_simulator(const Genome& genome, const World& world, const std::string& compiler,
+                                const std::string& tag) {
+  const fs::path dir = scratch(tag);
+  const Network net = expand(genome);
+  EpisodeRunner runner(world);
+  Trace trace;
+  runner.run(net, &trace);
+  ExportOptions o;
+  o.name = "qg_" + tag;
+  {
+    std::ofstream(dir / "gait.h") << export_c_controller(net, world, o);
+    std::ofstream(dir / "driver.c") << driver_source(o.name);
+  }
+  const std::string bin = (dir / "driver").string();
+  const int cc = run(compiler + " -O2 -ffp-contract=off -Wall -Wextra -Werror -I" + dir.string() + " " +
+                     (dir / "driver.c").string() + " -o " + bin + " 2>" + (dir / "cc.txt").string());
+  EXPECT_EQ(cc, 0) << compiler << ":\n" << slurp(dir / "cc.txt");
+  Compared out;
+  if (cc != 0) return out;
+
+  const std::size_t pitch = column(trace, "pitch"), roll = column(trace, "roll");
+  {
+    std::ofstream in(dir / "sensors.txt");
+    for (const auto& row : trace.rows) {
+      in << hex(row[pitch]) << " " << hex(row[roll]);
+      for (int leg = 0; leg < kLegs; ++leg) in << " " << hex(row[column(trace, std::string(leg_name(leg)) + ".contact")]);
+      in << "\n";
+    }
+  }
+  EXPECT_EQ(run(bin + " <" + (dir / "sensors.txt").string() + " >" + (dir / "targets.txt").string()), 0);
+  std::istringstream got(slurp(dir / "targets.txt"));
+  std::string line;
+  for (const auto& row : trace.rows) {
+    if (!std::getline(got, line)) {
+      ++out.mismatches;
+      break;
+    }
+    std::istringstream fields(line);
+    for (int leg = 0; leg < kLegs; ++leg)
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        std::string v;
+        fields >> v;
+        const double want = row[column(trace, std::string(leg_name(leg)) + "." + phys_joint_name(j) + ".target")];
+        if (v != hex(want)) {
+          if (out.mismatches++ == 0)
+            out.first_mismatch = "sample " + std::to_string(out.samples) + " " + leg_name(leg) + "." + phys_joint_name(j) +
+                                 ": exported " + v + ", simulator " + hex(want);
+        }
+      }
+    ++out.samples;
+  }
+  fs::remove_all(dir);
+  return out;
+}
+
+// Four evolved joints (hip_y and ankle driven), (+, -) pairs, sensory synapses.
+Genome four_joint_genome() {
+  Genome g;
+  for (int j = 0; j < 4; ++j) {
+    JointNode joint;
+    for (int k = 0; k < 2; ++k) {
+      NeuronNode n;
+      n.op = k == 0 ? 1 : -1;
+      n.motor.push_back({LegRelation::kSame, j, 1 - k, 2.0});
+      n.motor.push_back({LegRelation::kDiagonal, 0, k, 0.3 + 0.1 * j});
+      n.sensory.push_back({k == 0 ? SensorSource::kPitch : SensorSource::kRoll, 0.4});
+      n.sensory.push_back({SensorSource::kOwnFoot, -0.2});
+      joint.neurons.push_back(n);
+    }
+    g.joints.push_back(joint);
+  }
+  return g;
+}
+
+const Genome& evolved_genome() {
+  static const Genome g =
+      load_genome_file(QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/best.json", file_limits());
+  return g;
+}
+
+TEST(Export, EvolvedGaitGivesTheSimulatorsTargetsBitForBitInC) {
+  // docs/results.md's paper-flat gait: 2 joints, 24 neurons, walking 10 s.
+  const RunConfig c = load_config_file(QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/config.toml");
+  const Compared r = compare_with_simulator(evolved_genome(), c.world, "cc -std=c99 -pedantic", "c99");
+  EXPECT_EQ(r.samples, c.world.episode.sample_count());
+  EXPECT_EQ(r.mismatches, 0) << r.first_mismatch;
+}
+
+TEST(Export, FourJointInhibitoryControllerMatchesOnRoughGroundAsCpp) {
+  // Every joint evolved (no fallbacks), the inhibitory coupling, rough ground,
+  // compiled as C++: the header is also valid C++17.
+  World w = default_world(parse_terrain("rough", "test"));
+  w.cpg.coupling = CouplingMode::kInhibitory;
+  w.episode.seconds = 4.0;
+  const Compared r = compare_with_simulator(four_joint_genome(), w, "c++ -std=c++17 -pedantic -x c++", "cxx");
+  EXPECT_GT(r.samples, 10);
+  EXPECT_EQ(r.mismatches, 0) << r.first_mismatch;
+}
+
+TEST(Export, ReferenceGaitWithFallbacksMatches) {
+  World w = default_world(parse_terrain("slope:5", "test"));
+  w.episode.seconds = 5.0;
+  const Compared r = compare_with_simulator(reference_walking_genome(), w, "cc -std=c99 -pedantic", "ref");
+  EXPECT_EQ(r.samples, 500);
+  EXPECT_EQ(r.mismatches, 0) << r.first_mismatch;
+}
+
+TEST(Export, HeaderIsSelfContainedAndNamesAreChecked) {
+  const Network net = expand(evolved_genome());
+  const std::string h = export_c_controller(net, default_world(), ExportOptions{});
+  EXPECT_EQ(h.find("#include"), std::string::npos) << "the header must need nothing";
+  for (const char* banned : {"malloc", "free(", "new ", "static double", "static int "}) {
+    EXPECT_EQ(h.find(banned), std::string::npos) << banned << ": no allocation, no mutable globals";
+  }
+  EXPECT_NE(h.find("#define QUADEVO_GAIT_NEURONS 24"), std::string::npos);
+  EXPECT_NE(h.find("coupling \"paper\""), std::string::npos);
+  ExportOptions bad;
+  bad.name = "9lives";
+  EXPECT_THROW(export_c_controller(net, default_world(), bad), InputError);
+  bad.name = "my-gait";
+  EXPECT_THROW(export_c_controller(net, default_world(), bad), InputError);
+}
+
+TEST(Export, CommandLine) {
+  const fs::path dir = scratch("cli");
+  const std::string out = (dir / "gait.h").string();
+  const std::string best = QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/best.json";
+  const std::string cfg = QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/config.toml";
+  const std::string q = QUADEVO_BINARY;
+  EXPECT_EQ(run(q + " export " + best + " --config " + cfg + " --out " + out + " >" + (dir / "out.json").string()), 0);
+  EXPECT_NE(slurp(dir / "out.json").find("\"neurons\":24"), std::string::npos) << slurp(dir / "out.json");
+  EXPECT_NE(slurp(out).find("quadevo_gait_step"), std::string::npos);
+  EXPECT_EQ(run(q + " export " + best + " --out " + out + " --name 'bad name' 2>" + (dir / "err.txt").string()), 2);
+  EXPECT_NE(slurp(dir / "err.txt").find("--name: expected a C identifier"), std::string::npos) << slurp(dir / "err.txt");
+  EXPECT_EQ(run(q + " export " + (dir / "none.json").string() + " --out " + out + " 2>/dev/null"), 2);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace quadevo
