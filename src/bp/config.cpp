@@ -68,6 +68,12 @@ void visit_config(RunConfig& c, V& v) {
   v.engine("engine", c.world.episode.engine, "physics engine: ode (the paper's) or mujoco (faster)");
   v.solver("solver", c.world.episode.solver, "ODE's solver (ode only): quickstep (fast) or dantzig (direct LCP)");
   v.integer("quickstep_iterations", c.world.episode.quickstep_iterations, 1, 1000, "iterations of QuickStep");
+  v.real("sensor_noise_deg", c.world.episode.sensor_noise_deg, 0.0, 90.0,
+         "reality gap: sigma of Gaussian noise on the pitch and roll the controller reads (deg)");
+  v.real("contact_error", c.world.episode.contact_error, 0.0, 1.0,
+         "reality gap: chance a foot contact reading is flipped, per foot and sample");
+  v.integer("control_delay_samples", c.world.episode.control_delay_samples, 0, 100,
+            "reality gap: samples between computing targets and the servos getting them");
 
   v.section("fitness", "eqs. 9-11, lower is better");
   v.real("alpha1", c.world.fitness.alpha1, 0.0, 1e6, "weight of the tilt (deg)");
@@ -299,9 +305,9 @@ RunConfig parse_config(const std::string& text, const std::string& source_name) 
   if (const toml::node* robot = root.get("robot")) {
     if (!robot->is_table())
       throw_input_error(source_name, "robot", "a table [robot] (an embedded robot, docs/robot.md)", describe_node(*robot));
-    std::ostringstream text;
-    text << *robot->as_table();
-    c.embedded_robot = parse_robot_toml(text.str(), source_name + ": robot");
+    std::ostringstream robot_text;
+    robot_text << *robot->as_table();
+    c.embedded_robot = parse_robot_toml(robot_text.str(), source_name + ": robot");
     root.erase("robot");
   }
   Reader reader(root, source_name);

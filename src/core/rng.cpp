@@ -1,5 +1,7 @@
 #include "core/rng.hpp"
 
+#include <cmath>
+
 namespace quadevo {
 
 namespace {
@@ -43,6 +45,12 @@ std::uint64_t Rng::below(std::uint64_t n) {
     const auto low = static_cast<std::uint64_t>(m);
     if (low >= n || low >= (-n) % n) return static_cast<std::uint64_t>(m >> 64);
   }
+}
+
+double Rng::normal() {
+  const double u1 = 1.0 - uniform();  // (0, 1]: log is finite
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
 }  // namespace quadevo

@@ -35,6 +35,8 @@ class Rng {
   // Uniform integer in [lo, hi] (inclusive).
   int range(int lo, int hi) { return lo + static_cast<int>(below(static_cast<std::uint64_t>(hi - lo + 1))); }
   bool chance(double p) { return uniform() < p; }
+  // Standard normal (Box-Muller, one of the pair; uses std::log, sqrt, cos).
+  double normal();
 
  private:
   std::uint64_t s_[4];

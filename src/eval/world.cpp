@@ -36,6 +36,11 @@ void validate_world(const World& w, const std::string& where) {
   if (!(e.control_dt > 0.0 && e.control_dt <= 1.0)) fail("episode.control_dt", "a time in (0, 1] s", e.control_dt);
   if (!(e.seconds > 0.0 && e.seconds <= 3600.0)) fail("episode.seconds", "a time in (0, 3600] s", e.seconds);
   if (e.sample_count() < 1) fail("episode.seconds", "at least one control sample", e.seconds);
+  if (!(e.sensor_noise_deg >= 0.0 && e.sensor_noise_deg <= 90.0))
+    fail("episode.sensor_noise_deg", "an angle in [0, 90] deg", e.sensor_noise_deg);
+  if (!(e.contact_error >= 0.0 && e.contact_error <= 1.0)) fail("episode.contact_error", "a probability in [0, 1]", e.contact_error);
+  if (e.control_delay_samples < 0 || e.control_delay_samples > 100)
+    fail("episode.control_delay_samples", "an integer in 0..100", e.control_delay_samples);
   if (e.physics_substeps < 1 || e.physics_substeps > 100) {
     fail("episode.physics_substeps", "an integer in 1..100", e.physics_substeps);
   }

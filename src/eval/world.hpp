@@ -23,6 +23,14 @@ struct EpisodeSettings {
   PhysicsSolver solver = PhysicsSolver::kDantzig;  // ODE only; direct LCP: robust gaits, no solver RNG (docs/performance.md)
   int quickstep_iterations = 20;                      // QuickStep solver iterations
 
+  // The reality gap, for robustness checks and robust evolution
+  // (docs/deploy.md#robustness); all 0 = the ideal robot. They act on what
+  // the controller sees and sends only: fall detection and fitness use the
+  // true state.
+  double sensor_noise_deg = 0.0;  // sigma of Gaussian noise on pitch and roll (deg), every sample
+  double contact_error = 0.0;     // chance that a foot's contact reading is flipped, per foot and sample
+  int control_delay_samples = 0;  // targets reach the servos this many samples late (stance before)
+
   // Samples in one episode: round(seconds / control_dt).
   int sample_count() const;
 };

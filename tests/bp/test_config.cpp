@@ -117,6 +117,17 @@ TEST(Config, BadEmbeddedRobotNamesTheTableAndKey) {
   EXPECT_NE(e.find("torso.mass"), std::string::npos) << e;
 }
 
+TEST(Config, RealityGapKeys) {
+  const RunConfig c = parse_config("[episode]\nsensor_noise_deg = 1.5\ncontact_error = 0.05\ncontrol_delay_samples = 2\n", "t.toml");
+  EXPECT_EQ(c.world.episode.sensor_noise_deg, 1.5);
+  EXPECT_EQ(c.world.episode.contact_error, 0.05);
+  EXPECT_EQ(c.world.episode.control_delay_samples, 2);
+  EXPECT_EQ(parse_config(config_to_toml(c), "back.toml").world.episode.control_delay_samples, 2);
+  EXPECT_NE(error_of("[episode]\ncontact_error = 2.0\n").find("episode.contact_error: expected a number in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of("[episode]\ncontrol_delay_samples = 101\n").find("episode.control_delay_samples"), std::string::npos);
+}
+
 TEST(Config, SyntaxErrorNamesLine) {
   const std::string e = error_of("[bp]\nclones = = 3\n");
   EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;

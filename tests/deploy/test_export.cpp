@@ -17,6 +17,7 @@
 #include "bp/config.hpp"
 #include "core/error.hpp"
 #include "deploy/export_c.hpp"
+#include "deploy/robustness.hpp"
 #include "eval/episode.hpp"
 #include "genome/examples.hpp"
 #include "genome/expand.hpp"
@@ -218,6 +219,66 @@ TEST(Export, CommandLine) {
   EXPECT_EQ(run(q + " export " + best + " --out " + out + " --name 'bad name' 2>" + (dir / "err.txt").string()), 2);
   EXPECT_NE(slurp(dir / "err.txt").find("--name: expected a C identifier"), std::string::npos) << slurp(dir / "err.txt");
   EXPECT_EQ(run(q + " export " + (dir / "none.json").string() + " --out " + out + " 2>/dev/null"), 2);
+  fs::remove_all(dir);
+}
+
+TEST(Robustness, BatteryStartsNominalAndEachCaseChangesWhatItSays) {
+  const World nominal = default_world();
+  const auto cases = robustness_cases(nominal);
+  ASSERT_GE(cases.size(), 10u);
+  EXPECT_EQ(cases[0].name, "nominal");
+  auto find = [&](const std::string& name) -> const RobustnessCase& {
+    for (const auto& c : cases)
+      if (c.name == name) return c;
+    ADD_FAILURE() << "no case " << name;
+    return cases[0];
+  };
+  EXPECT_EQ(find("delay_20ms").world.episode.control_delay_samples, 2);
+  EXPECT_EQ(find("tilt_noise_3deg").world.episode.sensor_noise_deg, 3.0);
+  EXPECT_TRUE(find("tilt_noise_3deg").stochastic);
+  EXPECT_EQ(find("payload_25pct").world.robot.torso_mass, 1.25 * nominal.robot.torso_mass);
+  EXPECT_EQ(find("weak_servos").world.robot.servo.max_torque, 0.7 * nominal.robot.servo.max_torque);
+  EXPECT_EQ(find("slippery").world.terrain.friction, 0.5 * nominal.terrain.friction);
+  EXPECT_TRUE(find("rough").world.terrain.rough);
+  EXPECT_EQ(find("mujoco").world.episode.engine, PhysicsEngine::kMuJoCo);
+  // Everything else is the nominal world.
+  World w = find("delay_20ms").world;
+  w.episode.control_delay_samples = 0;
+  EXPECT_EQ(w.robot, nominal.robot);
+  EXPECT_EQ(w.terrain, nominal.terrain);
+}
+
+TEST(Robustness, NominalCaseIsTheEpisodeAndNoisyCasesRunEverySeed) {
+  World w = default_world();
+  w.episode.seconds = 3.0;
+  Genome g = reference_walking_genome();
+  g.joints[0].neurons[0].sensory.push_back({SensorSource::kPitch, 0.5});  // tilt noise reaches it
+  const Network net = expand(g);
+  auto cases = robustness_cases(w);
+  cases.resize(3);  // nominal, tilt noise 1 deg, tilt noise 3 deg
+  const auto r = run_robustness(net, cases, 3);
+  EpisodeRunner runner(w);
+  const EpisodeResult e = runner.run(net, nullptr);
+  EXPECT_EQ(r[0].episodes, 1);
+  EXPECT_EQ(r[0].distance_mean, e.distance);
+  EXPECT_EQ(r[0].tilt_mean, e.tilt);
+  EXPECT_EQ(r[1].episodes, 3);
+  EXPECT_LE(r[1].distance_min, r[1].distance_mean);
+  EXPECT_NE(r[1].distance_mean, e.distance);
+}
+
+TEST(Robustness, CommandLine) {
+  const fs::path dir = scratch("robust_cli");
+  const std::string q = QUADEVO_BINARY;
+  const std::string best = QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/best.json";
+  const std::string cfg = QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/config.toml";
+  ASSERT_EQ(run(q + " robustness " + best + " --config " + cfg + " --seeds 2 >" + (dir / "r.json").string()), 0);
+  const std::string out = slurp(dir / "r.json");
+  EXPECT_NE(out.find("\"name\":\"nominal\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"name\":\"delay_20ms\""), std::string::npos) << out;
+  // The nominal case is the run's recorded episode (docs/results.md: 5.66 m).
+  EXPECT_NE(out.find("\"distance_of_nominal\":1.0"), std::string::npos) << out;
+  EXPECT_EQ(run(q + " robustness " + best + " --seeds 0 2>/dev/null"), 2);
   fs::remove_all(dir);
 }
 

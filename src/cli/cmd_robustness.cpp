@@ -1,0 +1,102 @@
+// `quadevo robustness GENOME [--config FILE | --preset NAME] [--seeds N]`:
+// the genome in its own world and in perturbed copies of it, the check
+// before hardware (docs/deploy.md#robustness). Prints one JSON object, or a
+// Markdown table with --markdown.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "bp/config.hpp"
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "deploy/robustness.hpp"
+#include "genome/expand.hpp"
+#include "genome/json.hpp"
+
+namespace quadevo::cli {
+
+namespace {
+
+struct RobustnessCliOptions {
+  std::string genome_file;
+  std::string config_file;
+  std::string preset;
+  std::string terrain;
+  int seeds = 5;
+  bool markdown = false;
+};
+
+std::string fixed(double x, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+}  // namespace
+
+void add_robustness_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<RobustnessCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "robustness",
+      "Walk a genome in its own world and in perturbed copies of it: tilt noise, contact errors, control delay,\n"
+      "a heavier torso, weaker and slower servos, slippery and rough ground, the other physics engine.\n"
+      "Prints distance, tilt and falls per case as JSON (docs/deploy.md#robustness)");
+  cmd->add_option("genome", o->genome_file, "Genome JSON file (e.g. DIR/best.json)")->required();
+  auto* config_opt = cmd->add_option("--config", o->config_file, "Run configuration TOML (e.g. DIR/config.toml): the nominal world");
+  cmd->add_option("--preset", o->preset, "Built-in configuration whose world is the nominal one")->excludes(config_opt);
+  cmd->add_option("--terrain", o->terrain, "Nominal terrain instead of the config's");
+  cmd->add_option("--seeds", o->seeds, "Episodes (noise seeds 1..N) of each noisy case")->capture_default_str();
+  cmd->add_flag("--markdown", o->markdown, "Print a Markdown table instead of JSON");
+  cmd->callback([o, &status] {
+    if (o->seeds < 1 || o->seeds > 1000) throw_input_error("--seeds", "", "an integer in 1..1000", std::to_string(o->seeds));
+    World w = default_world();
+    if (!o->config_file.empty() || !o->preset.empty())
+      w = (o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file)).world;
+    if (!o->terrain.empty()) w.terrain = parse_terrain(o->terrain, "--terrain");
+    validate_world(w, "robustness");
+    const Network net = expand(load_genome_file(o->genome_file, file_limits()));
+    const auto results = run_robustness(net, robustness_cases(w), o->seeds);
+    const RobustnessResult& nominal = results.front();
+    if (o->markdown) {
+      std::cout << "| case | what differs | episodes | distance (m), mean / min | of nominal | tilt (deg) | falls |\n"
+                   "| --- | --- | --- | --- | --- | --- | --- |\n";
+      for (const auto& r : results) {
+        const std::string share = nominal.distance_mean != 0.0 ? fixed(100.0 * r.distance_mean / nominal.distance_mean, 0) + " %" : "-";
+        std::cout << "| " << r.name << " | " << r.what << " | " << r.episodes << " | " << fixed(r.distance_mean, 2) << " / "
+                  << fixed(r.distance_min, 2) << " | " << share << " | " << fixed(r.tilt_mean, 2) << " | " << r.falls << "/"
+                  << r.episodes << (r.diverged ? " (" + std::to_string(r.diverged) + " diverged)" : "") << " |\n";
+      }
+    } else {
+      nlohmann::ordered_json j;
+      j["genome"] = o->genome_file;
+      j["terrain"] = to_string(w.terrain);
+      j["engine"] = to_string(w.episode.engine);
+      j["seeds"] = o->seeds;
+      auto cases = nlohmann::ordered_json::array();
+      for (const auto& r : results) {
+        nlohmann::ordered_json c;
+        c["name"] = r.name;
+        c["what"] = r.what;
+        c["episodes"] = r.episodes;
+        c["distance_mean"] = r.distance_mean;
+        c["distance_min"] = r.distance_min;
+        c["distance_of_nominal"] = nominal.distance_mean != 0.0 ? nlohmann::ordered_json(r.distance_mean / nominal.distance_mean)
+                                                                : nlohmann::ordered_json(nullptr);
+        c["tilt_mean"] = r.tilt_mean;
+        c["fitness_mean"] = r.fitness_mean;
+        c["falls"] = r.falls;
+        c["diverged"] = r.diverged;
+        cases.push_back(c);
+      }
+      j["cases"] = cases;
+      std::cout << j.dump() << "\n";
+    }
+    status = 0;
+  });
+}
+
+}  // namespace quadevo::cli

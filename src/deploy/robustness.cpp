@@ -1,0 +1,81 @@
+#include "deploy/robustness.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "eval/episode.hpp"
+
+namespace quadevo {
+
+namespace {
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<RobustnessCase> robustness_cases(const World& nominal) {
+  std::vector<RobustnessCase> out;
+  const auto add = [&](const std::string& name, const std::string& what, auto&& change, bool stochastic = false) {
+    RobustnessCase c{name, what, nominal, stochastic};
+    change(c.world);
+    out.push_back(std::move(c));
+  };
+  add("nominal", "the run's own world", [](World&) {});
+  for (double deg : {1.0, 3.0})
+    add("tilt_noise_" + num(deg) + "deg", "Gaussian noise of sigma " + num(deg) + " deg on pitch and roll",
+        [deg](World& w) { w.episode.sensor_noise_deg = deg; }, true);
+  for (double p : {0.02, 0.10})
+    add("contact_errors_" + num(100 * p) + "pct", num(100 * p) + " % of foot contact readings flipped",
+        [p](World& w) { w.episode.contact_error = p; }, true);
+  for (int d : {1, 2, 4})
+    add("delay_" + num(d * nominal.episode.control_dt * 1000.0) + "ms",
+        "targets reach the servos " + std::to_string(d) + (d == 1 ? " control sample" : " control samples") + " late",
+        [d](World& w) { w.episode.control_delay_samples = d; });
+  add("payload_25pct", "torso 25 % heavier", [](World& w) { w.robot.torso_mass *= 1.25; });
+  add("weak_servos", "servo torque limit 30 % lower", [](World& w) { w.robot.servo.max_torque *= 0.7; });
+  add("slow_servos", "servo gain kp halved", [](World& w) { w.robot.servo.kp *= 0.5; });
+  add("slippery", "ground friction halved", [](World& w) {
+    w.terrain.friction *= 0.5;
+    for (auto& s : w.terrain.course) s.friction *= 0.5;
+  });
+  if (!nominal.terrain.rough && nominal.terrain.course.empty())
+    add("rough", "3 cm bumps every 15 cm (rough, seed 1) on the run's ground", [](World& w) {
+      w.terrain.rough = true;
+      w.terrain.rough_params = RoughSpec{};
+    });
+  const bool ode = nominal.episode.engine == PhysicsEngine::kOde;
+  add(ode ? "mujoco" : "ode", ode ? "simulated in MuJoCo instead of ODE" : "simulated in ODE instead of MuJoCo",
+      [ode](World& w) { w.episode.engine = ode ? PhysicsEngine::kMuJoCo : PhysicsEngine::kOde; });
+  return out;
+}
+
+std::vector<RobustnessResult> run_robustness(const Network& net, const std::vector<RobustnessCase>& cases, int seeds) {
+  std::vector<RobustnessResult> out;
+  for (const RobustnessCase& c : cases) {
+    RobustnessResult r;
+    r.name = c.name;
+    r.what = c.what;
+    World w = c.world;
+    const int n = c.stochastic ? std::max(1, seeds) : 1;
+    for (int s = 1; s <= n; ++s) {
+      if (c.stochastic) w.episode.seed = static_cast<std::uint64_t>(s);
+      EpisodeRunner runner(w);
+      const EpisodeResult e = runner.run(net, nullptr);
+      r.distance_mean += e.distance / n;
+      r.distance_min = s == 1 ? e.distance : std::min(r.distance_min, e.distance);
+      r.tilt_mean += e.tilt / n;
+      r.fitness_mean += e.fitness / n;
+      r.falls += e.fell;
+      r.diverged += e.diverged;
+      ++r.episodes;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace quadevo

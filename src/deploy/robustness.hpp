@@ -1,0 +1,38 @@
+#pragma once
+// How much of the reality gap a gait survives (docs/deploy.md#robustness):
+// the same genome in its own world and in perturbed copies of it (sensor
+// noise, contact errors, control delay, heavier body, weaker or slower
+// servos, slippery or rough ground, the other physics engine). A check before
+// hardware, not a guarantee.
+#include <string>
+#include <vector>
+
+#include "cpg/network.hpp"
+#include "eval/world.hpp"
+
+namespace quadevo {
+
+struct RobustnessCase {
+  std::string name;  // short key, e.g. "delay_20ms"
+  std::string what;  // what differs from the nominal world
+  World world;
+  bool stochastic = false;  // depends on the episode seed (noise, contact errors): run several seeds
+};
+
+// The standard battery around `nominal` (its first case is `nominal` itself).
+std::vector<RobustnessCase> robustness_cases(const World& nominal);
+
+struct RobustnessResult {
+  std::string name, what;
+  int episodes = 0;
+  double distance_mean = 0.0, distance_min = 0.0;  // m
+  double tilt_mean = 0.0;                          // deg
+  double fitness_mean = 0.0;
+  int falls = 0, diverged = 0;
+};
+
+// Each case once, or over seeds 1..seeds when stochastic (seed replaces the
+// episode seed, which drives the noise streams).
+std::vector<RobustnessResult> run_robustness(const Network& net, const std::vector<RobustnessCase>& cases, int seeds);
+
+}  // namespace quadevo
