@@ -57,8 +57,8 @@ std::string export_c_controller(const Network& net, const World& world, const Ex
   const std::vector<double>& gain = cpg.coupling == CouplingMode::kInhibitory ? net.motor_weight : net.motor_gain;
   std::vector<double> u_init(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) u_init[static_cast<std::size_t>(i)] = initial_inner_state(i, cpg);
-  const auto d = [](double x) { return lit(x); };
-  const auto i_ = [](auto x) { return std::to_string(static_cast<long long>(x)); };
+  const auto real_text = [](double x) { return lit(x); };
+  const auto int_text = [](auto x) { return std::to_string(static_cast<long long>(x)); };
   const int n_alloc = n > 0 ? n : 1;  // C forbids zero-length arrays
 
   std::string h;
@@ -94,22 +94,22 @@ std::string export_c_controller(const Network& net, const World& world, const Ex
   h += "static const double " + p + "_hip_y_fallback_gain = " + lit(jm.hip_y_fallback_gain) + ";\n\n";
 
   h += "/* The network (compressed rows): synapses into neuron i are [begin[i], begin[i+1]). */\n";
-  h += "static const signed char " + p + "_op[" + std::to_string(n_alloc) + "] = {\n" + array_body(net.op, i_) + "};\n";
+  h += "static const signed char " + p + "_op[" + std::to_string(n_alloc) + "] = {\n" + array_body(net.op, int_text) + "};\n";
   h += "static const int " + p + "_joint_begin[" + std::to_string(net.joint_begin.size()) + "] = {\n" +
-       array_body(net.joint_begin, i_) + "};\n";
+       array_body(net.joint_begin, int_text) + "};\n";
   h += "static const int " + p + "_motor_begin[" + std::to_string(net.motor_begin.size()) + "] = {\n" +
-       array_body(net.motor_begin, i_) + "};\n";
+       array_body(net.motor_begin, int_text) + "};\n";
   h += "static const int " + p + "_motor_src[" + std::to_string(std::max(1, net.motor_synapse_count())) + "] = {\n" +
-       array_body(net.motor_src, i_) + "};\n";
+       array_body(net.motor_src, int_text) + "};\n";
   h += "static const double " + p + "_motor_gain[" + std::to_string(std::max(1, net.motor_synapse_count())) + "] = {\n" +
-       array_body(gain, d) + "};\n";
+       array_body(gain, real_text) + "};\n";
   h += "static const int " + p + "_sensor_begin[" + std::to_string(net.sensor_begin.size()) + "] = {\n" +
-       array_body(net.sensor_begin, i_) + "};\n";
+       array_body(net.sensor_begin, int_text) + "};\n";
   h += "static const int " + p + "_sensor_src[" + std::to_string(std::max(1, net.sensor_synapse_count())) + "] = {\n" +
-       array_body(net.sensor_src, i_) + "};\n";
+       array_body(net.sensor_src, int_text) + "};\n";
   h += "static const double " + p + "_sensor_weight[" + std::to_string(std::max(1, net.sensor_synapse_count())) + "] = {\n" +
-       array_body(net.sensor_weight, d) + "};\n";
-  h += "static const double " + p + "_u_init[" + std::to_string(n_alloc) + "] = {\n" + array_body(u_init, d) + "};\n\n";
+       array_body(net.sensor_weight, real_text) + "};\n";
+  h += "static const double " + p + "_u_init[" + std::to_string(n_alloc) + "] = {\n" + array_body(u_init, real_text) + "};\n\n";
 
   h += "/* The robot: stance and joint limits (rad, leg-local; hip_y, hip_x, knee, ankle). */\n";
   std::vector<double> stance(world.robot.stance.begin(), world.robot.stance.end()), lo, hi;
@@ -117,9 +117,9 @@ std::string export_c_controller(const Network& net, const World& world, const Ex
     lo.push_back(l.lo);
     hi.push_back(l.hi);
   }
-  h += "static const double " + p + "_stance[4] = {" + array_body(stance, d) + "};\n";
-  h += "static const double " + p + "_limit_lo[4] = {" + array_body(lo, d) + "};\n";
-  h += "static const double " + p + "_limit_hi[4] = {" + array_body(hi, d) + "};\n\n";
+  h += "static const double " + p + "_stance[4] = {" + array_body(stance, real_text) + "};\n";
+  h += "static const double " + p + "_limit_lo[4] = {" + array_body(lo, real_text) + "};\n";
+  h += "static const double " + p + "_limit_hi[4] = {" + array_body(hi, real_text) + "};\n\n";
 
   const std::string N = std::to_string(n_alloc);
   h += "/* All of the controller's changing state: fixed size, no allocation. */\n";
