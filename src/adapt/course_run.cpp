@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "eval/fitness.hpp"
+#include "eval/reality_gap.hpp"
 #include "sim/engine.hpp"
 
 namespace quadevo {
@@ -18,12 +19,15 @@ struct AdaptRunner::Impl {
   SensorReadings sensors;
   JointAngles targets{};
   JointAngles measured{};
+  RealityGap gap;  // what the controller and its estimator read, and when the servos get the targets
+  std::array<bool, kLegs> read_contact{};
 
   Impl(const World& w, const ControllerLibrary& library, const AdaptOptions& o, const std::vector<double>& baselines)
       : world(w),
         options(o),
         engine((validate_world(w, "world"), make_engine(w.robot, w.terrain, engine_settings(w.episode)))),
-        controller(library, o.estimator, o.switching, w.robot, w.episode.control_dt, o.fixed_entry, baselines) {
+        controller(library, o.estimator, o.switching, w.robot, w.episode.control_dt, o.fixed_entry, baselines),
+        gap(w.episode, stance_angles(w.robot)) {
     const auto n = static_cast<std::size_t>(world.episode.sample_count());
     record.pitch.reserve(n);
     record.roll.reserve(n);
@@ -104,6 +108,7 @@ struct AdaptRunner::Impl {
     out.neurons_per_second.reserve(static_cast<std::size_t>(samples * dt) + 2);
 
     engine->reset(es.seed);
+    gap.reset(es.seed);
     controller.reset(start_entry(lib));
     engine->read_sensors(sensors);
     record.clear();
@@ -127,10 +132,13 @@ struct AdaptRunner::Impl {
       for (int leg = 0; leg < kLegs; ++leg) {
         inputs[static_cast<std::size_t>(kContact0 + leg)] = sensors.contact[static_cast<std::size_t>(leg)] ? 1.0 : 0.0;
       }
+      gap.perturb(inputs);
+      for (int leg = 0; leg < kLegs; ++leg)
+        read_contact[static_cast<std::size_t>(leg)] = inputs[static_cast<std::size_t>(kContact0 + leg)] > 0.5;
       const int before = controller.switch_count();
       const int from = controller.active();
       engine->read_joint_angles(measured);  // the joint encoders
-      controller.step(inputs, sensors.pitch, sensors.roll, sensors.contact, measured, targets);
+      controller.step(inputs, inputs[kPitch], inputs[kRoll], read_contact, measured, targets);
       if (controller.switch_count() != before) {
         out.switches.push_back({k * dt, sensors.position[0], from, controller.active()});
       }
@@ -168,7 +176,8 @@ struct AdaptRunner::Impl {
       if (trace) add_trace_row(k * dt, segment, truth, *trace);
       if (bodies) add_body_frame(*engine, k * dt, *bodies);
 
-      for (int s = 0; s < es.physics_substeps; ++s) engine->step(targets);
+      const JointAngles& sent = gap.delayed(k, targets);
+      for (int s = 0; s < es.physics_substeps; ++s) engine->step(sent);
       engine->read_sensors(sensors);
       if (engine->diverged() || !finite(sensors)) {
         record.diverged = true;

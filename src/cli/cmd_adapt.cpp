@@ -33,6 +33,8 @@ struct AdaptCliOptions {
   std::uint64_t seed = 0;
   std::string solver;  // empty: the default of EpisodeSettings
   std::string engine;  // empty: the default of EpisodeSettings (ode)
+  double sensor_noise_deg = 0.0, contact_error = 0.0;  // the reality gap (docs/deploy.md#robustness)
+  int control_delay_samples = 0;
   std::string trace_file;
   std::string html_file;
   std::string viewer;
@@ -64,6 +66,8 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   j["seed"] = w.episode.seed;
   j["engine"] = to_string(w.episode.engine);
   j["solver"] = to_string(w.episode.solver);
+  j["reality_gap"] = {{"sensor_noise_deg", w.episode.sensor_noise_deg}, {"contact_error", w.episode.contact_error},
+                      {"control_delay_samples", w.episode.control_delay_samples}};
   j["distance"] = r.episode.distance;
   j["tilt"] = r.episode.tilt;
   j["fell"] = r.episode.fell;
@@ -183,6 +187,9 @@ void run_adapt(AdaptCliOptions& o) {
   w.episode.seed = o.seed;
   if (!o.solver.empty()) w.episode.solver = parse_solver(o.solver, "--solver");
   if (!o.engine.empty()) w.episode.engine = parse_engine(o.engine, "--engine");
+  w.episode.sensor_noise_deg = o.sensor_noise_deg;
+  w.episode.contact_error = o.contact_error;
+  w.episode.control_delay_samples = o.control_delay_samples;
   validate_world(w, "adapt");
   validate_estimator_params(o.adapt.estimator, "adapt");
   validate_switch_params(o.adapt.switching, "adapt");
@@ -221,6 +228,12 @@ void add_adapt_command(CLI::App& app, int& status) {
   cmd->add_option("--engine", o->engine, "Physics engine: ode (default, the paper's) or mujoco");
   cmd->add_option("--solver", o->solver, "ODE's solver: quickstep or dantzig (default: the built-in default)");
   cmd->add_option("--robot", o->robot_file, "Robot TOML file (default: the built-in paper quadruped)");
+  cmd->add_option("--sensor-noise", o->sensor_noise_deg, "Reality gap: sigma of noise on the pitch and roll read (deg)")
+      ->capture_default_str();
+  cmd->add_option("--contact-error", o->contact_error, "Reality gap: chance a foot contact reading is flipped")
+      ->capture_default_str();
+  cmd->add_option("--delay", o->control_delay_samples, "Reality gap: control samples before the servos get the targets")
+      ->capture_default_str();
   cmd->add_option("--trace", o->trace_file, "Write a per-sample CSV trace (columns: docs/adaptive.md)");
   cmd->add_option("--html", o->html_file,
                   "Write a self-contained HTML page with the 3D replay, the switches marked on its timeline");

@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "core/files.hpp"
-#include "core/rng.hpp"
 #include "cpg/joint_map.hpp"
 #include "cpg/oscillator.hpp"
 #include "eval/fitness.hpp"
+#include "eval/reality_gap.hpp"
 #include "sim/engine.hpp"
 
 namespace quadevo {
@@ -39,15 +39,11 @@ struct EpisodeRunner::Impl {
   JointAngles measured{};
   JointSignals theta{};
   SensorReadings sensors;
-  // The reality gap (EpisodeSettings): targets waiting to be sent, a ring of
-  // control_delay_samples + 1 entries, sized once.
-  std::vector<JointAngles> pending;
+  RealityGap gap;
 
-  explicit Impl(const World& w) : world(w) {
-    validate_world(world, "world");
+  explicit Impl(const World& w)
+      : world((validate_world(w, "world"), w)), stance(stance_angles(w.robot)), gap(w.episode, stance_angles(w.robot)) {
     engine = make_engine(world.robot, world.terrain, engine_settings(world.episode));
-    stance = stance_angles(world.robot);
-    pending.assign(static_cast<std::size_t>(world.episode.control_delay_samples) + 1, stance);
     const auto n = static_cast<std::size_t>(world.episode.sample_count());
     record.pitch.reserve(n);
     record.roll.reserve(n);
@@ -109,11 +105,7 @@ struct EpisodeRunner::Impl {
     if (bodies) begin_body_trajectory(*engine, samples + 1, *bodies);
     int steps_done = 0;
 
-    const int delay = es.control_delay_samples;
-    const bool gap = es.sensor_noise_deg > 0.0 || es.contact_error > 0.0;
-    const double noise_sigma = es.sensor_noise_deg * M_PI / 180.0;  // rad
-    Rng gap_rng = Rng::stream(es.seed, {0x7265616c69747947ULL});  // "realityG": the episode's own stream
-    for (auto& p : pending) p = stance;
+    gap.reset(es.seed);
     SensorInputs inputs{};
     for (int k = 0; k < samples; ++k) {
       record.pitch.push_back(sensors.pitch);
@@ -125,27 +117,15 @@ struct EpisodeRunner::Impl {
       for (int leg = 0; leg < kLegs; ++leg) {
         inputs[static_cast<std::size_t>(kContact0 + leg)] = sensors.contact[static_cast<std::size_t>(leg)] ? 1.0 : 0.0;
       }
-      if (gap) {
-        inputs[kPitch] += noise_sigma * gap_rng.normal();
-        inputs[kRoll] += noise_sigma * gap_rng.normal();
-        for (int leg = 0; leg < kLegs; ++leg) {
-          double& c = inputs[static_cast<std::size_t>(kContact0 + leg)];
-          if (es.contact_error > 0.0 && gap_rng.chance(es.contact_error)) c = 1.0 - c;
-        }
-      }
+      gap.perturb(inputs);
       oscillator_step(net, world.cpg, inputs, dt, oscillator);
       joint_signals(net, oscillator, theta);
       map_joint_targets(net, theta, world.joint_map, stance, targets);
       if (trace) add_trace_row(k * dt, *trace);
       if (bodies) add_body_frame(*engine, k * dt, *bodies);
 
-      // With a delay the servos get the targets of `delay` samples ago.
-      const JointAngles* sent = &targets;
-      if (delay > 0) {
-        pending[static_cast<std::size_t>(k % (delay + 1))] = targets;
-        sent = &pending[static_cast<std::size_t>((k + 1) % (delay + 1))];
-      }
-      for (int s = 0; s < es.physics_substeps; ++s) engine->step(*sent);
+      const JointAngles& sent = gap.delayed(k, targets);
+      for (int s = 0; s < es.physics_substeps; ++s) engine->step(sent);
       engine->read_sensors(sensors);
       steps_done = k + 1;
       if (engine->diverged() || !finite(sensors)) {

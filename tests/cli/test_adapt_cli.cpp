@@ -1,6 +1,8 @@
 // quadevo library add|show and quadevo adapt, run as a user would.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_util.hpp"
@@ -128,6 +130,16 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --engine mujoco");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["engine"], "mujoco");
+  // The reality gap reaches the adaptive loop: a delay longer than the
+  // episode leaves the robot in its stance, a bad value exits 2.
+  const auto ideal = nlohmann::json::parse(run_quadevo("adapt " + lib + " --terrain flat --seconds 1").out);
+  const auto held = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --delay 100");
+  ASSERT_EQ(held.status, 0) << held.err;
+  const auto h = nlohmann::json::parse(held.out);
+  EXPECT_EQ(h["reality_gap"]["control_delay_samples"], 100);
+  EXPECT_NE(h["distance"], ideal["distance"]);
+  EXPECT_LT(std::fabs(h["distance"].get<double>()), 0.01) << h.dump();
+  EXPECT_EQ(run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --contact-error 2").status, 2);
   r = run_quadevo("adapt " + lib + " --terrain flat --seconds 0");
   EXPECT_EQ(r.status, 2);
   // A replay page without the viewer's files: status 2, saying how to install them, and no page.
