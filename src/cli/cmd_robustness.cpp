@@ -2,6 +2,7 @@
 // the genome in its own world and in perturbed copies of it, the check
 // before hardware (docs/deploy.md#robustness). Prints one JSON object, or a
 // Markdown table with --markdown.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -29,6 +30,8 @@ struct RobustnessCliOptions {
   int seeds = 5;
   bool markdown = false;
 };
+
+constexpr double kMinNominalDistance = 0.1;  // m; below it, distance_of_nominal is null
 
 std::string fixed(double x, int digits) {
   char buf[32];
@@ -61,11 +64,13 @@ void add_robustness_command(CLI::App& app, int& status) {
     const Network net = expand(load_genome_file(o->genome_file, file_limits()));
     const auto results = run_robustness(net, robustness_cases(w), o->seeds);
     const RobustnessResult& nominal = results.front();
+    // A share of a nominal distance near 0 says nothing.
+    const bool share_ok = std::fabs(nominal.distance_mean) >= kMinNominalDistance;
     if (o->markdown) {
       std::cout << "| case | what differs | episodes | distance (m), mean / min | of nominal | tilt (deg) | falls |\n"
                    "| --- | --- | --- | --- | --- | --- | --- |\n";
       for (const auto& r : results) {
-        const std::string share = nominal.distance_mean != 0.0 ? fixed(100.0 * r.distance_mean / nominal.distance_mean, 0) + " %" : "-";
+        const std::string share = share_ok ? fixed(100.0 * r.distance_mean / nominal.distance_mean, 0) + " %" : "-";
         std::cout << "| " << r.name << " | " << r.what << " | " << r.episodes << " | " << fixed(r.distance_mean, 2) << " / "
                   << fixed(r.distance_min, 2) << " | " << share << " | " << fixed(r.tilt_mean, 2) << " | " << r.falls << "/"
                   << r.episodes << (r.diverged ? " (" + std::to_string(r.diverged) + " diverged)" : "") << " |\n";
@@ -84,8 +89,8 @@ void add_robustness_command(CLI::App& app, int& status) {
         c["episodes"] = r.episodes;
         c["distance_mean"] = r.distance_mean;
         c["distance_min"] = r.distance_min;
-        c["distance_of_nominal"] = nominal.distance_mean != 0.0 ? nlohmann::ordered_json(r.distance_mean / nominal.distance_mean)
-                                                                : nlohmann::ordered_json(nullptr);
+        c["distance_of_nominal"] = share_ok ? nlohmann::ordered_json(r.distance_mean / nominal.distance_mean)
+                                            : nlohmann::ordered_json(nullptr);
         c["tilt_mean"] = r.tilt_mean;
         c["fitness_mean"] = r.fitness_mean;
         c["falls"] = r.falls;
