@@ -71,6 +71,17 @@ ojson result_json(const EpisodeResult& r) {
   return j;
 }
 
+// The reality gap of docs/deploy.md#robustness, or "none".
+std::string gap_text(const EpisodeSettings& e) {
+  std::string t;
+  if (e.sensor_noise_deg > 0.0) t += fmt("tilt noise %.3g°", e.sensor_noise_deg);
+  if (e.contact_error > 0.0) t += (t.empty() ? "" : ", ") + fmt("%.3g %% contact flips", 100.0 * e.contact_error);
+  if (e.control_delay_samples > 0)
+    t += (t.empty() ? "" : ", ") + std::to_string(e.control_delay_samples) +
+         (e.control_delay_samples == 1 ? " sample" : " samples") + " of control delay";
+  return t.empty() ? "none" : t;
+}
+
 std::string result_summary(const EpisodeResult& r) {
   return "fitness " + fmt("%.4g", r.fitness) + ", tilt " + fmt("%.3g", r.tilt) + "°, distance " + fmt("%.3g", r.distance) +
          " m" + (r.fell ? ", fell" : "") + (r.diverged ? ", diverged" : "");
@@ -418,7 +429,10 @@ ReportResult write_report(const ReportOptions& o) {
               {"joints, neurons per joint", std::to_string(c.limits.joints_min) + "–" + std::to_string(c.limits.joints_max) + ", " +
                                                 std::to_string(c.limits.neurons_min) + "–" + std::to_string(c.limits.neurons_max)},
               {"episode", fmt("%.3g", world.episode.seconds) + " s at " + fmt("%.3g", world.episode.control_dt) + " s, " +
-                              to_string(world.episode.solver)},
+                              (world.episode.engine == PhysicsEngine::kOde ? "ODE " + std::string(to_string(world.episode.solver))
+                                                                             : std::string("MuJoCo"))},
+              {"coupling (eq. 1)", to_string(world.cpg.coupling)},
+              {"reality gap", gap_text(world.episode)},
               {"generations done", done >= 0 ? std::to_string(done) + " of " + std::to_string(c.bp.generations) : "none"},
               {"evaluations (episodes)", std::to_string(run.total_evaluations)},
               {"wall time", duration_text(run.wall_seconds)},
