@@ -243,6 +243,20 @@ TEST(Episode, RepeatedEpisodesAllocateNothing) {
   EXPECT_EQ(r.samples, 1000);
 }
 
+TEST(Episode, RepeatedEpisodesWithTheRealityGapAllocateNothing) {
+  World w = default_world(parse_terrain("rough", "t"));
+  w.episode.sensor_noise_deg = 1.0;
+  w.episode.contact_error = 0.05;
+  w.episode.control_delay_samples = 3;
+  EpisodeRunner runner(w);
+  const Network net = expand(oscillating_genome());
+  runner.run(net);
+  const long before = g_allocations.load();
+  const EpisodeResult r = runner.run(net);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(r.samples, 1000);
+}
+
 // MuJoCo allocates through mju_malloc (C malloc), which operator new above
 // does not see: count it through MuJoCo's own allocation hook.
 static std::atomic<long> g_mujoco_allocations{0};
