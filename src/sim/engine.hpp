@@ -16,8 +16,8 @@
 namespace quadevo {
 
 enum class PhysicsSolver {
-  kQuickStep,  // ODE dWorldQuickStep: iterative (PGS), fast; default
-  kDantzig,    // ODE dWorldStep: direct LCP, about half the speed
+  kQuickStep,  // ODE dWorldQuickStep: iterative (PGS), fast, but gaits depend on its settings
+  kDantzig,    // ODE dWorldStep: direct LCP; what episodes use (EpisodeSettings, docs/performance.md)
 };
 const char* to_string(PhysicsSolver solver);
 // "quickstep" or "dantzig"; otherwise throws InputError "<where>: expected ...".
@@ -31,6 +31,9 @@ const char* to_string(PhysicsEngine engine);
 // "ode" or "mujoco"; otherwise throws InputError "<where>: expected ...".
 PhysicsEngine parse_engine(const std::string& text, const std::string& where);
 
+// The raw engine's settings. These defaults serve engine-level tests and
+// benchmarks; episodes take theirs from EpisodeSettings (engine_settings():
+// Dantzig at 10 ms by default).
 struct EngineSettings {
   PhysicsEngine engine = PhysicsEngine::kOde;
   double step_seconds = 0.005;  // one physics step (s)
