@@ -191,6 +191,27 @@ TEST(Export, ReferenceGaitWithFallbacksMatches) {
   EXPECT_EQ(r.mismatches, 0) << r.first_mismatch;
 }
 
+TEST(Export, ReflexOnlyControllerWithoutMotorSynapsesMatches) {
+  // The quick preset often evolves this: no motor synapse at all (C forbids
+  // empty arrays, so the header pads them).
+  Genome g;
+  for (int j = 0; j < 2; ++j) {
+    JointNode joint;
+    NeuronNode n;
+    n.op = j == 0 ? 1 : -1;
+    n.sensory.push_back({SensorSource::kOwnFoot, 0.8});
+    n.sensory.push_back({SensorSource::kPitch, -0.5});
+    joint.neurons.push_back(n);
+    g.joints.push_back(joint);
+  }
+  ASSERT_EQ(expand(g).motor_synapse_count(), 0);
+  World w = default_world();
+  w.episode.seconds = 3.0;
+  const Compared r = compare_with_simulator(g, w, "cc -std=c99 -pedantic", "reflex");
+  EXPECT_GT(r.samples, 10);
+  EXPECT_EQ(r.mismatches, 0) << r.first_mismatch;
+}
+
 TEST(Export, HeaderIsSelfContainedAndNamesAreChecked) {
   const Network net = expand(evolved_genome());
   const std::string h = export_c_controller(net, default_world(), ExportOptions{});
