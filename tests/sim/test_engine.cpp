@@ -5,9 +5,13 @@
 #include <vector>
 
 #include "sim/engine.hpp"
+#include "sim/engine_test_util.hpp"
 #include "sim/ode/ode_engine.hpp"
 
 using namespace quadevo;
+using quadevo::test::hold;
+using quadevo::test::run_wiggle;
+using quadevo::test::wiggle;
 
 namespace {
 
@@ -17,42 +21,6 @@ EngineSettings settings_for(PhysicsSolver solver) {
   EngineSettings s;
   s.solver = solver;
   return s;
-}
-
-// A leg-moving target sequence: trot-like swings of hip_x and knee.
-JointAngles wiggle(const Robot& r, int step, double dt) {
-  JointAngles t = stance_angles(r);
-  const double phase = 2.0 * M_PI * 1.5 * step * dt;
-  for (int leg = 0; leg < kLegs; ++leg) {
-    const double sign = (leg == 0 || leg == 3) ? 1.0 : -1.0;
-    auto& a = t[static_cast<std::size_t>(leg)];
-    a[kHipX] += 0.3 * sign * std::sin(phase);
-    a[kKnee] += 0.4 * std::max(0.0, sign * std::cos(phase));
-    a[kAnkle] = a[kKnee] - a[kHipX];
-  }
-  return t;
-}
-
-// Every body position after `steps` of the wiggle, plus the sensors: the
-// state fingerprint compared bit for bit.
-std::vector<double> run_wiggle(Engine& e, const Robot& r, int steps, std::uint64_t seed = 7) {
-  e.reset(seed);
-  for (int i = 0; i < steps; ++i) e.step(wiggle(r, i, e.settings().step_seconds));
-  std::vector<double> out;
-  auto& ode = dynamic_cast<OdeEngine&>(e);
-  for (int b = 0; b < ode.body_count(); ++b)
-    for (double v : ode.body_position(b)) out.push_back(v);
-  SensorReadings s;
-  e.read_sensors(s);
-  out.insert(out.end(), {s.pitch, s.roll, s.yaw, s.angular_velocity[0], s.angular_velocity[1],
-                         s.angular_velocity[2], s.linear_velocity[0], s.quaternion[0]});
-  for (bool c : s.contact) out.push_back(c);
-  return out;
-}
-
-void hold(Engine& e, const JointAngles& targets, double seconds) {
-  const int n = static_cast<int>(std::lround(seconds / e.settings().step_seconds));
-  for (int i = 0; i < n; ++i) e.step(targets);
 }
 
 class BothSolvers : public ::testing::TestWithParam<PhysicsSolver> {};
