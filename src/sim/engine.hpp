@@ -72,6 +72,11 @@ struct BodyPose {
   std::array<double, 4> quaternion{};  // (w, x, y, z), body to world
 };
 
+// The divergence rule of Engine::diverged(), the same for every engine.
+constexpr double kDivergedPosition = 1000.0;  // m from the origin
+constexpr double kDivergedSpeed = 100.0;      // m/s
+constexpr double kDivergedSpin = 1000.0;      // rad/s
+
 class Engine {
  public:
   virtual ~Engine() = default;

@@ -99,6 +99,19 @@ void validate_robot(const Robot& robot, const std::string& where);
 // Stance angles of all four legs.
 JointAngles stance_angles(const Robot& robot);
 
+// Positive leg-local rotation axis of a joint in the body frame (cpg/joint_map.hpp):
+// hip_y abducts (foot outward), hip_x swings the foot forward (+x), the knee
+// flexes (shank rotates backward), the ankle pitches the sole like hip_x.
+// Every engine builds its hinges from these.
+inline Vec3 positive_joint_axis(int leg, int joint) {
+  switch (joint) {
+    case kHipY: return {is_right(leg) ? -1.0 : 1.0, 0.0, 0.0};
+    case kHipX: return {0.0, -1.0, 0.0};
+    case kKnee: return {0.0, 1.0, 0.0};
+    default: return {0.0, -1.0, 0.0};  // ankle
+  }
+}
+
 // Total mass (kg).
 double robot_mass(const Robot& robot);
 

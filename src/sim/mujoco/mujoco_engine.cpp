@@ -90,24 +90,6 @@ constexpr double kCourseFar = 1000.0;      // m the first and last boxes reach b
 constexpr double kCourseBoxWidth = 2000.0; // m, box extent in y
 constexpr double kCourseBoxThick = 50.0;   // m, box depth below its top face
 constexpr double kCourseJoinOverlap = 0.5; // m a box reaches into its neighbour at a concave join
-// Divergence thresholds (as ODE).
-constexpr double kMaxPosition = 1000.0;  // m
-constexpr double kMaxSpeed = 100.0;      // m/s
-constexpr double kMaxSpin = 1000.0;      // rad/s
-
-// Positive leg-local rotation axes in the body frame (cpg/joint_map.hpp):
-// hip_y abducts (foot outward), hip_x swings the foot forward (+x), the knee
-// flexes (shank rotates backward), the ankle pitches the sole like hip_x.
-// A MuJoCo hinge's angle is the child's rotation about its axis, so these go
-// into the model as they are.
-Vec3 positive_axis(int leg, int joint) {
-  switch (joint) {
-    case kHipY: return {is_right(leg) ? -1.0 : 1.0, 0.0, 0.0};
-    case kHipX: return {0.0, -1.0, 0.0};
-    case kKnee: return {0.0, 1.0, 0.0};
-    default: return {0.0, -1.0, 0.0};  // ankle
-  }
-}
 
 // "leg1".."leg4" (= leg_name(), which lives in cpg/, not linked by sim/).
 std::string leg_tag(int leg) { return "leg" + std::to_string(leg + 1); }
@@ -322,8 +304,10 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
     auto joint = [&](int j, const Vec3& pos) {
       world << "<joint name=\"" << name << "." << kJointTag[j] << "\" pos=\"";
       world.vec(pos);
+      // A MuJoCo hinge's angle is the child's rotation about its axis, so the
+      // leg-local positive axis goes into the model as it is.
       world << "\" axis=\"";
-      world.vec(positive_axis(leg, j));
+      world.vec(positive_joint_axis(leg, j));
       world << "\" range=\"" << r.limits[static_cast<std::size_t>(j)].lo << ' ' << r.limits[static_cast<std::size_t>(j)].hi
             << "\"/>\n";
       const std::string servo = name + "." + kJointTag[j];
@@ -569,21 +553,21 @@ bool MujocoEngine::state_is_sane() const {
   const int qadr = model_->jnt_qposadr[model_->body_jntadr[torso_body_]];
   const int vadr = model_->jnt_dofadr[model_->body_jntadr[torso_body_]];
   for (int k = 0; k < 3; ++k) {
-    if (!(std::fabs(data_->qpos[qadr + k]) < kMaxPosition)) return false;
-    if (!(std::fabs(data_->qvel[vadr + k]) < kMaxSpeed)) return false;
-    if (!(std::fabs(data_->qvel[vadr + 3 + k]) < kMaxSpin)) return false;
+    if (!(std::fabs(data_->qpos[qadr + k]) < kDivergedPosition)) return false;
+    if (!(std::fabs(data_->qvel[vadr + k]) < kDivergedSpeed)) return false;
+    if (!(std::fabs(data_->qvel[vadr + 3 + k]) < kDivergedSpin)) return false;
   }
   for (const auto& leg : dof_adr_)
     for (int adr : leg)
-      if (!(std::fabs(data_->qvel[adr]) < kMaxSpin)) return false;
+      if (!(std::fabs(data_->qvel[adr]) < kDivergedSpin)) return false;
   // Every body as of the step's start (MuJoCo's kinematics there; the same
   // rule as ODE's, one step later).
   for (int b : bodies_) {
     mjtNum v[6];  // (angular, linear), world frame
     mj_objectVelocity(model_, data_, mjOBJ_BODY, b, v, 0);
     for (int k = 0; k < 3; ++k) {
-      if (!(std::fabs(data_->xpos[3 * b + k]) < kMaxPosition)) return false;
-      if (!(std::fabs(v[k]) < kMaxSpin) || !(std::fabs(v[3 + k]) < kMaxSpeed)) return false;
+      if (!(std::fabs(data_->xpos[3 * b + k]) < kDivergedPosition)) return false;
+      if (!(std::fabs(v[k]) < kDivergedSpin) || !(std::fabs(v[3 + k]) < kDivergedSpeed)) return false;
     }
   }
   return true;

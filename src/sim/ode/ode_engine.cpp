@@ -78,29 +78,13 @@ constexpr double kContactSurfaceLayer = 0.0005;  // m of allowed penetration (no
 constexpr double kSpawnClearance = 0.002;     // m between the soles and the ground at reset
 // The rough heightfield's area and heights: rough_height_grid() (sim/terrain.hpp).
 constexpr double kRoughPlaneDrop = 0.001;     // m the base plane sits below a rough heightfield
-// Divergence thresholds.
-constexpr double kMaxPosition = 1000.0;       // m
-constexpr double kMaxSpeed = 100.0;           // m/s
-constexpr double kMaxSpin = 1000.0;           // rad/s
-
-// Positive leg-local rotation axes in the body frame (cpg/joint_map.hpp):
-// hip_y abducts (foot outward), hip_x swings the foot forward (+x), the knee
-// flexes (shank rotates backward), the ankle pitches the sole like hip_x.
-Vec3 positive_axis(int leg, int joint) {
-  switch (joint) {
-    case kHipY: return {is_right(leg) ? -1.0 : 1.0, 0.0, 0.0};
-    case kHipX: return {0.0, -1.0, 0.0};
-    case kKnee: return {0.0, 1.0, 0.0};
-    default: return {0.0, -1.0, 0.0};  // ankle
-  }
-}
 
 // ODE measures a joint's angle as the rotation of body 1 relative to body 2
 // about the axis, i.e. negative for a positive rotation of the child (probed
 // on ODE 0.16.2). Joints are attached (parent, child), so ODE gets the
 // negated axis and its angle equals the leg-local angle.
 Vec3 ode_axis(int leg, int joint) {
-  const Vec3 a = positive_axis(leg, joint);
+  const Vec3 a = positive_joint_axis(leg, joint);
   return {-a[0], -a[1], -a[2]};
 }
 
@@ -397,9 +381,9 @@ void OdeEngine::place_initial_pose() {
     const double sy = is_right(leg) ? -1.0 : 1.0;
     const auto& a = r.stance;
     const Vec3 hip{fx * r.hip_offset[0], sy * r.hip_offset[1], r.hip_offset[2]};
-    const Mat3 Rt = mul(axis_angle(positive_axis(leg, kHipY), a[kHipY]), axis_angle(positive_axis(leg, kHipX), a[kHipX]));
-    const Mat3 Rs = mul(Rt, axis_angle(positive_axis(leg, kKnee), a[kKnee]));
-    const Mat3 Rf = mul(Rs, axis_angle(positive_axis(leg, kAnkle), a[kAnkle]));
+    const Mat3 Rt = mul(axis_angle(positive_joint_axis(leg, kHipY), a[kHipY]), axis_angle(positive_joint_axis(leg, kHipX), a[kHipX]));
+    const Mat3 Rs = mul(Rt, axis_angle(positive_joint_axis(leg, kKnee), a[kKnee]));
+    const Mat3 Rf = mul(Rs, axis_angle(positive_joint_axis(leg, kAnkle), a[kAnkle]));
     const Vec3 knee = add(hip, mul(Rt, Vec3{0, 0, -r.thigh_length}));
     const Vec3 ankle = add(knee, mul(Rs, Vec3{0, 0, -r.shank_length}));
     const Vec3 foot_offset{r.foot_offset[0], sy * r.foot_offset[1], r.foot_offset[2]};
@@ -568,8 +552,8 @@ bool OdeEngine::state_is_sane() const {
     return true;
   };
   for (dBodyID b : bodies_) {
-    if (!ok(dBodyGetPosition(b), kMaxPosition) || !ok(dBodyGetLinearVel(b), kMaxSpeed) ||
-        !ok(dBodyGetAngularVel(b), kMaxSpin)) {
+    if (!ok(dBodyGetPosition(b), kDivergedPosition) || !ok(dBodyGetLinearVel(b), kDivergedSpeed) ||
+        !ok(dBodyGetAngularVel(b), kDivergedSpin)) {
       return false;
     }
     const dReal* q = dBodyGetQuaternion(b);
