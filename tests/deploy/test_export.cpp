@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bp/config.hpp"
+#include "cli/cli_util.hpp"
 #include "core/error.hpp"
 #include "deploy/export_c.hpp"
 #include "deploy/robustness.hpp"
@@ -28,19 +29,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("quadevo_test_deploy_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("deploy_" + name); }
+using test::slurp;
 
 int run(const std::string& cmd) {
   const int raw = std::system(cmd.c_str());
@@ -233,13 +223,14 @@ TEST(Export, CommandLine) {
   const std::string out = (dir / "gait.h").string();
   const std::string best = QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/best.json";
   const std::string cfg = QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/config.toml";
-  const std::string q = QUADEVO_BINARY;
-  EXPECT_EQ(run(q + " export " + best + " --config " + cfg + " --out " + out + " >" + (dir / "out.json").string()), 0);
-  EXPECT_NE(slurp(dir / "out.json").find("\"neurons\":24"), std::string::npos) << slurp(dir / "out.json");
+  const auto ok = test::run_quadevo("export " + best + " --config " + cfg + " --out " + out);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("\"neurons\":24"), std::string::npos) << ok.out;
   EXPECT_NE(slurp(out).find("quadevo_gait_step"), std::string::npos);
-  EXPECT_EQ(run(q + " export " + best + " --out " + out + " --name 'bad name' 2>" + (dir / "err.txt").string()), 2);
-  EXPECT_NE(slurp(dir / "err.txt").find("--name: expected a C identifier"), std::string::npos) << slurp(dir / "err.txt");
-  EXPECT_EQ(run(q + " export " + (dir / "none.json").string() + " --out " + out + " 2>/dev/null"), 2);
+  const auto bad = test::run_quadevo("export " + best + " --out " + out + " --name 'bad name'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--name: expected a C identifier"), std::string::npos) << bad.err;
+  EXPECT_EQ(test::run_quadevo("export " + (dir / "none.json").string() + " --out " + out).status, 2);
   fs::remove_all(dir);
 }
 
@@ -289,18 +280,17 @@ TEST(Robustness, NominalCaseIsTheEpisodeAndNoisyCasesRunEverySeed) {
 }
 
 TEST(Robustness, CommandLine) {
-  const fs::path dir = scratch("robust_cli");
-  const std::string q = QUADEVO_BINARY;
   const std::string best = QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/best.json";
   const std::string cfg = QUADEVO_SOURCE_DIR "/docs/results/paper-flat-reduced/config.toml";
-  ASSERT_EQ(run(q + " robustness " + best + " --config " + cfg + " --seeds 2 >" + (dir / "r.json").string()), 0);
-  const std::string out = slurp(dir / "r.json");
-  EXPECT_NE(out.find("\"name\":\"nominal\""), std::string::npos) << out;
-  EXPECT_NE(out.find("\"name\":\"delay_20ms\""), std::string::npos) << out;
+  const auto r = test::run_quadevo("robustness " + best + " --config " + cfg + " --seeds 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"name\":\"nominal\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"name\":\"delay_20ms\""), std::string::npos) << r.out;
   // The nominal case is the run's recorded episode (docs/results.md: 5.66 m).
-  EXPECT_NE(out.find("\"distance_of_nominal\":1.0"), std::string::npos) << out;
-  EXPECT_EQ(run(q + " robustness " + best + " --seeds 0 2>/dev/null"), 2);
-  fs::remove_all(dir);
+  EXPECT_NE(r.out.find("\"distance_of_nominal\":1.0"), std::string::npos) << r.out;
+  const auto bad = test::run_quadevo("robustness " + best + " --seeds 0");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--seeds: expected an integer in 1..1000"), std::string::npos) << bad.err;
 }
 
 }  // namespace
