@@ -135,12 +135,6 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   return j;
 }
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 // The replay page: the recorded episode, its timeline (controller, estimate,
 // true ground, switches) and a summary with the table of switches.
 void write_adapt_replay(const AdaptCliOptions& o, const World& w, const ControllerLibrary& lib, const AdaptRunner& runner,
@@ -151,23 +145,23 @@ void write_adapt_replay(const AdaptCliOptions& o, const World& w, const Controll
   const std::string terrain = to_string(w.terrain);
   const std::string mode = o.adapt.fixed_entry >= 0 ? lib.entries[static_cast<std::size_t>(o.adapt.fixed_entry)].label + " alone"
                                                     : "adaptive";
-  std::string sum = std::string("distance ") + fmt("%.2f m", r.episode.distance) + ", tilt " +
-                    fmt("%.2f deg", r.episode.tilt) + (r.episode.fell ? std::string(", fell at ") + fmt("%.2f s", r.fall_time) : "") +
-                    ", " + std::to_string(r.switches.size()) + " switches, " + fmt("%.1f", r.mean_neurons) +
-                    " active neurons on average, estimator " + fmt("%.0f %%", 100.0 * r.accuracy()) + " right";
+  std::string sum = std::string("distance ") + format_number("%.2f m", r.episode.distance) + ", tilt " +
+                    format_number("%.2f deg", r.episode.tilt) + (r.episode.fell ? std::string(", fell at ") + format_number("%.2f s", r.fall_time) : "") +
+                    ", " + std::to_string(r.switches.size()) + " switches, " + format_number("%.1f", r.mean_neurons) +
+                    " active neurons on average, estimator " + format_number("%.0f %%", 100.0 * r.accuracy()) + " right";
   nlohmann::json info = {{"summary", mode + " on " + terrain + ": " + sum}};
   nlohmann::json data = report::replay_data(bodies, report::sample_terrain(runner.engine(), w.terrain, bodies), info);
   data["timeline"] = adapt_timeline(r, trace, lib, w.terrain, o.adapt.switching.blend_seconds, end);
 
   std::string h = "<p>" + html_escape(o.library_file) + " (" + html_escape(mode) + "), " +
-                  html_escape(fmt("%.0f s", w.episode.seconds)) + ": " + html_escape(sum) + ".</p>\n";
+                  html_escape(format_number("%.0f s", w.episode.seconds)) + ": " + html_escape(sum) + ".</p>\n";
   h += "<p>Under the slider: the library entry that drives the robot, the estimator's class and the ground really "
        "under the torso (for scoring only), with every switch marked; click a mark to jump to it.</p>\n";
   if (!r.switches.empty()) {
     h += "<table class=\"qe-switches\"><tr><th>#</th><th>time (s)</th><th>x (m)</th><th>from</th><th>to</th></tr>\n";
     for (std::size_t i = 0; i < r.switches.size(); ++i) {
       const SwitchEvent& s = r.switches[i];
-      h += "<tr><td>" + std::to_string(i + 1) + "</td><td>" + fmt("%.2f", s.time) + "</td><td>" + fmt("%.2f", s.x) +
+      h += "<tr><td>" + std::to_string(i + 1) + "</td><td>" + format_number("%.2f", s.time) + "</td><td>" + format_number("%.2f", s.x) +
            "</td><td>" + html_escape(lib.entries[static_cast<std::size_t>(s.from)].label) + "</td><td>" +
            html_escape(lib.entries[static_cast<std::size_t>(s.to)].label) + "</td></tr>\n";
     }

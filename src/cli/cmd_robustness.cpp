@@ -14,6 +14,7 @@
 #include "bp/config.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/files.hpp"
 #include "deploy/robustness.hpp"
 #include "genome/expand.hpp"
 #include "genome/json.hpp"
@@ -32,12 +33,6 @@ struct RobustnessCliOptions {
 };
 
 constexpr double kMinNominalDistance = 0.1;  // m; below it, distance_of_nominal is null
-
-std::string fixed(double x, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
 
 }  // namespace
 
@@ -70,9 +65,9 @@ void add_robustness_command(CLI::App& app, int& status) {
       std::cout << "| case | what differs | episodes | distance (m), mean / min | of nominal | tilt (deg) | falls |\n"
                    "| --- | --- | --- | --- | --- | --- | --- |\n";
       for (const auto& r : results) {
-        const std::string share = share_ok ? fixed(100.0 * r.distance_mean / nominal.distance_mean, 0) + " %" : "-";
-        std::cout << "| " << r.name << " | " << r.what << " | " << r.episodes << " | " << fixed(r.distance_mean, 2) << " / "
-                  << fixed(r.distance_min, 2) << " | " << share << " | " << fixed(r.tilt_mean, 2) << " | " << r.falls << "/"
+        const std::string share = share_ok ? format_number("%.0f", 100.0 * r.distance_mean / nominal.distance_mean) + " %" : "-";
+        std::cout << "| " << r.name << " | " << r.what << " | " << r.episodes << " | " << format_number("%.2f", r.distance_mean) << " / "
+                  << format_number("%.2f", r.distance_min) << " | " << share << " | " << format_number("%.2f", r.tilt_mean) << " | " << r.falls << "/"
                   << r.episodes << (r.diverged ? " (" + std::to_string(r.diverged) + " diverged)" : "") << " |\n";
       }
     } else {

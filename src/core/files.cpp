@@ -1,5 +1,7 @@
 #include "core/files.hpp"
 
+#include <cstdio>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -50,6 +52,12 @@ std::string read_file(const std::filesystem::path& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+std::string format_number(const char* printf_format, double value) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, printf_format, value);
+  return buf;
 }
 
 std::string format_double(double value) {

@@ -15,5 +15,7 @@ std::string read_file(const std::filesystem::path& path);
 
 // Shortest decimal text that parses back to exactly the same double.
 std::string format_double(double value);
+// One number through a printf format with one double conversion, e.g. "%.2f m".
+std::string format_number(const char* printf_format, double value);
 
 }  // namespace quadevo

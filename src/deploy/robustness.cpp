@@ -3,17 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/files.hpp"
 #include "eval/episode.hpp"
 
 namespace quadevo {
 
 namespace {
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
+std::string num(double x) { return format_number("%g", x); }
 
 }  // namespace
 

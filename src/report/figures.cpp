@@ -73,11 +73,7 @@ std::string preamble(const std::string& stem, const std::string& what, const std
   return s;
 }
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(const char* f, double v) { return format_number(f, v); }
 
 double finite_max(const std::vector<double>& v, double fallback) {
   double m = -std::numeric_limits<double>::infinity();

@@ -27,10 +27,7 @@ using ojson = nlohmann::ordered_json;
 namespace {
 
 std::string fmt(const char* f, double v) {
-  if (!std::isfinite(v)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
+  return std::isfinite(v) ? format_number(f, v) : "–";
 }
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
