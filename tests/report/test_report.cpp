@@ -241,6 +241,13 @@ TEST(ReportCli, ReportAndReplayCommands) {
   r = run_quadevo("replay " + (run / "best.json").string() + " --html " + html.string() + " --viewer /nonexistent");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("npm ci --prefix /nonexistent"), std::string::npos) << r.err;
+  // --engine: the same genome replays in MuJoCo (another score), a bad name exits 2.
+  r = run_quadevo("replay " + (run / "best.json").string() + " --terrain rough --seconds 2 --engine mujoco --html " + html.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(json::parse(r.out)["distance"], j["distance"]);
+  r = run_quadevo("replay " + (run / "best.json").string() + " --html " + html.string() + " --engine bullet");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--engine: expected ode or mujoco"), std::string::npos) << r.err;
 }
 
 TEST(Trajectory, EveryBodyEverySampleMatchesTheTrace) {
