@@ -1,0 +1,72 @@
+// The golden replay test (Box2D's determinism hash, on our committed results):
+// every committed run under docs/results/ replays its best.json in its own
+// config.toml's world and must give the score recorded in the genome's meta,
+// bit for bit. A refactor, an engine change or a new lever that moves any
+// committed result fails here. Runs evolved in MuJoCo replay in MuJoCo, the
+// others in ODE, so both engines are covered.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bp/config.hpp"
+#include "core/files.hpp"
+#include "eval/episode.hpp"
+#include "genome/expand.hpp"
+#include "genome/json.hpp"
+
+namespace quadevo {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> committed_runs() {
+  std::vector<fs::path> runs;
+  const fs::path root = fs::path(QUADEVO_SOURCE_DIR) / "docs" / "results";
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.path().filename() == "best.json" && fs::exists(e.path().parent_path() / "config.toml"))
+      runs.push_back(e.path().parent_path());
+  }
+  std::sort(runs.begin(), runs.end());
+  return runs;
+}
+
+// Recorded doubles were written with round-trip precision (or null for NaN).
+void expect_same_bits(const nlohmann::json& recorded, double replayed, const std::string& what) {
+  if (recorded.is_null()) {
+    EXPECT_TRUE(std::isnan(replayed)) << what;
+    return;
+  }
+  EXPECT_EQ(recorded.get<double>(), replayed) << what;
+}
+
+TEST(GoldenReplay, EveryCommittedBestReplaysToItsRecordedScore) {
+  const std::vector<fs::path> runs = committed_runs();
+  ASSERT_GE(runs.size(), 4u) << "docs/results/ should hold the committed runs";
+  bool ode = false, mujoco = false;
+  for (const fs::path& dir : runs) {
+    SCOPED_TRACE(dir.string());
+    const RunConfig config = load_config_file((dir / "config.toml").string());
+    const GenomeDocument doc = load_genome_document(dir / "best.json", config.limits);
+    ASSERT_TRUE(doc.meta.contains("result"));
+    const nlohmann::json& want = doc.meta.at("result");
+    EpisodeRunner runner(config.world);
+    const EpisodeResult got = runner.run(expand(doc.genome));
+    expect_same_bits(want.at("fitness"), got.fitness, "fitness");
+    expect_same_bits(want.at("tilt"), got.tilt, "tilt");
+    expect_same_bits(want.at("remaining"), got.remaining, "remaining");
+    expect_same_bits(want.at("distance"), got.distance, "distance");
+    EXPECT_EQ(want.at("fell").get<bool>(), got.fell);
+    EXPECT_EQ(want.at("diverged").get<bool>(), got.diverged);
+    EXPECT_EQ(want.at("samples").get<int>(), got.samples);
+    (config.world.episode.engine == PhysicsEngine::kMuJoCo ? mujoco : ode) = true;
+  }
+  EXPECT_TRUE(ode) << "no committed ODE run";
+  EXPECT_TRUE(mujoco) << "no committed MuJoCo run";
+}
+
+}  // namespace
+}  // namespace quadevo
