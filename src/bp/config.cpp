@@ -28,6 +28,8 @@ void visit_config(RunConfig& c, V& v) {
   v.integer("generations", c.bp.generations, 0, 100000, "N_gen");
   v.integer("clones", c.bp.clones, 1, 1000, "N_clones per bacterial mutation step");
   v.integer("infections", c.bp.infections, 0, 100000, "N_inf gene transfers per generation");
+  v.boolean("phenotype_cache", c.bp.phenotype_cache,
+            "reuse the score of a genome whose phenotype was simulated before (exact: the same run either way)");
 
   v.section("genome", "the search space");
   v.integer("joints_min", c.limits.joints_min, 1, 4, "N_joint_min");
@@ -157,6 +159,13 @@ class Reader {
     out = x;
   }
 
+  void boolean(const char* key, bool& out, const char*) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    if (!n->is_boolean()) throw_input_error(file_, path(key), "true or false", describe_node(*n));
+    out = *n->value<bool>();
+  }
+
   void string(const char* key, std::string& out, const char*) {
     const toml::node* n = find(key);
     if (!n) return;
@@ -253,6 +262,7 @@ class Writer {
     line(key, text, std::string(doc) + "; " + range_text(lo, hi));
   }
   void string(const char* key, std::string& v, const char* doc) { line(key, toml_string(v), doc); }
+  void boolean(const char* key, bool& v, const char* doc) { line(key, v ? "true" : "false", doc); }
   void solver(const char* key, PhysicsSolver& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   void coupling(const char* key, CouplingMode& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   void engine(const char* key, PhysicsEngine& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }

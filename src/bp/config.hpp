@@ -17,6 +17,7 @@ struct BpParams {
   int generations = 50;   // N_gen
   int clones = 10;        // N_clones
   int infections = 30;    // N_inf
+  bool phenotype_cache = true;  // docs/performance.md#phenotype-cache
 };
 
 struct RunConfig {

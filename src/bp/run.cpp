@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "bp/bacterial.hpp"
+#include "bp/phenotype_cache.hpp"
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "core/files.hpp"
 #include "genome/json.hpp"
 
@@ -25,6 +27,7 @@ constexpr const char* kCheckpointFile = "checkpoint.json";
 constexpr const char* kGenerationsFile = "generations.csv";
 constexpr const char* kBestFile = "best.json";
 constexpr const char* kHistoryDir = "history";
+constexpr const char* kPhenotypeFile = "phenotypes.bin";
 
 // JSON has no NaN or infinity: store them as null.
 json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
@@ -53,7 +56,10 @@ struct RunState {
   int next_generation = 0;  // 0 = the initial population is still to be made
   std::vector<Bacterium> population;
   std::vector<std::string> rows;  // generations.csv rows so far
-  std::int64_t total_evaluations = 0;
+  std::int64_t total_evaluations = 0;  // requested
+  std::int64_t total_simulated = 0;
+  PhenotypeCache cache;
+  std::size_t cache_saved = 0;  // records in phenotypes.bin
   double wall_seconds = 0.0;
   int best_generation = 0;  // generation that found the current best
   double best_fitness = INFINITY;
@@ -64,7 +70,7 @@ std::string csv_row(const GenerationReport& r) {
   s << r.generation << ',' << r.evaluations << ',' << format_double(r.best_fitness) << ','
     << format_double(r.mean_fitness) << ',' << format_double(r.worst_fitness) << ',' << r.best_joints << ','
     << r.best_neurons_per_joint << ',' << r.best_total_neurons << ',' << format_double(r.best_distance) << ','
-    << format_double(r.best_tilt) << ',';
+    << format_double(r.best_tilt) << ',' << r.evaluations << ',' << r.simulated << ',';
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.3f", r.wall_seconds);
   s << wall;
@@ -97,7 +103,17 @@ json genome_meta(const RunConfig& config, const Bacterium& b, int generation) {
               {"terrain", config.terrain}};
 }
 
-void save_generation(const fs::path& dir, const RunConfig& config, const RunState& st, int generation) {
+// What the phenotype cache's file is bound to: everything of the run but its worker count.
+std::uint64_t world_fingerprint(const RunConfig& config) {
+  RunConfig c = config;
+  c.workers = 0;
+  const std::string text = config_to_toml(c);
+  std::uint64_t h = 0x6a09e667f3bcc908ULL;
+  for (unsigned char ch : text) h = mix64(h ^ ch);
+  return h;
+}
+
+void save_generation(const fs::path& dir, const RunConfig& config, RunState& st, int generation) {
   const std::vector<int> order = rank_population(st.population);
   const Bacterium& best = st.population[static_cast<std::size_t>(order.front())];
 
@@ -111,6 +127,10 @@ void save_generation(const fs::path& dir, const RunConfig& config, const RunStat
   for (const auto& row : st.rows) csv += row + "\n";
   write_file_atomic(dir / kGenerationsFile, csv);
 
+  // The cache's new records, flushed before the checkpoint that counts them.
+  st.cache.append_to_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(config));
+  st.cache_saved = st.cache.size();
+
   // Last: the checkpoint says this generation is complete.
   json pop = json::array();
   for (const auto& b : st.population) pop.push_back({{"genome", genome_to_json(b.genome)}, {"result", result_to_json(b.result)}});
@@ -118,6 +138,8 @@ void save_generation(const fs::path& dir, const RunConfig& config, const RunStat
                   {"version", 1},
                   {"generation", generation},
                   {"total_evaluations", st.total_evaluations},
+                  {"total_simulated", st.total_simulated},
+                  {"phenotype_cache_records", st.cache_saved},
                   {"wall_seconds", st.wall_seconds},
                   {"best_generation", st.best_generation},
                   {"rows", st.rows},
@@ -128,7 +150,10 @@ void save_generation(const fs::path& dir, const RunConfig& config, const RunStat
 RunState load_checkpoint(const fs::path& dir, const RunConfig& config) {
   RunState st;
   const fs::path path = dir / kCheckpointFile;
-  if (!fs::exists(path)) return st;  // killed before generation 0 was saved: start over
+  if (!fs::exists(path)) {  // killed before generation 0 was saved: start over
+    fs::remove(dir / kPhenotypeFile);
+    return st;
+  }
   json j;
   try {
     j = json::parse(read_file(path));
@@ -138,6 +163,9 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config) {
     st.total_evaluations = j.at("total_evaluations").get<std::int64_t>();
     st.wall_seconds = j.at("wall_seconds").get<double>();
     st.best_generation = j.at("best_generation").get<int>();
+    // Checkpoints from before the phenotype cache: every episode was simulated.
+    st.total_simulated = j.value("total_simulated", st.total_evaluations);
+    st.cache_saved = j.value("phenotype_cache_records", std::size_t{0});
     st.rows = j.at("rows").get<std::vector<std::string>>();
     for (const auto& b : j.at("population")) {
       Bacterium bac;
@@ -152,16 +180,24 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config) {
     throw_input_error(path.string(), "population", std::to_string(config.bp.individuals) + " bacteria (bp.individuals)",
                       std::to_string(st.population.size()));
   st.best_fitness = st.population[static_cast<std::size_t>(rank_population(st.population).front())].result.fitness;
+  st.cache = PhenotypeCache::load_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(config));
   return st;
 }
 
 RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState st) {
-  auto evaluator = make_process_evaluator(config.world, config.workers);
-  BacterialProgramming bp(config, *evaluator, options.stop);
+  auto workers = make_process_evaluator(config.world, config.workers);
+  // With the cache off every genome is simulated (the cache stays empty).
+  PhenotypeCache unused;
+  CachingEvaluator evaluator(*workers, config.world.cpg.coupling, config.bp.phenotype_cache ? st.cache : unused, config.bp.phenotype_cache);
+  BacterialProgramming bp(config, evaluator, options.stop);
   const auto t0 = std::chrono::steady_clock::now();
   const double wall_before = st.wall_seconds;
+  std::int64_t simulated_before = 0;  // evaluator.episodes() when the generation began
   auto finish_generation = [&](int generation, std::int64_t evaluations) {
+    const std::int64_t simulated = evaluator.episodes() - simulated_before;
+    simulated_before = evaluator.episodes();
     st.total_evaluations += evaluations;
+    st.total_simulated += simulated;
     st.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     GenerationReport r = summarize(st.population, generation, config.bp.generations);
     if (r.best_fitness < st.best_fitness || generation == 0) {
@@ -170,6 +206,8 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
     }
     r.evaluations = evaluations;
     r.total_evaluations = st.total_evaluations;
+    r.simulated = simulated;
+    r.total_simulated = st.total_simulated;
     r.wall_seconds = st.wall_seconds;
     st.rows.push_back(csv_row(r));
     save_generation(options.dir, config, st, generation);
@@ -207,7 +245,7 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
 // A kill during write_file_atomic leaves its temporary "<name>.tmp.<pid>"
 // behind (the real file is intact); a resumed run clears them.
 void remove_stale_temporaries(const fs::path& dir) {
-  for (const fs::path& d : {dir, dir / kHistoryDir}) {
+  for (const fs::path& d : {dir, dir / kHistoryDir}) {  // phenotypes.bin is cut back by its loader
     if (!fs::is_directory(d)) continue;
     for (const auto& e : fs::directory_iterator(d)) {
       const std::string name = e.path().filename().string();
@@ -223,7 +261,7 @@ void remove_stale_temporaries(const fs::path& dir) {
 
 std::string generations_csv_header() {
   return "generation,evaluations,best_fitness,mean_fitness,worst_fitness,best_joints,best_neurons_per_joint,"
-         "best_total_neurons,best_distance,best_tilt,wall_seconds";
+         "best_total_neurons,best_distance,best_tilt,requested,simulated,wall_seconds";
 }
 
 bool is_run_directory(const fs::path& dir) {

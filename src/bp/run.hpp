@@ -1,6 +1,6 @@
 #pragma once
 // A run directory (docs/formats.md): config.toml, generations.csv, best.json,
-// history/gen_NNNN.json and checkpoint.json. Every file is written aside and
+// history/gen_NNNN.json, phenotypes.bin and checkpoint.json. Every file is written aside and
 // renamed; the checkpoint is written last in a generation, so a kill at any
 // moment resumes from the last whole generation and, the run being
 // deterministic, ends with the same files.
@@ -17,8 +17,10 @@ namespace quadevo {
 struct GenerationReport {
   int generation = 0;      // 0 = the initial population
   int generations = 0;     // N_gen
-  std::int64_t evaluations = 0;        // episodes in this generation
-  std::int64_t total_evaluations = 0;  // episodes so far
+  std::int64_t evaluations = 0;        // episodes requested in this generation
+  std::int64_t total_evaluations = 0;  // episodes requested so far
+  std::int64_t simulated = 0;          // of them simulated (the rest came from the phenotype cache)
+  std::int64_t total_simulated = 0;
   double best_fitness = 0.0, mean_fitness = 0.0, worst_fitness = 0.0;
   int best_joints = 0;
   std::string best_neurons_per_joint;

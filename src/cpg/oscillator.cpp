@@ -32,6 +32,7 @@ void OscillatorState::reset(const Network& net, const CpgParams& params) {
     y[i] = std::max(u[i], 0.0);
   }
   time = 0.0;
+  bounded = true;
 }
 
 namespace {
@@ -107,7 +108,12 @@ void oscillator_step(const Network& net, const CpgParams& params, const SensorIn
       v[i] += h / 6.0 * (sv[i] + kv[i]);
     }
   }
-  for (int i = 0; i < n; ++i) st.y[static_cast<std::size_t>(i)] = std::max(u[i], 0.0);
+  bool bounded = true;
+  for (int i = 0; i < n; ++i) {
+    st.y[static_cast<std::size_t>(i)] = std::max(u[i], 0.0);
+    bounded = bounded && std::fabs(u[i]) <= kBoundedState;  // false for NaN too
+  }
+  st.bounded = st.bounded && bounded;
   st.time += dt;
 }
 

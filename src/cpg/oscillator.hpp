@@ -21,10 +21,17 @@ struct OscillatorState {
   std::vector<double> y;         // outputs max(u,0) at the current time (size n)
   std::vector<double> scratch;   // RK4 stages: 8 blocks of n
   double time = 0.0;             // s since reset
+  // False once any inner state left [-kBoundedState, kBoundedState] (or became
+  // NaN) at the end of a control sample. While it holds, no product in eq. 1
+  // can overflow, so a synapse of gain 0 adds an exact 0 (genome/phenotype.hpp).
+  bool bounded = true;
 
   // Size the buffers for `net` and set the documented initial state.
   void reset(const Network& net, const CpgParams& params);
 };
+
+// |u| beyond this counts as unbounded (see OscillatorState::bounded).
+constexpr double kBoundedState = 1e100;
 
 // Initial inner state of neuron i: a small, deterministic, distinct value that
 // breaks the symmetry between mutually inhibiting neurons and mirrored legs.

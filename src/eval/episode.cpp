@@ -141,7 +141,9 @@ struct EpisodeRunner::Impl {
     }
     if (bodies && !record.diverged) add_body_frame(*engine, steps_done * dt, *bodies);
     // A diverged engine rebuilds itself at the next reset (sim/engine.hpp).
-    return score_episode(record, world.fitness);
+    EpisodeResult result = score_episode(record, world.fitness);
+    result.network_bounded = oscillator.bounded;
+    return result;
   }
 };
 

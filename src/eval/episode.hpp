@@ -20,6 +20,9 @@ struct EpisodeResult {
   bool diverged = false;
   int samples = 0;         // control samples run
   double sim_seconds = 0.0;
+  // The oscillator's inner states stayed bounded (OscillatorState::bounded):
+  // only such a result may stand for another genome of the same phenotype key.
+  bool network_bounded = true;
 };
 
 // Optional per-sample recording for `simulate --trace` and the report.

@@ -157,6 +157,7 @@ ReportResult write_report(const ReportOptions& o) {
   summary["generations_done"] = run.generations.empty() ? -1 : run.generations.back().generation;
   summary["generations_planned"] = run.config.bp.generations;
   summary["evaluations"] = run.total_evaluations;
+  summary["simulated"] = run.total_simulated;
   summary["wall_seconds"] = number(run.wall_seconds);
 
   // Figures and the HTML blocks that go with them, in page order.
@@ -432,6 +433,7 @@ ReportResult write_report(const ReportOptions& o) {
               {"reality gap", gap_text(world.episode)},
               {"generations done", done >= 0 ? std::to_string(done) + " of " + std::to_string(c.bp.generations) : "none"},
               {"evaluations (episodes)", std::to_string(run.total_evaluations)},
+              {"of them simulated", std::to_string(run.total_simulated) + " (the rest from the phenotype cache)"},
               {"wall time", duration_text(run.wall_seconds)},
               {"history files", std::to_string(run.history_files)}}) +
        "</div><div>\n" + best_html + "</div><div>\n" + structure_html + "</div></div>\n" + cost_html;

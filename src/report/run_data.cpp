@@ -65,7 +65,8 @@ void read_generations(RunData& run) {
   const int c_gen = col("generation"), c_evals = col("evaluations"), c_best = col("best_fitness"),
             c_mean = col("mean_fitness"), c_worst = col("worst_fitness"), c_joints = col("best_joints"),
             c_npj = col("best_neurons_per_joint"), c_total = col("best_total_neurons"), c_dist = col("best_distance"),
-            c_tilt = col("best_tilt"), c_wall = col("wall_seconds");
+            c_tilt = col("best_tilt"), c_wall = col("wall_seconds"),
+            c_simulated = col("simulated");
   if (c_gen < 0 || c_best < 0) {
     run.missing.push_back("generations.csv has no generation/best_fitness columns (header: " + line + ")");
     return;
@@ -97,8 +98,8 @@ void read_generations(RunData& run) {
       dst = iv;
       return true;
     };
-    long long gen = 0, evals = 0, joints = 0, total = 0;
-    bool ok = get_i(c_gen, gen) && get_i(c_evals, evals) && get_d(c_best, r.best) && get_d(c_mean, r.mean) &&
+    long long gen = 0, evals = 0, joints = 0, total = 0, simulated = -1;
+    bool ok = get_i(c_gen, gen) && get_i(c_evals, evals) && get_i(c_simulated, simulated) && get_d(c_best, r.best) && get_d(c_mean, r.mean) &&
               get_d(c_worst, r.worst) && get_i(c_joints, joints) && get_i(c_total, total) &&
               get_d(c_dist, r.distance) && get_d(c_tilt, r.tilt) && get_d(c_wall, r.wall_seconds);
     if (ok && c_npj >= 0) {
@@ -117,6 +118,7 @@ void read_generations(RunData& run) {
     }
     r.generation = static_cast<int>(gen);
     r.evaluations = evals;
+    r.simulated = simulated;
     r.joints = static_cast<int>(joints);
     r.total_neurons = static_cast<int>(total);
     run.generations.push_back(std::move(r));
@@ -154,6 +156,7 @@ void read_checkpoint(RunData& run, std::optional<GenomeDocument>* best_from_popu
     run.has_checkpoint = true;
     run.checkpoint_generation = j.value("generation", -1);
     run.total_evaluations = j.value("total_evaluations", std::int64_t{0});
+    run.total_simulated = j.value("total_simulated", run.total_evaluations);
     run.wall_seconds = number(j.value("wall_seconds", json()));
     if (best_from_population && j.contains("population")) {
       double best = std::numeric_limits<double>::infinity();
@@ -272,7 +275,10 @@ RunData load_run(const fs::path& dir) {
   }
 
   if (!run.has_checkpoint) {
-    for (const GenerationRow& r : run.generations) run.total_evaluations += r.evaluations;
+    for (const GenerationRow& r : run.generations) {
+      run.total_evaluations += r.evaluations;
+      run.total_simulated += r.simulated >= 0 ? r.simulated : r.evaluations;
+    }
     if (!run.generations.empty()) run.wall_seconds = run.generations.back().wall_seconds;
   }
   const int done = run.generations.empty() ? 0 : run.generations.back().generation;

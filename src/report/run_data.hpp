@@ -19,7 +19,8 @@ namespace quadevo::report {
 // One row of generations.csv.
 struct GenerationRow {
   int generation = 0;
-  std::int64_t evaluations = 0;
+  std::int64_t evaluations = 0;  // requested
+  std::int64_t simulated = -1;   // -1: a run from before the phenotype cache (all simulated)
   double best = 0.0, mean = 0.0, worst = 0.0;  // fitness
   int joints = 0;
   std::vector<int> neurons_per_joint;  // of the best bacterium
@@ -44,7 +45,8 @@ struct RunData {
 
   bool has_checkpoint = false;
   int checkpoint_generation = -1;
-  std::int64_t total_evaluations = 0;  // checkpoint, else the sum over generations.csv
+  std::int64_t total_evaluations = 0;  // requested: checkpoint, else the sum over generations.csv
+  std::int64_t total_simulated = 0;    // of them simulated (the rest from the phenotype cache), same sources
   double wall_seconds = 0.0;           // checkpoint, else the last generations.csv row
   int history_files = 0;
 

@@ -50,7 +50,7 @@ TEST(Evolve, OneAndTwoWorkersGiveIdenticalRuns) {
   const std::string csv = slurp(dir / "w1/generations.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "generation,evaluations,best_fitness,mean_fitness,worst_fitness,best_joints,best_neurons_per_joint,"
-            "best_total_neurons,best_distance,best_tilt,wall_seconds");
+            "best_total_neurons,best_distance,best_tilt,requested,simulated,wall_seconds");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
   fs::remove_all(dir);
 }
@@ -147,6 +147,7 @@ TEST(Evolve, KilledAndResumedEqualsUninterrupted) {
     }
     EXPECT_EQ(csv_without_wall(run / "generations.csv"), csv_without_wall(dir / "whole/generations.csv")) << trial;
     EXPECT_EQ(slurp(run / "best.json"), slurp(dir / "whole/best.json")) << trial;
+    EXPECT_EQ(slurp(run / "phenotypes.bin"), slurp(dir / "whole/phenotypes.bin")) << trial << ": the cache a resume starts from";
     for (const char* g : {"gen_0000.json", "gen_0001.json", "gen_0002.json"})
       EXPECT_EQ(slurp(run / "history" / g), slurp(dir / "whole/history" / g)) << trial << " " << g;
     for (const auto& e : fs::recursive_directory_iterator(run))

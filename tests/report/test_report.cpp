@@ -95,6 +95,11 @@ TEST(Report, TinyRunGivesEveryFigureWithItsData) {
   EXPECT_EQ(s["seed"], 3);
   EXPECT_EQ(s["generations_done"], 1);
   EXPECT_GT(s["evaluations"].get<int>(), 2);
+  // From the checkpoint: requested episodes, and of them those simulated.
+  const auto ckpt = nlohmann::json::parse(slurp(run / "checkpoint.json"));
+  EXPECT_EQ(s["evaluations"], ckpt["total_evaluations"]);
+  EXPECT_EQ(s["simulated"], ckpt["total_simulated"]);
+  EXPECT_LE(s["simulated"].get<int>(), s["evaluations"].get<int>());
   EXPECT_TRUE(s["best"]["reproduced"].get<bool>()) << "the replayed episode must be the one evolve scored";
   EXPECT_EQ(s["cost"]["conventional_neurons"], 32);
   EXPECT_EQ(s["structure"]["neurons"], s["cost"]["neurons"]);
