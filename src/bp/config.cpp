@@ -331,6 +331,17 @@ RunConfig parse_config(const std::string& text, const std::string& source_name) 
 
 RunConfig load_config_file(const std::string& path) { return parse_config(read_file(path), path); }
 
+void apply_config_overrides(RunConfig& c, const toml::table& overrides, const std::string& source_name) {
+  if (overrides.contains("robot"))
+    throw_input_error(source_name, "robot", "config keys to override (a robot goes in world.robot)", "a [robot] table");
+  Reader reader(overrides, source_name);
+  visit_config(c, reader);
+  reader.finish();
+  check_cross_fields(c, source_name);
+  resolve_world(c, source_name);
+  validate_world(c.world, source_name);
+}
+
 std::string config_to_toml(const RunConfig& config) {
   RunConfig copy = config;
   Writer w;

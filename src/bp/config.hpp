@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <toml++/toml.h>
+
 #include "eval/world.hpp"
 #include "genome/genome.hpp"
 
@@ -40,6 +42,12 @@ struct RunConfig {
 // a wrong type or an out-of-range value. Resolves robot and terrain.
 RunConfig load_config_file(const std::string& path);
 RunConfig parse_config(const std::string& toml_text, const std::string& source_name);
+
+// Set the keys of `overrides` (a table of the config file's form, e.g.
+// {bp = {individuals = 20}}) on top of `c`, with the same checks as a config
+// file, then resolve and validate the world. Throws InputError naming
+// `source_name` and the key.
+void apply_config_overrides(RunConfig& c, const toml::table& overrides, const std::string& source_name);
 
 // The named presets: paper-flat, paper-rough, paper-slope-5, paper-slope-14,
 // paper-slope-20, quick. Throws InputError for an unknown name.

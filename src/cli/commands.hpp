@@ -21,6 +21,7 @@ void add_adapt_command(CLI::App& app, int& status);
 void add_bench_command(CLI::App& app, int& status);
 void add_export_command(CLI::App& app, int& status);
 void add_robustness_command(CLI::App& app, int& status);
+void add_study_command(CLI::App& app, int& status);
 
 // Where three.js (node_modules/three) and replay.js are: the --viewer flag,
 // else $QUADEVO_VIEWER_DIR, else the source tree's viewer/.

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   quadevo::cli::add_bench_command(app, status);
   quadevo::cli::add_export_command(app, status);
   quadevo::cli::add_robustness_command(app, status);
+  quadevo::cli::add_study_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,101 @@
+// `quadevo study STUDY.toml --out DIR [--workers N]`, `quadevo study --resume DIR`
+// and `quadevo study summarize DIR` (docs/study.md).
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "study/study.hpp"
+#include "study/summary.hpp"
+
+namespace quadevo::cli {
+
+namespace {
+
+std::atomic<bool> g_study_stop{false};
+extern "C" void on_study_sigint(int) { g_study_stop.store(true); }
+
+struct StudyCliOptions {
+  std::string file, out, resume, summarize_dir;
+  int workers = 0;
+};
+
+std::string hms(double seconds) {
+  const long s = seconds < 0 ? 0 : static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+void print_progress(const StudyProgress& p) {
+  if (p.current.empty()) {
+    std::fprintf(stderr, "study: %d of %d runs done\n", p.runs_done, p.runs);
+  } else {
+    const GenerationReport& g = p.generation;
+    std::fprintf(stderr, "study: %d of %d runs done | %s gen %d/%d best %.4f (%d joints, %s) | left %s\n", p.runs_done,
+                 p.runs, p.current.c_str(), g.generation, g.generations, g.best_fitness, g.best_joints,
+                 g.best_neurons_per_joint.c_str(), p.seconds_left >= 0 ? hms(p.seconds_left).c_str() : "?");
+  }
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+void add_study_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<StudyCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "study", "Run a grid of evolutions (groups x seeds) into one directory, or summarize one (docs/study.md)");
+  cmd->add_option("file", o->file, "Study file (TOML), e.g. studies/paper.toml");
+  auto* out_opt = cmd->add_option("--out", o->out, "Study directory to create");
+  auto* resume_opt = cmd->add_option("--resume", o->resume, "Continue the study in this directory");
+  cmd->add_option("--workers", o->workers, "Worker processes per run (default: the study's, else one per core)")
+      ->check(CLI::Range(1, 1024));
+  resume_opt->excludes(out_opt);
+  CLI::App* summarize = cmd->add_subcommand(
+      "summarize", "Write DIR/summary.csv (one row per run, from its files and a replay of its best genome), "
+                   "DIR/summary.md and DIR/index.html");
+  summarize->add_option("dir", o->summarize_dir, "Study directory")->required();
+  summarize->callback([o, &status] {
+    write_study_summary(o->summarize_dir);
+    std::fprintf(stderr, "wrote %s/summary.csv, summary.md and index.html\n", o->summarize_dir.c_str());
+    status = 0;
+  });
+  cmd->callback([o, &status, cmd, summarize] {
+    if (summarize->parsed()) return;
+    StudyOptions opts;
+    opts.workers = o->workers;
+    opts.stop = &g_study_stop;
+    opts.on_progress = print_progress;
+    std::signal(SIGINT, on_study_sigint);
+    RunOutcome outcome;
+    std::string dir;
+    if (!o->resume.empty()) {
+      if (!o->file.empty()) throw_input_error("study", o->file, "no study file with --resume (DIR/study.toml is used)");
+      dir = o->resume;
+      opts.dir = dir;
+      outcome = resume_study(opts);
+    } else {
+      if (o->file.empty()) throw_input_error("study", "STUDY.toml", "a study file (quadevo study STUDY.toml --out DIR)");
+      if (o->out.empty()) throw_input_error("--out", "", "a study directory (quadevo study STUDY.toml --out DIR)");
+      dir = o->out;
+      opts.dir = dir;
+      outcome = start_study(o->file, opts);
+    }
+    if (outcome == RunOutcome::kInterrupted) {
+      std::fprintf(stderr, "\ninterrupted: every run's last whole generation is saved in %s\n"
+                   "continue with: quadevo study --resume %s\n", dir.c_str(), dir.c_str());
+      status = 130;
+      return;
+    }
+    std::fprintf(stderr, "done: every run is in %s/runs/; tables: quadevo study summarize %s\n", dir.c_str(), dir.c_str());
+    status = 0;
+    (void)cmd;
+  });
+}
+
+}  // namespace quadevo::cli

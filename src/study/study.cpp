@@ -1,0 +1,344 @@
+#include "study/study.hpp"
+
+#include <cmath>
+#include <set>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+
+namespace quadevo {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kStudyFile = "study.toml";
+constexpr const char* kStudyMeta = "study.json";
+constexpr const char* kRunsDir = "runs";
+
+std::string describe(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "the string \"" + std::string(*n.value<std::string_view>()) + "\"";
+    case toml::node_type::integer: return std::to_string(*n.value<std::int64_t>());
+    case toml::node_type::floating_point: return format_double(*n.value<double>());
+    case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    default: return "a date/time";
+  }
+}
+
+void check_keys(const toml::table& t, const std::set<std::string>& known, const std::string& file,
+                const std::string& where) {
+  for (auto&& [k, unused] : t) {
+    (void)unused;
+    const std::string key(k.str());
+    if (!known.count(key)) {
+      std::string list;
+      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
+      throw_input_error(file, where + key, "a known key (" + list + ")", "an unknown key");
+    }
+  }
+}
+
+std::string string_of(const toml::table& t, const char* key, const std::string& file, const std::string& where) {
+  const toml::node* n = t.get(key);
+  if (!n) return "";
+  if (!n->is_string()) throw_input_error(file, where + key, "a string", describe(*n));
+  return std::string(*n->value<std::string_view>());
+}
+
+std::vector<std::uint64_t> seeds_of(const toml::node& n, const std::string& file, const std::string& field) {
+  const char* expected = "a non-empty array of distinct non-negative integers";
+  if (!n.is_array() || n.as_array()->empty()) throw_input_error(file, field, expected, describe(n));
+  std::vector<std::uint64_t> seeds;
+  for (const toml::node& e : *n.as_array()) {
+    if (!e.is_integer() || *e.value<std::int64_t>() < 0) throw_input_error(file, field, expected, "an element " + describe(e));
+    const auto s = static_cast<std::uint64_t>(*e.value<std::int64_t>());
+    for (std::uint64_t t : seeds)
+      if (t == s) throw_input_error(file, field, expected, "seed " + std::to_string(s) + " twice");
+    seeds.push_back(s);
+  }
+  return seeds;
+}
+
+// Put `value` at the dotted `path` of `out`, creating the tables on the way.
+void put_path(toml::table& out, const std::string& path, const toml::node& value, const std::string& file,
+              const std::string& field) {
+  toml::table* t = &out;
+  std::size_t at = 0;
+  for (;;) {
+    const std::size_t dot = path.find('.', at);
+    const std::string part = path.substr(at, dot == std::string::npos ? std::string::npos : dot - at);
+    if (part.empty()) throw_input_error(file, field, "a config key such as bp.individuals", "\"" + path + "\"");
+    if (dot == std::string::npos) {
+      if (t->contains(part)) throw_input_error(file, field, "each key once", "\"" + path + "\" twice");
+      t->insert(part, value);
+      return;
+    }
+    toml::node* next = t->get(part);
+    if (!next) next = &t->insert(part, toml::table{}).first->second;
+    if (!next->is_table()) throw_input_error(file, field, "a key of a section", "\"" + path + "\"");
+    t = next->as_table();
+    at = dot + 1;
+  }
+}
+
+// The `set` table as a config file's table: nested tables and quoted dotted
+// keys both name config keys; episode.terrain is the terrain's other name.
+void flatten(const toml::table& in, const std::string& prefix, toml::table& out, const std::string& file,
+             const std::string& field) {
+  for (auto&& [k, node] : in) {
+    std::string path = prefix + std::string(k.str());
+    if (node.is_table()) {
+      flatten(*node.as_table(), path + ".", out, file, field);
+      continue;
+    }
+    if (path == "episode.terrain") path = "world.terrain";
+    if (path == "seed" || path == "workers")
+      throw_input_error(file, field + "." + path, "a config key other than seed and workers (the study's seeds and --workers set them)",
+                        "\"" + path + "\"");
+    put_path(out, path, node, file, field + "." + path);
+  }
+}
+
+bool valid_name(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
+  return s[0] != '.';
+}
+
+StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::uint64_t>& default_seeds,
+                       const std::string& file, const fs::path& base_dir) {
+  const std::string where = "group[" + std::to_string(index) + "].";
+  check_keys(g, {"name", "description", "preset", "config", "seeds", "set"}, file, where);
+  StudyGroup out;
+  out.name = string_of(g, "name", file, where);
+  if (!valid_name(out.name))
+    throw_input_error(file, where + "name", "a name of letters, digits, '-', '_' or '.' (it names the run directories)",
+                      out.name.empty() ? "none" : "\"" + out.name + "\"");
+  out.description = string_of(g, "description", file, where);
+  out.preset = string_of(g, "preset", file, where);
+  out.config_file = string_of(g, "config", file, where);
+  if (out.preset.empty() == out.config_file.empty())
+    throw_input_error(file, where + "preset", "either preset = NAME or config = FILE",
+                      out.preset.empty() ? "neither" : "both");
+  if (const toml::node* s = g.get("seeds")) {
+    out.seeds = seeds_of(*s, file, where + "seeds");
+  } else {
+    if (default_seeds.empty()) throw_input_error(file, where + "seeds", "seeds for the group (or a top-level seeds = [...])");
+    out.seeds = default_seeds;
+  }
+  toml::table overrides;
+  if (const toml::node* s = g.get("set")) {
+    if (!s->is_table()) throw_input_error(file, where + "set", "a table of config keys", describe(*s));
+    flatten(*s->as_table(), "", overrides, file, where + "set");
+  }
+  RunConfig base;
+  if (!out.preset.empty()) {
+    try {
+      base = preset_config(out.preset);
+    } catch (const InputError& e) {
+      throw InputError(file + ": " + where + "preset: " + e.what());
+    }
+  } else {
+    fs::path p = out.config_file;
+    if (p.is_relative()) p = base_dir / p;
+    if (!fs::is_regular_file(p)) throw_input_error(file, where + "config", "a config file", "\"" + p.string() + "\" (not found)");
+    base = load_config_file(p.string());
+  }
+  if (overrides.contains("world") && overrides["world"].as_table()->contains("robot")) base.embedded_robot.reset();
+  apply_config_overrides(base, overrides, file + ": " + where + "set");
+  for (std::uint64_t seed : out.seeds) {
+    RunConfig c = base;
+    c.seed = seed;
+    out.cells.push_back(std::move(c));
+  }
+  return out;
+}
+
+// The wall seconds a finished or partial run has used (its last generations.csv row).
+double run_wall_seconds(const fs::path& dir) {
+  const fs::path csv = dir / "generations.csv";
+  if (!fs::is_regular_file(csv)) return 0.0;
+  const std::string text = read_file(csv);
+  const auto end = text.find_last_not_of('\n');
+  if (end == std::string::npos) return 0.0;
+  const auto start = text.rfind('\n', end);
+  const std::string last = text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+  const auto comma = last.rfind(',');
+  try {
+    return comma == std::string::npos ? 0.0 : std::stod(last.substr(comma + 1));
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+}
+
+bool run_finished(const fs::path& dir, const RunConfig& config) {
+  const fs::path ckpt = dir / "checkpoint.json";
+  if (!fs::is_regular_file(ckpt)) return false;
+  try {
+    const auto j = nlohmann::json::parse(read_file(ckpt));
+    return j.at("generation").get<int>() >= config.bp.generations;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+RunOutcome run_cells(const Study& study, const StudyOptions& options) {
+  const std::vector<StudyCell> cells = study_cells(study, options.dir);
+  fs::create_directories(options.dir / kRunsDir);
+  StudyProgress progress;
+  progress.runs = static_cast<int>(cells.size());
+  double finished_wall = 0.0;  // of the runs finished so far
+  int finished = 0;
+  for (const StudyCell& cell : cells) {
+    const RunConfig& config = study.groups[static_cast<std::size_t>(cell.group)].cells[static_cast<std::size_t>(cell.seed_index)];
+    if (is_run_directory(cell.dir) && run_finished(cell.dir, config)) {
+      ++finished;
+      finished_wall += run_wall_seconds(cell.dir);
+      continue;
+    }
+    progress.runs_done = finished;
+    progress.current = cell.name;
+    RunOptions run;
+    run.dir = cell.dir;
+    run.stop = options.stop;
+    const int later = progress.runs - finished - 1;  // cells after this one
+    run.on_generation = [&](const GenerationReport& r) {
+      progress.generation = r;
+      const double done = r.generations > 0 ? static_cast<double>(r.generation) / r.generations : 1.0;
+      const double this_total = done > 0 ? r.wall_seconds / done : -1.0;
+      const double per_run = finished > 0 ? finished_wall / finished : this_total;
+      progress.seconds_left = (r.generation > 0 && this_total > 0) ? (this_total - r.wall_seconds) + later * per_run : -1.0;
+      if (options.on_progress) options.on_progress(progress);
+    };
+    RunOutcome outcome;
+    if (is_run_directory(cell.dir)) {
+      outcome = resume_run(run, options.workers);
+    } else {
+      RunConfig c = config;
+      if (options.workers > 0) c.workers = options.workers;
+      else if (study.workers > 0) c.workers = study.workers;
+      if (fs::exists(cell.dir)) fs::remove_all(cell.dir);  // killed before its config.toml was in place
+      outcome = start_run(c, run);
+    }
+    if (outcome == RunOutcome::kInterrupted) return outcome;
+    ++finished;
+    finished_wall += run_wall_seconds(cell.dir);
+  }
+  progress.runs_done = finished;
+  progress.current.clear();
+  progress.seconds_left = 0.0;
+  if (options.on_progress) options.on_progress(progress);
+  return RunOutcome::kFinished;
+}
+
+}  // namespace
+
+Study parse_study(const std::string& text, const std::string& file, const fs::path& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column) +
+                     ": expected valid TOML: " + std::string(e.description()));
+  }
+  check_keys(root, {"name", "description", "seeds", "workers", "group"}, file, "");
+  Study study;
+  study.name = string_of(root, "name", file, "");
+  study.description = string_of(root, "description", file, "");
+  std::vector<std::uint64_t> seeds;
+  if (const toml::node* s = root.get("seeds")) seeds = seeds_of(*s, file, "seeds");
+  if (const toml::node* w = root.get("workers")) {
+    if (!w->is_integer() || *w->value<std::int64_t>() < 0 || *w->value<std::int64_t>() > 1024)
+      throw_input_error(file, "workers", "an integer in [0, 1024]", describe(*w));
+    study.workers = static_cast<int>(*w->value<std::int64_t>());
+  }
+  const toml::node* groups = root.get("group");
+  if (!groups || !groups->is_array_of_tables() || groups->as_array()->empty())
+    throw_input_error(file, "group", "at least one [[group]] table", groups ? describe(*groups) : "none");
+  int index = 0;
+  std::set<std::string> names;
+  for (const toml::node& g : *groups->as_array()) {
+    StudyGroup group = parse_group(*g.as_table(), index, seeds, file, base_dir);
+    if (!names.insert(group.name).second)
+      throw_input_error(file, "group[" + std::to_string(index) + "].name", "a name no other group has", "\"" + group.name + "\" again");
+    study.groups.push_back(std::move(group));
+    ++index;
+  }
+  return study;
+}
+
+Study load_study_file(const fs::path& path) {
+  if (!fs::is_regular_file(path)) throw_input_error(path.string(), "", "a study file (docs/study.md)", "no such file");
+  return parse_study(read_file(path), path.string(), path.parent_path());
+}
+
+std::vector<StudyCell> study_cells(const Study& study, const fs::path& dir) {
+  std::vector<StudyCell> cells;
+  std::size_t most = 0;
+  for (const auto& g : study.groups) most = std::max(most, g.seeds.size());
+  for (std::size_t s = 0; s < most; ++s) {
+    for (std::size_t g = 0; g < study.groups.size(); ++g) {
+      const StudyGroup& group = study.groups[g];
+      if (s >= group.seeds.size()) continue;
+      StudyCell c;
+      c.group = static_cast<int>(g);
+      c.seed_index = static_cast<int>(s);
+      c.name = group.name + "-s" + std::to_string(group.seeds[s]);
+      c.dir = dir / kRunsDir / c.name;
+      cells.push_back(std::move(c));
+    }
+  }
+  return cells;
+}
+
+bool is_study_directory(const fs::path& dir) {
+  return fs::is_regular_file(dir / kStudyFile) && fs::is_regular_file(dir / kStudyMeta);
+}
+
+Study load_study_directory(const fs::path& dir) {
+  if (!is_study_directory(dir))
+    throw_input_error(dir.string(), "", "a study directory made by `quadevo study` (with study.toml and study.json)", "none");
+  nlohmann::json meta;
+  try {
+    meta = nlohmann::json::parse(read_file(dir / kStudyMeta));
+  } catch (const nlohmann::json::exception& e) {
+    throw_input_error((dir / kStudyMeta).string(), "", "the study's JSON", e.what());
+  }
+  if (!meta.is_object() || meta.value("format", "") != "quadevo-study" || !meta.contains("base_dir") ||
+      !meta["base_dir"].is_string())
+    throw_input_error((dir / kStudyMeta).string(), "format", "{\"format\": \"quadevo-study\", \"base_dir\": ...}");
+  fs::path base = meta["base_dir"].get<std::string>();
+  if (base.is_relative()) base = dir / base;
+  return parse_study(read_file(dir / kStudyFile), (dir / kStudyFile).string(), base);
+}
+
+RunOutcome start_study(const fs::path& study_file, const StudyOptions& options) {
+  const Study study = load_study_file(study_file);
+  const fs::path& dir = options.dir;
+  if (fs::exists(dir)) {
+    if (!fs::is_directory(dir)) throw_input_error(dir.string(), "", "a directory for the study", "a file");
+    if (is_study_directory(dir))
+      throw InputError(dir.string() + ": holds a study already; continue it with `quadevo study --resume " + dir.string() +
+                       "` or choose a new --out directory");
+    if (!fs::is_empty(dir))
+      throw InputError(dir.string() + ": expected an empty or new directory for the study, got a non-empty directory");
+  }
+  fs::create_directories(dir);
+  const fs::path base = fs::absolute(study_file).parent_path();
+  const nlohmann::json meta{{"format", "quadevo-study"}, {"version", 1},
+                            {"base_dir", fs::relative(base, fs::absolute(dir)).string()}};
+  write_file_atomic(dir / kStudyFile, read_file(study_file));
+  write_file_atomic(dir / kStudyMeta, meta.dump(1) + "\n");
+  return run_cells(study, options);
+}
+
+RunOutcome resume_study(const StudyOptions& options) { return run_cells(load_study_directory(options.dir), options); }
+
+}  // namespace quadevo

@@ -1,0 +1,79 @@
+#pragma once
+// A study: a grid of ordinary runs, groups (a preset or config plus overrides
+// of its keys) x seeds, run one after another into DIR/runs/GROUP-sSEED/ by
+// the same code as `quadevo evolve` (docs/study.md). A study killed at any
+// moment continues with resume_study(): finished runs are kept as they are,
+// an unfinished one continues from its checkpoint, and every run being
+// deterministic, the final files equal an uninterrupted study's.
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bp/config.hpp"
+#include "bp/run.hpp"
+
+namespace quadevo {
+
+struct StudyGroup {
+  std::string name;                // [A-Za-z0-9_.-]+, unique in the study
+  std::string description;
+  std::string preset;              // a preset name, or
+  std::string config_file;         // a config file (resolved against the study file's folder)
+  std::vector<std::uint64_t> seeds;
+  std::vector<RunConfig> cells;    // one validated config per seed, built when the study is read
+};
+
+struct Study {
+  std::string name, description;
+  int workers = 0;                 // 0 = one per core; --workers overrides
+  std::vector<StudyGroup> groups;
+};
+
+// Parse a study file. `base_dir`: where a group's `config` path is relative
+// to. Every cell's configuration is built and validated here, so a bad key
+// fails before any run starts: InputError "<file>: <key>: expected ..., got ...".
+Study parse_study(const std::string& toml_text, const std::string& source_name,
+                  const std::filesystem::path& base_dir);
+Study load_study_file(const std::filesystem::path& path);
+
+struct StudyCell {
+  int group = 0;        // index into Study::groups
+  int seed_index = 0;
+  std::string name;     // GROUP-sSEED
+  std::filesystem::path dir;
+};
+
+// Every cell of the study in the order they run: seed by seed, every group
+// for the first seed before any group's second, so an unfinished study has
+// evenly many runs per group.
+std::vector<StudyCell> study_cells(const Study& study, const std::filesystem::path& dir);
+
+struct StudyProgress {
+  int runs = 0, runs_done = 0;   // in the study; done = finished before this moment
+  std::string current;           // the cell running now
+  GenerationReport generation;   // its last finished generation
+  double seconds_left = -1.0;    // estimate for the whole study; < 0: unknown yet
+};
+
+struct StudyOptions {
+  std::filesystem::path dir;
+  int workers = 0;                           // > 0 overrides the study's and every run's count
+  const std::atomic<bool>* stop = nullptr;   // raised by SIGINT
+  std::function<void(const StudyProgress&)> on_progress;
+};
+
+// Start a study in options.dir (new or empty): writes DIR/study.toml (the
+// study file's text) and DIR/study.json (where its config paths resolve), then
+// runs every cell. Returns kInterrupted when the stop flag was raised.
+RunOutcome start_study(const std::filesystem::path& study_file, const StudyOptions& options);
+// Continue the study in options.dir.
+RunOutcome resume_study(const StudyOptions& options);
+
+// The study kept in a study directory (DIR/study.toml and DIR/study.json).
+Study load_study_directory(const std::filesystem::path& dir);
+bool is_study_directory(const std::filesystem::path& dir);
+
+}  // namespace quadevo

@@ -1,0 +1,57 @@
+#pragma once
+// `quadevo study summarize DIR`: one row per run of a study, measured from the
+// run's own files and a replay of its best genome (docs/study.md), written as
+// DIR/summary.csv; DIR/summary.md and DIR/index.html are made from the rows
+// alone, so the tables can be regenerated from a committed summary.csv.
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace quadevo {
+
+struct SummaryRow {
+  std::string group, run;            // run = GROUP-sSEED
+  std::uint64_t seed = 0;
+  std::string status;                // finished | unfinished | not started
+  int generations_done = -1;         // -1: no generation yet
+  std::string terrain, coupling, engine;
+  int individuals = 0, generations = 0;  // the budget: N_ind x N_gen
+  std::int64_t episodes = 0;         // requested
+  std::int64_t simulated = 0;
+  double wall_seconds = 0.0;
+  // The best bacterium (best.json), replayed in the run's world.
+  double best_fitness = NAN;
+  int joints = 0;
+  std::string neurons_per_joint;     // "2;2"
+  int total_neurons = 0;             // on 4 legs
+  double distance = NAN, tilt = NAN; // m, deg
+  bool fell = false;
+  double cost_multiply_adds = NAN;   // against the conventional CPG: 32 neurons on 16 joints
+  double cost_neurons = NAN;         // neurons against 2 per joint on 3 joints x 4 legs = 24
+  std::optional<double> period;      // s, of P1's joint signal
+  std::optional<double> phase_p1_p3, phase_p2_p4, phase_p1_p2;  // cycles in [0, 1)
+  bool open_loop_oscillates = false; // Θ swings with the sensors at 0
+  double open_loop_swing = 0.0;      // largest peak-to-peak Θ of P1 then
+  std::optional<double> ode_distance;  // MuJoCo runs: the best genome replayed in ODE
+  std::optional<bool> ode_fell;
+};
+
+// Rows of every cell of the study in DIR (replays each best genome).
+std::vector<SummaryRow> summarize_study(const std::filesystem::path& dir);
+
+std::string summary_csv(const std::vector<SummaryRow>& rows);
+std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::string& source_name);
+
+// Markdown of the study's tables: per group mean ± sd and min–max, the runs,
+// and the paper's claims against the measurements. Only from the rows.
+std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::string& title);
+
+// Writes DIR/summary.csv, DIR/summary.md and DIR/index.html (with its
+// figures: best fitness against episodes, and the structure per generation,
+// median and range over the seeds of each group).
+void write_study_summary(const std::filesystem::path& dir);
+
+}  // namespace quadevo

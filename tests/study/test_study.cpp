@@ -1,0 +1,211 @@
+// quadevo study: a tiny grid end to end, a resume after SIGKILL that ends with
+// the bytes of an uninterrupted study, bad study files, and summary values
+// checked against the run files they come from.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_util.hpp"
+#include "study/study.hpp"
+#include "study/summary.hpp"
+
+namespace quadevo::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kTinyStudy =
+    "name = \"tiny\"\n"
+    "seeds = [1, 2]\n"
+    "[[group]]\nname = \"flat\"\npreset = \"quick\"\n"
+    "[group.set]\nbp.individuals = 4\nbp.generations = 2\nbp.clones = 2\nbp.infections = 2\nepisode.seconds = 1.0\n"
+    "[[group]]\nname = \"rough\"\npreset = \"quick\"\nseeds = [3]\n"
+    "[group.set]\n\"bp.individuals\" = 4\nbp.generations = 2\nbp.clones = 2\nepisode.terrain = \"rough\"\n"
+    "episode.seconds = 1.0\n";
+
+// A file without its wall_seconds column (the one column that differs between identical runs).
+std::string without_column(const fs::path& p, const std::string& column) {
+  std::istringstream in(slurp(p));
+  std::string line, out;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) header.push_back(c);
+  }
+  const auto at = std::find(header.begin(), header.end(), column) - header.begin();
+  auto drop = [&](const std::string& l) {
+    std::stringstream ss(l);
+    std::string c, o;
+    for (int i = 0; std::getline(ss, c, ','); ++i)
+      if (i != at) o += c + ",";
+    return o + "\n";
+  };
+  out += drop(line);
+  while (std::getline(in, line)) out += drop(line);
+  return out;
+}
+
+const std::vector<std::string> kCells = {"flat-s1", "rough-s3", "flat-s2"};
+
+void expect_same_study(const fs::path& a, const fs::path& b) {
+  for (const auto& cell : kCells) {
+    SCOPED_TRACE(cell);
+    const fs::path ra = a / "runs" / cell, rb = b / "runs" / cell;
+    EXPECT_EQ(without_column(ra / "generations.csv", "wall_seconds"), without_column(rb / "generations.csv", "wall_seconds"));
+    EXPECT_EQ(slurp(ra / "best.json"), slurp(rb / "best.json"));
+    EXPECT_EQ(slurp(ra / "phenotypes.bin"), slurp(rb / "phenotypes.bin"));
+    auto without_workers = [](std::string text) { return text.erase(text.find("workers = "), text.find('\n', text.find("workers = ")) - text.find("workers = ")); };
+    EXPECT_EQ(without_workers(slurp(ra / "config.toml")), without_workers(slurp(rb / "config.toml")));
+  }
+}
+
+TEST(Study, RunsEveryCellAndSummarizesFromTheRunFiles) {
+  const fs::path dir = scratch_dir("study_tiny");
+  write_text(dir / "tiny.toml", kTinyStudy);
+  const auto r = run_quadevo("study " + (dir / "tiny.toml").string() + " --out " + (dir / "s").string() + " --workers 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("3 of 3 runs done"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("flat-s2 gen 2/2"), std::string::npos) << "the progress line names the run and its generation";
+  for (const auto& cell : kCells) EXPECT_TRUE(fs::exists(dir / "s/runs" / cell / "best.json")) << cell;
+  // Each cell is an ordinary run: its config is the preset with the group's keys and the seed.
+  const std::string cfg = slurp(dir / "s/runs/rough-s3/config.toml");
+  EXPECT_EQ(cfg.find("seed = 3  #"), cfg.find("seed = "));
+  EXPECT_NE(cfg.find("individuals = 4 "), std::string::npos);
+  EXPECT_NE(cfg.find("terrain = \"rough\""), std::string::npos);
+
+  const auto s = run_quadevo("study summarize " + (dir / "s").string());
+  ASSERT_EQ(s.status, 0) << s.err;
+  const std::vector<SummaryRow> rows = parse_summary_csv(slurp(dir / "s/summary.csv"), "summary.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (const SummaryRow& row : rows) {
+    SCOPED_TRACE(row.run);
+    const fs::path run = dir / "s/runs" / row.run;
+    const auto best = nlohmann::json::parse(slurp(run / "best.json"));
+    const auto ckpt = nlohmann::json::parse(slurp(run / "checkpoint.json"));
+    EXPECT_EQ(row.status, "finished");
+    EXPECT_EQ(row.generations_done, 2);
+    EXPECT_EQ(row.best_fitness, best["meta"]["result"]["fitness"].get<double>()) << "the replay is the episode evolve scored";
+    EXPECT_EQ(row.distance, best["meta"]["result"]["distance"].get<double>());
+    EXPECT_EQ(row.joints, static_cast<int>(best["joints"].size()));
+    EXPECT_EQ(row.episodes, ckpt["total_evaluations"].get<std::int64_t>());
+    EXPECT_EQ(row.simulated, ckpt["total_simulated"].get<std::int64_t>());
+    EXPECT_EQ(row.cost_neurons, row.total_neurons / 24.0);
+  }
+  EXPECT_EQ(rows[1].terrain.rfind("rough", 0), 0u);
+  // The markdown is a function of the csv alone.
+  EXPECT_EQ(summary_markdown(rows, "Study tiny"), slurp(dir / "s/summary.md"));
+  EXPECT_TRUE(fs::exists(dir / "s/index.html"));
+  EXPECT_TRUE(fs::exists(dir / "s/figures/fitness_flat.csv"));
+
+  // Running it again refuses; a resume of a finished study changes nothing.
+  const auto again = run_quadevo("study " + (dir / "tiny.toml").string() + " --out " + (dir / "s").string());
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("study --resume"), std::string::npos) << again.err;
+  const std::string before = slurp(dir / "s/runs/flat-s1/generations.csv");
+  ASSERT_EQ(run_quadevo("study --resume " + (dir / "s").string()).status, 0);
+  EXPECT_EQ(slurp(dir / "s/runs/flat-s1/generations.csv"), before);
+  fs::remove_all(dir);
+}
+
+TEST(Study, KilledAtAKnownPointAndResumedEqualsUninterrupted) {
+  const fs::path dir = scratch_dir("study_kill");
+  write_text(dir / "tiny.toml", kTinyStudy);
+  ASSERT_EQ(run_quadevo("study " + (dir / "tiny.toml").string() + " --out " + (dir / "whole").string()).status, 0);
+  // Kill inside the second run (after its first generation) and inside the third.
+  for (const std::string& kill_after : {std::string("runs/rough-s3/history/gen_0001.json"),
+                                        std::string("runs/flat-s2/history/gen_0000.json")}) {
+    SCOPED_TRACE(kill_after);
+    const fs::path out = dir / "killed";
+    fs::remove_all(out);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::setpgid(0, 0);
+      std::freopen("/dev/null", "w", stderr);
+      const std::string file = (dir / "tiny.toml").string(), o = out.string();
+      ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "study", file.c_str(), "--out", o.c_str(), "--workers", "2",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!fs::exists(out / kill_after) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ASSERT_TRUE(fs::exists(out / kill_after)) << "the study never got there";
+    ::kill(-pid, SIGKILL);
+    ::kill(pid, SIGKILL);
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    ASSERT_FALSE(fs::exists(out / "runs/flat-s2/history/gen_0002.json")) << "killed after the end";
+    const auto resumed = run_quadevo("study --resume " + out.string() + " --workers 1");
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    expect_same_study(out, dir / "whole");
+  }
+  fs::remove_all(dir);
+}
+
+struct BadStudy {
+  const char* text;
+  const char* must_say;
+};
+
+TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
+  const fs::path dir = scratch_dir("study_bad");
+  const std::vector<BadStudy> cases = {
+      {"seeds = [1]\n", "group: expected at least one [[group]] table"},
+      {"seed = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n", "seed: expected a known key"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[group.set]\nbp.individual = 4\n", "bp.individual: expected a known key"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[group.set]\nbp.individuals = 1\n",
+       "bp.individuals: expected an integer in [2, 100000], got 1"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[group.set]\nepisode.terrain = \"lava\"\n", "terrain"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\nconfig = \"x.toml\"\n", "group[0].preset: expected either preset"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"nope\"\n", "group[0].preset"},
+      {"seeds = [1]\n[[group]]\nname = \"a b\"\npreset = \"quick\"\n", "group[0].name"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[[group]]\nname = \"a\"\npreset = \"quick\"\n", "group[1].name"},
+      {"[[group]]\nname = \"a\"\npreset = \"quick\"\n", "group[0].seeds"},
+      {"seeds = [1, 1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n", "seeds: expected a non-empty array of distinct"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[group.set]\nseed = 4\n", "set.seed"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\nconfig = \"missing.toml\"\n", "group[0].config: expected a config file"},
+      {"seeds = [1\n", "expected valid TOML"},
+  };
+  int i = 0;
+  for (const BadStudy& c : cases) {
+    const fs::path file = dir / ("bad" + std::to_string(i) + ".toml");
+    const fs::path out = dir / ("out" + std::to_string(i++));
+    write_text(file, c.text);
+    const auto r = run_quadevo("study " + file.string() + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << c.text;
+    EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.must_say), std::string::npos) << c.text << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "a bad study must not leave a directory";
+  }
+  const auto missing = run_quadevo("study --resume " + (dir / "nothing").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("study directory"), std::string::npos) << missing.err;
+  fs::remove_all(dir);
+}
+
+// docs/results/: every committed study summary's markdown is what its
+// summary.csv regenerates; no number in those tables is typed by hand.
+TEST(Study, CommittedSummariesAreRegeneratedFromTheirCsv) {
+  int checked = 0;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(QUADEVO_SOURCE_DIR) / "docs" / "results")) {
+    if (e.path().filename() != "summary.csv") continue;
+    const fs::path dir = e.path().parent_path();
+    SCOPED_TRACE(dir.string());
+    const Study study = load_study_directory(dir);
+    const std::string title = "Study " + (study.name.empty() ? dir.filename().string() : study.name);
+    EXPECT_EQ(summary_markdown(parse_summary_csv(slurp(e.path()), e.path().string()), title), slurp(dir / "summary.md"));
+    ++checked;
+  }
+  if (checked == 0) GTEST_SKIP() << "no committed study summary yet";
+}
+
+}  // namespace
+}  // namespace quadevo::test
