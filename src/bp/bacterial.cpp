@@ -90,7 +90,12 @@ void BacterialProgramming::bacterial_mutation(std::vector<Bacterium>& pop, int g
   }
   std::vector<const Genome*> batch;
   std::vector<EpisodeResult> results;
+  std::vector<std::size_t> dispatch_order(n);
   for (;;) {
+    std::iota(dispatch_order.begin(), dispatch_order.end(), std::size_t{0});
+    if (longest_first_)
+      std::stable_sort(dispatch_order.begin(), dispatch_order.end(),
+                       [&](std::size_t a, std::size_t b) { return pop[a].result.samples > pop[b].result.samples; });
     batch.clear();
     for (std::size_t b = 0; b < n; ++b) {
       Progress& p = state[b];
@@ -104,7 +109,10 @@ void BacterialProgramming::bacterial_mutation(std::vector<Bacterium>& pop, int g
       p.clones.assign(clones, pop[b].genome);
       for (auto& clone : p.clones) mutate_node(p.rng, clone, node, config_.limits);
     }
-    for (std::size_t b = 0; b < n; ++b) {
+    // Longest expected episodes first (a clone of a walking parent before a
+    // clone of a fallen one), so no worker idles at the batch's end while one
+    // long episode runs. Only the order of the batch changes, never a result.
+    for (const std::size_t b : dispatch_order) {
       Progress& p = state[b];
       for (const auto& clone : p.clones) {
         // A clone identical to the original scores the same: don't re-simulate.

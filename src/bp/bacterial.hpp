@@ -54,6 +54,10 @@ class BacterialProgramming {
   // Episodes simulated so far (identical genomes are not re-simulated).
   std::int64_t evaluations() const { return evaluations_; }
 
+  // Dispatch the clones of the parents with the longest episodes first (the
+  // default); off keeps population order. Either way the same results.
+  void set_longest_first(bool on) { longest_first_ = on; }
+
   // Called after every batch with the episodes simulated so far, for progress displays.
   void set_batch_callback(std::function<void(std::int64_t)> callback) { on_batch_ = std::move(callback); }
 
@@ -65,6 +69,7 @@ class BacterialProgramming {
   BatchEvaluator& evaluator_;
   const std::atomic<bool>* stop_;
   std::int64_t evaluations_ = 0;
+  bool longest_first_ = true;
   std::function<void(std::int64_t)> on_batch_;
 };
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -108,7 +109,12 @@ class ProcessEvaluator final : public BatchEvaluator {
   void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
     out.assign(genomes.size(), EpisodeResult{});
     std::size_t next = 0, done = 0;
-    for (auto& w : workers_) w.job = -1;
+    const auto start = std::chrono::steady_clock::now();
+    for (auto& w : workers_) {
+      w.job = -1;
+      w.attempts = 0;
+      w.last_result = start;
+    }
     std::vector<pollfd> fds(workers_.size());
     while (done < genomes.size()) {
       for (auto& w : workers_)
@@ -125,20 +131,35 @@ class ProcessEvaluator final : public BatchEvaluator {
         Worker& w = workers_[k];
         if (w.job < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
         EpisodeResult r;
+        const long job = w.job;
         if (!read_all(w.result_fd, &r, sizeof r)) {
-          // The worker died inside this episode: score it as a blow-up.
+          // The worker died inside this episode. Killed from outside (the OOM
+          // killer, a user): the episode runs again in a fresh worker and
+          // gives its own result. Died again: the episode itself kills a
+          // worker (a physics library's abort), so it scores as a blow-up;
+          // both ways the result does not depend on the accident.
+          const int attempts = w.attempts;
+          stop(w);
+          spawn(w);
+          if (attempts == 0) {
+            w.attempts = 1;
+            send(w, job, *genomes[static_cast<std::size_t>(job)]);
+            continue;
+          }
           r = EpisodeResult{};
           r.diverged = true;
           r.fitness = world_.fitness.diverged_fitness;
-          stop(w);
-          spawn(w);
         }
-        out[static_cast<std::size_t>(w.job)] = r;
+        out[static_cast<std::size_t>(job)] = r;
         w.job = -1;
+        w.attempts = 0;
+        w.last_result = std::chrono::steady_clock::now();
         ++done;
       }
     }
     episodes_ += static_cast<std::int64_t>(genomes.size());
+    const auto end = std::chrono::steady_clock::now();
+    for (const auto& w : workers_) idle_worker_seconds_ += std::chrono::duration<double>(end - w.last_result).count();
   }
 
  private:
@@ -147,6 +168,8 @@ class ProcessEvaluator final : public BatchEvaluator {
     int job_fd = -1;
     int result_fd = -1;
     long job = -1;  // index of the genome it works on, -1 when idle
+    int attempts = 0;  // earlier workers that died on this job
+    std::chrono::steady_clock::time_point last_result;  // in the current batch
   };
 
   void spawn(Worker& w) {

@@ -21,9 +21,14 @@ class BatchEvaluator {
   virtual int workers() const = 0;
   // Episodes actually simulated so far.
   std::int64_t episodes() const { return episodes_; }
+  // Wall seconds that workers sat idle inside batches so far, summed over the
+  // workers: the tail of each batch, when the last episodes run while the
+  // others have nothing left (a measurement only; 0 for a serial evaluator).
+  virtual double idle_worker_seconds() const { return idle_worker_seconds_; }
 
  protected:
   std::int64_t episodes_ = 0;
+  double idle_worker_seconds_ = 0.0;
 };
 
 // Runs every episode in this process, one after another.
@@ -32,8 +37,8 @@ std::unique_ptr<BatchEvaluator> make_serial_evaluator(const World& world);
 // Forks `workers` processes (0 = one per core), each with its own engine:
 // ODE's solver randomness is process-global, so processes, not threads, keep
 // episodes bit-identical (docs/performance.md). Fork it before any thread
-// starts. A worker that dies mid-episode is restarted and that genome scores
-// as diverged.
+// starts. A worker that dies mid-episode is restarted and the episode runs
+// again; one that kills a second worker scores as diverged.
 std::unique_ptr<BatchEvaluator> make_process_evaluator(const World& world, int workers);
 
 int default_worker_count();

@@ -60,6 +60,7 @@ class CachingEvaluator final : public BatchEvaluator {
   CachingEvaluator(BatchEvaluator& inner, CouplingMode coupling, PhenotypeCache& cache, bool enabled = true);
   void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override;
   int workers() const override { return inner_.workers(); }
+  double idle_worker_seconds() const override { return inner_.idle_worker_seconds(); }
   std::int64_t requested() const { return requested_; }
 
  private:
