@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -128,6 +129,61 @@ TEST(Bacterial, RankingPutsNaNLastAndKeepsTiesStable) {
   pop[2].result.fitness = 1.0;
   pop[3].result.fitness = 2.0;
   EXPECT_EQ(rank_population(pop), (std::vector<int>{2, 0, 3, 1}));
+}
+
+}  // namespace
+}  // namespace quadevo
+
+namespace quadevo {
+namespace {
+
+// Scores like SyntheticEvaluator, with an episode length that grows with the
+// neuron count, and records the order genomes arrive in.
+class LengthEvaluator final : public BatchEvaluator {
+ public:
+  void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
+    out.resize(genomes.size());
+    for (std::size_t k = 0; k < genomes.size(); ++k) {
+      out[k] = SyntheticEvaluator::score(*genomes[k]);
+      out[k].samples = 100 * genomes[k]->neurons_per_leg();
+      arrived.push_back(out[k].samples);
+    }
+    episodes_ += static_cast<std::int64_t>(genomes.size());
+    batches.push_back(genomes.size());
+  }
+  int workers() const override { return 1; }
+  std::vector<int> arrived;
+  std::vector<std::size_t> batches;
+};
+
+TEST(Bacterial, LongestFirstChangesTheOrderOfABatchNotItsResults) {
+  const RunConfig c = small_config();
+  LengthEvaluator a, b;
+  BacterialProgramming first(c, a), plain(c, b);
+  plain.set_longest_first(false);
+  auto pa = first.initial_population(), pb = plain.initial_population();
+  std::vector<int> parent_samples;
+  for (const auto& bac : pa) parent_samples.push_back(bac.result.samples);
+  ASSERT_NE(*std::min_element(parent_samples.begin(), parent_samples.end()),
+            *std::max_element(parent_samples.begin(), parent_samples.end()))
+      << "the test needs parents of different episode lengths";
+  const std::size_t initial = a.arrived.size();
+  for (int g = 1; g <= 3; ++g) {
+    first.bacterial_mutation(pa, g);
+    plain.bacterial_mutation(pb, g);
+    first.gene_transfer(pa, g);
+    plain.gene_transfer(pb, g);
+  }
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i].genome, pb[i].genome) << i;
+    EXPECT_EQ(pa[i].result.fitness, pb[i].result.fitness) << i;
+  }
+  EXPECT_EQ(a.arrived.size(), b.arrived.size());
+  EXPECT_NE(a.arrived, b.arrived) << "the order should differ";
+  // The first mutation batch starts with clones of the parent with the longest episode.
+  const int longest = *std::max_element(parent_samples.begin(), parent_samples.end());
+  const int front = a.arrived[initial];
+  EXPECT_GE(front, longest - 100) << "a clone of the longest parent (one neuron more or less) comes first";
 }
 
 }  // namespace
