@@ -26,6 +26,15 @@ list(FILTER _mujoco_includes EXCLUDE REGEX "libqhull_r")
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_includes}")
 find_package(Threads REQUIRED)
 
+# -DQUADEVO_SANITIZE=address,undefined: every target with those sanitizers,
+# and any finding stops the program (docs/reliability.md). .ci/run runs the
+# whole suite so after the Release one.
+set(QUADEVO_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+if(QUADEVO_SANITIZE)
+  add_compile_options(-fsanitize=${QUADEVO_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${QUADEVO_SANITIZE})
+endif()
+
 set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # One static library per folder: each is one idea, and a module only sees
@@ -63,6 +72,11 @@ add_executable(quadevo ${cli_srcs})
 target_compile_options(quadevo PRIVATE ${QUADEVO_WARNINGS})
 target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_report quadevo_adapt quadevo_deploy quadevo_study CLI11::CLI11)
 target_compile_definitions(quadevo PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Measuring tools that are not part of the CLI (docs/robot.md#slopes).
+add_executable(quadevo_climb_probe tools/climb_probe.cpp)
+target_compile_options(quadevo_climb_probe PRIVATE ${QUADEVO_WARNINGS})
+target_link_libraries(quadevo_climb_probe PRIVATE quadevo_sim)
 
 if(QUADEVO_BUILD_TESTS)
   enable_testing()
