@@ -1,12 +1,16 @@
-// `quadevo cpg FILE --seconds T [--csv OUT]`: run the expanded network open
-// loop (all sensors 0) and print one row per 0.01 s control sample.
+// `quadevo cpg FILE --seconds T [--csv OUT] [--config RUN.toml]`: run the
+// expanded network open loop (all sensors 0) and print one row per 0.01 s
+// control sample; --config reads the genome under that run's limits and
+// integrates it with that run's oscillator constants.
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include "bp/config.hpp"
 #include "cli/commands.hpp"
+#include "cli/genome_limits.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "cpg/oscillator.hpp"
@@ -22,6 +26,7 @@ struct CpgOptions {
   double seconds = 10.0;
   std::string csv;
   std::string coupling = "paper";
+  std::string config_file;  // a run's config.toml: its genome limits and oscillator constants
 };
 
 std::string run_cpg_csv(const Network& net, const CpgParams& params, double seconds) {
@@ -66,13 +71,15 @@ void add_cpg_command(CLI::App& app, int& status) {
   cmd->add_option("--csv", opts->csv, "Write the CSV to this file instead of stdout");
   cmd->add_option("--coupling", opts->coupling, "J in eq. 1: paper (w*J) or inhibitory (w; J only in eq. 4)")
       ->capture_default_str();
-  cmd->callback([opts, &status] {
+  cmd->add_option("--config", opts->config_file,
+                  "Run configuration TOML (e.g. DIR/config.toml): that run's genome limits, oscillator constants and coupling");
+  cmd->callback([opts, cmd, &status] {
     if (!(opts->seconds > 0.0) || opts->seconds > 1.0e6)
       throw_input_error("--seconds", "", "a number of seconds in (0, 1e6]", std::to_string(opts->seconds));
-    const Genome genome = load_genome_file(opts->genome_file, file_limits());
+    const Genome genome = load_genome_file(opts->genome_file, genome_limits_for(opts->config_file));
     const Network net = expand(genome);
-    CpgParams params;
-    params.coupling = parse_coupling(opts->coupling, "--coupling");
+    CpgParams params = opts->config_file.empty() ? CpgParams{} : load_config_file(opts->config_file).world.cpg;
+    if (opts->config_file.empty() || cmd->count("--coupling")) params.coupling = parse_coupling(opts->coupling, "--coupling");
     const std::string csv = run_cpg_csv(net, params, opts->seconds);
     if (opts->csv.empty()) {
       std::cout << csv;

@@ -9,6 +9,7 @@
 
 #include "bp/config.hpp"
 #include "cli/commands.hpp"
+#include "cli/genome_limits.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "deploy/export_c.hpp"
@@ -56,7 +57,7 @@ void add_export_command(CLI::App& app, int& status) {
     }
     if (!o->robot_file.empty()) w.robot = load_robot_file(o->robot_file);
     if (!o->coupling.empty()) w.cpg.coupling = parse_coupling(o->coupling, "--coupling");
-    const Network net = expand(load_genome_file(o->genome_file, file_limits()));
+    const Network net = expand(load_genome_file(o->genome_file, genome_limits_for(o->config_file)));
     ExportOptions eo;
     eo.name = o->name;
     eo.provenance = "genome " + std::filesystem::path(o->genome_file).filename().string() + ", constants and robot from " +

@@ -1,5 +1,6 @@
 // quadevo genome random|check: create a random genome, or validate a genome
-// file and report its size and cost (docs/formats.md, docs/model.md).
+// file (against a run's limits with --config) and report its size and cost
+// (docs/formats.md, docs/model.md).
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -10,7 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bp/config.hpp"
 #include "cli/commands.hpp"
+#include "cli/genome_limits.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "cpg/network.hpp"
@@ -31,6 +34,7 @@ struct GenomeRandomConfig {
 
 struct GenomeCheckConfig {
   std::string file;
+  std::string config_file;  // a run's config.toml: its genome limits and oscillator substeps
 };
 
 void check_flag_range(const char* flag, int value, int lo, int hi) {
@@ -70,9 +74,9 @@ void run_random(const GenomeRandomConfig& cfg, bool joints_given, bool neurons_g
 }
 
 void run_check(const GenomeCheckConfig& cfg) {
-  const Genome g = load_genome_file(cfg.file, file_limits());
+  const Genome g = load_genome_file(cfg.file, genome_limits_for(cfg.config_file));
   const Network net = expand(g);
-  const int substeps = CpgParams{}.substeps;
+  const int substeps = cfg.config_file.empty() ? CpgParams{}.substeps : load_config_file(cfg.config_file).world.cpg.substeps;
   const NetworkCost cost = network_cost(net, substeps);
   const NetworkCost conventional = conventional_cost(substeps);
 
@@ -124,6 +128,8 @@ void add_genome_command(CLI::App& app, int& status) {
   CLI::App* check = genome->add_subcommand(
       "check", "Validate a genome file; print its joints, neurons, synapses and cost per control step");
   check->add_option("file", check_cfg->file, "Genome JSON file")->required();
+  check->add_option("--config", check_cfg->config_file,
+                    "Run configuration TOML (e.g. DIR/config.toml): check against that run's genome limits");
   check->callback([check_cfg, &status] {
     run_check(*check_cfg);
     status = 0;

@@ -10,6 +10,7 @@
 
 #include "bp/config.hpp"
 #include "cli/commands.hpp"
+#include "cli/genome_limits.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/result_json.hpp"
@@ -109,7 +110,7 @@ void add_replay_command(CLI::App& app, int& status) {
     validate_world(w, "replay");
     report::ReplayOptions ro;
     ro.world = w;
-    ro.genome = load_genome_file(o->genome_file, file_limits());
+    ro.genome = load_genome_file(o->genome_file, genome_limits_for(o->config_file));
     ro.genome_name = std::filesystem::path(o->genome_file).filename().string();
     ro.html = o->html;
     ro.viewer_dir = viewer_dir(o->viewer);

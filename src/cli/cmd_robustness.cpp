@@ -13,6 +13,7 @@
 
 #include "bp/config.hpp"
 #include "cli/commands.hpp"
+#include "cli/genome_limits.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "deploy/robustness.hpp"
@@ -56,7 +57,7 @@ void add_robustness_command(CLI::App& app, int& status) {
       w = (o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file)).world;
     if (!o->terrain.empty()) w.terrain = parse_terrain(o->terrain, "--terrain");
     validate_world(w, "robustness");
-    const Network net = expand(load_genome_file(o->genome_file, file_limits()));
+    const Network net = expand(load_genome_file(o->genome_file, genome_limits_for(o->config_file)));
     const auto results = run_robustness(net, robustness_cases(w), o->seeds);
     const RobustnessResult& nominal = results.front();
     // A share of a nominal distance near 0 says nothing.

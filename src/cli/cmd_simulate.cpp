@@ -11,6 +11,7 @@
 
 #include "bp/config.hpp"
 #include "cli/commands.hpp"
+#include "cli/genome_limits.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/episode.hpp"
@@ -105,7 +106,7 @@ void add_simulate_command(CLI::App& app, int& status) {
     opts->solver_given = cmd->count("--solver") > 0;
     opts->engine_given = cmd->count("--engine") > 0;
     const World world = simulate_world(*opts);
-    const Network net = expand(load_genome_file(opts->genome_file, file_limits()));
+    const Network net = expand(load_genome_file(opts->genome_file, genome_limits_for(opts->config_file)));
     EpisodeRunner runner(world);
     Trace trace;
     const EpisodeResult result = runner.run(net, opts->trace_file.empty() ? nullptr : &trace);
