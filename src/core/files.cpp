@@ -1,6 +1,8 @@
 #include "core/files.hpp"
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -15,6 +17,27 @@
 #include "core/error.hpp"
 
 namespace quadevo {
+
+namespace {
+
+// The test hook (files.hpp): stop this process once, at the write named by
+// $QUADEVO_TEST_STOP_AT, so that a test can kill or signal it at a known point.
+void stop_if_test_hook(const std::filesystem::path& path, bool temporary_written) {
+  static const char* const target = std::getenv("QUADEVO_TEST_STOP_AT");
+  static bool stopped = false;
+  if (!target || !*target || stopped) return;
+  std::string want = target;
+  const bool want_temporary = want.size() > 4 && want.compare(want.size() - 4, 4, ".tmp") == 0;
+  if (want_temporary) want.resize(want.size() - 4);
+  if (want_temporary != temporary_written) return;
+  const std::string p = path.generic_string();
+  if (p != want && !(p.size() > want.size() && p.compare(p.size() - want.size() - 1, std::string::npos, "/" + want) == 0))
+    return;
+  stopped = true;
+  ::raise(SIGSTOP);
+}
+
+}  // namespace
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path tmp =
@@ -39,11 +62,13 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
     ::unlink(tmp.c_str());
     throw std::runtime_error(tmp.string() + ": cannot flush: " + std::strerror(errno));
   }
+  stop_if_test_hook(path, true);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
     throw std::runtime_error(path.string() + ": cannot rename into place: " + std::strerror(err));
   }
+  stop_if_test_hook(path, false);
 }
 
 std::string read_file(const std::filesystem::path& path) {

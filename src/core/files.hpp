@@ -8,6 +8,10 @@ namespace quadevo {
 
 // Write `content` to `path` atomically: write path.tmp.<pid>, fsync, rename.
 // Throws std::runtime_error on an I/O failure.
+// Test hook: with $QUADEVO_TEST_STOP_AT=NAME the process stops itself
+// (SIGSTOP) once, right after the first file whose path ends in /NAME is in
+// place; NAME.tmp stops it with that file's temporary written but not yet
+// renamed. Tests use it to kill or interrupt a run at a known point.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
 // Read a whole file; throws InputError naming the file if it cannot be read.

@@ -8,6 +8,7 @@
 #include <new>
 
 #include "adapt/controller.hpp"
+#include "common/counting_allocator.hpp"
 #include "adapt_test_util.hpp"
 #include "genome/expand.hpp"
 #include "genome/ops.hpp"
@@ -16,15 +17,6 @@ using namespace quadevo;
 using quadevo::test::entry;
 using quadevo::test::shaped_genome;
 
-// Count this binary's C++ heap allocations.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -204,12 +196,12 @@ TEST(Controller, StepsAllocateNothingAcrossSwitches) {
   Level s;
   JointAngles t{};
   c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
-  const long before = g_allocations.load();
+  const long before = test::heap_allocations();
   for (int k = 0; k < 2000; ++k) {
     if (k % 300 == 100) c.begin_switch(1 - c.active());
     c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::heap_allocations() - before, 0);
   EXPECT_GE(c.switch_count(), 6);
 }
 

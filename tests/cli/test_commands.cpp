@@ -20,7 +20,11 @@ TEST(GenomeCli, RandomIsDeterministicAndChecks) {
   write_text(dir / "g.json", a.out);
   const auto c = run_quadevo("genome check " + (dir / "g.json").string());
   EXPECT_EQ(c.status, 0) << c.err;
-  EXPECT_NE(c.out.find("16"), std::string::npos) << c.out;  // 2 joints x 2 neurons x 4 legs
+  // The summary's lines, not just some "16" anywhere: 2 joints x 2 neurons x 4 legs.
+  EXPECT_NE(c.out.find("joints per leg:        2 (hip_x, knee)\n"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("neurons per joint:     2;2\n"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("neurons per leg:       4\n"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("total neurons:         16 (4 legs)\n"), std::string::npos) << c.out;
   write_text(dir / "bad.json", a.out.substr(0, a.out.size() / 2));
   const auto d = run_quadevo("genome check " + (dir / "bad.json").string());
   EXPECT_EQ(d.status, 2);

@@ -2,6 +2,8 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <sys/wait.h>
+
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -102,46 +104,53 @@ TEST(Evolve, RunEmbedsItsRobotAndReplaysAfterTheRobotFileChanged) {
   fs::remove_all(dir);
 }
 
+// Start `quadevo evolve` in its own process group with the test hook of
+// write_file_atomic (core/files.hpp) set: it stops itself at `stop_at`. Returns
+// once it has stopped there; a run that ends first fails the test.
+pid_t start_evolve_stopped_at(const fs::path& cfg, const fs::path& run, const std::string& stop_at,
+                              const fs::path& err = "/dev/null") {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::setenv("QUADEVO_TEST_STOP_AT", stop_at.c_str(), 1);
+    std::freopen(err.c_str(), "w", stderr);
+    const std::string out = run.string();
+    ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "evolve", "--config", cfg.c_str(), "--out", out.c_str(), "--workers", "2",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int st = 0;
+  EXPECT_EQ(::waitpid(pid, &st, WUNTRACED), pid);
+  EXPECT_TRUE(WIFSTOPPED(st)) << "evolve did not reach " << stop_at << " (status " << st << ")";
+  return pid;
+}
+
 TEST(Evolve, KilledAndResumedEqualsUninterrupted) {
   const fs::path dir = scratch_dir("resume");
   const fs::path cfg = tiny_config(dir);
   const auto whole = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "whole").string() + " --workers 2");
   ASSERT_EQ(whole.status, 0) << whole.err;
-  // Kill at several moments: at once, inside generation 1 (after the initial
-  // population was saved), inside generation 2, and inside a checkpoint write.
-  const char* kill_after[] = {"", "history/gen_0000.json", "history/gen_0001.json", "generations.csv"};
-  int resumed_mid_run = 0;
+  // Kill at known moments: with config.toml's temporary written but not in
+  // place (no run yet), inside generation 1 (after the initial population was
+  // saved), inside generation 2, and inside a checkpoint write (the csv's
+  // temporary written, not renamed).
+  const char* kill_at[] = {"config.toml.tmp", "history/gen_0000.json", "history/gen_0001.json", "generations.csv.tmp"};
   for (int trial = 0; trial < 4; ++trial) {
     const fs::path run = dir / ("killed_" + std::to_string(trial));
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      ::setpgid(0, 0);
-      const std::string out = run.string();
-      std::freopen("/dev/null", "w", stderr);
-      ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "evolve", "--config", cfg.c_str(), "--out", out.c_str(), "--workers", "2",
-              static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    if (*kill_after[trial]) {
-      while (!fs::exists(run / kill_after[trial]) && std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(30));
-    }
+    const pid_t pid = start_evolve_stopped_at(cfg, run, kill_at[trial]);
+    ASSERT_FALSE(HasFailure()) << trial;
     ::kill(-pid, SIGKILL);  // the whole group: the workers too
-    ::kill(pid, SIGKILL);
     int st = 0;
     ::waitpid(pid, &st, 0);
-    const bool finished = fs::exists(run / "history/gen_0002.json");
-    if (fs::exists(run / "config.toml") && !finished) ++resumed_mid_run;
-    if (!fs::exists(run / "config.toml")) {
-      // Killed before config.toml was in place (at most its temporary is
+    ASSERT_FALSE(fs::exists(run / "history/gen_0002.json")) << trial << ": the run finished before the kill";
+    if (trial == 0) {
+      // Killed before config.toml was in place (only its temporary is
       // there): no run to resume, so start afresh as a user would.
+      ASSERT_FALSE(fs::exists(run / "config.toml"));
       fs::remove_all(run);
       ASSERT_EQ(run_quadevo("evolve --config " + cfg.string() + " --out " + run.string()).status, 0);
     } else {
+      ASSERT_TRUE(fs::exists(run / "config.toml")) << trial;
       const auto resumed = run_quadevo("evolve --resume " + run.string() + " --workers 1");
       ASSERT_EQ(resumed.status, 0) << resumed.err;
     }
@@ -152,7 +161,6 @@ TEST(Evolve, KilledAndResumedEqualsUninterrupted) {
     for (const auto& e : fs::recursive_directory_iterator(run))
       EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "torn file left: " << e.path();
   }
-  EXPECT_GE(resumed_mid_run, 2) << "the kills did not land inside the run";
   fs::remove_all(dir);
 }
 
@@ -161,24 +169,16 @@ TEST(Evolve, CtrlCStopsAtASafePointAndSaysHowToResume) {
   const fs::path cfg = tiny_config(dir);
   const fs::path run = dir / "run";
   const fs::path err = dir / "stderr.txt";
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    std::freopen(err.c_str(), "w", stderr);
-    const std::string out = run.string();
-    ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "evolve", "--config", cfg.c_str(), "--out", out.c_str(), "--workers", "2",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(run / "history/gen_0000.json") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  // Ctrl-C arrives once generation 0 is saved, so generations 1 and 2 are left.
+  const pid_t pid = start_evolve_stopped_at(cfg, run, "history/gen_0000.json", err);
+  ASSERT_FALSE(HasFailure());
   ::kill(pid, SIGINT);
+  ::kill(pid, SIGCONT);
   int st = 0;
   ::waitpid(pid, &st, 0);
   ASSERT_TRUE(WIFEXITED(st));
-  if (WEXITSTATUS(st) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
   EXPECT_EQ(WEXITSTATUS(st), 130);
+  EXPECT_FALSE(fs::exists(run / "history/gen_0002.json"));
   const std::string text = slurp(err);
   EXPECT_NE(text.find("quadevo evolve --resume " + run.string()), std::string::npos) << text;
   const auto resumed = run_quadevo("evolve --resume " + run.string());

@@ -7,19 +7,11 @@
 #include <new>
 #include <vector>
 
+#include "common/counting_allocator.hpp"
 #include "core/error.hpp"
 #include "cpg/oscillator.hpp"
 #include "genome/expand.hpp"
 
-// Count heap allocations made by this test binary.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace quadevo {
 namespace {
@@ -257,13 +249,13 @@ TEST(Oscillator, StepAllocatesNothing) {
   st.reset(net, CpgParams{});
   SensorInputs s{};
   JointSignals theta{};
-  const long before = g_allocations.load();
+  const long before = test::heap_allocations();
   for (int k = 0; k < 1000; ++k) {
     s[kContact0] = (k / 50) % 2;
     oscillator_step(net, CpgParams{}, s, 0.01, st);
     joint_signals(net, st, theta);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::heap_allocations() - before, 0);
 }
 
 TEST(Oscillator, Deterministic) {

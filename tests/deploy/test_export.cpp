@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "bp/config.hpp"
 #include "cli/cli_util.hpp"
 #include "core/error.hpp"
@@ -286,8 +288,16 @@ TEST(Robustness, CommandLine) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("\"name\":\"nominal\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"name\":\"delay_20ms\""), std::string::npos) << r.out;
-  // The nominal case is the run's recorded episode (docs/results.md: 5.66 m).
-  EXPECT_NE(r.out.find("\"distance_of_nominal\":1.0"), std::string::npos) << r.out;
+  // The nominal case is the run's recorded episode (docs/results.md: 5.66 m),
+  // bit for bit: the distance best.json's meta recorded when it was evolved.
+  const nlohmann::json out = nlohmann::json::parse(r.out);
+  const nlohmann::json meta = nlohmann::json::parse(test::slurp(best))["meta"];
+  ASSERT_EQ(out["cases"][0]["name"], "nominal");
+  EXPECT_EQ(out["cases"][0]["episodes"], 1);
+  EXPECT_EQ(out["cases"][0]["distance_mean"].get<double>(), meta["result"]["distance"].get<double>()) << r.out;
+  EXPECT_EQ(out["cases"][0]["distance_min"].get<double>(), meta["result"]["distance"].get<double>()) << r.out;
+  EXPECT_EQ(out["cases"][0]["tilt_mean"].get<double>(), meta["result"]["tilt"].get<double>()) << r.out;
+  EXPECT_EQ(out["cases"][0]["fitness_mean"].get<double>(), meta["result"]["fitness"].get<double>()) << r.out;
   const auto bad = test::run_quadevo("robustness " + best + " --seeds 0");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--seeds: expected an integer in 1..1000"), std::string::npos) << bad.err;

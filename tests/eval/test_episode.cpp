@@ -13,6 +13,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "common/counting_allocator.hpp"
 #include "core/error.hpp"
 #include "cpg/joint_map.hpp"
 #include "eval/episode.hpp"
@@ -22,16 +23,6 @@
 
 using namespace quadevo;
 
-// Count the C++ heap allocations of this test binary (ODE allocates through
-// its own dAlloc, which this does not see).
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -193,11 +184,20 @@ TEST(Episode, BitIdenticalInAnotherProcess) {
 TEST(Episode, SeedChangesOnlyQuickStepNoise) {
   World w = default_world();
   const Network net = expand(oscillating_genome());
-  const EpisodeResult a = EpisodeRunner(w).run(net);
+  ASSERT_EQ(w.episode.solver, PhysicsSolver::kDantzig);
+  const EpisodeResult dantzig = EpisodeRunner(w).run(net);
   w.episode.seed = 12345;
-  const EpisodeResult b = EpisodeRunner(w).run(net);
-  EXPECT_EQ(a.samples > 0, b.samples > 0);
-  expect_identical(b, EpisodeRunner(w).run(net));  // deterministic per seed
+  // Dantzig draws no random numbers: another seed gives the same bits.
+  expect_identical(EpisodeRunner(w).run(net), dantzig);
+  // QuickStep reorders its constraints with ODE's generator: deterministic
+  // per seed, and another seed gives another episode.
+  w.episode.solver = PhysicsSolver::kQuickStep;
+  const EpisodeResult quick = EpisodeRunner(w).run(net);
+  expect_identical(EpisodeRunner(w).run(net), quick);
+  w.episode.seed = 0;
+  const EpisodeResult quick0 = EpisodeRunner(w).run(net);
+  EXPECT_NE(quick0.distance, quick.distance);
+  EXPECT_NE(quick0.fitness, quick.fitness);
 }
 
 TEST(Episode, WeakServosCollapseAndScoreAsFallen) {
@@ -237,9 +237,9 @@ TEST(Episode, RepeatedEpisodesAllocateNothing) {
   EpisodeRunner runner(default_world(parse_terrain("rough", "t")));
   const Network net = expand(oscillating_genome());
   runner.run(net);  // sizes the oscillator's buffers for this network
-  const long before = g_allocations.load();
+  const long before = test::heap_allocations();
   const EpisodeResult r = runner.run(net);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::heap_allocations() - before, 0);
   EXPECT_EQ(r.samples, 1000);
 }
 
@@ -251,9 +251,9 @@ TEST(Episode, RepeatedEpisodesWithTheRealityGapAllocateNothing) {
   EpisodeRunner runner(w);
   const Network net = expand(oscillating_genome());
   runner.run(net);
-  const long before = g_allocations.load();
+  const long before = test::heap_allocations();
   const EpisodeResult r = runner.run(net);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::heap_allocations() - before, 0);
   EXPECT_EQ(r.samples, 1000);
 }
 
@@ -272,9 +272,9 @@ TEST(Episode, RepeatedMujocoEpisodesAllocateNothing) {
   const Network net = expand(oscillating_genome());
   runner.run(net);
   mju_user_malloc = &counting_mujoco_malloc;  // mju_free still frees with free()
-  const long before = g_allocations.load(), mujoco_before = g_mujoco_allocations.load();
+  const long before = test::heap_allocations(), mujoco_before = g_mujoco_allocations.load();
   const EpisodeResult r = runner.run(net);
-  const long news = g_allocations.load() - before, mallocs = g_mujoco_allocations.load() - mujoco_before;
+  const long news = test::heap_allocations() - before, mallocs = g_mujoco_allocations.load() - mujoco_before;
   EpisodeRunner another(w);  // building an engine does allocate: the hook sees it
   EXPECT_GT(g_mujoco_allocations.load() - mujoco_before, 0);
   mju_user_malloc = nullptr;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "common/ci.hpp"
 #include "report/report.hpp"
 #include "report/report_test_util.hpp"
 #include "report/tools.hpp"
@@ -19,6 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// Under CI=true a missing Chromium, node or viewer/node_modules fails these tests (common/ci.hpp).
 const char* kChromium = "/usr/bin/chromium";
 
 fs::path playwright_dir() { return viewer_dir() / "node_modules" / "playwright-core"; }
@@ -92,7 +94,7 @@ void expect_replay_works(const json& r) {
 }
 
 TEST(Browser, ReportLoadsWithEveryFigureAndAWorkingReplay) {
-  if (const std::string why = skip_reason(); !why.empty()) GTEST_SKIP() << why;
+  if (const std::string why = skip_reason(); !why.empty()) QUADEVO_SKIP_UNLESS_CI(why);
   const fs::path run = walking_run("browser", 4.0, true);
   report::ReportOptions o;
   o.run_dir = run;
@@ -116,7 +118,7 @@ TEST(Browser, ReportLoadsWithEveryFigureAndAWorkingReplay) {
 }
 
 TEST(Browser, ReplayPageOfAnyGenome) {
-  if (const std::string why = skip_reason(); !why.empty()) GTEST_SKIP() << why;
+  if (const std::string why = skip_reason(); !why.empty()) QUADEVO_SKIP_UNLESS_CI(why);
   const fs::path run = walking_run("browser_replay", 3.0, false);
   const fs::path html = run / "replay.html";
   const CommandResult c = run_quadevo("replay " + (run / "best.json").string() + " --terrain rough --seconds 3 --html " +
@@ -129,7 +131,7 @@ TEST(Browser, ReplayPageOfAnyGenome) {
 }
 
 TEST(Browser, AdaptReplayMarksTheSwitchesOnItsTimeline) {
-  if (const std::string why = skip_reason(); !why.empty()) GTEST_SKIP() << why;
+  if (const std::string why = skip_reason(); !why.empty()) QUADEVO_SKIP_UNLESS_CI(why);
   const fs::path dir = artifacts();
   const fs::path html = dir / "adapt.html";
   fs::remove(html);

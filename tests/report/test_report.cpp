@@ -13,6 +13,7 @@
 #include "genome/examples.hpp"
 #include "genome/expand.hpp"
 #include "genome/json.hpp"
+#include "common/ci.hpp"
 #include "report/report.hpp"
 #include "report/report_test_util.hpp"
 
@@ -225,7 +226,7 @@ TEST(ReportCli, ReportAndReplayCommands) {
   EXPECT_EQ(r.out, (run / "elsewhere" / "index.html").string() + "\n");
   EXPECT_NE(r.err.find("8 figures"), std::string::npos) << r.err;
 
-  if (!have_three()) GTEST_SKIP() << "viewer/node_modules/three is absent: run `npm ci --prefix viewer` (scripts/setup.sh does)";
+  if (!have_three()) QUADEVO_SKIP_UNLESS_CI("viewer/node_modules/three is absent: run `npm ci --prefix viewer` (scripts/setup.sh does)");
   const fs::path html = run / "replay.html";
   r = run_quadevo("replay " + (run / "best.json").string() + " --terrain rough --seconds 2 --html " + html.string());
   ASSERT_EQ(r.status, 0) << r.err;
