@@ -29,7 +29,7 @@ find_package(Threads REQUIRED)
 set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # One static library per folder: each is one idea, and a module only sees
-# the modules it links (core <- cpg <- genome <- sim/eval <- bp <- cli).
+# the modules it links (body, core <- cpg <- genome <- sim/eval <- bp <- cli).
 function(quadevo_module name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   if(NOT srcs)  # a module that is all headers so far
@@ -48,14 +48,15 @@ configure_file(src/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cor
 
 quadevo_module(quadevo_core core nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_include_directories(quadevo_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-quadevo_module(quadevo_cpg cpg quadevo_core)
+quadevo_module(quadevo_body body)
+quadevo_module(quadevo_cpg cpg quadevo_core quadevo_body)
 quadevo_module(quadevo_genome genome quadevo_cpg)
-quadevo_module(quadevo_sim sim quadevo_core PkgConfig::ODE mujoco::mujoco)
-quadevo_module(quadevo_eval eval quadevo_genome quadevo_sim)
+quadevo_module(quadevo_sim sim quadevo_core quadevo_body PkgConfig::ODE mujoco::mujoco)
+quadevo_module(quadevo_eval eval quadevo_body quadevo_genome quadevo_sim)
 quadevo_module(quadevo_bp bp quadevo_eval Threads::Threads)
 quadevo_module(quadevo_report report quadevo_bp)
 quadevo_module(quadevo_adapt adapt quadevo_bp)
-quadevo_module(quadevo_deploy deploy quadevo_eval)
+quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(quadevo ${cli_srcs})
@@ -68,7 +69,7 @@ if(QUADEVO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # One test binary per module, so that a module's tests build without the rest.
-  foreach(mod core cpg genome sim eval bp report adapt deploy cli)
+  foreach(mod core body cpg genome sim eval bp report adapt deploy cli)
     file(GLOB tsrcs CONFIGURE_DEPENDS tests/${mod}/*.cpp)
     if(tsrcs)
       # tests/common: the one counting allocator (operator new) and the CI rule for skips.

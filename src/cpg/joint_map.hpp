@@ -1,19 +1,13 @@
 #pragma once
-// From joint-level signals Theta (eq. 4) to the 16 joint-angle targets (eqs. 5-8).
-//
-// Angles are leg-local (docs/model.md): hip_y positive = abduction (foot
-// outward); hip_x, knee and ankle rotate in the sagittal plane with hip_x
-// positive = leg swings forward, knee positive = flexion, and the sole's pitch
+// From joint-level signals Theta (eq. 4) to the 16 joint-angle targets
+// (eqs. 5-8), JointAngles (body/legs.hpp, leg-local angles): the sole's pitch
 // is hip_x - knee + ankle, so ankle = knee - hip_x keeps the foot level.
-#include <array>
-
+#include "body/legs.hpp"
 #include "cpg/network.hpp"
 #include "cpg/oscillator.hpp"
 #include "cpg/params.hpp"
 
 namespace quadevo {
-
-using JointAngles = std::array<std::array<double, kJointsPerLeg>, kLegs>;  // [leg][PhysJoint], rad
 
 // Evolved joint j drives kEvolvedToPhys[j] as stance + gain * Theta_j.
 // Joints that no neuron drives follow the paper's fallbacks:

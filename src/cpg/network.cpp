@@ -4,16 +4,6 @@
 
 namespace quadevo {
 
-const char* leg_name(int leg) {
-  static const char* names[kLegs] = {"leg1", "leg2", "leg3", "leg4"};
-  return (leg >= 0 && leg < kLegs) ? names[leg] : "leg?";
-}
-
-const char* phys_joint_name(int joint) {
-  static const char* names[kJointsPerLeg] = {"hip_y", "hip_x", "knee", "ankle"};
-  return (joint >= 0 && joint < kJointsPerLeg) ? names[joint] : "joint?";
-}
-
 std::string Network::neuron_name(int i) const {
   const auto k = static_cast<std::size_t>(i);
   const int lg = leg[k];

@@ -7,20 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "body/legs.hpp"
+
 namespace quadevo {
-
-// Legs are indexed 2*hind + right, so mirrors are XORs of the index:
-// lateral mirror = leg ^ 1, front-back mirror = leg ^ 2, diagonal = leg ^ 3.
-constexpr int kLegs = 4;
-enum Leg : int { kFrontLeft = 0, kFrontRight = 1, kHindLeft = 2, kHindRight = 3 };
-inline constexpr bool is_right(int leg) { return (leg & 1) != 0; }
-inline constexpr bool is_hind(int leg) { return (leg & 2) != 0; }
-
-// The physical joints of a leg, in the order the simulator and traces use.
-constexpr int kJointsPerLeg = 4;
-enum PhysJoint : int { kHipY = 0, kHipX = 1, kKnee = 2, kAnkle = 3 };
-const char* leg_name(int leg);          // "leg1".."leg4" (paper's P1..P4)
-const char* phys_joint_name(int joint);  // "hip_y", "hip_x", "knee", "ankle"
 
 // The evolved joints drive physical joints in this order (paper eqs. 5-8,
 // docs/model.md): 1st -> hip-x, 2nd -> knee, 3rd -> hip-y, 4th -> ankle.

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "cpg/joint_map.hpp"
+#include "body/legs.hpp"
 #include "cpg/oscillator.hpp"
 #include "eval/world.hpp"
 

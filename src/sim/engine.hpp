@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cpg/joint_map.hpp"
+#include "body/legs.hpp"
 #include "sim/robot.hpp"
 #include "sim/terrain.hpp"
 

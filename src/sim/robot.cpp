@@ -25,11 +25,6 @@ double robot_mass(const Robot& r) {
 
 namespace {
 
-// The PhysJoint names, local so that sim does not link cpg (cpg/network.cpp
-// has the same table as phys_joint_name()).
-constexpr const char* kJointNames[kJointsPerLeg] = {"hip_y", "hip_x", "knee", "ankle"};
-const char* joint_name(int j) { return kJointNames[j]; }
-
 std::string text_of(const toml::node& n) {
   std::ostringstream ss;
   if (n.is_string()) {
@@ -170,7 +165,7 @@ void validate_robot(const Robot& r, const std::string& where) {
   check(2.0 * r.shank_radius < r.shank_length, where, "shank.radius", "less than shank.length / 2", r.shank_radius);
   for (int j = 0; j < kJointsPerLeg; ++j) {
     const auto& lim = r.limits[static_cast<std::size_t>(j)];
-    const std::string name = joint_name(j);
+    const std::string name = phys_joint_name(j);
     finite(lim.lo, "limits." + name + "[0]");
     finite(lim.hi, "limits." + name + "[1]");
     check(lim.lo < lim.hi, where, "limits." + name, "lo < hi", lim.hi);
@@ -244,12 +239,12 @@ Robot parse_robot_toml(const std::string& text, const std::string& where) {
   }
   {
     TableReader t(sub_table(root, "limits", where), where, "limits");
-    for (int j = 0; j < kJointsPerLeg; ++j) t.limit(joint_name(j), r.limits[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < kJointsPerLeg; ++j) t.limit(phys_joint_name(j), r.limits[static_cast<std::size_t>(j)]);
     t.reject_unknown();
   }
   {
     TableReader t(sub_table(root, "stance", where), where, "stance");
-    for (int j = 0; j < kJointsPerLeg; ++j) t.number(joint_name(j), r.stance[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < kJointsPerLeg; ++j) t.number(phys_joint_name(j), r.stance[static_cast<std::size_t>(j)]);
     t.reject_unknown();
   }
   {
@@ -295,11 +290,11 @@ std::string robot_to_toml(const Robot& r) {
   for (int j = 0; j < kJointsPerLeg; ++j) {
     const auto& l = r.limits[static_cast<std::size_t>(j)];
     const double v[2] = {l.lo, l.hi};
-    s << joint_name(j) << " = " << toml_vec(v, 2) << "\n";
+    s << phys_joint_name(j) << " = " << toml_vec(v, 2) << "\n";
   }
   s << "\n[stance]\n";
   for (int j = 0; j < kJointsPerLeg; ++j) {
-    s << joint_name(j) << " = " << toml_double(r.stance[static_cast<std::size_t>(j)]) << "\n";
+    s << phys_joint_name(j) << " = " << toml_double(r.stance[static_cast<std::size_t>(j)]) << "\n";
   }
   s << "\n[servo]\nkp = " << toml_double(r.servo.kp) << "\nmax_speed = " << toml_double(r.servo.max_speed)
     << "\nmax_torque = " << toml_double(r.servo.max_torque) << "\n\n";

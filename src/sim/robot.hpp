@@ -11,14 +11,14 @@
 #include <filesystem>
 #include <string>
 
-#include "cpg/joint_map.hpp"
+#include "body/legs.hpp"
 
 namespace quadevo {
 
 using Vec3 = std::array<double, 3>;
 
 struct JointLimit {
-  double lo = 0.0;  // rad, leg-local convention (cpg/joint_map.hpp)
+  double lo = 0.0;  // rad, leg-local convention (body/legs.hpp)
   double hi = 0.0;  // rad
   bool operator==(const JointLimit&) const = default;
 };

@@ -91,11 +91,6 @@ constexpr double kCourseBoxWidth = 2000.0; // m, box extent in y
 constexpr double kCourseBoxThick = 50.0;   // m, box depth below its top face
 constexpr double kCourseJoinOverlap = 0.5; // m a box reaches into its neighbour at a concave join
 
-// "leg1".."leg4" (= leg_name(), which lives in cpg/, not linked by sim/).
-std::string leg_tag(int leg) { return "leg" + std::to_string(leg + 1); }
-
-const char* kJointTag[kJointsPerLeg] = {"hip_y", "hip_x", "knee", "ankle"};
-
 // Nose-up rotation of a slope (+x tilts towards +z: a rotation about -y), as a quaternion (w, x, y, z).
 std::array<double, 4> slope_quat(double slope_deg) {
   const double half = 0.5 * slope_deg * M_PI / 180.0;
@@ -296,13 +291,13 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
   world << "\" mass=\"" << r.torso_mass << "\"/>\n";
   Xml rotors, tendons;
   for (int leg = 0; leg < kLegs; ++leg) {
-    const std::string name = leg_tag(leg);
+    const std::string name = leg_name(leg);
     const double fx = is_hind(leg) ? -1.0 : 1.0;
     const double sy = is_right(leg) ? -1.0 : 1.0;
     const Vec3 hip{fx * r.hip_offset[0], sy * r.hip_offset[1], r.hip_offset[2]};
     const Vec3 foot_offset{r.foot_offset[0], sy * r.foot_offset[1], r.foot_offset[2]};
     auto joint = [&](int j, const Vec3& pos) {
-      world << "<joint name=\"" << name << "." << kJointTag[j] << "\" pos=\"";
+      world << "<joint name=\"" << name << "." << phys_joint_name(j) << "\" pos=\"";
       world.vec(pos);
       // A MuJoCo hinge's angle is the child's rotation about its axis, so the
       // leg-local positive axis goes into the model as it is.
@@ -310,7 +305,7 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
       world.vec(positive_joint_axis(leg, j));
       world << "\" range=\"" << r.limits[static_cast<std::size_t>(j)].lo << ' ' << r.limits[static_cast<std::size_t>(j)].hi
             << "\"/>\n";
-      const std::string servo = name + "." + kJointTag[j];
+      const std::string servo = name + "." + phys_joint_name(j);
       rotors << "    <body name=\"" << servo << ".rotor\"><inertial pos=\"0 0 0\" mass=\"" << kRotorMass
              << "\" diaginertia=\"" << kRotorInertia << ' ' << kRotorInertia << ' ' << kRotorInertia << "\"/><joint name=\""
              << servo << ".rotor\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" armature=\"" << kRotorArmature
@@ -440,11 +435,11 @@ void MujocoEngine::find_ids() {
   torso_body_ = id(mjOBJ_BODY, "torso");
   bodies_ = {torso_body_};
   for (int leg = 0; leg < kLegs; ++leg) {
-    const std::string name = leg_tag(leg);
+    const std::string name = leg_name(leg);
     for (const char* part : {".thigh", ".shank", ".foot"}) bodies_.push_back(id(mjOBJ_BODY, name + part));
     foot_geom_[static_cast<std::size_t>(leg)] = id(mjOBJ_GEOM, name + ".foot");
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      const std::string joint = name + "." + kJointTag[j];
+      const std::string joint = name + "." + phys_joint_name(j);
       const int jid = id(mjOBJ_JOINT, joint);
       qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = model_->jnt_qposadr[jid];
       dof_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = model_->jnt_dofadr[jid];

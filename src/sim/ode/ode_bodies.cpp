@@ -15,7 +15,7 @@ std::vector<BodyShape> OdeEngine::describe_bodies() const {
     if (b == torso_) s.name = "torso";
     for (int leg = 0; leg < kLegs; ++leg) {
       const Leg& L = legs_[static_cast<std::size_t>(leg)];
-      const std::string prefix = "leg" + std::to_string(leg + 1) + ".";  // = leg_name(leg)
+      const std::string prefix = std::string(leg_name(leg)) + ".";
       if (b == L.thigh) s.name = prefix + "thigh";
       if (b == L.shank) s.name = prefix + "shank";
       if (b == L.foot) s.name = prefix + "foot";
