@@ -126,7 +126,8 @@ AdaptiveController::AdaptiveController(const ControllerLibrary& library, const E
   }
   blend_samples_ = std::max(1, static_cast<int>(std::lround(switching_.blend_seconds / dt_)));
   hold_samples_ = static_cast<int>(std::lround(switching_.min_hold_seconds / dt_));
-  reset(fixed_ >= 0 ? fixed_ : 0);
+  start_ = fixed_ >= 0 ? fixed_ : 0;
+  reset(start_);
 }
 
 const std::vector<std::pair<int, int>>& AdaptiveController::shared_neurons(int from, int to) const {
@@ -177,6 +178,13 @@ void AdaptiveController::targets_of(int entry, JointAngles& out) {
   const auto e = static_cast<std::size_t>(entry);
   joint_signals(nets_[e], states_[e], theta_);
   map_joint_targets(nets_[e], theta_, library_.entries[e].joint_map, stance_, out);
+}
+
+void AdaptiveController::step(const SensorInputs& inputs, const JointAngles& measured, JointAngles& targets) {
+  std::array<bool, kLegs> contact{};
+  for (int leg = 0; leg < kLegs; ++leg)
+    contact[static_cast<std::size_t>(leg)] = inputs[static_cast<std::size_t>(kContact0 + leg)] > 0.5;
+  step(inputs, inputs[kPitch], inputs[kRoll], contact, measured, targets);
 }
 
 void AdaptiveController::step(const SensorInputs& inputs, double pitch, double roll,

@@ -11,15 +11,19 @@
 //     blended, (1 - a) * old + a * new with a = smoothstep(t / blend_seconds);
 //   - no other switch starts during a blend or within min_hold_seconds of the
 //     last one, on top of the estimator's own hysteresis.
-// Everything is allocated in the constructor; step() allocates nothing.
+// It is a Controller (eval/controller.hpp), so the one control loop
+// (EpisodeRunner) runs it. Everything is allocated in the constructor; step()
+// allocates nothing.
 #include <array>
 #include <vector>
 
 #include "adapt/estimator.hpp"
 #include "adapt/library.hpp"
+#include "body/legs.hpp"
 #include "cpg/joint_map.hpp"
 #include "cpg/network.hpp"
 #include "cpg/oscillator.hpp"
+#include "eval/controller.hpp"
 
 namespace quadevo {
 
@@ -38,7 +42,7 @@ void validate_switch_params(const SwitchParams& params, const std::string& where
 // entries unless another is slope_margin_deg nearer.
 int select_entry(const ControllerLibrary& library, const Condition& c, int current, const SwitchParams& params);
 
-class AdaptiveController {
+class AdaptiveController final : public Controller {
  public:
   // `fixed_entry` >= 0 pins that entry (no switching; the estimator still
   // runs, for its accuracy). The robot gives the stance (the targets' base)
@@ -52,6 +56,9 @@ class AdaptiveController {
 
   // Start an episode on `entry` with the estimator reset to that entry's condition.
   void reset(int entry);
+  // Controller: start an episode on the start entry (set_start_entry; 0, or the fixed entry).
+  void reset() override { reset(start_); }
+  void set_start_entry(int entry) { start_ = entry; }
 
   // One control sample: update the estimator with the sensors at t_k
   // (pitch and roll in rad, foot contacts, measured joint angles), switch if
@@ -59,6 +66,9 @@ class AdaptiveController {
   // joint targets. `inputs` are the oscillator's 6 sensor inputs.
   void step(const SensorInputs& inputs, double pitch, double roll, const std::array<bool, kLegs>& contact,
             const JointAngles& measured, JointAngles& targets);
+  // Controller: the same, with pitch, roll and the contacts read from `inputs`
+  // (the values the oscillators get, after the reality gap).
+  void step(const SensorInputs& inputs, const JointAngles& measured, JointAngles& targets) override;
 
   // Begin a switch to `entry` now (as step() does when the estimate calls for
   // it). Ignored if it is the active entry. Public for tests.
@@ -88,6 +98,7 @@ class AdaptiveController {
   JointAngles stance_{};
   double dt_ = 0.01;
   int fixed_ = -1;
+  int start_ = 0;
   ConditionEstimator estimator_;
   std::vector<double> baselines_;  // per entry, deg
   std::vector<Network> nets_;

@@ -1,36 +1,139 @@
 #include "adapt/course_run.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <span>
 
-#include "eval/fitness.hpp"
-#include "eval/reality_gap.hpp"
 #include "sim/engine.hpp"
 
 namespace quadevo {
 
+namespace {
+
+// Scores the estimator on top of the one control loop (EpisodeRunner): at each
+// sample, the class of the course segment under the torso (the ground truth,
+// read only here, never by the controller) against the controller's
+// estimate; also the switches and the active neurons. Its trace columns
+// follow the contacts (docs/adaptive.md).
+class CourseScorer final : public EpisodeObserver, public TraceColumns {
+ public:
+  CourseScorer(const World& world, const AdaptOptions& options, const AdaptiveController& controller, AdaptResult& out)
+      : terrain_(world.terrain), dt_(world.episode.control_dt), controller_(controller), out_(out) {
+    out_.settle_seconds = options.settle_seconds >= 0.0
+                              ? options.settle_seconds
+                              : std::max(options.estimator.incline_window_seconds, options.estimator.rough_window_seconds) +
+                                    options.estimator.dwell_seconds;
+    settle_ = static_cast<int>(std::lround(out_.settle_seconds / dt_));
+    per_second_ = std::max(1, static_cast<int>(std::lround(1.0 / dt_)));
+  }
+
+  void begin(const Engine&, int samples) override {
+    const int segments = is_course(terrain_) ? static_cast<int>(terrain_.course.size()) : 1;
+    out_.segment_seconds.assign(static_cast<std::size_t>(segments), 0.0);
+    out_.segment_correct.assign(static_cast<std::size_t>(segments), 0);
+    out_.segment_scored.assign(static_cast<std::size_t>(segments), 0);
+    out_.switches.reserve(256);
+    out_.neurons_per_second.reserve(static_cast<std::size_t>(samples * dt_) + 2);
+    switches_seen_ = controller_.switch_count();
+    active_before_ = controller_.active();
+  }
+
+  void sample(const Engine&, const SampleView& v) override {
+    if (controller_.switch_count() != switches_seen_) {
+      out_.switches.push_back({v.t, v.sensors.position[0], active_before_, controller_.active()});
+      switches_seen_ = controller_.switch_count();
+    }
+    active_before_ = controller_.active();
+
+    segment_ = segment_at(v.sensors.position[0]);
+    truth_ = is_course(terrain_) ? condition_of(terrain_.course[static_cast<std::size_t>(segment_)]).cls
+                                 : condition_of(terrain_).cls;
+    const GroundClass said = controller_.estimator().estimate().cls;
+    const int t = static_cast<int>(truth_), e = static_cast<int>(said);
+    since_change_ = (t == last_truth_) ? since_change_ + 1 : 0;
+    if (last_truth_ < 0) since_change_ = settle_;  // the start is not a change
+    last_truth_ = t;
+    out_.confusion[static_cast<std::size_t>(t)][static_cast<std::size_t>(e)]++;
+    out_.scored++;
+    out_.correct += t == e;
+    if (since_change_ >= settle_) {
+      out_.settled_scored++;
+      out_.settled_correct += t == e;
+    }
+    const auto sg = static_cast<std::size_t>(segment_);
+    out_.segment_seconds[sg] += dt_;
+    out_.segment_scored[sg]++;
+    out_.segment_correct[sg] += t == e;
+
+    const double neurons = controller_.active_neurons();
+    neuron_sum_ += neurons;
+    second_sum_ += neurons;
+    if (++second_count_ == per_second_) {
+      out_.neurons_per_second.push_back(second_sum_ / second_count_);
+      second_sum_ = 0.0;
+      second_count_ = 0;
+    }
+  }
+
+  void end(const Engine&, const EpisodeEnd& e) override {
+    if (second_count_ > 0) out_.neurons_per_second.push_back(second_sum_ / second_count_);
+    out_.mean_neurons = e.steps > 0 ? neuron_sum_ / e.steps : 0.0;
+    if (e.fell) out_.fall_time = e.t;
+    out_.final_segment = segment_at(e.sensors.position[0]);
+  }
+
+  void trace_columns(std::vector<std::string>& columns) const override {
+    for (const char* c : {"true_segment", "true_class", "estimate_class", "estimate_slope_deg", "candidate_class",
+                          "incline_deg", "roughness_deg", "sample_incline_deg", "sample_bank_deg", "active_entry",
+                          "previous_entry", "blend", "active_neurons"}) {
+      columns.push_back(c);
+    }
+  }
+
+  void trace_values(std::vector<double>& row) const override {
+    const ConditionEstimator& est = controller_.estimator();
+    row.insert(row.end(), {static_cast<double>(segment_), static_cast<double>(truth_),
+                           static_cast<double>(est.estimate().cls), est.estimate().slope_deg,
+                           static_cast<double>(est.candidate().cls), est.features().incline_deg,
+                           est.features().roughness_deg, est.features().sample_incline_deg,
+                           est.features().sample_bank_deg, static_cast<double>(controller_.active()),
+                           static_cast<double>(controller_.previous()), controller_.blend_weight(),
+                           static_cast<double>(controller_.active_neurons())});
+  }
+
+ private:
+  int segment_at(double x) const { return is_course(terrain_) ? course_segment_at(terrain_, x) : 0; }
+
+  const TerrainSpec& terrain_;
+  double dt_;
+  const AdaptiveController& controller_;
+  AdaptResult& out_;
+  int settle_ = 0, per_second_ = 1;
+  int switches_seen_ = 0, active_before_ = 0;
+  int segment_ = 0;
+  GroundClass truth_{};
+  int last_truth_ = -1, since_change_ = 0;
+  double neuron_sum_ = 0.0, second_sum_ = 0.0;
+  int second_count_ = 0;
+};
+
+}  // namespace
+
 struct AdaptRunner::Impl {
   World world;
   AdaptOptions options;
-  std::unique_ptr<Engine> engine;
+  EpisodeRunner runner;  // the one control loop, and its engine
   AdaptiveController controller;
-  EpisodeRecord record;
-  SensorReadings sensors;
-  JointAngles targets{};
-  JointAngles measured{};
-  RealityGap gap;  // what the controller and its estimator read, and when the servos get the targets
-  std::array<bool, kLegs> read_contact{};
 
   Impl(const World& w, const ControllerLibrary& library, const AdaptOptions& o, const std::vector<double>& baselines)
       : world(w),
         options(o),
-        engine((validate_world(w, "world"), make_engine(w.robot, w.terrain, engine_settings(w.episode)))),
-        controller(library, o.estimator, o.switching, w.robot, w.episode.control_dt, o.fixed_entry, baselines),
-        gap(w.episode, stance_angles(w.robot)) {
-    const auto n = static_cast<std::size_t>(world.episode.sample_count());
-    record.pitch.reserve(n);
-    record.roll.reserve(n);
+        runner(w),
+        controller(library, o.estimator, o.switching, w.robot, w.episode.control_dt, o.fixed_entry, baselines) {
+    controller.set_start_entry(start_entry(library));
   }
 
   int start_entry(const ControllerLibrary& lib) const {
@@ -39,165 +142,16 @@ struct AdaptRunner::Impl {
     return select_entry(lib, Condition{}, -1, options.switching);
   }
 
-  static bool finite(const SensorReadings& s) {
-    return std::isfinite(s.pitch) && std::isfinite(s.roll) && std::isfinite(s.position[0]) &&
-           std::isfinite(s.position[1]) && std::isfinite(s.position[2]) && std::isfinite(s.height_above_ground);
-  }
-
-  void start_trace(Trace& trace) const {
-    trace.columns = {"t", "x", "y", "z", "roll", "pitch", "yaw", "wx", "wy", "wz"};
-    for (int leg = 0; leg < kLegs; ++leg) trace.columns.push_back(std::string(leg_name(leg)) + ".contact");
-    for (const char* c : {"true_segment", "true_class", "estimate_class", "estimate_slope_deg", "candidate_class",
-                          "incline_deg", "roughness_deg", "sample_incline_deg", "sample_bank_deg", "active_entry", "previous_entry", "blend", "active_neurons"}) {
-      trace.columns.push_back(c);
-    }
-    for (int leg = 0; leg < kLegs; ++leg) {
-      for (int j = 0; j < kJointsPerLeg; ++j) {
-        const std::string base = std::string(leg_name(leg)) + "." + phys_joint_name(j);
-        trace.columns.push_back(base + ".target");
-        trace.columns.push_back(base + ".angle");
-      }
-    }
-    trace.rows.clear();
-    trace.rows.reserve(static_cast<std::size_t>(world.episode.sample_count()));
-  }
-
-  void add_trace_row(double t, int segment, GroundClass truth, Trace& trace) {
-    const SensorReadings& s = sensors;
-    const ConditionEstimator& est = controller.estimator();
-    std::vector<double> row;
-    row.reserve(trace.columns.size());
-    row.insert(row.end(), {t, s.position[0], s.position[1], s.position[2], s.roll, s.pitch, s.yaw,
-                           s.angular_velocity[0], s.angular_velocity[1], s.angular_velocity[2]});
-    for (bool c : s.contact) row.push_back(c ? 1.0 : 0.0);
-    row.insert(row.end(), {static_cast<double>(segment), static_cast<double>(truth),
-                           static_cast<double>(est.estimate().cls), est.estimate().slope_deg,
-                           static_cast<double>(est.candidate().cls), est.features().incline_deg,
-                           est.features().roughness_deg, est.features().sample_incline_deg,
-                           est.features().sample_bank_deg, static_cast<double>(controller.active()),
-                           static_cast<double>(controller.previous()), controller.blend_weight(),
-                           static_cast<double>(controller.active_neurons())});
-    for (int leg = 0; leg < kLegs; ++leg) {
-      for (int j = 0; j < kJointsPerLeg; ++j) {
-        row.push_back(targets[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
-        row.push_back(measured[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
-      }
-    }
-    trace.rows.push_back(std::move(row));
-  }
-
-  AdaptResult run(const ControllerLibrary& lib, Trace* trace, BodyTrajectory* bodies) {
-    const EpisodeSettings& es = world.episode;
-    const TerrainSpec& terrain = world.terrain;
-    const int samples = es.sample_count();
-    const double dt = es.control_dt;
-    const double fall_height = es.fall_height * engine->stance_height();
-    const double fall_tilt = es.fall_tilt_deg * M_PI / 180.0;
-    const int segments = is_course(terrain) ? static_cast<int>(terrain.course.size()) : 1;
-
+  AdaptResult run(Trace* trace, BodyTrajectory* bodies) {
     AdaptResult out;
-    out.settle_seconds = options.settle_seconds >= 0.0
-                             ? options.settle_seconds
-                             : std::max(options.estimator.incline_window_seconds, options.estimator.rough_window_seconds) +
-                                   options.estimator.dwell_seconds;
-    const int settle = static_cast<int>(std::lround(out.settle_seconds / dt));
-    out.segment_seconds.assign(static_cast<std::size_t>(segments), 0.0);
-    out.segment_correct.assign(static_cast<std::size_t>(segments), 0);
-    out.segment_scored.assign(static_cast<std::size_t>(segments), 0);
-    out.switches.reserve(256);
-    out.neurons_per_second.reserve(static_cast<std::size_t>(samples * dt) + 2);
-
-    engine->reset(es.seed);
-    gap.reset(es.seed);
-    controller.reset(start_entry(lib));
-    engine->read_sensors(sensors);
-    record.clear();
-    record.control_dt = dt;
-    record.episode_seconds = samples * dt;
-    record.forward_start = record.forward_end = sensors.position[0];
-    if (trace) start_trace(*trace);
-    if (bodies) begin_body_trajectory(*engine, samples + 1, *bodies);
-
-    const int per_second = std::max(1, static_cast<int>(std::lround(1.0 / dt)));
-    double neuron_sum = 0.0, second_sum = 0.0;
-    int second_count = 0;
-    int last_truth = -1, since_change = 0;
-    SensorInputs inputs{};
-    int k = 0;
-    for (; k < samples; ++k) {
-      record.pitch.push_back(sensors.pitch);
-      record.roll.push_back(sensors.roll);
-      inputs[kPitch] = sensors.pitch;
-      inputs[kRoll] = sensors.roll;
-      for (int leg = 0; leg < kLegs; ++leg) {
-        inputs[static_cast<std::size_t>(kContact0 + leg)] = sensors.contact[static_cast<std::size_t>(leg)] ? 1.0 : 0.0;
-      }
-      gap.perturb(inputs);
-      for (int leg = 0; leg < kLegs; ++leg)
-        read_contact[static_cast<std::size_t>(leg)] = inputs[static_cast<std::size_t>(kContact0 + leg)] > 0.5;
-      const int before = controller.switch_count();
-      const int from = controller.active();
-      engine->read_joint_angles(measured);  // the joint encoders
-      controller.step(inputs, inputs[kPitch], inputs[kRoll], read_contact, measured, targets);
-      if (controller.switch_count() != before) {
-        out.switches.push_back({k * dt, sensors.position[0], from, controller.active()});
-      }
-
-      // Scoring only: the class of the segment under the torso.
-      const int segment = is_course(terrain) ? course_segment_at(terrain, sensors.position[0]) : 0;
-      const GroundClass truth = is_course(terrain)
-                                    ? condition_of(terrain.course[static_cast<std::size_t>(segment)]).cls
-                                    : condition_of(terrain).cls;
-      const GroundClass said = controller.estimator().estimate().cls;
-      const int t = static_cast<int>(truth), e = static_cast<int>(said);
-      since_change = (t == last_truth) ? since_change + 1 : 0;
-      if (last_truth < 0) since_change = settle;  // the start is not a change
-      last_truth = t;
-      out.confusion[static_cast<std::size_t>(t)][static_cast<std::size_t>(e)]++;
-      out.scored++;
-      out.correct += t == e;
-      if (since_change >= settle) {
-        out.settled_scored++;
-        out.settled_correct += t == e;
-      }
-      const auto sg = static_cast<std::size_t>(segment);
-      out.segment_seconds[sg] += dt;
-      out.segment_scored[sg]++;
-      out.segment_correct[sg] += t == e;
-
-      const double neurons = controller.active_neurons();
-      neuron_sum += neurons;
-      second_sum += neurons;
-      if (++second_count == per_second) {
-        out.neurons_per_second.push_back(second_sum / second_count);
-        second_sum = 0.0;
-        second_count = 0;
-      }
-      if (trace) add_trace_row(k * dt, segment, truth, *trace);
-      if (bodies) add_body_frame(*engine, k * dt, *bodies);
-
-      const JointAngles& sent = gap.delayed(k, targets);
-      for (int s = 0; s < es.physics_substeps; ++s) engine->step(sent);
-      engine->read_sensors(sensors);
-      if (engine->diverged() || !finite(sensors)) {
-        record.diverged = true;
-        ++k;
-        break;
-      }
-      record.forward_end = sensors.position[0];
-      if (sensors.height_above_ground < fall_height || std::fabs(sensors.pitch) > fall_tilt ||
-          std::fabs(sensors.roll) > fall_tilt) {
-        record.fell = true;
-        ++k;
-        break;
-      }
-    }
-    if (bodies && !record.diverged) add_body_frame(*engine, k * dt, *bodies);
-    if (second_count > 0) out.neurons_per_second.push_back(second_sum / second_count);
-    out.mean_neurons = k > 0 ? neuron_sum / k : 0.0;
-    if (record.fell) out.fall_time = k * dt;
-    out.final_segment = is_course(terrain) ? course_segment_at(terrain, sensors.position[0]) : 0;
-    out.episode = score_episode(record, world.fitness);
+    CourseScorer scorer(world, options, controller, out);
+    std::optional<TraceRecorder> trace_recorder;
+    std::optional<BodyRecorder> body_recorder;
+    std::array<EpisodeObserver*, 3> observers{&scorer};  // the scorer first: the trace records its values
+    std::size_t n = 1;
+    if (trace) observers[n++] = &trace_recorder.emplace(*trace, &scorer, nullptr);
+    if (bodies) observers[n++] = &body_recorder.emplace(*bodies);
+    out.episode = runner.run(controller, std::span<EpisodeObserver* const>(observers.data(), n));
     return out;
   }
 };
@@ -240,12 +194,9 @@ AdaptRunner::AdaptRunner(const World& world, const ControllerLibrary& library, c
                                                                    : options.rough_baselines)) {}
 AdaptRunner::~AdaptRunner() = default;
 
-AdaptResult AdaptRunner::run(Trace* trace, BodyTrajectory* bodies) {
-  // The controller keeps its own copy of the library.
-  return impl_->run(impl_->controller.library(), trace, bodies);
-}
+AdaptResult AdaptRunner::run(Trace* trace, BodyTrajectory* bodies) { return impl_->run(trace, bodies); }
 
-const Engine& AdaptRunner::engine() const { return *impl_->engine; }
+const Engine& AdaptRunner::engine() const { return impl_->runner.engine(); }
 
 const AdaptiveController& AdaptRunner::controller() const { return impl_->controller; }
 const std::vector<double>& AdaptRunner::rough_baselines() const { return impl_->controller.rough_baselines(); }

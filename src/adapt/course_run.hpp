@@ -1,8 +1,9 @@
 #pragma once
 // One episode of the adaptive controller (or of one library entry alone) on
-// a terrain, usually a course: the loop of eval/episode.cpp with the
-// AdaptiveController in place of one network. The ground truth (the segment
-// under the torso) is read only to score the estimator, never to control.
+// a terrain, usually a course: eval/episode.hpp's one control loop
+// (EpisodeRunner) runs the AdaptiveController, and an observer of that loop
+// scores the estimator. The ground truth (the segment under the torso) is
+// read only by that observer, never by the controller.
 #include <array>
 #include <memory>
 #include <string>

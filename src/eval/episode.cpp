@@ -1,10 +1,10 @@
 #include "eval/episode.hpp"
 
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "core/files.hpp"
-#include "cpg/joint_map.hpp"
-#include "cpg/oscillator.hpp"
 #include "eval/fitness.hpp"
 #include "eval/reality_gap.hpp"
 #include "sim/engine.hpp"
@@ -28,58 +28,68 @@ std::string Trace::to_csv() const {
   return out;
 }
 
+void TraceRecorder::begin(const Engine&, int samples) {
+  Trace& trace = trace_;
+  trace.columns = {"t", "x", "y", "z", "roll", "pitch", "yaw", "wx", "wy", "wz"};
+  for (int leg = 0; leg < kLegs; ++leg) trace.columns.push_back(std::string(leg_name(leg)) + ".contact");
+  if (after_contacts_) after_contacts_->trace_columns(trace.columns);
+  for (int leg = 0; leg < kLegs; ++leg) {
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const std::string base = std::string(leg_name(leg)) + "." + phys_joint_name(j);
+      trace.columns.push_back(base + ".target");
+      trace.columns.push_back(base + ".angle");
+    }
+  }
+  if (after_joints_) after_joints_->trace_columns(trace.columns);
+  trace.rows.clear();
+  trace.rows.reserve(static_cast<std::size_t>(samples));
+}
+
+void TraceRecorder::sample(const Engine&, const SampleView& v) {
+  std::vector<double> row;
+  row.reserve(trace_.columns.size());
+  const SensorReadings& s = v.sensors;
+  row.insert(row.end(), {v.t, s.position[0], s.position[1], s.position[2], s.roll, s.pitch, s.yaw,
+                         s.angular_velocity[0], s.angular_velocity[1], s.angular_velocity[2]});
+  for (bool c : s.contact) row.push_back(c ? 1.0 : 0.0);
+  if (after_contacts_) after_contacts_->trace_values(row);
+  for (int leg = 0; leg < kLegs; ++leg) {
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      row.push_back(v.targets[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
+      row.push_back(v.measured[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
+    }
+  }
+  if (after_joints_) after_joints_->trace_values(row);
+  trace_.rows.push_back(std::move(row));
+}
+
+void BodyRecorder::begin(const Engine& engine, int samples) { begin_body_trajectory(engine, samples + 1, bodies_); }
+
+void BodyRecorder::sample(const Engine& engine, const SampleView& s) { add_body_frame(engine, s.t, bodies_); }
+
+void BodyRecorder::end(const Engine& engine, const EpisodeEnd& e) {
+  if (!e.diverged) add_body_frame(engine, e.t, bodies_);
+}
+
 struct EpisodeRunner::Impl {
   World world;
   std::unique_ptr<Engine> engine;
   // Per-episode scratch, sized once.
-  OscillatorState oscillator;
   EpisodeRecord record;
-  JointAngles stance{};
   JointAngles targets{};
   JointAngles measured{};
-  JointSignals theta{};
   SensorReadings sensors;
   RealityGap gap;
+  NetworkController network;  // what run(const Network&, ...) runs
 
   explicit Impl(const World& w)
-      : world((validate_world(w, "world"), w)), stance(stance_angles(w.robot)), gap(w.episode, stance_angles(w.robot)) {
+      : world((validate_world(w, "world"), w)),
+        gap(w.episode, stance_angles(w.robot)),
+        network(w.cpg, w.joint_map, stance_angles(w.robot), w.episode.control_dt) {
     engine = make_engine(world.robot, world.terrain, engine_settings(world.episode));
     const auto n = static_cast<std::size_t>(world.episode.sample_count());
     record.pitch.reserve(n);
     record.roll.reserve(n);
-  }
-
-  void start_trace(const Network& net, Trace& trace) const {
-    trace.columns = {"t", "x", "y", "z", "roll", "pitch", "yaw", "wx", "wy", "wz"};
-    for (int leg = 0; leg < kLegs; ++leg) trace.columns.push_back(std::string(leg_name(leg)) + ".contact");
-    for (int leg = 0; leg < kLegs; ++leg) {
-      for (int j = 0; j < kJointsPerLeg; ++j) {
-        const std::string base = std::string(leg_name(leg)) + "." + phys_joint_name(j);
-        trace.columns.push_back(base + ".target");
-        trace.columns.push_back(base + ".angle");
-      }
-    }
-    for (int i = 0; i < net.neuron_count(); ++i) trace.columns.push_back(net.neuron_name(i) + ".y");
-    trace.rows.clear();
-    trace.rows.reserve(static_cast<std::size_t>(world.episode.sample_count()));
-  }
-
-  void add_trace_row(double t, Trace& trace) {
-    engine->read_joint_angles(measured);
-    std::vector<double> row;
-    row.reserve(trace.columns.size());
-    const SensorReadings& s = sensors;
-    row.insert(row.end(), {t, s.position[0], s.position[1], s.position[2], s.roll, s.pitch, s.yaw,
-                           s.angular_velocity[0], s.angular_velocity[1], s.angular_velocity[2]});
-    for (bool c : s.contact) row.push_back(c ? 1.0 : 0.0);
-    for (int leg = 0; leg < kLegs; ++leg) {
-      for (int j = 0; j < kJointsPerLeg; ++j) {
-        row.push_back(targets[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
-        row.push_back(measured[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
-      }
-    }
-    row.insert(row.end(), oscillator.y.begin(), oscillator.y.end());
-    trace.rows.push_back(std::move(row));
   }
 
   static bool finite(const SensorReadings& s) {
@@ -87,7 +97,7 @@ struct EpisodeRunner::Impl {
            std::isfinite(s.position[1]) && std::isfinite(s.position[2]) && std::isfinite(s.height_above_ground);
   }
 
-  EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
+  EpisodeResult run(Controller& controller, std::span<EpisodeObserver* const> observers) {
     const EpisodeSettings& es = world.episode;
     const int samples = es.sample_count();
     const double dt = es.control_dt;
@@ -95,34 +105,32 @@ struct EpisodeRunner::Impl {
     const double fall_tilt = es.fall_tilt_deg * M_PI / 180.0;
 
     engine->reset(es.seed);
-    oscillator.reset(net, world.cpg);
+    gap.reset(es.seed);
+    controller.reset();
     engine->read_sensors(sensors);
     record.clear();
     record.control_dt = dt;
     record.episode_seconds = samples * dt;
     record.forward_start = record.forward_end = sensors.position[0];
-    if (trace) start_trace(net, *trace);
-    if (bodies) begin_body_trajectory(*engine, samples + 1, *bodies);
+    for (EpisodeObserver* o : observers) o->begin(*engine, samples);
     int steps_done = 0;
 
-    gap.reset(es.seed);
     SensorInputs inputs{};
     for (int k = 0; k < samples; ++k) {
       record.pitch.push_back(sensors.pitch);
       record.roll.push_back(sensors.roll);
 
-      // Sensors (held over the sample) -> oscillator -> eq. 4 -> eqs. 5-8.
+      // Sensors (held over the sample), as the controller reads them.
       inputs[kPitch] = sensors.pitch;
       inputs[kRoll] = sensors.roll;
       for (int leg = 0; leg < kLegs; ++leg) {
         inputs[static_cast<std::size_t>(kContact0 + leg)] = sensors.contact[static_cast<std::size_t>(leg)] ? 1.0 : 0.0;
       }
       gap.perturb(inputs);
-      oscillator_step(net, world.cpg, inputs, dt, oscillator);
-      joint_signals(net, oscillator, theta);
-      map_joint_targets(net, theta, world.joint_map, stance, targets);
-      if (trace) add_trace_row(k * dt, *trace);
-      if (bodies) add_body_frame(*engine, k * dt, *bodies);
+      engine->read_joint_angles(measured);  // the joint encoders
+      controller.step(inputs, measured, targets);
+      const SampleView view{k, k * dt, sensors, inputs, measured, targets};
+      for (EpisodeObserver* o : observers) o->sample(*engine, view);
 
       const JointAngles& sent = gap.delayed(k, targets);
       for (int s = 0; s < es.physics_substeps; ++s) engine->step(sent);
@@ -139,9 +147,21 @@ struct EpisodeRunner::Impl {
         break;
       }
     }
-    if (bodies && !record.diverged) add_body_frame(*engine, steps_done * dt, *bodies);
+    const EpisodeEnd end{steps_done, steps_done * dt, record.fell, record.diverged, sensors};
+    for (EpisodeObserver* o : observers) o->end(*engine, end);
     // A diverged engine rebuilds itself at the next reset (sim/engine.hpp).
     return score_episode(record, world.fitness);
+  }
+
+  EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
+    network.set_network(net);
+    std::optional<TraceRecorder> trace_recorder;
+    std::optional<BodyRecorder> body_recorder;
+    std::array<EpisodeObserver*, 2> observers{};
+    std::size_t n = 0;
+    if (trace) observers[n++] = &trace_recorder.emplace(*trace, nullptr, &network);
+    if (bodies) observers[n++] = &body_recorder.emplace(*bodies);
+    return run(network, std::span<EpisodeObserver* const>(observers.data(), n));
   }
 };
 
@@ -149,6 +169,14 @@ EpisodeRunner::EpisodeRunner(const World& world) : impl_(std::make_unique<Impl>(
 EpisodeRunner::~EpisodeRunner() = default;
 
 EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace) { return impl_->run(net, trace, nullptr); }
+
+EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
+  return impl_->run(net, trace, bodies);
+}
+
+EpisodeResult EpisodeRunner::run(Controller& controller, std::span<EpisodeObserver* const> observers) {
+  return impl_->run(controller, observers);
+}
 
 void begin_body_trajectory(const Engine& engine, int frames, BodyTrajectory& trajectory) {
   trajectory.bodies = engine.describe_bodies();
@@ -162,10 +190,6 @@ void add_body_frame(const Engine& engine, double t, BodyTrajectory& trajectory) 
   trajectory.times.push_back(t);
   trajectory.poses.emplace_back();
   engine.read_body_poses(trajectory.poses.back());
-}
-
-EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
-  return impl_->run(net, trace, bodies);
 }
 
 const Engine& EpisodeRunner::engine() const { return *impl_->engine; }

@@ -1,12 +1,22 @@
 #pragma once
-// One episode: the oscillator closed in a loop with the simulated robot, scored
-// by eqs. (9)-(11). An EpisodeRunner is per-worker mutable state; it builds its
-// engine once and resets it for every episode.
+// The one control loop of the codebase: a Controller (eval/controller.hpp)
+// closed in a loop with the simulated robot, scored by eqs. (9)-(11). Per
+// sample: sensors -> reality gap -> controller -> observers -> delayed targets
+// -> physics substeps -> divergence and fall checks. Observers see every
+// sample without changing it: the trace (TraceRecorder), the body poses
+// (BodyRecorder) and scoring hooks such as adapt's estimator scoring. An
+// EpisodeRunner is per-worker mutable state; it builds its engine once and
+// resets it for every episode. Nothing is allocated in the loop unless an
+// observer records.
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "body/legs.hpp"
 #include "cpg/network.hpp"
+#include "cpg/oscillator.hpp"
+#include "eval/controller.hpp"
 #include "eval/world.hpp"
 
 namespace quadevo {
@@ -45,6 +55,65 @@ void begin_body_trajectory(const Engine& engine, int frames, BodyTrajectory& tra
 // Append the engine's current poses as the frame at time t (s).
 void add_body_frame(const Engine& engine, double t, BodyTrajectory& trajectory);
 
+// What an observer sees of one control sample, after the controller's step
+// and before the physics.
+struct SampleView {
+  int k = 0;                       // sample index
+  double t = 0.0;                  // s, k * control_dt
+  const SensorReadings& sensors;   // the true state at t (before the reality gap)
+  const SensorInputs& inputs;      // what the controller read (after it)
+  const JointAngles& measured;     // the joint encoders at t
+  const JointAngles& targets;      // what the controller computed (before the servos' delay)
+};
+
+// How an episode ended: `steps` control samples run, the state after the last.
+struct EpisodeEnd {
+  int steps = 0;
+  double t = 0.0;  // s, steps * control_dt: the time of that state
+  bool fell = false;
+  bool diverged = false;
+  const SensorReadings& sensors;
+};
+
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  // After the reset, before sample 0; `samples` is the episode's full length.
+  virtual void begin(const Engine&, int /*samples*/) {}
+  virtual void sample(const Engine&, const SampleView&) {}
+  virtual void end(const Engine&, const EpisodeEnd&) {}
+};
+
+// Records the trace: t, the torso's pose and rates, the 4 true contacts,
+// `after_contacts`' columns, each joint's target and angle, `after_joints`'
+// columns (e.g. the controller's). Observers run in order: put this one
+// after those whose values it records.
+class TraceRecorder final : public EpisodeObserver {
+ public:
+  explicit TraceRecorder(Trace& trace, const TraceColumns* after_contacts = nullptr,
+                         const TraceColumns* after_joints = nullptr)
+      : trace_(trace), after_contacts_(after_contacts), after_joints_(after_joints) {}
+  void begin(const Engine&, int samples) override;
+  void sample(const Engine&, const SampleView& s) override;
+
+ private:
+  Trace& trace_;
+  const TraceColumns* after_contacts_;
+  const TraceColumns* after_joints_;
+};
+
+// Records every body's pose at each sample and once more at the end (unless diverged).
+class BodyRecorder final : public EpisodeObserver {
+ public:
+  explicit BodyRecorder(BodyTrajectory& bodies) : bodies_(bodies) {}
+  void begin(const Engine& engine, int samples) override;
+  void sample(const Engine& engine, const SampleView& s) override;
+  void end(const Engine& engine, const EpisodeEnd& e) override;
+
+ private:
+  BodyTrajectory& bodies_;
+};
+
 class EpisodeRunner {
  public:
   explicit EpisodeRunner(const World& world);
@@ -55,9 +124,12 @@ class EpisodeRunner {
   // Run one episode of `net` in the world. Deterministic: the same world and
   // network give bit-identical results. Never throws on a numerical blow-up:
   // that returns diverged = true with the worst fitness.
+  // Runs a NetworkController of `net` (the world's cpg and joint_map).
   EpisodeResult run(const Network& net, Trace* trace = nullptr);
   // The same episode, also recording every body's pose when `bodies` is set.
   EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies);
+  // The loop itself: any controller, watched by `observers` in order.
+  EpisodeResult run(Controller& controller, std::span<EpisodeObserver* const> observers = {});
 
   // The engine (e.g. its ground_height() to draw the terrain).
   const Engine& engine() const;
