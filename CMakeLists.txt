@@ -29,7 +29,8 @@ find_package(Threads REQUIRED)
 set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # One static library per folder: each is one idea, and a module only sees
-# the modules it links (body, core <- cpg <- genome <- sim/eval <- bp <- cli).
+# the modules it links (body, core <- cpg <- genome <- sim/eval <- config <- bp,
+# report, adapt, deploy <- cli).
 function(quadevo_module name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   if(NOT srcs)  # a module that is all headers so far
@@ -53,9 +54,10 @@ quadevo_module(quadevo_cpg cpg quadevo_core quadevo_body)
 quadevo_module(quadevo_genome genome quadevo_cpg)
 quadevo_module(quadevo_sim sim quadevo_core quadevo_body PkgConfig::ODE mujoco::mujoco)
 quadevo_module(quadevo_eval eval quadevo_body quadevo_genome quadevo_sim)
-quadevo_module(quadevo_bp bp quadevo_eval Threads::Threads)
-quadevo_module(quadevo_report report quadevo_bp)
-quadevo_module(quadevo_adapt adapt quadevo_bp)
+quadevo_module(quadevo_config config quadevo_eval)
+quadevo_module(quadevo_bp bp quadevo_config Threads::Threads)
+quadevo_module(quadevo_report report quadevo_config)
+quadevo_module(quadevo_adapt adapt quadevo_config)
 quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
@@ -69,7 +71,7 @@ if(QUADEVO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # One test binary per module, so that a module's tests build without the rest.
-  foreach(mod core body cpg genome sim eval bp report adapt deploy cli)
+  foreach(mod core body cpg genome sim eval config bp report adapt deploy cli)
     file(GLOB tsrcs CONFIGURE_DEPENDS tests/${mod}/*.cpp)
     if(tsrcs)
       # tests/common: the one counting allocator (operator new) and the CI rule for skips.
@@ -78,8 +80,8 @@ if(QUADEVO_BUILD_TESTS)
         target_link_libraries(test_${mod} PRIVATE quadevo_bp)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
-      elseif(mod STREQUAL "report")  # report tests also run the CLI and headless Chromium
-        target_link_libraries(test_${mod} PRIVATE quadevo_report)
+      elseif(mod STREQUAL "report")  # report tests also run the CLI and headless Chromium, on runs they evolve
+        target_link_libraries(test_${mod} PRIVATE quadevo_report quadevo_bp)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
       elseif(mod STREQUAL "deploy")  # deploy tests compile the exported header with the system's C compiler

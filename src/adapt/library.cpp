@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "genome/json.hpp"

@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "bp/evaluator.hpp"
 #include "eval/episode.hpp"
 #include "genome/genome.hpp"

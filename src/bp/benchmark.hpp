@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 
 namespace quadevo {
 

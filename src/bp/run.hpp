@@ -10,7 +10,7 @@
 #include <functional>
 #include <string>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 
 namespace quadevo {
 

@@ -16,6 +16,7 @@
 #include "adapt/library.hpp"
 #include "adapt/timeline.hpp"
 #include "cli/commands.hpp"
+#include "config/world_flags.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/world.hpp"
@@ -172,15 +173,14 @@ void write_adapt_replay(const AdaptCliOptions& o, const World& w, const Controll
 
 void run_adapt(AdaptCliOptions& o) {
   const ControllerLibrary lib = load_library_file(o.library_file);
-  World w = default_world(parse_terrain(o.terrain, "--terrain"));
-  if (!o.robot_file.empty()) w.robot = load_robot_file(o.robot_file);
-  if (!(o.seconds > 0.0 && o.seconds <= 3600.0)) {
-    throw_input_error("--seconds", "", "a number of seconds in (0, 3600]", format_double(o.seconds));
-  }
-  w.episode.seconds = o.seconds;
-  w.episode.seed = o.seed;
-  if (!o.solver.empty()) w.episode.solver = parse_solver(o.solver, "--solver");
-  if (!o.engine.empty()) w.episode.engine = parse_engine(o.engine, "--engine");
+  WorldFlags flags;  // adapt's --seconds has its own default (60 s), so it is always given
+  flags.terrain = o.terrain;
+  if (!o.robot_file.empty()) flags.robot_file = o.robot_file;
+  flags.seconds = o.seconds;
+  flags.seed = o.seed;
+  if (!o.solver.empty()) flags.solver = o.solver;
+  if (!o.engine.empty()) flags.engine = o.engine;
+  World w = resolve_world(flags, "adapt").world;
   w.episode.sensor_noise_deg = o.sensor_noise_deg;
   w.episode.contact_error = o.contact_error;
   w.episode.control_delay_samples = o.control_delay_samples;

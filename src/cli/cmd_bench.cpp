@@ -6,6 +6,7 @@
 
 #include "bp/benchmark.hpp"
 #include "cli/commands.hpp"
+#include "config/world_flags.hpp"
 
 namespace quadevo::cli {
 
@@ -33,8 +34,12 @@ void add_bench_command(CLI::App& app, int& status) {
   cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
   cmd->add_option("--engine", o->engine, "Physics engine to measure: ode or mujoco (default: the configuration's)");
   cmd->callback([o, &status] {
-    RunConfig config = o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file);
-    if (!o->engine.empty()) config.world.episode.engine = parse_engine(o->engine, "--engine");
+    // bench's --seconds is wall time per measurement, not the episode length: not a world flag.
+    WorldFlags flags;
+    if (o->config_file.empty()) flags.preset = o->preset;
+    flags.config_file = o->config_file;
+    if (!o->engine.empty()) flags.engine = o->engine;
+    const RunConfig config = resolve_world(flags, "bench").config;
     const BenchReport r = run_benchmarks(config, o->bench);
     std::cout << (o->json ? bench_report_json(r) : bench_report_table(r));
     status = 0;

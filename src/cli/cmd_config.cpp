@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "cli/commands.hpp"
 
 namespace quadevo::cli {
@@ -24,7 +24,7 @@ void add_config_command(CLI::App& app, int& status) {
     } else if (!o->file.empty()) {
       c = load_config_file(o->file);
     } else {
-      resolve_world(c, "defaults");
+      resolve_robot_and_terrain(c, "defaults");
     }
     std::cout << config_to_toml(c);
     status = 0;

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "bp/config.hpp"
 #include "cli/commands.hpp"
-#include "cli/genome_limits.hpp"
+#include "cli/world_options.hpp"
+#include "config/world_flags.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "cpg/oscillator.hpp"
@@ -76,10 +76,13 @@ void add_cpg_command(CLI::App& app, int& status) {
   cmd->callback([opts, cmd, &status] {
     if (!(opts->seconds > 0.0) || opts->seconds > 1.0e6)
       throw_input_error("--seconds", "", "a number of seconds in (0, 1e6]", std::to_string(opts->seconds));
-    const Genome genome = load_genome_file(opts->genome_file, genome_limits_for(opts->config_file));
+    WorldFlags flags;
+    flags.config_file = opts->config_file;
+    flags.coupling = given(cmd, "--coupling", opts->coupling);
+    const ResolvedWorld resolved = resolve_world(flags, "cpg");
+    const Genome genome = load_genome_file(opts->genome_file, resolved.limits);
     const Network net = expand(genome);
-    CpgParams params = opts->config_file.empty() ? CpgParams{} : load_config_file(opts->config_file).world.cpg;
-    if (opts->config_file.empty() || cmd->count("--coupling")) params.coupling = parse_coupling(opts->coupling, "--coupling");
+    const CpgParams& params = resolved.world.cpg;
     const std::string csv = run_cpg_csv(net, params, opts->seconds);
     if (opts->csv.empty()) {
       std::cout << csv;

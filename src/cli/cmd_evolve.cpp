@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "bp/run.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
@@ -103,7 +103,7 @@ void add_evolve_command(CLI::App& app, int& status) {
       if (o->workers > 0) config.workers = o->workers;
       if (!o->terrain.empty()) {
         config.terrain = o->terrain;
-        resolve_world(config, "--terrain");
+        resolve_robot_and_terrain(config, "--terrain");
       }
       dir = o->out;
       run.dir = dir;

@@ -7,10 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/config.hpp"
 #include "cli/commands.hpp"
-#include "cli/genome_limits.hpp"
-#include "core/error.hpp"
+#include "cli/world_options.hpp"
+#include "config/world_flags.hpp"
 #include "core/files.hpp"
 #include "deploy/export_c.hpp"
 #include "genome/expand.hpp"
@@ -47,17 +46,16 @@ void add_export_command(CLI::App& app, int& status) {
   cmd->add_option("--robot", o->robot_file, "Robot TOML file for the stance and joint limits (default: the config's)");
   cmd->add_option("--coupling", o->coupling, "paper or inhibitory (default: the config's, else paper)");
   cmd->add_option("--name", o->name, "C identifier prefix of the header's functions and constants")->capture_default_str();
-  cmd->callback([o, &status] {
-    World w;
-    std::string world_source = "the built-in defaults";
-    if (!o->config_file.empty() || !o->preset.empty()) {
-      const RunConfig c = o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file);
-      w = c.world;
-      world_source = o->config_file.empty() ? "preset " + o->preset : o->config_file;
-    }
-    if (!o->robot_file.empty()) w.robot = load_robot_file(o->robot_file);
-    if (!o->coupling.empty()) w.cpg.coupling = parse_coupling(o->coupling, "--coupling");
-    const Network net = expand(load_genome_file(o->genome_file, genome_limits_for(o->config_file)));
+  cmd->callback([o, cmd, &status] {
+    WorldFlags flags;
+    flags.config_file = o->config_file;
+    flags.preset = o->preset;
+    flags.robot_file = given(cmd, "--robot", o->robot_file);
+    flags.coupling = given(cmd, "--coupling", o->coupling);
+    const ResolvedWorld resolved = resolve_world(flags, "export");
+    const World& w = resolved.world;
+    const std::string& world_source = resolved.source;
+    const Network net = expand(load_genome_file(o->genome_file, resolved.limits));
     ExportOptions eo;
     eo.name = o->name;
     eo.provenance = "genome " + std::filesystem::path(o->genome_file).filename().string() + ", constants and robot from " +

@@ -11,9 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/config.hpp"
 #include "cli/commands.hpp"
-#include "cli/genome_limits.hpp"
+#include "config/world_flags.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "cpg/network.hpp"
@@ -74,9 +73,12 @@ void run_random(const GenomeRandomConfig& cfg, bool joints_given, bool neurons_g
 }
 
 void run_check(const GenomeCheckConfig& cfg) {
-  const Genome g = load_genome_file(cfg.file, genome_limits_for(cfg.config_file));
+  WorldFlags flags;
+  flags.config_file = cfg.config_file;
+  const ResolvedWorld resolved = resolve_world(flags, "genome check");
+  const Genome g = load_genome_file(cfg.file, resolved.limits);
   const Network net = expand(g);
-  const int substeps = cfg.config_file.empty() ? CpgParams{}.substeps : load_config_file(cfg.config_file).world.cpg.substeps;
+  const int substeps = resolved.world.cpg.substeps;
   const NetworkCost cost = network_cost(net, substeps);
   const NetworkCost conventional = conventional_cost(substeps);
 

@@ -8,11 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/config.hpp"
 #include "cli/commands.hpp"
-#include "cli/genome_limits.hpp"
-#include "core/error.hpp"
-#include "core/files.hpp"
+#include "cli/world_options.hpp"
+#include "config/world_flags.hpp"
 #include "eval/result_json.hpp"
 #include "genome/json.hpp"
 #include "report/report.hpp"
@@ -85,32 +83,18 @@ void add_replay_command(CLI::App& app, int& status) {
   cmd->add_option("--engine", o->engine, "Physics engine: ode or mujoco (default: the config's, else ode)");
   cmd->add_option("--viewer", o->viewer, "Directory with replay.js and node_modules/three (default: the source tree's viewer/)");
   cmd->callback([o, cmd, &status] {
-    const bool from_config = !o->config_file.empty() || !o->preset.empty();
-    World w;
-    if (from_config) {
-      RunConfig c = o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file);
-      if (cmd->count("--terrain")) c.terrain = o->terrain;
-      if (cmd->count("--robot")) {
-        c.robot_file = o->robot_file;
-        c.embedded_robot.reset();
-      }
-      if (cmd->count("--terrain") || cmd->count("--robot")) resolve_world(c, "replay");
-      w = c.world;
-    } else {
-      w = default_world(parse_terrain(o->terrain, "--terrain"));
-      if (!o->robot_file.empty()) w.robot = load_robot_file(o->robot_file);
-    }
-    if (!from_config || cmd->count("--seconds")) {
-      if (!(o->seconds > 0.0 && o->seconds <= 3600.0))
-        throw_input_error("--seconds", "", "a number of seconds in (0, 3600]", format_double(o->seconds));
-      w.episode.seconds = o->seconds;
-    }
-    if (!from_config || cmd->count("--seed")) w.episode.seed = o->seed;
-    if (!o->engine.empty()) w.episode.engine = parse_engine(o->engine, "--engine");
-    validate_world(w, "replay");
+    WorldFlags flags;
+    flags.config_file = o->config_file;
+    flags.preset = o->preset;
+    flags.terrain = given(cmd, "--terrain", o->terrain);
+    flags.robot_file = given(cmd, "--robot", o->robot_file);
+    flags.seconds = given(cmd, "--seconds", o->seconds);
+    flags.seed = given(cmd, "--seed", o->seed);
+    flags.engine = given(cmd, "--engine", o->engine);
+    const ResolvedWorld resolved = resolve_world(flags, "replay");
     report::ReplayOptions ro;
-    ro.world = w;
-    ro.genome = load_genome_file(o->genome_file, genome_limits_for(o->config_file));
+    ro.world = resolved.world;
+    ro.genome = load_genome_file(o->genome_file, resolved.limits);
     ro.genome_name = std::filesystem::path(o->genome_file).filename().string();
     ro.html = o->html;
     ro.viewer_dir = viewer_dir(o->viewer);

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/config.hpp"
 #include "cli/commands.hpp"
-#include "cli/genome_limits.hpp"
+#include "cli/world_options.hpp"
+#include "config/world_flags.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "deploy/robustness.hpp"
@@ -50,14 +50,15 @@ void add_robustness_command(CLI::App& app, int& status) {
   cmd->add_option("--terrain", o->terrain, "Nominal terrain instead of the config's");
   cmd->add_option("--seeds", o->seeds, "Episodes (noise seeds 1..N) of each noisy case")->capture_default_str();
   cmd->add_flag("--markdown", o->markdown, "Print a Markdown table instead of JSON");
-  cmd->callback([o, &status] {
+  cmd->callback([o, cmd, &status] {
     if (o->seeds < 1 || o->seeds > 1000) throw_input_error("--seeds", "", "an integer in 1..1000", std::to_string(o->seeds));
-    World w = default_world();
-    if (!o->config_file.empty() || !o->preset.empty())
-      w = (o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file)).world;
-    if (!o->terrain.empty()) w.terrain = parse_terrain(o->terrain, "--terrain");
-    validate_world(w, "robustness");
-    const Network net = expand(load_genome_file(o->genome_file, genome_limits_for(o->config_file)));
+    WorldFlags flags;
+    flags.config_file = o->config_file;
+    flags.preset = o->preset;
+    flags.terrain = given(cmd, "--terrain", o->terrain);
+    const ResolvedWorld resolved = resolve_world(flags, "robustness");
+    const World& w = resolved.world;
+    const Network net = expand(load_genome_file(o->genome_file, resolved.limits));
     const auto results = run_robustness(net, robustness_cases(w), o->seeds);
     const RobustnessResult& nominal = results.front();
     // A share of a nominal distance near 0 says nothing.

@@ -1,6 +1,9 @@
-// `quadevo simulate GENOME --terrain SPEC [--robot FILE] [--seconds T]
-//  [--seed S] [--engine ode|mujoco] [--solver NAME] [--trace OUT.csv]`: run one
-// episode of the genome in ODE (or MuJoCo) and print its score as one JSON object (docs/model.md#episode-and-fitness).
+// `quadevo simulate GENOME [--config FILE | --preset NAME] [--terrain SPEC]
+//  [--robot FILE] [--seconds T] [--seed S] [--engine ode|mujoco] [--solver NAME]
+//  [--coupling MODE] [--trace OUT.csv]`: run one episode of the genome in ODE
+// (or MuJoCo) and print its score as one JSON object
+// (docs/model.md#episode-and-fitness). The world flags mean what they mean for
+// every command (config/world_flags.hpp).
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -9,10 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/config.hpp"
 #include "cli/commands.hpp"
-#include "cli/genome_limits.hpp"
-#include "core/error.hpp"
+#include "cli/world_options.hpp"
+#include "config/world_flags.hpp"
 #include "core/files.hpp"
 #include "eval/episode.hpp"
 #include "eval/result_json.hpp"
@@ -36,42 +38,7 @@ struct SimulateOptions {
   std::string trace_file;
   std::string config_file;  // a run's config.toml: replay in that run's world
   std::string preset;
-  // Which flags were given, so they override a config's values.
-  bool terrain_given = false, robot_given = false, seconds_given = false, seed_given = false, solver_given = false,
-       coupling_given = false, engine_given = false;
 };
-
-// The one place where simulate's options become a World (a config file or
-// preset, when added, starts from its World here instead of the default).
-World simulate_world(const SimulateOptions& o) {
-  const bool from_config = !o.config_file.empty() || !o.preset.empty();
-  World w;
-  if (from_config) {
-    RunConfig c = o.config_file.empty() ? preset_config(o.preset) : load_config_file(o.config_file);
-    if (o.terrain_given) c.terrain = o.terrain;
-    if (o.robot_given) {
-      c.robot_file = o.robot_file;
-      c.embedded_robot.reset();
-    }
-    if (o.terrain_given || o.robot_given) resolve_world(c, "simulate");
-    w = c.world;
-  } else {
-    w = default_world(parse_terrain(o.terrain, "--terrain"));
-    if (!o.robot_file.empty()) w.robot = load_robot_file(o.robot_file);
-  }
-  if (!from_config || o.seconds_given) {
-    if (!(o.seconds > 0.0 && o.seconds <= 3600.0)) {
-      throw_input_error("--seconds", "", "a number of seconds in (0, 3600]", format_double(o.seconds));
-    }
-    w.episode.seconds = o.seconds;
-  }
-  if (!from_config || o.seed_given) w.episode.seed = o.seed;
-  if (!from_config || o.solver_given) w.episode.solver = parse_solver(o.solver, "--solver");
-  if (!from_config || o.coupling_given) w.cpg.coupling = parse_coupling(o.coupling, "--coupling");
-  if (!from_config || o.engine_given) w.episode.engine = parse_engine(o.engine, "--engine");
-  validate_world(w, "simulate");
-  return w;
-}
 
 }  // namespace
 
@@ -98,19 +65,24 @@ void add_simulate_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--trace", opts->trace_file, "Write a per-sample CSV trace to this file");
   cmd->callback([opts, &status, cmd] {
-    opts->coupling_given = cmd->count("--coupling") > 0;
-    opts->terrain_given = cmd->count("--terrain") > 0;
-    opts->robot_given = cmd->count("--robot") > 0;
-    opts->seconds_given = cmd->count("--seconds") > 0;
-    opts->seed_given = cmd->count("--seed") > 0;
-    opts->solver_given = cmd->count("--solver") > 0;
-    opts->engine_given = cmd->count("--engine") > 0;
-    const World world = simulate_world(*opts);
-    const Network net = expand(load_genome_file(opts->genome_file, genome_limits_for(opts->config_file)));
+    const SimulateOptions& o = *opts;
+    WorldFlags flags;
+    flags.config_file = o.config_file;
+    flags.preset = o.preset;
+    flags.terrain = given(cmd, "--terrain", o.terrain);
+    flags.robot_file = given(cmd, "--robot", o.robot_file);
+    flags.seconds = given(cmd, "--seconds", o.seconds);
+    flags.seed = given(cmd, "--seed", o.seed);
+    flags.solver = given(cmd, "--solver", o.solver);
+    flags.coupling = given(cmd, "--coupling", o.coupling);
+    flags.engine = given(cmd, "--engine", o.engine);
+    const ResolvedWorld resolved = resolve_world(flags, "simulate");
+    const World& world = resolved.world;
+    const Network net = expand(load_genome_file(o.genome_file, resolved.limits));
     EpisodeRunner runner(world);
     Trace trace;
-    const EpisodeResult result = runner.run(net, opts->trace_file.empty() ? nullptr : &trace);
-    if (!opts->trace_file.empty()) write_file_atomic(opts->trace_file, trace.to_csv());
+    const EpisodeResult result = runner.run(net, o.trace_file.empty() ? nullptr : &trace);
+    if (!o.trace_file.empty()) write_file_atomic(o.trace_file, trace.to_csv());
     std::cout << episode_result_json(result).dump() << "\n";
     status = 0;
   });

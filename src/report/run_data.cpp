@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "bp/run.hpp"
+#include "config/run_config.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 
@@ -259,11 +259,11 @@ RunData load_run(const fs::path& dir) {
     if (!run.has_config && m.contains("terrain") && m.at("terrain").is_string()) {
       try {
         run.config.terrain = m.at("terrain").get<std::string>();
-        resolve_world(run.config, run.best_source + ": meta.terrain");
+        resolve_robot_and_terrain(run.config, run.best_source + ": meta.terrain");
         run.notes.push_back("terrain '" + run.config.terrain + "' taken from " + run.best_source + " meta");
       } catch (const InputError&) {
         run.config.terrain = "flat";
-        resolve_world(run.config, "default");
+        resolve_robot_and_terrain(run.config, "default");
       }
     }
     if (!run.has_config && m.contains("seed") && m.at("seed").is_number_unsigned()) {

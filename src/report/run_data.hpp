@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "eval/episode.hpp"
 #include "genome/json.hpp"
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "core/files.hpp"
 #include "eval/episode.hpp"
 #include "genome/expand.hpp"

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "cli/cli_util.hpp"
 #include "core/error.hpp"
 #include "deploy/export_c.hpp"

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "bp/run.hpp"
 #include "cli/cli_util.hpp"
 #include "eval/episode.hpp"

@@ -1,4 +1,4 @@
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 
 #include <cmath>
 #include <limits>
@@ -283,7 +283,7 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
 
 }  // namespace
 
-void resolve_world(RunConfig& c, const std::string& source_name) {
+void resolve_robot_and_terrain(RunConfig& c, const std::string& source_name) {
   c.world.robot = c.embedded_robot ? *c.embedded_robot
                                    : c.robot_file.empty() ? default_robot() : load_robot_file(c.robot_file);
   c.world.terrain = parse_terrain(c.terrain, source_name + ": world.terrain");
@@ -314,7 +314,7 @@ RunConfig parse_config(const std::string& text, const std::string& source_name) 
   visit_config(c, reader);
   reader.finish();
   check_cross_fields(c, source_name);
-  resolve_world(c, source_name);
+  resolve_robot_and_terrain(c, source_name);
   validate_world(c.world, source_name);
   return c;
 }
@@ -368,7 +368,7 @@ RunConfig preset_config(const std::string& name) {
     for (const auto& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
     throw_input_error("--preset", "", "one of " + names, name);
   }
-  resolve_world(c, "preset " + name);
+  resolve_robot_and_terrain(c, "preset " + name);
   return c;
 }
 

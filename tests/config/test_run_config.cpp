@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 
@@ -48,7 +48,7 @@ TEST(Config, RoundTripsThroughToml) {
   c.seed = 1234567;
   c.world.cpg.tau = 0.1234567890123;
   c.terrain = "rough+slope:14";
-  resolve_world(c, "test");
+  resolve_robot_and_terrain(c, "test");
   const RunConfig back = parse_config(config_to_toml(c), "back.toml");
   EXPECT_EQ(config_to_toml(back), config_to_toml(c));
   EXPECT_EQ(back.world.cpg.tau, c.world.cpg.tau);
@@ -95,7 +95,7 @@ TEST(Config, EmbeddedRobotIsTheRobotAndRoundTrips) {
   r.servo.kp = 17.0;
   c.robot_file = "robots/no-such-file.toml";  // only where it came from
   c.embedded_robot = r;
-  resolve_world(c, "test");
+  resolve_robot_and_terrain(c, "test");
   EXPECT_EQ(c.world.robot, r);
   const std::string text = config_to_toml(c);
   EXPECT_NE(text.find("\n[robot]"), std::string::npos) << text;

@@ -46,7 +46,7 @@ RunConfig preset_config(const std::string& name);
 std::vector<std::string> preset_names();
 
 // Re-load robot and terrain after robot_file / embedded_robot / terrain changed.
-void resolve_world(RunConfig& config, const std::string& source_name);
+void resolve_robot_and_terrain(RunConfig& config, const std::string& source_name);
 
 // The resolved configuration as TOML, every key present (and a [robot] table
 // when embedded_robot is set); parse_config of the result gives back the same config.
