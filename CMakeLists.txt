@@ -59,11 +59,13 @@ quadevo_module(quadevo_bp bp quadevo_config Threads::Threads)
 quadevo_module(quadevo_report report quadevo_config)
 quadevo_module(quadevo_adapt adapt quadevo_config)
 quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
+# `quadevo bench`, the measuring tool (its micro-benchmarks are bench/, target quadevo_bench).
+quadevo_module(quadevo_benchmark bench quadevo_bp)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(quadevo ${cli_srcs})
 target_compile_options(quadevo PRIVATE ${QUADEVO_WARNINGS})
-target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_report quadevo_adapt quadevo_deploy CLI11::CLI11)
+target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_benchmark quadevo_report quadevo_adapt quadevo_deploy CLI11::CLI11)
 target_compile_definitions(quadevo PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(QUADEVO_BUILD_TESTS)
@@ -85,7 +87,7 @@ if(QUADEVO_BUILD_TESTS)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
       elseif(mod STREQUAL "deploy")  # deploy tests compile the exported header with the system's C compiler
-        target_link_libraries(test_${mod} PRIVATE quadevo_deploy quadevo_bp)
+        target_link_libraries(test_${mod} PRIVATE quadevo_deploy quadevo_config)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
       elseif(mod STREQUAL "cpg")  # cpg tests build networks from genomes

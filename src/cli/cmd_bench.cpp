@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "bp/benchmark.hpp"
+#include "bench/benchmark.hpp"
 #include "cli/commands.hpp"
 #include "config/world_flags.hpp"
 

@@ -1,7 +1,9 @@
 #pragma once
 // `quadevo bench`: the throughput of the evaluation pipeline against the raw
 // engine, its scaling over worker processes, the oscillator's cost, and the
-// time of one Table II generation (docs/performance.md).
+// time of one Table II generation (docs/performance.md). A measuring tool
+// on top of bp (it times bp's evaluators and one generation), not part of
+// the algorithm.
 #include <map>
 #include <string>
 

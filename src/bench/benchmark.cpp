@@ -1,4 +1,4 @@
-#include "bp/benchmark.hpp"
+#include "bench/benchmark.hpp"
 
 #include <chrono>
 #include <cmath>
