@@ -1,8 +1,8 @@
 #include "sim/mujoco/mujoco_engine.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
+#include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <iomanip>
@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "core/error.hpp"
 
@@ -21,27 +22,60 @@ namespace {
 
 // ---- process-wide MuJoCo state ----------------------------------------------
 
-// What mju_error raised; thrown out of MuJoCo so that an error inside a step
-// marks the engine diverged instead of exiting the process.
-struct MujocoError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// mju_error must not return (MuJoCo would carry on with a broken state) and
+// must not throw: a C++ exception may not unwind through MuJoCo's C frames.
+// So each call into MuJoCo that can raise one runs inside guarded(), which
+// sets a jump point; the handler keeps the message and jumps back to it, over
+// C frames only (mj_loadXML's compiler is C++: a jump out of it may leak what
+// its frames held, for a model that does not compile, an input error that
+// ends the command). An error outside guarded() is a bug: it aborts with the message.
+thread_local std::jmp_buf* t_mujoco_jump = nullptr;
+thread_local char t_mujoco_error[512] = "";
 
-std::atomic<long> g_mujoco_warnings{0};
-
-void throw_mujoco_error(const char* message) { throw MujocoError(message); }
-
-void count_mujoco_warning(const char*) {
-  // Warnings (bad qacc, full contact buffer ...) are counted in mjData and
-  // read as divergence by step(); they are not printed or logged to a file.
-  g_mujoco_warnings.fetch_add(1, std::memory_order_relaxed);
+extern "C" void on_mujoco_error(const char* message) {
+  std::snprintf(t_mujoco_error, sizeof t_mujoco_error, "%s", message);
+  if (t_mujoco_jump) std::longjmp(*t_mujoco_jump, 1);
+  std::fprintf(stderr, "quadevo: MuJoCo error outside a guarded call: %s\n", message);
+  std::abort();
 }
+
+// Warnings (bad qacc, full contact buffer ...) are counted in mjData itself
+// and read as divergence by state_is_sane(); they are not printed.
+extern "C" void ignore_mujoco_warning(const char*) {}
+
+// Run fn(args...) (a MuJoCo C function); false if it raised mju_error, whose
+// message is then mujoco_error_message(). No C++ object lives between the
+// jump point and the C call, so the jump skips no destructor.
+template <class R, class... Args>
+bool guarded(R (*fn)(Args...), R* result, Args... args) {
+  std::jmp_buf jump;
+  std::jmp_buf* const outer = t_mujoco_jump;
+  if (setjmp(jump) != 0) {
+    t_mujoco_jump = outer;
+    return false;
+  }
+  t_mujoco_jump = &jump;
+  if constexpr (std::is_void_v<R>) {
+    (void)result;
+    fn(args...);
+  } else {
+    *result = fn(args...);
+  }
+  t_mujoco_jump = outer;
+  return true;
+}
+
+bool guarded_call(void (*fn)(const mjModel*, mjData*), const mjModel* m, mjData* d) {
+  return guarded<void, const mjModel*, mjData*>(fn, nullptr, m, d);
+}
+
+const char* mujoco_error_message() { return t_mujoco_error; }
 
 void mujoco_init() {
   static std::once_flag once;
   std::call_once(once, [] {
-    mju_user_error = &throw_mujoco_error;
-    mju_user_warning = &count_mujoco_warning;
+    mju_user_error = &on_mujoco_error;
+    mju_user_warning = &ignore_mujoco_warning;
   });
 }
 
@@ -378,10 +412,12 @@ void MujocoEngine::build() {
     }
     const int index = mj_findFileVFS(vfs.get(), kFileName);
     std::memcpy(vfs->filedata[index], xml.data(), xml.size());
-    try {
-      model_ = mj_loadXML(kFileName, vfs.get(), error, sizeof(error));
-    } catch (const MujocoError& e) {
-      std::snprintf(error, sizeof(error), "%s", e.what());
+    mjModel* loaded = nullptr;
+    if (guarded<mjModel*, const char*, const mjVFS*, char*, int>(&mj_loadXML, &loaded, kFileName, vfs.get(), error,
+                                                                  static_cast<int>(sizeof(error)))) {
+      model_ = loaded;
+    } else {
+      std::snprintf(error, sizeof(error), "%s", mujoco_error_message());
       model_ = nullptr;
     }
     mj_deleteVFS(vfs.get());
@@ -485,11 +521,7 @@ void MujocoEngine::reset(std::uint64_t) {
   mj_resetData(model_, data_);
   std::copy(initial_qpos_.begin(), initial_qpos_.end(), data_->qpos);
   diverged_ = false;
-  try {
-    mj_forward(model_, data_);  // contacts and sensors for t = 0, without stepping
-  } catch (const MujocoError&) {
-    diverged_ = true;
-  }
+  if (!guarded_call(&mj_forward, model_, data_)) diverged_ = true;  // contacts and sensors for t = 0, without stepping
   update_contacts();
 }
 
@@ -524,9 +556,7 @@ void MujocoEngine::step(const JointAngles& targets) {
       data_->qvel[rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] = command;
     }
   }
-  try {
-    mj_step(model_, data_);
-  } catch (const MujocoError&) {
+  if (!guarded_call(&mj_step, model_, data_)) {
     diverged_ = true;
     return;
   }

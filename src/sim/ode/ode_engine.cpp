@@ -1,7 +1,6 @@
 #include "sim/ode/ode_engine.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdarg>
 #include <limits>
@@ -55,12 +54,10 @@ void to_ode(const Mat3& m, dMatrix3 out) {
 
 // ---- process-wide ODE state -------------------------------------------------
 
-std::atomic<long> g_ode_messages{0};
-
 void quiet_message(int, const char*, va_list) {
   // ODE reports recoverable solver trouble ("LCP internal error") through
-  // dMessage; it is counted, not printed, so it cannot flood a run's stderr.
-  g_ode_messages.fetch_add(1, std::memory_order_relaxed);
+  // dMessage; it is dropped, not printed, so it cannot flood a run's stderr.
+  // What matters of it shows as divergence (Engine::diverged()).
 }
 
 // Serializes use of ODE's process-global random generator (QuickStep).
