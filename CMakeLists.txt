@@ -38,7 +38,8 @@ endif()
 set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # One static library per folder: each is one idea, and a module only sees
-# the modules it links (core <- cpg <- genome <- sim/eval <- bp <- cli).
+# the modules it links (body, core <- cpg <- genome <- sim/eval <- config <- bp,
+# report, adapt, deploy <- cli).
 function(quadevo_module name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   if(NOT srcs)  # a module that is all headers so far
@@ -57,20 +58,24 @@ configure_file(src/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cor
 
 quadevo_module(quadevo_core core nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_include_directories(quadevo_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-quadevo_module(quadevo_cpg cpg quadevo_core)
+quadevo_module(quadevo_body body)
+quadevo_module(quadevo_cpg cpg quadevo_core quadevo_body)
 quadevo_module(quadevo_genome genome quadevo_cpg)
-quadevo_module(quadevo_sim sim quadevo_core PkgConfig::ODE mujoco::mujoco)
-quadevo_module(quadevo_eval eval quadevo_genome quadevo_sim)
-quadevo_module(quadevo_bp bp quadevo_eval Threads::Threads)
-quadevo_module(quadevo_report report quadevo_bp)
-quadevo_module(quadevo_adapt adapt quadevo_bp)
-quadevo_module(quadevo_deploy deploy quadevo_eval)
-quadevo_module(quadevo_study study quadevo_report)
+quadevo_module(quadevo_sim sim quadevo_core quadevo_body PkgConfig::ODE mujoco::mujoco)
+quadevo_module(quadevo_eval eval quadevo_body quadevo_genome quadevo_sim)
+quadevo_module(quadevo_config config quadevo_eval)
+quadevo_module(quadevo_bp bp quadevo_config Threads::Threads)
+quadevo_module(quadevo_report report quadevo_config)
+quadevo_module(quadevo_adapt adapt quadevo_config)
+quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
+# `quadevo bench`, the measuring tool (its micro-benchmarks are bench/, target quadevo_bench).
+quadevo_module(quadevo_benchmark bench quadevo_bp)
+quadevo_module(quadevo_study study quadevo_report quadevo_bp)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(quadevo ${cli_srcs})
 target_compile_options(quadevo PRIVATE ${QUADEVO_WARNINGS})
-target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_report quadevo_adapt quadevo_deploy quadevo_study CLI11::CLI11)
+target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_benchmark quadevo_report quadevo_adapt quadevo_deploy quadevo_study CLI11::CLI11)
 target_compile_definitions(quadevo PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Measuring tools that are not part of the CLI (docs/robot.md#slopes).
@@ -80,23 +85,25 @@ target_link_libraries(quadevo_climb_probe PRIVATE quadevo_sim)
 
 if(QUADEVO_BUILD_TESTS)
   enable_testing()
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # One test binary per module, so that a module's tests build without the rest.
-  foreach(mod core cpg genome sim eval bp report adapt deploy study cli)
+  foreach(mod core body cpg genome sim eval config bp report adapt deploy study cli)
     file(GLOB tsrcs CONFIGURE_DEPENDS tests/${mod}/*.cpp)
     if(tsrcs)
-      add_executable(test_${mod} ${tsrcs})
+      # tests/common: the one counting allocator (operator new) and the CI rule for skips.
+      add_executable(test_${mod} ${tsrcs} tests/common/counting_allocator.cpp)
       if(mod STREQUAL "cli")
         target_link_libraries(test_${mod} PRIVATE quadevo_bp)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
-      elseif(mod STREQUAL "report")  # report tests also run the CLI and headless Chromium
-        target_link_libraries(test_${mod} PRIVATE quadevo_report)
+      elseif(mod STREQUAL "report")  # report tests also run the CLI and headless Chromium, on runs they evolve
+        target_link_libraries(test_${mod} PRIVATE quadevo_report quadevo_bp)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
       elseif(mod STREQUAL "deploy")  # deploy tests compile the exported header with the system's C compiler
-        target_link_libraries(test_${mod} PRIVATE quadevo_deploy quadevo_bp)
+        target_link_libraries(test_${mod} PRIVATE quadevo_deploy quadevo_config)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
       elseif(mod STREQUAL "study")  # study tests also run the CLI (kill and resume)
@@ -111,7 +118,10 @@ if(QUADEVO_BUILD_TESTS)
       target_link_libraries(test_${mod} PRIVATE GTest::gtest_main Threads::Threads)
       target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
       target_compile_definitions(test_${mod} PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-      gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+      # Each build's tests get their own temporary folder, so that two builds' suites
+      # (a worktree, a sanitizer build) running at once never share a scratch path.
+      gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+                           ENVIRONMENT "TMPDIR=${CMAKE_BINARY_DIR}/test-tmp")
     endif()
   endforeach()
 endif()

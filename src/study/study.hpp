@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "bp/config.hpp"
+#include "config/run_config.hpp"
 #include "bp/run.hpp"
 
 namespace quadevo {
