@@ -11,6 +11,8 @@
 
 #include "bp/bacterial.hpp"
 #include "bp/evaluator.hpp"
+#include "bp/phenotype_cache.hpp"
+#include "bp/run.hpp"
 #include "cpg/oscillator.hpp"
 #include "genome/examples.hpp"
 #include "genome/expand.hpp"
@@ -155,21 +157,50 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
   for (const auto& [joints, per_joint] : std::vector<std::pair<int, int>>{{1, 2}, {2, 2}, {2, 4}})
     r.cpg_ns_per_step[kLegs * joints * per_joint] = cpg_ns_per_step(joints, per_joint, world.cpg);
 
-  if (o.generation_individuals > 0) {
+  // evals_per_s_n episodes of episode.seconds each, shared by the workers.
+  r.sim_seconds_per_core_s = r.evals_per_s_n * world.episode.seconds / r.workers;
+
+  if (!o.from_run.empty()) {
+    CheckpointSnapshot snap = read_checkpoint(o.from_run);
+    const RunConfig& c = snap.config;
+    r.generation_individuals = c.bp.individuals;
+    r.generation_measured = snap.generation + 1;
+    r.generation_source = o.from_run;
+    auto workers = make_process_evaluator(c.world, r.workers);
+    CachingEvaluator evaluator(*workers, c.world.cpg.coupling, snap.cache, c.bp.phenotype_cache);
+    BacterialProgramming bp(c, evaluator);
+    const auto t1 = Clock::now();
+    bp.bacterial_mutation(snap.population, r.generation_measured);
+    bp.gene_transfer(snap.population, r.generation_measured);
+    r.generation_seconds = since(t1);
+    r.generation_evaluations = static_cast<long>(bp.evaluations());
+    r.generation_simulated = static_cast<long>(evaluator.episodes());
+    r.generation_idle_worker_seconds = evaluator.idle_worker_seconds();
+    // The initial population is one batch of N_ind short episodes: as long as a
+    // generation's N_ind / (N_ind * nodes * clones) share, negligible here.
+    r.projected_run_seconds = (c.bp.generations + 1) * r.generation_seconds;
+  } else if (o.generation_individuals > 0) {
     RunConfig c = config;
     c.bp.individuals = o.generation_individuals;
     r.generation_individuals = c.bp.individuals;
-    auto evaluator = make_process_evaluator(c.world, r.workers);
-    BacterialProgramming bp(c, *evaluator);
+    r.generation_source = "random population";
+    auto workers = make_process_evaluator(c.world, r.workers);
+    PhenotypeCache cache;
+    CachingEvaluator evaluator(*workers, c.world.cpg.coupling, cache, c.bp.phenotype_cache);
+    BacterialProgramming bp(c, evaluator);
     const auto t0 = Clock::now();
     auto pop = bp.initial_population();
     const double init_s = since(t0);
     const auto before = bp.evaluations();
+    const auto simulated_before = evaluator.episodes();
+    const double idle_before = evaluator.idle_worker_seconds();
     const auto t1 = Clock::now();
     bp.bacterial_mutation(pop, 1);
     bp.gene_transfer(pop, 1);
     r.generation_seconds = since(t1);
     r.generation_evaluations = static_cast<long>(bp.evaluations() - before);
+    r.generation_simulated = static_cast<long>(evaluator.episodes() - simulated_before);
+    r.generation_idle_worker_seconds = evaluator.idle_worker_seconds() - idle_before;
     r.projected_run_seconds = init_s + c.bp.generations * r.generation_seconds;
   }
   return r;
@@ -187,10 +218,15 @@ std::string bench_report_json(const BenchReport& r) {
   nlohmann::ordered_json cpg;
   for (const auto& [n, ns] : r.cpg_ns_per_step) cpg[std::to_string(n)] = ns;
   j["cpg_ns_per_step"] = cpg;
+  j["sim_seconds_per_core_s"] = r.sim_seconds_per_core_s;
   j["generation_evaluations"] = r.generation_evaluations;
+  j["generation_simulated"] = r.generation_simulated;
   j["generation_seconds"] = r.generation_seconds;
+  j["generation_idle_worker_seconds"] = r.generation_idle_worker_seconds;
   j["projected_run_seconds"] = r.projected_run_seconds;
   j["generation_individuals"] = r.generation_individuals;
+  j["generation_measured"] = r.generation_measured;
+  j["generation_source"] = r.generation_source;
   j["machine"] = r.machine;
   j["engine"] = r.engine;
   return j.dump(2) + "\n";
@@ -219,12 +255,16 @@ std::string bench_report_table(const BenchReport& r) {
   workers_row += " workers";
   row(workers_row.c_str(), num(r.evals_per_s_n, "%.2f"), "");
   row("parallel efficiency", num(r.parallel_efficiency, "%.3f"), "");
+  row("sim s per core-s", num(r.sim_seconds_per_core_s, "%.0f"), "simulated robot-seconds per core-second, walking gaits");
   for (const auto& [n, ns] : r.cpg_ns_per_step)
     row(("cpg, " + std::to_string(n) + " neurons").c_str(), num(ns, "%.0f ns"), "per 0.01 s control step");
   if (r.generation_individuals > 0) {
     row("generation", num(static_cast<double>(r.generation_evaluations), "%.0f evals"),
-        ("generation 1 of paper-flat with " + std::to_string(r.generation_individuals) + " bacteria").c_str());
+        ("generation " + std::to_string(r.generation_measured) + " with " + std::to_string(r.generation_individuals) +
+         " bacteria, from " + r.generation_source).c_str());
+    row("  of them simulated", num(static_cast<double>(r.generation_simulated), "%.0f evals"), "the rest from the phenotype cache");
     row("generation time", num(r.generation_seconds, "%.1f s"), "");
+    row("  workers idle", num(r.generation_idle_worker_seconds, "%.1f s"), "summed over the workers, at the ends of batches");
     row("projected run", num(r.projected_run_seconds / 60.0, "%.1f min"), "initial population + all generations");
   }
   return s.str();

@@ -15,6 +15,11 @@ struct BenchOptions {
   int workers = 0;               // 0 = one per core
   double seconds = 2.0;          // wall time per throughput measurement (s)
   int generation_individuals = 100;  // N_ind of the generation measurement (Table II: 100); 0 skips it
+  // A run directory: measure the generation after its last checkpoint (its
+  // population, its phenotype cache, its world) instead of generation 1 of a
+  // random population. A late checkpoint, where walkers dominate, gives the
+  // projection that holds for a whole run; generation 1 is a lower bound.
+  std::string from_run;
 };
 
 struct BenchReport {
@@ -26,10 +31,15 @@ struct BenchReport {
   int workers = 0;
   double parallel_efficiency = 0;  // evals_per_s_n / (workers * evals_per_s_1)
   std::map<int, double> cpg_ns_per_step;  // neurons -> ns per 0.01 s control step
-  long generation_evaluations = 0;  // episodes of generation 1 (mutation + transfer)
+  long generation_evaluations = 0;  // episodes requested in the measured generation (mutation + transfer)
+  long generation_simulated = 0;    // of them simulated (the rest from the phenotype cache)
   double generation_seconds = 0;
   double projected_run_seconds = 0;  // initial population + N_gen generations at that rate
   int generation_individuals = 0;
+  int generation_measured = 1;       // which generation was timed (1, or the checkpoint's + 1)
+  std::string generation_source;     // "random population" or the run directory
+  double generation_idle_worker_seconds = 0;  // workers idle at the ends of its batches, summed
+  double sim_seconds_per_core_s = 0;  // simulated robot-seconds per core-second, walking gaits
   std::string machine;             // CPU model and core count
   std::string engine;              // physics engine measured ("ode" with its solver, or "mujoco")
 };

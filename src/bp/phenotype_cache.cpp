@@ -123,7 +123,8 @@ void PhenotypeCache::append_to_file(const fs::path& path, std::size_t from, std:
   ::close(fd);
 }
 
-PhenotypeCache PhenotypeCache::load_file(const fs::path& path, std::size_t count, std::uint64_t world_fingerprint) {
+PhenotypeCache PhenotypeCache::load_file(const fs::path& path, std::size_t count, std::uint64_t world_fingerprint,
+                                         bool cut_back) {
   PhenotypeCache cache;
   if (count == 0 && !fs::exists(path)) return cache;
   std::ifstream in(path, std::ios::binary);
@@ -150,7 +151,7 @@ PhenotypeCache PhenotypeCache::load_file(const fs::path& path, std::size_t count
   }
   in.close();
   const auto size = static_cast<std::uintmax_t>(kHeaderBytes + count * kRecordBytes);
-  if (fs::file_size(path) != size) fs::resize_file(path, size);
+  if (cut_back && fs::file_size(path) != size) fs::resize_file(path, size);
   return cache;
 }
 

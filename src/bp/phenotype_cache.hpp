@@ -40,11 +40,12 @@ class PhenotypeCache {
   // Append the entries [from, size()) to `path` (creating it with its header),
   // and flush them to disk.
   void append_to_file(const std::filesystem::path& path, std::size_t from, std::uint64_t world_fingerprint) const;
-  // The first `count` records of `path`; the file is cut back to them (records
-  // past the checkpoint's count are from a generation that never finished).
-  // Throws InputError when the file is shorter, or is of another world.
+  // The first `count` records of `path`; with `cut_back` the file is cut back
+  // to them (records past the checkpoint's count are from a generation that
+  // never finished). Throws InputError when the file is shorter, or is of
+  // another world.
   static PhenotypeCache load_file(const std::filesystem::path& path, std::size_t count,
-                                  std::uint64_t world_fingerprint);
+                                  std::uint64_t world_fingerprint, bool cut_back = true);
 
  private:
   std::vector<Entry> entries_;

@@ -147,11 +147,13 @@ void save_generation(const fs::path& dir, const RunConfig& config, RunState& st,
   write_file_atomic(dir / kCheckpointFile, ckpt.dump(1) + "\n");
 }
 
-RunState load_checkpoint(const fs::path& dir, const RunConfig& config) {
+// `resuming`: this process continues the run, so the cache file is cut back
+// to the checkpoint; otherwise (a reader such as bench) it is left as it is.
+RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resuming = true) {
   RunState st;
   const fs::path path = dir / kCheckpointFile;
   if (!fs::exists(path)) {  // killed before generation 0 was saved: start over
-    fs::remove(dir / kPhenotypeFile);
+    if (resuming) fs::remove(dir / kPhenotypeFile);
     return st;
   }
   json j;
@@ -180,7 +182,7 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config) {
     throw_input_error(path.string(), "population", std::to_string(config.bp.individuals) + " bacteria (bp.individuals)",
                       std::to_string(st.population.size()));
   st.best_fitness = st.population[static_cast<std::size_t>(rank_population(st.population).front())].result.fitness;
-  st.cache = PhenotypeCache::load_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(config));
+  st.cache = PhenotypeCache::load_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(config), resuming);
   return st;
 }
 
@@ -288,6 +290,20 @@ RunOutcome start_run(const RunConfig& config, const RunOptions& options) {
   saved.embedded_robot = config.world.robot;
   write_file_atomic(dir / kConfigFile, config_to_toml(saved));
   return execute(saved, options, RunState{});
+}
+
+CheckpointSnapshot read_checkpoint(const fs::path& dir) {
+  if (!is_run_directory(dir))
+    throw InputError(dir.string() + ": expected a run directory made by `quadevo evolve` (with its config.toml), got none");
+  CheckpointSnapshot snap;
+  snap.config = load_config_file((dir / kConfigFile).string());
+  if (!fs::exists(dir / kCheckpointFile))
+    throw_input_error((dir / kCheckpointFile).string(), "", "a checkpoint (the run has no finished generation yet)", "none");
+  RunState st = load_checkpoint(dir, snap.config, false);
+  snap.generation = st.next_generation - 1;
+  snap.population = std::move(st.population);
+  snap.cache = std::move(st.cache);
+  return snap;
 }
 
 RunOutcome resume_run(const RunOptions& options, int workers) {

@@ -10,6 +10,8 @@
 #include <functional>
 #include <string>
 
+#include "bp/bacterial.hpp"
+#include "bp/phenotype_cache.hpp"
 #include "config/run_config.hpp"
 
 namespace quadevo {
@@ -52,5 +54,17 @@ RunOutcome resume_run(const RunOptions& options, int workers);
 bool is_run_directory(const std::filesystem::path& dir);
 
 std::string generations_csv_header();
+
+// The run in `dir` as its last checkpoint left it, for measuring the next
+// generation (quadevo bench --from): its configuration, the generation the
+// checkpoint completed, its population and its phenotype cache.
+struct CheckpointSnapshot {
+  RunConfig config;
+  int generation = -1;
+  std::vector<Bacterium> population;
+  PhenotypeCache cache;
+};
+// Throws InputError when `dir` holds no run or no checkpoint yet.
+CheckpointSnapshot read_checkpoint(const std::filesystem::path& dir);
 
 }  // namespace quadevo

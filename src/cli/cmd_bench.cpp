@@ -30,6 +30,9 @@ void add_bench_command(CLI::App& app, int& status) {
                   "Bacteria in the measured generation (Table II: 100; 0 skips it)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
+  cmd->add_option("--from", o->bench.from_run,
+                  "Run directory: time the generation after its last checkpoint (its population, cache and world) "
+                  "instead of generation 1 of a random population");
   auto* p = cmd->add_option("--preset", o->preset, "World and algorithm to measure")->capture_default_str();
   cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
   cmd->add_option("--engine", o->engine, "Physics engine to measure: ode or mujoco (default: the configuration's)");

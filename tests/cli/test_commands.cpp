@@ -111,6 +111,33 @@ TEST(BenchCli, JsonHasTheDocumentedKeys) {
   for (const char* n : {"8", "16", "32"}) EXPECT_GT(j.at("cpg_ns_per_step").at(n).get<double>(), 0.0) << n;
   EXPECT_GT(j.at("generation_evaluations").get<long>(), 2);
   EXPECT_GT(j.at("projected_run_seconds").get<double>(), j.at("generation_seconds").get<double>());
+  EXPECT_GT(j.at("sim_seconds_per_core_s").get<double>(), 0.0);
+  EXPECT_LE(j.at("generation_simulated").get<long>(), j.at("generation_evaluations").get<long>());
+  EXPECT_EQ(j.at("generation_measured"), 1);
+}
+
+// --from times the generation after a run's last checkpoint, in the run's own
+// world and with its phenotype cache, and leaves the run's files untouched.
+TEST(BenchCli, FromARunTimesTheGenerationAfterItsCheckpoint) {
+  const auto dir = scratch_dir("bench_from");
+  write_text(dir / "tiny.toml",
+             "seed = 4\n[bp]\nindividuals = 4\ngenerations = 3\nclones = 2\ninfections = 2\n[episode]\nseconds = 1.0\n");
+  ASSERT_EQ(run_quadevo("evolve --config " + (dir / "tiny.toml").string() + " --out " + (dir / "run").string()).status, 0);
+  const std::string cache = slurp(dir / "run/phenotypes.bin"), ckpt = slurp(dir / "run/checkpoint.json");
+  const auto r = run_quadevo("bench --json --seconds 0.2 --workers 2 --from " + (dir / "run").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("generation_measured"), 4);
+  EXPECT_EQ(j.at("generation_individuals"), 4);
+  EXPECT_EQ(j.at("generation_source"), (dir / "run").string());
+  EXPECT_GT(j.at("generation_evaluations").get<long>(), 0);
+  EXPECT_LT(j.at("generation_simulated").get<long>(), j.at("generation_evaluations").get<long>())
+      << "the run's own cache answers the clones it has seen";
+  EXPECT_EQ(slurp(dir / "run/phenotypes.bin"), cache);
+  EXPECT_EQ(slurp(dir / "run/checkpoint.json"), ckpt);
+  const auto bad = run_quadevo("bench --from " + (dir / "nothing").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("expected a run directory"), std::string::npos) << bad.err;
 }
 
 }  // namespace
