@@ -142,32 +142,49 @@ std::string toml_vec(const double* v, std::size_t n) {
 
 }  // namespace
 
+// Plausible bounds: far beyond any legged robot, but small enough that the
+// engines' arithmetic stays finite (a 1e308 kg torso aborted ODE, a 1e9 m hip
+// offset hung it; docs/robot.md#every-value-of-the-robot-file).
+constexpr double kMaxLength = 10.0;     // m, any size, length or offset
+constexpr double kMaxMass = 1000.0;     // kg, any one body
+constexpr double kMaxGain = 1e4;        // 1/s, servo.kp
+constexpr double kMaxSpeed = 1000.0;    // rad/s, servo.max_speed
+constexpr double kMaxTorque = 1e5;      // N*m, servo.max_torque
+constexpr double kMaxStiffness = 1e9;   // N/m, contact.stiffness
+constexpr double kMaxDamping = 1e7;     // N*s/m, contact.damping
+
 void validate_robot(const Robot& r, const std::string& where) {
-  auto positive = [&](double v, const std::string& f) { check(std::isfinite(v) && v > 0.0, where, f, "a positive number", v); };
-  auto finite = [&](double v, const std::string& f) { check(std::isfinite(v), where, f, "a finite number", v); };
+  auto upto = [&](double v, double hi, const std::string& f, const char* unit) {
+    check(std::isfinite(v) && v > 0.0 && v <= hi, where, f,
+          "a positive number up to " + format_double(hi) + " " + unit + " (a plausible robot)", v);
+  };
+  auto offset = [&](double v, const std::string& f) {
+    check(std::isfinite(v) && std::fabs(v) <= kMaxLength, where, f,
+          "a finite number within +-" + format_double(kMaxLength) + " m (a plausible robot)", v);
+  };
   for (int i = 0; i < 3; ++i) {
-    positive(r.torso_size[static_cast<std::size_t>(i)], "torso.size[" + std::to_string(i) + "]");
-    positive(r.foot_size[static_cast<std::size_t>(i)], "foot.size[" + std::to_string(i) + "]");
-    finite(r.hip_offset[static_cast<std::size_t>(i)], "hip.offset[" + std::to_string(i) + "]");
-    finite(r.foot_offset[static_cast<std::size_t>(i)], "foot.offset[" + std::to_string(i) + "]");
+    upto(r.torso_size[static_cast<std::size_t>(i)], kMaxLength, "torso.size[" + std::to_string(i) + "]", "m");
+    upto(r.foot_size[static_cast<std::size_t>(i)], kMaxLength, "foot.size[" + std::to_string(i) + "]", "m");
+    offset(r.hip_offset[static_cast<std::size_t>(i)], "hip.offset[" + std::to_string(i) + "]");
+    offset(r.foot_offset[static_cast<std::size_t>(i)], "foot.offset[" + std::to_string(i) + "]");
   }
   check(r.hip_offset[0] > 0.0 && r.hip_offset[1] > 0.0, where, "hip.offset",
         "the front-left hip: x > 0 and y > 0", r.hip_offset[0] > 0.0 ? r.hip_offset[1] : r.hip_offset[0]);
-  positive(r.torso_mass, "torso.mass");
-  positive(r.thigh_length, "thigh.length");
-  positive(r.thigh_radius, "thigh.radius");
-  positive(r.thigh_mass, "thigh.mass");
-  positive(r.shank_length, "shank.length");
-  positive(r.shank_radius, "shank.radius");
-  positive(r.shank_mass, "shank.mass");
-  positive(r.foot_mass, "foot.mass");
+  upto(r.torso_mass, kMaxMass, "torso.mass", "kg");
+  upto(r.thigh_length, kMaxLength, "thigh.length", "m");
+  upto(r.thigh_radius, kMaxLength, "thigh.radius", "m");
+  upto(r.thigh_mass, kMaxMass, "thigh.mass", "kg");
+  upto(r.shank_length, kMaxLength, "shank.length", "m");
+  upto(r.shank_radius, kMaxLength, "shank.radius", "m");
+  upto(r.shank_mass, kMaxMass, "shank.mass", "kg");
+  upto(r.foot_mass, kMaxMass, "foot.mass", "kg");
   check(2.0 * r.thigh_radius < r.thigh_length, where, "thigh.radius", "less than thigh.length / 2", r.thigh_radius);
   check(2.0 * r.shank_radius < r.shank_length, where, "shank.radius", "less than shank.length / 2", r.shank_radius);
   for (int j = 0; j < kJointsPerLeg; ++j) {
     const auto& lim = r.limits[static_cast<std::size_t>(j)];
     const std::string name = phys_joint_name(j);
-    finite(lim.lo, "limits." + name + "[0]");
-    finite(lim.hi, "limits." + name + "[1]");
+    check(std::isfinite(lim.lo), where, "limits." + name + "[0]", "a finite number", lim.lo);
+    check(std::isfinite(lim.hi), where, "limits." + name + "[1]", "a finite number", lim.hi);
     check(lim.lo < lim.hi, where, "limits." + name, "lo < hi", lim.hi);
     check(lim.lo >= -3.0 && lim.hi <= 3.0, where, "limits." + name, "limits within -3..3 rad",
           lim.lo < -3.0 ? lim.lo : lim.hi);
@@ -175,12 +192,12 @@ void validate_robot(const Robot& r, const std::string& where) {
     check(std::isfinite(s) && s >= lim.lo && s <= lim.hi, where, "stance." + name,
           "an angle within limits." + name, s);
   }
-  positive(r.servo.kp, "servo.kp");
-  positive(r.servo.max_speed, "servo.max_speed");
-  positive(r.servo.max_torque, "servo.max_torque");
-  positive(r.contact.stiffness, "contact.stiffness");
-  check(std::isfinite(r.contact.damping) && r.contact.damping >= 0.0, where, "contact.damping",
-        "a non-negative number", r.contact.damping);
+  upto(r.servo.kp, kMaxGain, "servo.kp", "1/s");
+  upto(r.servo.max_speed, kMaxSpeed, "servo.max_speed", "rad/s");
+  upto(r.servo.max_torque, kMaxTorque, "servo.max_torque", "N*m");
+  upto(r.contact.stiffness, kMaxStiffness, "contact.stiffness", "N/m");
+  check(std::isfinite(r.contact.damping) && r.contact.damping >= 0.0 && r.contact.damping <= kMaxDamping, where,
+        "contact.damping", "a non-negative number up to " + format_double(kMaxDamping) + " N*s/m", r.contact.damping);
   check(r.contact.max_contacts >= 1 && r.contact.max_contacts <= 16, where, "contact.max_contacts",
         "an integer in 1..16", r.contact.max_contacts);
 }

@@ -54,7 +54,8 @@ TEST(Robot, MissingKeysKeepDefaults) {
 }
 
 TEST(Robot, ErrorsNameFileAndField) {
-  EXPECT_EQ(error_of("[servo]\nkp = -1.0\n"), "bad.toml: servo.kp: expected a positive number, got -1");
+  EXPECT_EQ(error_of("[servo]\nkp = -1.0\n"),
+            "bad.toml: servo.kp: expected a positive number up to 10000 1/s (a plausible robot), got -1");
   EXPECT_EQ(error_of("[servo]\nkp = \"fast\"\n"), "bad.toml: servo.kp: expected a number, got \"fast\"");
   EXPECT_EQ(error_of("[servo]\nkpp = 1.0\n"), "bad.toml: servo.kpp: expected a known key (docs/robot.md), got unknown key");
   EXPECT_EQ(error_of("[wheels]\nn = 4\n"), "bad.toml: wheels: expected a known key (docs/robot.md), got unknown key");
@@ -66,6 +67,19 @@ TEST(Robot, ErrorsNameFileAndField) {
   EXPECT_EQ(error_of("servo = 3\n"), "bad.toml: servo: expected a table, got 3");
   const std::string syntax = error_of("[servo\nkp = 1\n");
   EXPECT_EQ(syntax.rfind("bad.toml:1:", 0), 0u) << syntax;
+}
+
+// Absurd but well-formed values once aborted ODE (a 1e308 kg torso) or hung
+// it (a 1e9 m hip offset); they are refused, naming the field.
+TEST(Robot, ImplausibleValuesAreRefused) {
+  EXPECT_EQ(error_of("[torso]\nmass = 1e308\n"),
+            "bad.toml: torso.mass: expected a positive number up to 1000 kg (a plausible robot), got 1e+308");
+  EXPECT_NE(error_of("[thigh]\nlength = 1e300\n").find("bad.toml: thigh.length: expected a positive number up to 10 m"),
+            std::string::npos);
+  EXPECT_NE(error_of("[hip]\noffset = [1e9, 0.1, -0.04]\n").find("bad.toml: hip.offset[0]: expected a finite number within"),
+            std::string::npos);
+  EXPECT_NE(error_of("[servo]\nmax_torque = 1e12\n").find("servo.max_torque"), std::string::npos);
+  EXPECT_NE(error_of("[contact]\ndamping = 1e30\n").find("contact.damping"), std::string::npos);
 }
 
 TEST(Robot, MissingFileIsAnInputError) {
