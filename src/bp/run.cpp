@@ -103,11 +103,19 @@ json genome_meta(const RunConfig& config, const Bacterium& b, int generation) {
               {"terrain", config.terrain}};
 }
 
-// What the phenotype cache's file is bound to: everything of the run but its worker count.
-std::uint64_t world_fingerprint(const RunConfig& config) {
-  RunConfig c = config;
-  c.workers = 0;
-  const std::string text = config_to_toml(c);
+// What the phenotype cache's file is bound to: the run's config.toml as it
+// lies in the run directory, with its worker count read as 0 (a resume may
+// use other workers). Taken from the file, not from a re-serialized config,
+// so that a later version that adds config keys still resumes older runs.
+std::uint64_t world_fingerprint(const fs::path& dir) {
+  std::string text = read_file(dir / kConfigFile);
+  const std::string key = "\nworkers = ";
+  const auto at = text.find(key);
+  if (at != std::string::npos) {
+    const auto from = at + key.size();
+    const auto to = text.find_first_not_of("0123456789", from);
+    text = text.substr(0, from) + "0" + text.substr(to);
+  }
   std::uint64_t h = 0x6a09e667f3bcc908ULL;
   for (unsigned char ch : text) h = mix64(h ^ ch);
   return h;
@@ -128,7 +136,7 @@ void save_generation(const fs::path& dir, const RunConfig& config, RunState& st,
   write_file_atomic(dir / kGenerationsFile, csv);
 
   // The cache's new records, flushed before the checkpoint that counts them.
-  st.cache.append_to_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(config));
+  st.cache.append_to_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(dir));
   st.cache_saved = st.cache.size();
 
   // Last: the checkpoint says this generation is complete.
@@ -182,7 +190,7 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resu
     throw_input_error(path.string(), "population", std::to_string(config.bp.individuals) + " bacteria (bp.individuals)",
                       std::to_string(st.population.size()));
   st.best_fitness = st.population[static_cast<std::size_t>(rank_population(st.population).front())].result.fitness;
-  st.cache = PhenotypeCache::load_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(config), resuming);
+  st.cache = PhenotypeCache::load_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(dir), resuming);
   return st;
 }
 
