@@ -77,9 +77,8 @@ PhenotypeCache::Entry decode(const unsigned char* p) {
 void header(unsigned char* p, std::uint64_t world_fingerprint) {
   std::memset(p, 0, kHeaderBytes);
   std::memcpy(p, kMagic, sizeof kMagic);
-  put64(p + 20, kVersion);  // 4 bytes of version + 4 spare (zero)
-  // bytes 24..31: the world's fingerprint
-  put64(p + 24, world_fingerprint);
+  put64(p + 20, kVersion);           // bytes 20..23: the version (its upper half is overwritten next)
+  put64(p + 24, world_fingerprint);  // bytes 24..31
 }
 
 [[noreturn]] void io_error(const fs::path& path, const char* what) {
