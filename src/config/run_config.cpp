@@ -82,6 +82,10 @@ void visit_config(RunConfig& c, V& v) {
   v.real("alpha2", c.world.fitness.alpha2, 0.0, 1e6, "weight of the remaining term (cm/s)");
   v.real("upsilon", c.world.fitness.upsilon, -1e6, 1e6, "Upsilon, desired speed (cm/s)");
   v.real("fall_penalty", c.world.fitness.fall_penalty, 1e-3, 1e12, "added to a fallen gait's score");
+  v.tilt_reading("tilt", c.world.fitness.tilt,
+                 "eq. 9's reading: angle (mean |pitch|+|roll|), oscillation (about their means) or rate (deg/s)");
+  v.distance_reading("distance", c.world.fitness.distance,
+                     "eq. 10's l(t): x (forward) or resultant (of x and y, any direction)");
 }
 
 std::string describe_node(const toml::node& n) {
@@ -191,6 +195,18 @@ class Reader {
     if (!text.empty()) out = parse_engine(text, file_ + ": " + path(key));
   }
 
+  void tilt_reading(const char* key, TiltReading& out, const char* doc) {
+    std::string text;
+    string(key, text, doc);
+    if (!text.empty()) out = parse_tilt_reading(text, file_ + ": " + path(key));
+  }
+
+  void distance_reading(const char* key, DistanceReading& out, const char* doc) {
+    std::string text;
+    string(key, text, doc);
+    if (!text.empty()) out = parse_distance_reading(text, file_ + ": " + path(key));
+  }
+
   // Unknown sections and keys are errors: a typo must not be ignored.
   void finish() {
     for (auto&& [k, node] : root_) {
@@ -266,6 +282,8 @@ class Writer {
   void solver(const char* key, PhysicsSolver& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   void coupling(const char* key, CouplingMode& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   void engine(const char* key, PhysicsEngine& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
+  void tilt_reading(const char* key, TiltReading& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
+  void distance_reading(const char* key, DistanceReading& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   std::string str() const { return out_.str(); }
 
  private:
@@ -338,7 +356,7 @@ void apply_config_overrides(RunConfig& c, const toml::table& overrides, const st
   visit_config(c, reader);
   reader.finish();
   check_cross_fields(c, source_name);
-  resolve_world(c, source_name);
+  resolve_robot_and_terrain(c, source_name);
   validate_world(c.world, source_name);
 }
 

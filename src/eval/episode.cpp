@@ -112,6 +112,7 @@ struct EpisodeRunner::Impl {
     record.control_dt = dt;
     record.episode_seconds = samples * dt;
     record.forward_start = record.forward_end = sensors.position[0];
+    record.lateral_start = record.lateral_end = sensors.position[1];
     for (EpisodeObserver* o : observers) o->begin(*engine, samples);
     int steps_done = 0;
 
@@ -141,6 +142,7 @@ struct EpisodeRunner::Impl {
         break;
       }
       record.forward_end = sensors.position[0];
+      record.lateral_end = sensors.position[1];
       if (sensors.height_above_ground < fall_height || std::fabs(sensors.pitch) > fall_tilt ||
           std::fabs(sensors.roll) > fall_tilt) {
         record.fell = true;

@@ -23,6 +23,8 @@ struct EpisodeRecord {
   std::vector<double> roll;        // rad, same samples
   double forward_start = 0.0;      // m, body x at t = 0
   double forward_end = 0.0;        // m, body x after the last sample ran
+  double lateral_start = 0.0;      // m, body y at t = 0
+  double lateral_end = 0.0;        // m, body y after the last sample ran
   bool fell = false;
   bool diverged = false;
 
@@ -30,7 +32,7 @@ struct EpisodeRecord {
   void clear() {
     pitch.clear();
     roll.clear();
-    forward_start = forward_end = 0.0;
+    forward_start = forward_end = lateral_start = lateral_end = 0.0;
     fell = diverged = false;
   }
 };
@@ -42,6 +44,9 @@ double speed_clamp(const FitnessParams& params);
 // Eqs. 9-11 plus the fall and divergence rules. Pure; fills every field of
 // EpisodeResult (samples, sim_seconds = samples * control_dt).
 EpisodeResult score_episode(const EpisodeRecord& record, const FitnessParams& params);
+
+// The largest tilt (in the params' reading) an episode that did not fall can score.
+double max_kept_tilt(const FitnessParams& params, double fall_tilt_deg);
 
 // Empty when the parameters guarantee that every fallen episode scores above
 // every non-fallen one for tilt thresholds up to `fall_tilt_deg`; otherwise

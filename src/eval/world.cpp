@@ -8,6 +8,24 @@
 
 namespace quadevo {
 
+const char* to_string(TiltReading r) {
+  return r == TiltReading::kOscillation ? "oscillation" : r == TiltReading::kRate ? "rate" : "angle";
+}
+const char* to_string(DistanceReading r) { return r == DistanceReading::kResultant ? "resultant" : "x"; }
+
+TiltReading parse_tilt_reading(const std::string& text, const std::string& where) {
+  if (text == "angle") return TiltReading::kAngle;
+  if (text == "oscillation") return TiltReading::kOscillation;
+  if (text == "rate") return TiltReading::kRate;
+  throw_input_error(where, "", "\"angle\", \"oscillation\" or \"rate\"", "'" + text + "'");
+}
+
+DistanceReading parse_distance_reading(const std::string& text, const std::string& where) {
+  if (text == "x") return DistanceReading::kForward;
+  if (text == "resultant") return DistanceReading::kResultant;
+  throw_input_error(where, "", "\"x\" or \"resultant\"", "'" + text + "'");
+}
+
 int EpisodeSettings::sample_count() const {
   return static_cast<int>(std::lround(seconds / control_dt));
 }

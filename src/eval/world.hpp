@@ -35,12 +35,33 @@ struct EpisodeSettings {
   int sample_count() const;
 };
 
+// Readings of eq. 9's "tilt oscillation ... that has absolute value"
+// (docs/model.md#the-readings-of-eqs-9-and-10).
+enum class TiltReading : int {
+  kAngle = 0,        // mean of |pitch| + |roll| (deg): the default, as before
+  kOscillation = 1,  // mean of |pitch - mean pitch| + |roll - mean roll| (deg)
+  kRate = 2,         // mean of |d pitch/dt| + |d roll/dt| (deg/s), from the samples, at most kMaxTiltRate
+};
+// Readings of eq. 10's l(t): the forward x or the resultant of x and y.
+enum class DistanceReading : int {
+  kForward = 0,    // x, the walking direction: the default, as before
+  kResultant = 1,  // sqrt(x^2 + y^2) of the displacement: any direction counts
+};
+constexpr double kMaxTiltRate = 400.0;  // deg/s, the rate reading's ceiling (a gait beyond it is falling)
+const char* to_string(TiltReading reading);
+const char* to_string(DistanceReading reading);
+// Throw InputError "<where>: expected ..., got ..." for another text.
+TiltReading parse_tilt_reading(const std::string& text, const std::string& where);
+DistanceReading parse_distance_reading(const std::string& text, const std::string& where);
+
 struct FitnessParams {
   double alpha1 = 0.75;     // weight of the tilt term, Table II
   double alpha2 = 0.25;     // weight of the remaining-distance term, Table II
   double upsilon = 50.0;    // Upsilon, the desired speed (cm/s), eq. 10
   double fall_penalty = 1000.0;       // added to a fallen episode's score (docs/model.md)
   double diverged_fitness = 1.0e9;    // score of a numerically diverged episode (the worst)
+  TiltReading tilt = TiltReading::kAngle;
+  DistanceReading distance = DistanceReading::kForward;
 };
 
 struct World {

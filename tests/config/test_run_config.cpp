@@ -169,3 +169,27 @@ TEST(Config, PresetsExistAndShippedFilesMatch) {
 
 }  // namespace
 }  // namespace quadevo
+
+namespace quadevo {
+namespace {
+
+TEST(Config, FitnessReadingsRoundTripAndNameBadValues) {
+  const RunConfig c = parse_config("[fitness]\ntilt = \"oscillation\"\ndistance = \"resultant\"\n", "r.toml");
+  EXPECT_EQ(c.world.fitness.tilt, TiltReading::kOscillation);
+  EXPECT_EQ(c.world.fitness.distance, DistanceReading::kResultant);
+  const RunConfig back = parse_config(config_to_toml(c), "back.toml");
+  EXPECT_EQ(back.world.fitness.tilt, TiltReading::kOscillation);
+  EXPECT_EQ(back.world.fitness.distance, DistanceReading::kResultant);
+  // The defaults are the readings every earlier run used.
+  EXPECT_EQ(parse_config("", "e.toml").world.fitness.tilt, TiltReading::kAngle);
+  EXPECT_EQ(parse_config("", "e.toml").world.fitness.distance, DistanceReading::kForward);
+  try {
+    parse_config("[fitness]\ntilt = \"wobble\"\n", "bad.toml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.toml: fitness.tilt: expected \"angle\", \"oscillation\" or \"rate\", got 'wobble'");
+  }
+}
+
+}  // namespace
+}  // namespace quadevo

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "eval/fitness.hpp"
 
 using namespace quadevo;
@@ -111,4 +112,58 @@ TEST(Fitness, EmptyRecordIsFinite) {
   EXPECT_EQ(e.samples, 0);
   EXPECT_DOUBLE_EQ(e.tilt, 0.0);
   EXPECT_DOUBLE_EQ(e.remaining, 50.0);
+}
+
+// The three readings of eq. 9 and the two of eq. 10, on known answers.
+TEST(Fitness, TiltReadingsKnownAnswers) {
+  EpisodeRecord r;
+  r.control_dt = 0.5;
+  r.episode_seconds = 2.0;
+  r.pitch = {0.3, 0.1, 0.3, 0.1};  // standing on a slope, rocking by 0.2 rad
+  r.roll = {0.0, 0.0, 0.0, 0.0};
+  FitnessParams p;
+  const double deg = 180.0 / M_PI;
+  EXPECT_NEAR(score_episode(r, p).tilt, 0.2 * deg, 1e-12) << "angle: mean |pitch|, the slope included";
+  p.tilt = TiltReading::kOscillation;
+  EXPECT_NEAR(score_episode(r, p).tilt, 0.1 * deg, 1e-12) << "oscillation: about the mean pitch, the slope left out";
+  p.tilt = TiltReading::kRate;
+  EXPECT_NEAR(score_episode(r, p).tilt, 0.4 * deg, 1e-12) << "rate: 0.2 rad per 0.5 s";
+  // A constant tilt: the slope alone costs nothing in the two other readings.
+  r.pitch = {0.25, 0.25, 0.25, 0.25};
+  p.tilt = TiltReading::kOscillation;
+  EXPECT_EQ(score_episode(r, p).tilt, 0.0);
+  p.tilt = TiltReading::kRate;
+  EXPECT_EQ(score_episode(r, p).tilt, 0.0);
+  // The rate is capped: 2 rad per 10 ms.
+  r.control_dt = 0.01;
+  r.pitch = {1.0, -1.0, 1.0, -1.0};
+  EXPECT_EQ(score_episode(r, p).tilt, kMaxTiltRate);
+}
+
+TEST(Fitness, ResultantDistanceCountsEveryDirection) {
+  EpisodeRecord r;
+  r.control_dt = 0.5;
+  r.episode_seconds = 2.0;
+  r.pitch = r.roll = {0.0, 0.0, 0.0, 0.0};
+  r.forward_start = 0.0;
+  r.forward_end = 0.3;
+  r.lateral_start = 1.0;
+  r.lateral_end = 1.4;  // 0.3 m forward, 0.4 m sideways: 0.5 m in 2 s
+  FitnessParams p;
+  EXPECT_NEAR(score_episode(r, p).remaining, 50.0 - 15.0, 1e-12) << "x: 0.3 m in 2 s";
+  p.distance = DistanceReading::kResultant;
+  const EpisodeResult e = score_episode(r, p);
+  EXPECT_NEAR(e.remaining, 50.0 - 25.0, 1e-12);
+  EXPECT_NEAR(e.distance, 0.3, 1e-15) << "distance stays the forward one";
+}
+
+TEST(Fitness, EveryReadingKeepsFallsBelowUprightGaits) {
+  for (TiltReading t : {TiltReading::kAngle, TiltReading::kOscillation, TiltReading::kRate}) {
+    FitnessParams p;
+    p.tilt = t;
+    EXPECT_EQ(check_fitness_params(p, 60.0), "") << to_string(t);
+    EXPECT_LT(p.alpha1 * max_kept_tilt(p, 60.0) + p.alpha2 * 2.0 * speed_clamp(p), p.fall_penalty) << to_string(t);
+  }
+  EXPECT_THROW(parse_tilt_reading("wobble", "cfg.toml: fitness.tilt"), InputError);
+  EXPECT_EQ(parse_distance_reading("resultant", "x"), DistanceReading::kResultant);
 }
