@@ -5,6 +5,8 @@
 #include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -137,17 +139,13 @@ figcaption { font-size: 0.92em; color: #333; margin-top: 0.4em; }
 pre { background: #f6f8fa; padding: 0.8em; overflow-x: auto; font-size: 0.85em; }
 )";
 
-}  // namespace
+// A figure and the HTML that goes after its caption (tables), in page order.
+struct Item {
+  Figure fig;
+  std::string extra;
+};
 
-ReportResult write_report(const ReportOptions& o) {
-  RunData run = load_run(o.run_dir);
-  require_programs({"gnuplot", "dot"});
-  const fs::path out = o.out_dir.empty() ? o.run_dir / "report" : o.out_dir;
-  fs::create_directories(out);
-
-  ReportResult res;
-  res.missing = run.missing;
-  const World& world = run.config.world;
+ojson summary_head(const ReportOptions& o, const RunData& run) {
   ojson summary;
   summary["format"] = "quadevo-report";
   summary["version"] = 1;
@@ -158,222 +156,247 @@ ReportResult write_report(const ReportOptions& o) {
   summary["generations_planned"] = run.config.bp.generations;
   summary["evaluations"] = run.total_evaluations;
   summary["wall_seconds"] = number(run.wall_seconds);
+  return summary;
+}
 
-  // Figures and the HTML blocks that go with them, in page order.
-  struct Item {
-    Figure fig;
-    std::string extra;  // HTML after the caption (tables)
+// The best genome's episodes: in the run's world (with its body poses and
+// ground, for the replay), on flat and rough ground for Figs. 7-11, and on
+// rough ground with the sensory synapses off.
+struct BestEpisodes {
+  BodyTrajectory trajectory;
+  TerrainMesh mesh;
+  Episode run, flat, rough, off;
+};
+
+BestEpisodes record_best(const World& world, const Network& net, const std::string& rough_terrain) {
+  World flat_w = world;
+  flat_w.terrain = TerrainSpec{};
+  flat_w.terrain.friction = world.terrain.friction;
+  World rough_w = world;
+  if (!rough_terrain.empty()) {
+    rough_w.terrain = parse_terrain(rough_terrain, "--rough");
+  } else if (!world.terrain.rough) {
+    rough_w.terrain = TerrainSpec{};
+    rough_w.terrain.rough = true;
+    rough_w.terrain.friction = world.terrain.friction;
+  }
+  BestEpisodes e;
+  e.run = record(world, net, "the run's terrain", &e.trajectory, &e.mesh);
+  e.flat = flat_w.terrain == world.terrain ? e.run : record(flat_w, net, "flat", nullptr, nullptr);
+  e.rough = rough_w.terrain == world.terrain ? e.run : record(rough_w, net, "rough", nullptr, nullptr);
+  e.off = record(rough_w, without_sensory(net), "rough, sensory synapses off", nullptr, nullptr);
+  return e;
+}
+
+// Best fitness: as evolve scored it, and as re-simulated here.
+std::string best_html(const RunData& run, const Episode& run_ep, ReportResult& res, ojson& summary) {
+  const World& world = run.config.world;
+  const EpisodeResult& now = run_ep.result;
+  const std::optional<EpisodeResult>& then = run.best_result;
+  const bool same = then && std::memcmp(&then->fitness, &now.fitness, sizeof(double)) == 0;
+  std::vector<std::vector<std::string>> rows;
+  auto row = [&](const std::string& name, double a, double b, const char* f) {
+    rows.push_back({name, then ? fmt(f, a) : "–", fmt(f, b)});
   };
-  std::vector<Item> items;
-  for (Figure& f : write_fig6(out, run)) items.push_back({f, ""});
+  row("fitness f (eq. 11, lower is better)", then ? then->fitness : NAN, now.fitness, "%.6g");
+  row("tilt β̄ (deg, eq. 9)", then ? then->tilt : NAN, now.tilt, "%.4g");
+  row("remaining ῡ (cm/s, eq. 10)", then ? then->remaining : NAN, now.remaining, "%.4g");
+  row("distance walked (m)", then ? then->distance : NAN, now.distance, "%.4g");
+  rows.push_back({"fell / diverged", then ? std::string(then->fell ? "fell" : "no") + " / " + (then->diverged ? "yes" : "no") : "–",
+                  std::string(now.fell ? "fell" : "no") + " / " + (now.diverged ? "yes" : "no")});
+  row("samples", then ? static_cast<double>(then->samples) : NAN, static_cast<double>(now.samples), "%.0f");
+  res.highlights.push_back("best (" + run.best_source + ") on " + run_ep.terrain + ": " + result_summary(now) +
+                           (then ? (same ? ", reproduced bit for bit" : ", NOT the recorded fitness " + fmt("%.6g", then->fitness)) : ""));
+  summary["best"] = {{"source", run.best_source},
+                     {"generation", run.best_generation},
+                     {"recorded", then ? json(result_json(*then)) : json(nullptr)},
+                     {"replayed", result_json(now)},
+                     {"reproduced", same}};
+  return "<h3>Best bacterium</h3>\n<p>From <code>" + esc(run.best_source) + "</code>" +
+         (run.best_generation >= 0 ? ", found in generation " + std::to_string(run.best_generation) : "") +
+         ", on <code>" + esc(to_string(world.terrain)) + "</code>. " +
+         (then ? (same ? "<span class=\"qe-ok\">The replayed episode reproduces the recorded fitness bit for bit.</span>"
+                       : "<span class=\"qe-warn\">The replayed episode's fitness differs from the recorded one (a changed simulator or configuration).</span>")
+               : "The genome file records no fitness.") +
+         "</p>\n" + table({"", "recorded by evolve", "replayed for this report"}, rows);
+}
 
-  std::string best_html, structure_html, cost_html, replay_html, scripts_html;
-  std::optional<json> replay_json;
-  if (run.best) {
-    const Genome& genome = run.best->genome;
-    const Network net = expand(genome);
+std::string structure_html(const Genome& genome, const Network& net, ojson& summary) {
+  std::string names;
+  for (int j = 0; j < genome.joint_count(); ++j) {
+    if (j) names += ", ";
+    names += evolved_joint_label(j);
+  }
+  summary["structure"] = {{"joints", genome.joint_count()},
+                          {"neurons_per_joint", genome.neurons_per_joint_text()},
+                          {"neurons", net.neuron_count()},
+                          {"motor_synapses", net.motor_synapse_count()},
+                          {"sensory_synapses", net.sensor_synapse_count()}};
+  return "<h3>Structure found</h3>\n" +
+         table({"", ""}, {{"evolved joints per leg", std::to_string(genome.joint_count()) + " (" + names + ")"},
+                          {"neurons per joint", genome.neurons_per_joint_text()},
+                          {"neurons (4 legs)", std::to_string(net.neuron_count())},
+                          {"motor synapses", std::to_string(net.motor_synapse_count())},
+                          {"sensory synapses", std::to_string(net.sensor_synapse_count())}});
+}
 
-    // The world the run was scored in, and flat and rough ground for Figs. 7-11.
-    World flat_w = world;
-    flat_w.terrain = TerrainSpec{};
-    flat_w.terrain.friction = world.terrain.friction;
-    World rough_w = world;
-    if (!o.rough_terrain.empty()) {
-      rough_w.terrain = parse_terrain(o.rough_terrain, "--rough");
-    } else if (!world.terrain.rough) {
-      rough_w.terrain = TerrainSpec{};
-      rough_w.terrain.rough = true;
-      rough_w.terrain.friction = world.terrain.friction;
-    }
+std::string cost_html(const Network& net, int substeps, ojson& summary) {
+  const NetworkCost cost = network_cost(net, substeps);
+  const NetworkCost conv = conventional_cost(substeps);
+  const double ratio = conv.multiply_adds ? 100.0 * static_cast<double>(cost.multiply_adds) / static_cast<double>(conv.multiply_adds) : NAN;
+  summary["cost"] = {{"neurons", cost.neurons}, {"synapses", cost.synapses}, {"multiply_adds", cost.multiply_adds},
+                     {"conventional_neurons", conv.neurons}, {"conventional_synapses", conv.synapses},
+                     {"conventional_multiply_adds", conv.multiply_adds}, {"ratio_percent", number(ratio)}};
+  return "<h3>Cost against the conventional CPG</h3>\n" +
+         table({"per control step", "this network", "conventional (2 neurons per joint, 16 joints)", "ratio"},
+               {{"neurons", std::to_string(cost.neurons), std::to_string(conv.neurons),
+                 fmt("%.0f %%", 100.0 * cost.neurons / conv.neurons)},
+                {"synapses", std::to_string(cost.synapses), std::to_string(conv.synapses),
+                 fmt("%.0f %%", 100.0 * cost.synapses / conv.synapses)},
+                {"multiply-adds (RK4, " + std::to_string(substeps) + " substeps)", std::to_string(cost.multiply_adds),
+                 std::to_string(conv.multiply_adds), fmt("%.0f %%", ratio)}}) +
+         "<p>The paper reports 67 % of the conventional model's cost (Section V). Multiply-adds count one per "
+         "synapse and four per neuron for each derivative evaluation (src/cpg/network.cpp).</p>\n";
+}
 
-    BodyTrajectory trajectory;
-    TerrainMesh mesh;
-    const Episode run_ep = record(world, net, "the run's terrain", &trajectory, &mesh);
-    const Episode flat_ep = flat_w.terrain == world.terrain ? run_ep : record(flat_w, net, "flat", nullptr, nullptr);
-    const Episode rough_ep = rough_w.terrain == world.terrain ? run_ep : record(rough_w, net, "rough", nullptr, nullptr);
-    const Network off_net = without_sensory(net);
-    const Episode off_ep = record(rough_w, off_net, "rough, sensory synapses off", nullptr, nullptr);
-
-    // Best fitness: as evolve scored it, and as re-simulated here.
-    const EpisodeResult& now = run_ep.result;
-    const std::optional<EpisodeResult>& then = run.best_result;
-    const bool same = then && std::memcmp(&then->fitness, &now.fitness, sizeof(double)) == 0;
-    std::vector<std::vector<std::string>> rows;
-    auto row = [&](const std::string& name, double a, double b, const char* f) {
-      rows.push_back({name, then ? fmt(f, a) : "–", fmt(f, b)});
+// Fig. 7 and the legs' relative phases on flat ground.
+Item phases_item(const fs::path& out, const Network& net, const Episode& flat_ep, ReportResult& res, ojson& summary) {
+  const LegPhases phases = leg_phases(net, flat_ep);
+  std::vector<std::vector<std::string>> prow;
+  json jp = json::array();
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const auto& p = phases.legs[static_cast<std::size_t>(leg)];
+    prow.push_back({leg_label(leg), p ? fmt("%.3f", p->cycles) : "–", p ? fmt("%.3f", p->lag_seconds) : "–",
+                    p ? fmt("%.2f", p->correlation) : "–"});
+    jp.push_back(p ? json{{"leg", leg + 1}, {"phase", p->cycles}, {"lag_seconds", p->lag_seconds}, {"correlation", p->correlation}}
+                   : json{{"leg", leg + 1}, {"phase", nullptr}});
+  }
+  std::string extra;
+  if (phases.period) {
+    auto diff = [&](int a, int b) -> std::string {
+      const auto& pa = phases.legs[static_cast<std::size_t>(a)];
+      const auto& pb = phases.legs[static_cast<std::size_t>(b)];
+      if (!pa || !pb) return "–";
+      double d = std::fmod(pb->cycles - pa->cycles + 1.0, 1.0);
+      if (d > 0.5) d -= 1.0;
+      return fmt("%+.3f", d);
     };
-    row("fitness f (eq. 11, lower is better)", then ? then->fitness : NAN, now.fitness, "%.6g");
-    row("tilt β̄ (deg, eq. 9)", then ? then->tilt : NAN, now.tilt, "%.4g");
-    row("remaining ῡ (cm/s, eq. 10)", then ? then->remaining : NAN, now.remaining, "%.4g");
-    row("distance walked (m)", then ? then->distance : NAN, now.distance, "%.4g");
-    rows.push_back({"fell / diverged", then ? std::string(then->fell ? "fell" : "no") + " / " + (then->diverged ? "yes" : "no") : "–",
-                    std::string(now.fell ? "fell" : "no") + " / " + (now.diverged ? "yes" : "no")});
-    row("samples", then ? static_cast<double>(then->samples) : NAN, static_cast<double>(now.samples), "%.0f");
-    best_html = "<h3>Best bacterium</h3>\n<p>From <code>" + esc(run.best_source) + "</code>" +
-                (run.best_generation >= 0 ? ", found in generation " + std::to_string(run.best_generation) : "") +
-                ", on <code>" + esc(to_string(world.terrain)) + "</code>. " +
-                (then ? (same ? "<span class=\"qe-ok\">The replayed episode reproduces the recorded fitness bit for bit.</span>"
-                              : "<span class=\"qe-warn\">The replayed episode's fitness differs from the recorded one (a changed simulator or configuration).</span>")
-                      : "The genome file records no fitness.") +
-                "</p>\n" + table({"", "recorded by evolve", "replayed for this report"}, rows);
-    res.highlights.push_back("best (" + run.best_source + ") on " + run_ep.terrain + ": " + result_summary(now) +
-                             (then ? (same ? ", reproduced bit for bit" : ", NOT the recorded fitness " + fmt("%.6g", then->fitness)) : ""));
-    summary["best"] = {{"source", run.best_source},
-                       {"generation", run.best_generation},
-                       {"recorded", then ? json(result_json(*then)) : json(nullptr)},
-                       {"replayed", result_json(now)},
-                       {"reproduced", same}};
-
-    // Structure and cost.
-    std::string names;
-    for (int j = 0; j < genome.joint_count(); ++j) {
-      if (j) names += ", ";
-      names += evolved_joint_label(j);
+    std::string line = "phases on flat ground (" + evolved_joint_label(phases.joint) + ", period " +
+                       fmt("%.3f", *phases.period) + " s), cycles after P1:";
+    for (int leg = 1; leg < kLegs; ++leg) {
+      const auto& p = phases.legs[static_cast<std::size_t>(leg)];
+      line += " P" + std::to_string(leg + 1) + " " + (p ? fmt("%.2f", p->cycles) : std::string("–"));
     }
-    const NetworkCost cost = network_cost(net, world.cpg.substeps);
-    const NetworkCost conv = conventional_cost(world.cpg.substeps);
-    structure_html = "<h3>Structure found</h3>\n" +
-                     table({"", ""}, {{"evolved joints per leg", std::to_string(genome.joint_count()) + " (" + names + ")"},
-                                      {"neurons per joint", genome.neurons_per_joint_text()},
-                                      {"neurons (4 legs)", std::to_string(net.neuron_count())},
-                                      {"motor synapses", std::to_string(net.motor_synapse_count())},
-                                      {"sensory synapses", std::to_string(net.sensor_synapse_count())}});
-    const double ratio = conv.multiply_adds ? 100.0 * static_cast<double>(cost.multiply_adds) / static_cast<double>(conv.multiply_adds) : NAN;
-    cost_html = "<h3>Cost against the conventional CPG</h3>\n" +
-                table({"per control step", "this network", "conventional (2 neurons per joint, 16 joints)", "ratio"},
-                      {{"neurons", std::to_string(cost.neurons), std::to_string(conv.neurons),
-                        fmt("%.0f %%", 100.0 * cost.neurons / conv.neurons)},
-                       {"synapses", std::to_string(cost.synapses), std::to_string(conv.synapses),
-                        fmt("%.0f %%", 100.0 * cost.synapses / conv.synapses)},
-                       {"multiply-adds (RK4, " + std::to_string(world.cpg.substeps) + " substeps)", std::to_string(cost.multiply_adds),
-                        std::to_string(conv.multiply_adds), fmt("%.0f %%", ratio)}}) +
-                "<p>The paper reports 67 % of the conventional model's cost (Section V). Multiply-adds count one per "
-                "synapse and four per neuron for each derivative evaluation (src/cpg/network.cpp).</p>\n";
-    summary["structure"] = {{"joints", genome.joint_count()},
-                            {"neurons_per_joint", genome.neurons_per_joint_text()},
-                            {"neurons", net.neuron_count()},
-                            {"motor_synapses", net.motor_synapse_count()},
-                            {"sensory_synapses", net.sensor_synapse_count()}};
-    summary["cost"] = {{"neurons", cost.neurons}, {"synapses", cost.synapses}, {"multiply_adds", cost.multiply_adds},
-                       {"conventional_neurons", conv.neurons}, {"conventional_synapses", conv.synapses},
-                       {"conventional_multiply_adds", conv.multiply_adds}, {"ratio_percent", number(ratio)}};
-
-    // Fig. 7 and the phases.
-    const LegPhases phases = leg_phases(net, flat_ep);
-    {
-      std::vector<std::vector<std::string>> prow;
-      json jp = json::array();
-      for (int leg = 0; leg < kLegs; ++leg) {
-        const auto& p = phases.legs[static_cast<std::size_t>(leg)];
-        prow.push_back({leg_label(leg), p ? fmt("%.3f", p->cycles) : "–", p ? fmt("%.3f", p->lag_seconds) : "–",
-                        p ? fmt("%.2f", p->correlation) : "–"});
-        jp.push_back(p ? json{{"leg", leg + 1}, {"phase", p->cycles}, {"lag_seconds", p->lag_seconds}, {"correlation", p->correlation}}
-                       : json{{"leg", leg + 1}, {"phase", nullptr}});
-      }
-      std::string extra;
-      if (phases.period) {
-        auto diff = [&](int a, int b) -> std::string {
-          const auto& pa = phases.legs[static_cast<std::size_t>(a)];
-          const auto& pb = phases.legs[static_cast<std::size_t>(b)];
-          if (!pa || !pb) return "–";
-          double d = std::fmod(pb->cycles - pa->cycles + 1.0, 1.0);
-          if (d > 0.5) d -= 1.0;
-          return fmt("%+.3f", d);
-        };
-        std::string line = "phases on flat ground (" + evolved_joint_label(phases.joint) + ", period " +
-                           fmt("%.3f", *phases.period) + " s), cycles after P1:";
-        for (int leg = 1; leg < kLegs; ++leg) {
-          const auto& p = phases.legs[static_cast<std::size_t>(leg)];
-          line += " P" + std::to_string(leg + 1) + " " + (p ? fmt("%.2f", p->cycles) : std::string("–"));
-        }
-        res.highlights.push_back(line);
-        extra = "<p>Relative phases of Θ " + evolved_joint_label(phases.joint) + " on flat ground (period " +
-                fmt("%.3f", *phases.period) + " s, " + fmt("%.2f", 1.0 / *phases.period) +
-                " Hz; the paper: P1 and P3 in phase, P2 and P4 almost in phase). P3 − P1 = " + diff(0, 2) +
-                " cycles, P4 − P2 = " + diff(1, 3) + " cycles.</p>\n" +
-                table({"leg", "phase after P1 (cycles)", "lag (s)", "cross-correlation"}, prow);
-      } else {
-        extra = "<p>No relative phases: the joint signals do not oscillate after the start-up transient.</p>\n";
-      }
-      summary["phases"] = {{"joint", phases.joint >= 0 ? json(evolved_joint_label(phases.joint)) : json(nullptr)},
-                           {"period_seconds", phases.period ? json(*phases.period) : json(nullptr)},
-                           {"from_seconds", phases.from_seconds},
-                           {"legs", jp}};
-      items.push_back({write_fig7(out, net, flat_ep, phases), extra});
-    }
-    // Fig. 8.
-    for (Figure& f : write_fig8(out, genome, net, world.cpg.coupling)) items.push_back({f, ""});
-    // Fig. 9.
-    {
-      SensoryEffect eff;
-      Figure f = write_fig9(out, net, rough_ep, off_ep, eff);
-      std::vector<std::vector<std::string>> erow;
-      json je = json::array();
-      for (int leg = 0; leg < kLegs; ++leg) {
-        erow.push_back({leg_label(leg), fmt("%.1f %%", 100.0 * eff.differing_fraction[static_cast<std::size_t>(leg)]),
-                        fmt("%.3g", eff.rms_difference[static_cast<std::size_t>(leg)])});
-        je.push_back({{"leg", leg + 1}, {"differing_fraction", eff.differing_fraction[static_cast<std::size_t>(leg)]},
-                      {"rms_difference", eff.rms_difference[static_cast<std::size_t>(leg)]}});
-      }
-      const std::string extra =
-          "<p>On <code>" + esc(rough_ep.terrain) + "</code>: with sensory synapses " + esc(result_summary(rough_ep.result)) +
-          "; without " + esc(result_summary(off_ep.result)) + ".</p>\n" +
-          table({"leg", "time highlighted", "RMS difference of y"}, erow);
-      summary["sensory_effect"] = {{"terrain", rough_ep.terrain}, {"sensory_synapses", eff.sensory_synapses},
-                                   {"threshold", number(eff.threshold)}, {"legs", je},
-                                   {"with", result_json(rough_ep.result)}, {"without", result_json(off_ep.result)}};
-      items.push_back({f, extra});
-    }
-    // Fig. 10.
-    items.push_back({write_fig10(out, flat_ep, rough_ep), ""});
-    // Fig. 11.
-    {
-      std::vector<StabilityStats> stats;
-      Figure f = write_fig11(out, flat_ep, rough_ep, stats);
-      std::vector<std::vector<std::string>> srow;
-      json js = json::array();
-      for (const StabilityStats& s : stats) {
-        const bool fit = s.fit.has_value();
-        srow.push_back({s.label, std::to_string(s.maxima), fit ? fmt("%.3g", s.fit->mean) + " ± " + fmt("%.2g", s.fit->spread) : "–",
-                        fit ? fmt("%.2f", s.fit->slope) : "–", fit ? fmt("%.3g", s.fit->fixed_point) : "–",
-                        fit ? (std::fabs(s.fit->slope) < 1.0 ? "contracting" : "not contracting") : "–"});
-        js.push_back({{"signal", s.label}, {"maxima", s.maxima},
-                      {"mean_deg", fit ? number(s.fit->mean) : json(nullptr)},
-                      {"spread_deg", fit ? number(s.fit->spread) : json(nullptr)},
-                      {"slope", fit ? number(s.fit->slope) : json(nullptr)},
-                      {"fixed_point_deg", fit ? number(s.fit->fixed_point) : json(nullptr)}});
-      }
-      const std::string extra =
-          "<p>A least-squares line p<sub>k+1</sub> = a p<sub>k</sub> + b through the map: |a| &lt; 1 draws successive "
-          "maxima to the fixed point b / (1 − a); a small spread means a regular oscillation.</p>\n" +
-          table({"tilt signal", "maxima", "mean ± sd (deg)", "slope a", "fixed point (deg)", "return map"}, srow);
-      summary["stability"] = js;
-      items.push_back({f, extra});
-    }
-
-    // The replay of the run's own episode (the one whose fitness is above).
-    write_file_atomic(out / "replay_bodies.csv", trajectory_csv(trajectory));
-    json info = {{"summary", "best genome on " + run_ep.terrain + ": " + result_summary(now)}};
-    replay_json = replay_data(trajectory, mesh, info);
-  }
-
-  // The 3D replay's scripts.
-  if (replay_json) {
-    try {
-      if (o.viewer_dir.empty()) throw InputError("no viewer directory given");
-      const ViewerAssets assets = load_viewer_assets(o.viewer_dir);
-      replay_html = replay_block_html(*replay_json);
-      scripts_html = replay_scripts_html(assets);
-      res.replay = true;
-    } catch (const InputError& e) {
-      res.missing.push_back(std::string("the 3D replay could not be made: ") + e.what());
-      replay_html = "<p class=\"qe-missing\">The 3D replay could not be made: " + esc(e.what()) + "</p>\n";
-    }
+    res.highlights.push_back(line);
+    extra = "<p>Relative phases of Θ " + evolved_joint_label(phases.joint) + " on flat ground (period " +
+            fmt("%.3f", *phases.period) + " s, " + fmt("%.2f", 1.0 / *phases.period) +
+            " Hz; the paper: P1 and P3 in phase, P2 and P4 almost in phase). P3 − P1 = " + diff(0, 2) +
+            " cycles, P4 − P2 = " + diff(1, 3) + " cycles.</p>\n" +
+            table({"leg", "phase after P1 (cycles)", "lag (s)", "cross-correlation"}, prow);
   } else {
-    replay_html = "<p class=\"qe-missing\">No 3D replay: the run has no genome yet.</p>\n";
+    extra = "<p>No relative phases: the joint signals do not oscillate after the start-up transient.</p>\n";
   }
+  summary["phases"] = {{"joint", phases.joint >= 0 ? json(evolved_joint_label(phases.joint)) : json(nullptr)},
+                       {"period_seconds", phases.period ? json(*phases.period) : json(nullptr)},
+                       {"from_seconds", phases.from_seconds},
+                       {"legs", jp}};
+  return {write_fig7(out, net, flat_ep, phases), extra};
+}
 
-  // Render every figure; one that fails is reported, not fatal.
+// Fig. 9: what the sensory synapses change on rough ground.
+Item sensory_item(const fs::path& out, const Network& net, const Episode& rough_ep, const Episode& off_ep, ojson& summary) {
+  SensoryEffect eff;
+  Figure f = write_fig9(out, net, rough_ep, off_ep, eff);
+  std::vector<std::vector<std::string>> erow;
+  json je = json::array();
+  for (int leg = 0; leg < kLegs; ++leg) {
+    erow.push_back({leg_label(leg), fmt("%.1f %%", 100.0 * eff.differing_fraction[static_cast<std::size_t>(leg)]),
+                    fmt("%.3g", eff.rms_difference[static_cast<std::size_t>(leg)])});
+    je.push_back({{"leg", leg + 1}, {"differing_fraction", eff.differing_fraction[static_cast<std::size_t>(leg)]},
+                  {"rms_difference", eff.rms_difference[static_cast<std::size_t>(leg)]}});
+  }
+  const std::string extra =
+      "<p>On <code>" + esc(rough_ep.terrain) + "</code>: with sensory synapses " + esc(result_summary(rough_ep.result)) +
+      "; without " + esc(result_summary(off_ep.result)) + ".</p>\n" +
+      table({"leg", "time highlighted", "RMS difference of y"}, erow);
+  summary["sensory_effect"] = {{"terrain", rough_ep.terrain}, {"sensory_synapses", eff.sensory_synapses},
+                               {"threshold", number(eff.threshold)}, {"legs", je},
+                               {"with", result_json(rough_ep.result)}, {"without", result_json(off_ep.result)}};
+  return {f, extra};
+}
+
+// Fig. 11: the return maps of the tilt maxima.
+Item stability_item(const fs::path& out, const Episode& flat_ep, const Episode& rough_ep, ojson& summary) {
+  std::vector<StabilityStats> stats;
+  Figure f = write_fig11(out, flat_ep, rough_ep, stats);
+  std::vector<std::vector<std::string>> srow;
+  json js = json::array();
+  for (const StabilityStats& s : stats) {
+    const bool fit = s.fit.has_value();
+    srow.push_back({s.label, std::to_string(s.maxima), fit ? fmt("%.3g", s.fit->mean) + " ± " + fmt("%.2g", s.fit->spread) : "–",
+                    fit ? fmt("%.2f", s.fit->slope) : "–", fit ? fmt("%.3g", s.fit->fixed_point) : "–",
+                    fit ? (std::fabs(s.fit->slope) < 1.0 ? "contracting" : "not contracting") : "–"});
+    js.push_back({{"signal", s.label}, {"maxima", s.maxima},
+                  {"mean_deg", fit ? number(s.fit->mean) : json(nullptr)},
+                  {"spread_deg", fit ? number(s.fit->spread) : json(nullptr)},
+                  {"slope", fit ? number(s.fit->slope) : json(nullptr)},
+                  {"fixed_point_deg", fit ? number(s.fit->fixed_point) : json(nullptr)}});
+  }
+  const std::string extra =
+      "<p>A least-squares line p<sub>k+1</sub> = a p<sub>k</sub> + b through the map: |a| &lt; 1 draws successive "
+      "maxima to the fixed point b / (1 − a); a small spread means a regular oscillation.</p>\n" +
+      table({"tilt signal", "maxima", "mean ± sd (deg)", "slope a", "fixed point (deg)", "return map"}, srow);
+  summary["stability"] = js;
+  return {f, extra};
+}
+
+// The HTML of the sections about the best genome, and its replay's data.
+struct BestSections {
+  std::string best, structure, cost;
+  std::optional<json> replay;
+};
+
+BestSections best_sections(const ReportOptions& o, const RunData& run, const fs::path& out, std::vector<Item>& items,
+                           ReportResult& res, ojson& summary) {
+  BestSections b;
+  if (!run.best) return b;
+  const World& world = run.config.world;
+  const Genome& genome = run.best->genome;
+  const Network net = expand(genome);
+  const BestEpisodes ep = record_best(world, net, o.rough_terrain);
+  b.best = best_html(run, ep.run, res, summary);
+  b.structure = structure_html(genome, net, summary);
+  b.cost = cost_html(net, world.cpg.substeps, summary);
+  items.push_back(phases_item(out, net, ep.flat, res, summary));
+  for (Figure& f : write_fig8(out, genome, net, world.cpg.coupling)) items.push_back({f, ""});
+  items.push_back(sensory_item(out, net, ep.rough, ep.off, summary));
+  items.push_back({write_fig10(out, ep.flat, ep.rough), ""});
+  items.push_back(stability_item(out, ep.flat, ep.rough, summary));
+  // The replay of the run's own episode (the one whose fitness is above).
+  write_file_atomic(out / "replay_bodies.csv", trajectory_csv(ep.trajectory));
+  json info = {{"summary", "best genome on " + ep.run.terrain + ": " + result_summary(ep.run.result)}};
+  b.replay = replay_data(ep.trajectory, ep.mesh, info);
+  return b;
+}
+
+// The 3D replay block and its scripts; a missing viewer is reported, not fatal.
+std::pair<std::string, std::string> replay_html_and_scripts(const std::optional<json>& replay, const std::string& viewer_dir,
+                                                            ReportResult& res) {
+  if (!replay) return {"<p class=\"qe-missing\">No 3D replay: the run has no genome yet.</p>\n", ""};
+  try {
+    if (viewer_dir.empty()) throw InputError("no viewer directory given");
+    const ViewerAssets assets = load_viewer_assets(viewer_dir);
+    std::pair<std::string, std::string> html{replay_block_html(*replay), replay_scripts_html(assets)};
+    res.replay = true;
+    return html;
+  } catch (const InputError& e) {
+    res.missing.push_back(std::string("the 3D replay could not be made: ") + e.what());
+    return {"<p class=\"qe-missing\">The 3D replay could not be made: " + esc(e.what()) + "</p>\n", ""};
+  }
+}
+
+// Render every figure; one that fails is reported, not fatal.
+std::string render_figures(const fs::path& out, const std::vector<Item>& items, ReportResult& res, ojson& summary) {
   std::string figures_html;
   json figs_json = json::array();
   for (const Item& it : items) {
@@ -390,15 +413,46 @@ ReportResult write_report(const ReportOptions& o) {
     figs_json.push_back({{"stem", it.fig.stem}, {"title", it.fig.title}, {"rendered", ok}, {"data", it.fig.data_files}});
   }
   summary["figures"] = figs_json;
-  summary["replay"] = res.replay;
-  summary["missing"] = res.missing;
-  summary["notes"] = run.notes;
+  return figures_html;
+}
 
-  // The page.
-  const std::string title = "quadevo run report: " + fs::absolute(o.run_dir).lexically_normal().filename().string();
+std::string run_table_html(const RunData& run) {
+  const RunConfig& c = run.config;
+  const World& world = c.world;
+  const int done = run.generations.empty() ? -1 : run.generations.back().generation;
+  return "<h3>Run</h3>\n" +
+         table({"", ""},
+               {{"configuration", run.has_config ? "config.toml" : "<span class=\"qe-warn\">default (config.toml missing)</span>"},
+                {"terrain", "<code>" + esc(c.terrain) + "</code>"},
+                {"seed", std::to_string(c.seed)},
+                {"N<sub>ind</sub>, N<sub>gen</sub>, N<sub>clones</sub>, N<sub>inf</sub>",
+                 std::to_string(c.bp.individuals) + ", " + std::to_string(c.bp.generations) + ", " + std::to_string(c.bp.clones) +
+                     ", " + std::to_string(c.bp.infections)},
+                {"joints, neurons per joint", std::to_string(c.limits.joints_min) + "–" + std::to_string(c.limits.joints_max) + ", " +
+                                                  std::to_string(c.limits.neurons_min) + "–" + std::to_string(c.limits.neurons_max)},
+                {"episode", fmt("%.3g", world.episode.seconds) + " s at " + fmt("%.3g", world.episode.control_dt) + " s, " +
+                                (world.episode.engine == PhysicsEngine::kOde ? "ODE " + std::string(to_string(world.episode.solver))
+                                                                               : std::string("MuJoCo"))},
+                {"coupling (eq. 1)", to_string(world.cpg.coupling)},
+                {"reality gap", gap_text(world.episode)},
+                {"generations done", done >= 0 ? std::to_string(done) + " of " + std::to_string(c.bp.generations) : "none"},
+                {"evaluations (episodes)", std::to_string(run.total_evaluations)},
+                {"wall time", duration_text(run.wall_seconds)},
+                {"history files", std::to_string(run.history_files)}});
+}
+
+// The report page: every section in order, in one file.
+struct PageParts {
+  std::string title, run_dir;
+  BestSections best;
+  std::string replay, scripts, figures;
+  bool no_figures = false;
+};
+
+std::string page_html(const PageParts& p, const RunData& run, const ReportResult& res) {
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-                  esc(title) + "</title>\n<style>\n" + kPageCss + replay_css() + "</style>\n</head>\n<body>\n";
-  h += "<h1>" + esc(title) + "</h1>\n<p>Run directory <code>" + esc(summary["run_dir"].get<std::string>()) +
+                  esc(p.title) + "</title>\n<style>\n" + kPageCss + replay_css() + "</style>\n</head>\n<body>\n";
+  h += "<h1>" + esc(p.title) + "</h1>\n<p>Run directory <code>" + esc(p.run_dir) +
        "</code>; report by quadevo " + kVersion + ". Everything below is in this one file; the figures' SVG, PNG, CSV and "
        "sources are beside it.</p>\n";
   h += "<nav><a href=\"#summary\">Summary</a><a href=\"#replay\">3D replay</a><a href=\"#figures\">Figures</a><a href=\"#config\">Configuration</a></nav>\n";
@@ -413,39 +467,46 @@ ReportResult write_report(const ReportOptions& o) {
     for (const std::string& n : run.notes) h += "<li>" + esc(n) + "</li>\n";
     h += "</ul>\n";
   }
-  const RunConfig& c = run.config;
-  const int done = run.generations.empty() ? -1 : run.generations.back().generation;
-  h += "<div class=\"qe-tables\"><div>\n<h3>Run</h3>\n" +
-       table({"", ""},
-             {{"configuration", run.has_config ? "config.toml" : "<span class=\"qe-warn\">default (config.toml missing)</span>"},
-              {"terrain", "<code>" + esc(c.terrain) + "</code>"},
-              {"seed", std::to_string(c.seed)},
-              {"N<sub>ind</sub>, N<sub>gen</sub>, N<sub>clones</sub>, N<sub>inf</sub>",
-               std::to_string(c.bp.individuals) + ", " + std::to_string(c.bp.generations) + ", " + std::to_string(c.bp.clones) +
-                   ", " + std::to_string(c.bp.infections)},
-              {"joints, neurons per joint", std::to_string(c.limits.joints_min) + "–" + std::to_string(c.limits.joints_max) + ", " +
-                                                std::to_string(c.limits.neurons_min) + "–" + std::to_string(c.limits.neurons_max)},
-              {"episode", fmt("%.3g", world.episode.seconds) + " s at " + fmt("%.3g", world.episode.control_dt) + " s, " +
-                              (world.episode.engine == PhysicsEngine::kOde ? "ODE " + std::string(to_string(world.episode.solver))
-                                                                             : std::string("MuJoCo"))},
-              {"coupling (eq. 1)", to_string(world.cpg.coupling)},
-              {"reality gap", gap_text(world.episode)},
-              {"generations done", done >= 0 ? std::to_string(done) + " of " + std::to_string(c.bp.generations) : "none"},
-              {"evaluations (episodes)", std::to_string(run.total_evaluations)},
-              {"wall time", duration_text(run.wall_seconds)},
-              {"history files", std::to_string(run.history_files)}}) +
-       "</div><div>\n" + best_html + "</div><div>\n" + structure_html + "</div></div>\n" + cost_html;
+  h += "<div class=\"qe-tables\"><div>\n" + run_table_html(run) + "</div><div>\n" + p.best.best + "</div><div>\n" +
+       p.best.structure + "</div></div>\n" + p.best.cost;
   h += "<h2 id=\"replay\">3D replay of the best gait</h2>\n<p>The recorded poses of every body in the episode whose fitness "
-       "is shown above (the run's own terrain), drawn with three.js.</p>\n" + replay_html;
+       "is shown above (the run's own terrain), drawn with three.js.</p>\n" + p.replay;
   h += "<h2 id=\"figures\">Figures</h2>\n";
-  if (items.empty()) h += "<p class=\"qe-missing\">No figures: the run has neither generations nor a genome yet.</p>\n";
-  h += figures_html;
+  if (p.no_figures) h += "<p class=\"qe-missing\">No figures: the run has neither generations nor a genome yet.</p>\n";
+  h += p.figures;
   h += "<h2 id=\"config\">Configuration</h2>\n";
   h += run.has_config ? "<details open><summary>config.toml</summary><pre>" + esc(run.config_text) + "</pre></details>\n"
                       : "<p class=\"qe-missing\">config.toml is missing; the default configuration was assumed.</p>\n";
-  h += scripts_html + "</body>\n</html>\n";
+  h += p.scripts + "</body>\n</html>\n";
+  return h;
+}
+
+}  // namespace
+
+ReportResult write_report(const ReportOptions& o) {
+  RunData run = load_run(o.run_dir);
+  require_programs({"gnuplot", "dot"});
+  const fs::path out = o.out_dir.empty() ? o.run_dir / "report" : o.out_dir;
+  fs::create_directories(out);
+
+  ReportResult res;
+  res.missing = run.missing;
+  ojson summary = summary_head(o, run);
+  std::vector<Item> items;
+  for (Figure& f : write_fig6(out, run)) items.push_back({f, ""});
+  PageParts page;
+  page.best = best_sections(o, run, out, items, res, summary);
+  std::tie(page.replay, page.scripts) = replay_html_and_scripts(page.best.replay, o.viewer_dir, res);
+  page.figures = render_figures(out, items, res, summary);
+  page.no_figures = items.empty();
+  summary["replay"] = res.replay;
+  summary["missing"] = res.missing;
+  summary["notes"] = run.notes;
+
+  page.title = "quadevo run report: " + fs::absolute(o.run_dir).lexically_normal().filename().string();
+  page.run_dir = summary["run_dir"].get<std::string>();
   res.index_html = out / "index.html";
-  write_file_atomic(res.index_html, h);
+  write_file_atomic(res.index_html, page_html(page, run, res));
   write_file_atomic(out / "summary.json", summary.dump(1) + "\n");
   return res;
 }
