@@ -239,6 +239,42 @@ int course_segment_at(const TerrainSpec& t, double x) {
   return n > 0 ? n - 1 : 0;
 }
 
+std::vector<CourseBox> course_base_boxes(const TerrainSpec& t, double drop) {
+  constexpr double kFar = 1000.0;      // m the first and last boxes reach beyond the course
+  constexpr double kWidth = 2000.0;    // m, box extent in y
+  constexpr double kThick = 50.0;      // m, box depth below its top face
+  constexpr double kJoinOverlap = 0.5; // m a box reaches into its neighbour at a concave join
+  const std::vector<CourseSegment>& segs = t.course;
+  const int n = static_cast<int>(segs.size());
+  auto grade = [&](int i) { return std::tan(segs[static_cast<std::size_t>(i)].slope_deg * M_PI / 180.0); };
+  std::vector<CourseBox> boxes;
+  boxes.reserve(segs.size());
+  for (int i = 0; i < n; ++i) {
+    const CourseSegment& seg = segs[static_cast<std::size_t>(i)];
+    const double start = course_segment_start(t, i);
+    const double end = start + seg.length;
+    const double g = grade(i);
+    const double h0 = course_base_height(t, start);
+    double lo = i == 0 ? start - kFar : start;
+    double hi = i + 1 == n ? end + kFar : end;
+    if (i > 0 && grade(i - 1) < g) lo -= kJoinOverlap;      // concave join behind
+    if (i + 1 < n && grade(i + 1) > g) hi += kJoinOverlap;  // concave join ahead
+    const double theta = std::atan(g);
+    const double xm = 0.5 * (lo + hi), zm = h0 + (xm - start) * g - drop;
+    CourseBox b;
+    b.length = (hi - lo) / std::cos(theta);
+    b.width = kWidth;
+    b.thickness = kThick;
+    // The top face's middle at (xm, 0, zm); the centre lies half the depth below along the normal.
+    b.x = xm + std::sin(theta) * 0.5 * kThick;
+    b.z = zm - std::cos(theta) * 0.5 * kThick;
+    b.slope_deg = seg.slope_deg;
+    b.friction = seg.friction;
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
 double course_base_height(const TerrainSpec& t, double x) {
   if (!is_course(t)) return x * std::tan(t.slope_deg * M_PI / 180.0);
   const int n = static_cast<int>(t.course.size());

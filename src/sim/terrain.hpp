@@ -79,6 +79,19 @@ struct HeightGrid {
 };
 HeightGrid course_height_grid(const TerrainSpec& terrain);
 
+// Under the course's heightfield, `drop` lower, every engine builds one box
+// per segment whose top face is the segment's base profile: 2 km wide,
+// reaching 1 km behind the start and beyond the end, overlapping its
+// neighbour by 0.5 m at a concave join so that no wedge opens under the
+// surface. The boxes carry a robot that leaves the heightfield's area.
+struct CourseBox {
+  double length = 0.0, width = 0.0, thickness = 0.0;  // m, full extents along the slope, across it, along its normal
+  double x = 0.0, z = 0.0;                            // m, the centre (y = 0)
+  double slope_deg = 0.0;                             // the box is tilted nose-up by this
+  double friction = 0.0;                              // the segment's mu
+};
+std::vector<CourseBox> course_base_boxes(const TerrainSpec& terrain, double drop);
+
 // ---- the plain rough terrain (not a course) ---------------------------------
 // Its heightfield covers x in [kRoughXMin, kRoughXMax], |y| <= kRoughYHalf of
 // the slope's own frame (x up the slope, z along its normal), m; it is flat

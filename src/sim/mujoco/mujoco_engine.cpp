@@ -119,11 +119,6 @@ constexpr int kNoslipIterations = 0;             // MuJoCo's no-slip pass: slowe
 constexpr double kImpRatio = 1.0;                // MuJoCo's default; 5-10 made slopes worse
 constexpr int kMaxContacts = 300;                // contact buffer (nconmax)
 constexpr int kMaxConstraintRows = 1500;         // constraint buffer (njmax)
-// Course terrain (as ODE's boxes under the course's heightfield).
-constexpr double kCourseFar = 1000.0;      // m the first and last boxes reach beyond the course
-constexpr double kCourseBoxWidth = 2000.0; // m, box extent in y
-constexpr double kCourseBoxThick = 50.0;   // m, box depth below its top face
-constexpr double kCourseJoinOverlap = 0.5; // m a box reaches into its neighbour at a concave join
 
 // Nose-up rotation of a slope (+x tilts towards +z: a rotation about -y), as a quaternion (w, x, y, z).
 std::array<double, 4> slope_quat(double slope_deg) {
@@ -235,29 +230,15 @@ void terrain_xml(Xml& assets, Xml& world, const TerrainSpec& t, const EngineSett
       geom_common(b.friction);
       world << "/>\n";
     }
-    // Under the heightfields, 1 mm lower, one box per segment whose top face
-    // is the segment's base profile (as ODE): it carries a robot that leaves
-    // the heightfields' area.
-    const std::vector<CourseSegment>& segs = t.course;
-    auto grade = [&](int i) { return std::tan(segs[static_cast<std::size_t>(i)].slope_deg * M_PI / 180.0); };
-    for (int i = 0; i < n; ++i) {
-      const double start = course_segment_start(t, i);
-      const double end = start + segs[static_cast<std::size_t>(i)].length;
-      const double gi = grade(i);
-      const double h0 = course_base_height(t, start);
-      double lo = i == 0 ? start - kCourseFar : start;
-      double hi = i + 1 == n ? end + kCourseFar : end;
-      if (i > 0 && grade(i - 1) < gi) lo -= kCourseJoinOverlap;
-      if (i + 1 < n && grade(i + 1) > gi) hi += kCourseJoinOverlap;
-      const double theta = std::atan(gi);
-      const double xm = 0.5 * (lo + hi), zm = h0 + (xm - start) * gi - kRoughPlaneDrop;
-      world << "    <geom name=\"course_base" << i << "\" type=\"box\" size=\"" << 0.5 * (hi - lo) / std::cos(theta) << ' '
-            << 0.5 * kCourseBoxWidth << ' ' << 0.5 * kCourseBoxThick << "\" pos=\""
-            << xm + std::sin(theta) * 0.5 * kCourseBoxThick << " 0 " << zm - std::cos(theta) * 0.5 * kCourseBoxThick
-            << "\" quat=\"";
-      world.quat(slope_quat(segs[static_cast<std::size_t>(i)].slope_deg));
+    // Under the heightfields, 1 mm lower, the boxes of course_base_boxes()
+    // (sim/terrain.hpp, as ODE): they carry a robot that leaves the heightfields' area.
+    int i = 0;
+    for (const CourseBox& b : course_base_boxes(t, kRoughPlaneDrop)) {
+      world << "    <geom name=\"course_base" << i++ << "\" type=\"box\" size=\"" << 0.5 * b.length << ' '
+            << 0.5 * b.width << ' ' << 0.5 * b.thickness << "\" pos=\"" << b.x << " 0 " << b.z << "\" quat=\"";
+      world.quat(slope_quat(b.slope_deg));
       world << "\"";
-      geom_common(segs[static_cast<std::size_t>(i)].friction);
+      geom_common(b.friction);
       world << "/>\n";
     }
     return;

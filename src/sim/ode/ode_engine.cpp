@@ -217,35 +217,14 @@ void OdeEngine::build_terrain() {
 
 // A course (docs/robot.md#courses): one heightfield over the course from
 // course_height_grid() (contacts on it behave like those on a plane), and
-// under it, 1 mm lower, one box per segment whose top face is the segment's
-// base profile: 2 km wide, reaching 1 km behind the start and beyond the end,
-// overlapping at concave joins so that no wedge opens under the surface. The
-// boxes carry a robot that leaves the heightfield's area.
+// under it, 1 mm lower, the boxes of course_base_boxes() (sim/terrain.hpp).
 void OdeEngine::build_course_terrain() {
-  constexpr double kFar = 1000.0;      // m the first and last boxes reach beyond the course
-  constexpr double kWidth = 2000.0;    // m, box extent in y
-  constexpr double kThick = 50.0;      // m, box depth below its top face
-  constexpr double kJoinOverlap = 0.5; // m a box reaches into its neighbour at a concave join
-  const std::vector<CourseSegment>& segs = terrain_.course;
-  const int n = static_cast<int>(segs.size());
-  auto grade = [&](int i) { return std::tan(segs[static_cast<std::size_t>(i)].slope_deg * M_PI / 180.0); };
   dMatrix3 r;
-  for (int i = 0; i < n; ++i) {
-    const double start = course_segment_start(terrain_, i);
-    const double end = start + segs[static_cast<std::size_t>(i)].length;
-    const double g = grade(i);
-    const double h0 = course_base_height(terrain_, start);
-    double lo = i == 0 ? start - kFar : start;
-    double hi = i + 1 == n ? end + kFar : end;
-    if (i > 0 && grade(i - 1) < g) lo -= kJoinOverlap;      // concave join behind
-    if (i + 1 < n && grade(i + 1) > g) hi += kJoinOverlap;  // concave join ahead
-    const double theta = std::atan(g);
-    const double xm = 0.5 * (lo + hi), zm = h0 + (xm - start) * g - kRoughPlaneDrop;
-    dGeomID box = dCreateBox(terrain_space_, (hi - lo) / std::cos(theta), kWidth, kThick);
-    to_ode(slope_frame(segs[static_cast<std::size_t>(i)].slope_deg), r);
+  for (const CourseBox& b : course_base_boxes(terrain_, kRoughPlaneDrop)) {
+    dGeomID box = dCreateBox(terrain_space_, b.length, b.width, b.thickness);
+    to_ode(slope_frame(b.slope_deg), r);
     dGeomSetRotation(box, r);
-    // The top face's middle at (xm, 0, zm); the centre lies half the depth below along the normal.
-    dGeomSetPosition(box, xm + std::sin(theta) * 0.5 * kThick, 0.0, zm - std::cos(theta) * 0.5 * kThick);
+    dGeomSetPosition(box, b.x, 0.0, b.z);
     dGeomSetCategoryBits(box, kTerrainCategory);
     dGeomSetCollideBits(box, kRobotCategory);
     course_geoms_.push_back(box);
