@@ -351,17 +351,13 @@ Network without_sensory(const Network& net) {
   return off;
 }
 
-Figure write_fig9(const fs::path& dir, const Network& net, const Episode& on, const Episode& off, SensoryEffect& effect) {
-  Figure fig;
-  fig.stem = "fig9_sensory_effect";
-  fig.title = "Fig. 9: neuron outputs on rough ground, sensory synapses on and off";
-  fig.width = 1000;
-  fig.height = 900;
-  fig.data_files = {fig.stem + ".csv"};
-  const int n = net.neuron_count();
-  effect = SensoryEffect{};
-  effect.sensory_synapses = net.sensor_synapse_count();
+namespace {
 
+// Fig. 9's CSV (every neuron's y on and off, and per leg whether they differ)
+// and the sensory effect it measures; returns the largest output.
+double write_fig9_data(const fs::path& csv, const Network& net, const Episode& on, const Episode& off,
+                       SensoryEffect& effect) {
+  const int n = net.neuron_count();
   std::vector<std::vector<double>> y_on(static_cast<std::size_t>(n)), y_off(static_cast<std::size_t>(n));
   double ymax = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -406,13 +402,17 @@ Figure write_fig9(const fs::path& dir, const Network& net, const Episode& on, co
     }
     c.rows.push_back(std::move(row));
   }
-  c.write(dir / fig.data_files[0]);
+  c.write(csv);
   for (int leg = 0; leg < kLegs; ++leg) {
     const auto l = static_cast<std::size_t>(leg);
     effect.differing_fraction.push_back(common ? differing[l] / static_cast<double>(common) : 0.0);
     effect.rms_difference.push_back(count[l] ? std::sqrt(sq[l] / count[l]) : 0.0);
   }
 
+  return ymax;
+}
+
+std::string fig9_caption(const SensoryEffect& effect, const Episode& on, const Episode& off) {
   std::string caption =
       "The output y of every neuron of each leg in two episodes on the same rough ground: with the evolved sensory "
       "synapses (solid) and with a copy of the network whose " + std::to_string(effect.sensory_synapses) +
@@ -421,8 +421,14 @@ Figure write_fig9(const fs::path& dir, const Network& net, const Episode& on, co
   if (effect.sensory_synapses == 0) caption += " This controller has no sensory synapse: the two episodes are the same.";
   if (on.result.fell || off.result.fell)
     caption += std::string(" ") + (on.result.fell ? "With" : "Without") + " sensory synapses the robot fell; its curves end there.";
-  fig.caption = caption;
 
+  return caption;
+}
+
+std::string fig9_gnuplot(const Figure& fig, const Network& net, const Episode& on, const Episode& off,
+                         const SensoryEffect& effect, double ymax) {
+  const int n = net.neuron_count();
+  const std::size_t rows = std::max(on.trace.rows.size(), off.trace.rows.size());
   const double top = ymax > 0.0 ? 1.08 * ymax : 1.0;
   std::string g = preamble(fig.stem, fig.title, fig.data_files);
   g += "set multiplot layout 4,1 title " + gq(fig.title) + "\n";
@@ -455,11 +461,25 @@ Figure write_fig9(const fs::path& dir, const Network& net, const Episode& on, co
     g += "\n";
   }
   g += "unset multiplot\n";
-  write_file_atomic(dir / (fig.stem + ".gp"), g);
-  return fig;
+  return g;
 }
 
-// ---- Fig. 10 -----------------------------------------------------------------
+}  // namespace
+
+Figure write_fig9(const fs::path& dir, const Network& net, const Episode& on, const Episode& off, SensoryEffect& effect) {
+  Figure fig;
+  fig.stem = "fig9_sensory_effect";
+  fig.title = "Fig. 9: neuron outputs on rough ground, sensory synapses on and off";
+  fig.width = 1000;
+  fig.height = 900;
+  fig.data_files = {fig.stem + ".csv"};
+  effect = SensoryEffect{};
+  effect.sensory_synapses = net.sensor_synapse_count();
+  const double ymax = write_fig9_data(dir / fig.data_files[0], net, on, off, effect);
+  fig.caption = fig9_caption(effect, on, off);
+  write_file_atomic(dir / (fig.stem + ".gp"), fig9_gnuplot(fig, net, on, off, effect, ymax));
+  return fig;
+}
 
 Figure write_fig10(const fs::path& dir, const Episode& flat, const Episode& rough) {
   Figure fig;
@@ -516,68 +536,61 @@ Figure write_fig10(const fs::path& dir, const Episode& flat, const Episode& roug
 
 // ---- Fig. 11 -----------------------------------------------------------------
 
-Figure write_fig11(const fs::path& dir, const Episode& flat, const Episode& rough, std::vector<StabilityStats>& stats) {
-  Figure fig;
-  fig.stem = "fig11_poincare";
-  fig.title = "Fig. 11: Poincaré map and cobweb diagram of the body tilt";
-  fig.width = 1000;
-  fig.height = 900;
-  stats.clear();
-  struct Panel {
-    std::string where, file;
-    std::vector<Peak> pitch, roll;
-  };
-  std::vector<Panel> panels;
-  for (const Episode* ep : {&flat, &rough}) {
-    Panel p;
-    p.where = ep == &flat ? "flat" : "rough";
-    p.file = fig.stem + "_" + p.where + ".csv";
-    const double from = transient_seconds(*ep);
-    auto shifted = [&](std::vector<Peak> peaks) {
-      for (Peak& k : peaks) {
-        k.t += from;
-        k.value *= kDeg;
-      }
-      return peaks;
-    };
-    p.pitch = shifted(section_maxima(ep->column_from("pitch", from), ep->dt));
-    p.roll = shifted(section_maxima(ep->column_from("roll", from), ep->dt));
-    for (const auto* s : {&p.pitch, &p.roll}) {
-      StabilityStats st;
-      st.label = p.where + (s == &p.pitch ? " pitch" : " roll");
-      st.maxima = static_cast<int>(s->size());
-      st.fit = fit_return_map(*s);
-      stats.push_back(st);
-    }
-    Csv c;
-    c.header = {"k", "pitch.t_s", "pitch.max_deg", "pitch.next_max_deg", "roll.t_s", "roll.max_deg", "roll.next_max_deg"};
-    const std::size_t rows = std::max(p.pitch.size(), p.roll.size());
-    for (std::size_t k = 0; k < rows; ++k) {
-      std::vector<double> row{static_cast<double>(k)};
-      for (const auto* s : {&p.pitch, &p.roll}) {
-        row.push_back(k < s->size() ? (*s)[k].t : kNaN);
-        row.push_back(k < s->size() ? (*s)[k].value : kNaN);
-        row.push_back(k + 1 < s->size() ? (*s)[k + 1].value : kNaN);
-      }
-      c.rows.push_back(std::move(row));
-    }
-    c.write(dir / p.file);
-    fig.data_files.push_back(p.file);
-    panels.push_back(std::move(p));
-  }
-  fig.caption =
-      "Poincaré section: after the start-up transient, one point per excursion of the tilt angle above its mean, "
-      "its maximum p<sub>k</sub> (a Schmitt trigger at mean ± ¼ standard deviation delimits excursions; see "
-      "docs/report.md). The map plots p<sub>k+1</sub> against p<sub>k</sub> for pitch and roll; points on a small "
-      "cluster at the diagonal mean a periodic, stable oscillation. The cobweb diagram joins (p<sub>k</sub>, "
-      "p<sub>k</sub>) → (p<sub>k</sub>, p<sub>k+1</sub>) → (p<sub>k+1</sub>, p<sub>k+1</sub>).";
+namespace {
 
+// One ground of Fig. 11: the tilt maxima of the episode after its transient (deg).
+struct PoincarePanel {
+  std::string where, file;
+  std::vector<Peak> pitch, roll;
+};
+
+// The maxima of one episode, their return-map fits (appended to `stats`) and its CSV.
+PoincarePanel poincare_panel(const fs::path& dir, const std::string& stem, const Episode* ep, bool is_flat,
+                             std::vector<StabilityStats>& stats) {
+  PoincarePanel p;
+  p.where = is_flat ? "flat" : "rough";
+  p.file = stem + "_" + p.where + ".csv";
+  const double from = transient_seconds(*ep);
+  auto shifted = [&](std::vector<Peak> peaks) {
+    for (Peak& k : peaks) {
+      k.t += from;
+      k.value *= kDeg;
+    }
+    return peaks;
+  };
+  p.pitch = shifted(section_maxima(ep->column_from("pitch", from), ep->dt));
+  p.roll = shifted(section_maxima(ep->column_from("roll", from), ep->dt));
+  for (const auto* s : {&p.pitch, &p.roll}) {
+    StabilityStats st;
+    st.label = p.where + (s == &p.pitch ? " pitch" : " roll");
+    st.maxima = static_cast<int>(s->size());
+    st.fit = fit_return_map(*s);
+    stats.push_back(st);
+  }
+  Csv c;
+  c.header = {"k", "pitch.t_s", "pitch.max_deg", "pitch.next_max_deg", "roll.t_s", "roll.max_deg", "roll.next_max_deg"};
+  const std::size_t rows = std::max(p.pitch.size(), p.roll.size());
+  for (std::size_t k = 0; k < rows; ++k) {
+    std::vector<double> row{static_cast<double>(k)};
+    for (const auto* s : {&p.pitch, &p.roll}) {
+      row.push_back(k < s->size() ? (*s)[k].t : kNaN);
+      row.push_back(k < s->size() ? (*s)[k].value : kNaN);
+      row.push_back(k + 1 < s->size() ? (*s)[k + 1].value : kNaN);
+    }
+    c.rows.push_back(std::move(row));
+  }
+  c.write(dir / p.file);
+  return p;
+}
+
+// Per ground, the Poincaré map (p_k+1 against p_k) and its cobweb.
+std::string fig11_gnuplot(const Figure& fig, const std::vector<PoincarePanel>& panels) {
   std::string g = preamble(fig.stem, fig.title, fig.data_files);
   g += "set multiplot layout 2,2 title " + gq(fig.title) + "\n";
   g += "set size ratio -1\nset key bottom right font ',9'\n";
   const char* const letters[4] = {"(a)", "(b)", "(c)", "(d)"};
   for (std::size_t e = 0; e < panels.size(); ++e) {
-    const Panel& p = panels[e];
+    const PoincarePanel& p = panels[e];
     std::vector<double> all;
     for (const auto* s : {&p.pitch, &p.roll})
       for (const Peak& k : *s) all.push_back(k.value);
@@ -614,7 +627,31 @@ Figure write_fig11(const fs::path& dir, const Episode& flat, const Episode& roug
     }
   }
   g += "unset multiplot\n";
-  write_file_atomic(dir / (fig.stem + ".gp"), g);
+  return g;
+}
+
+}  // namespace
+
+Figure write_fig11(const fs::path& dir, const Episode& flat, const Episode& rough, std::vector<StabilityStats>& stats) {
+  Figure fig;
+  fig.stem = "fig11_poincare";
+  fig.title = "Fig. 11: Poincaré map and cobweb diagram of the body tilt";
+  fig.width = 1000;
+  fig.height = 900;
+  stats.clear();
+  std::vector<PoincarePanel> panels;
+  for (const Episode* ep : {&flat, &rough}) {
+    panels.push_back(poincare_panel(dir, fig.stem, ep, ep == &flat, stats));
+    fig.data_files.push_back(panels.back().file);
+  }
+  fig.caption =
+      "Poincaré section: after the start-up transient, one point per excursion of the tilt angle above its mean, "
+      "its maximum p<sub>k</sub> (a Schmitt trigger at mean ± ¼ standard deviation delimits excursions; see "
+      "docs/report.md). The map plots p<sub>k+1</sub> against p<sub>k</sub> for pitch and roll; points on a small "
+      "cluster at the diagonal mean a periodic, stable oscillation. The cobweb diagram joins (p<sub>k</sub>, "
+      "p<sub>k</sub>) → (p<sub>k</sub>, p<sub>k+1</sub>) → (p<sub>k+1</sub>, p<sub>k+1</sub>).";
+
+  write_file_atomic(dir / (fig.stem + ".gp"), fig11_gnuplot(fig, panels));
   return fig;
 }
 
