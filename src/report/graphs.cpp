@@ -5,6 +5,7 @@
 
 #include "core/files.hpp"
 #include "report/figures.hpp"
+#include "report/plot_util.hpp"
 
 namespace quadevo::report {
 
@@ -12,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kLegColour[kLegs] = {"#d62728", "#2ca02c", "#1f77b4", "#ff7f0e"};
+using plot::kLegColour;  // shared with the plots and the 3D replay
 
 std::string w2(double v) {
   char buf[32];
