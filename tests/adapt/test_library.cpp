@@ -1,5 +1,6 @@
 // The controller library file (adapt/library.hpp, docs/formats.md#controller-library).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -31,7 +32,7 @@ Genome small_genome() {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("quadevo_adapt_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("quadevo_adapt_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

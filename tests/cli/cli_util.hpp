@@ -1,6 +1,7 @@
 #pragma once
 // Run the quadevo binary as a user would, capturing its output.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -23,8 +24,11 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// A fresh directory of this test process: the pid keeps test runs of other
+// checkouts on the same machine (and parallel ctest jobs) out of each other's files.
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("quadevo_cli_" + name);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("quadevo_cli_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -1,5 +1,6 @@
 // resolve_world: the one way every command turns its world flags into a World.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -39,7 +40,7 @@ TEST(WorldFlags, NoFlagsIsTheDefaultWorldAndFileLimits) {
 }
 
 TEST(WorldFlags, FlagsOverrideTheConfigurationAndItsLimitsGovern) {
-  const fs::path dir = fs::temp_directory_path() / "quadevo_world_flags";
+  const fs::path dir = fs::temp_directory_path() / ("quadevo_world_flags_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "c.toml") << "[genome]\nneurons_max = 6\n[world]\nterrain = \"slope:5\"\n"
                                    "[episode]\nseconds = 3.0\nseed = 9\n";

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -50,7 +51,7 @@ TEST(Rng, UniformAndBelowInRange) {
 }
 
 TEST(Files, AtomicWriteReplacesWholeFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "quadevo_test_files";
+  const auto dir = std::filesystem::temp_directory_path() / ("quadevo_test_files_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto p = dir / "a.txt";
   write_file_atomic(p, "first version, long");
