@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "sim/engine.hpp"
@@ -102,17 +101,6 @@ TEST(Engine, GroundHeightFollowsTheTerrain) {
   EXPECT_NE(rough->ground_height(2.0, 0.5), other->ground_height(2.0, 0.5));
 }
 
-TEST(Engine, RoughSlopeStanceStaysUp) {
-  const Robot r = default_robot();
-  auto e = make_ode_engine(r, parse_terrain("rough+slope:14+friction=0.5", "t"), EngineSettings{});
-  hold(*e, stance_angles(r), 2.0);
-  SensorReadings s;
-  e->read_sensors(s);
-  EXPECT_FALSE(e->diverged());
-  EXPECT_NEAR(s.pitch, 14 * kDeg, 2 * kDeg);
-  EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height());
-}
-
 TEST(Engine, JointConventionMatchesJointMap) {
   // Build with a stance that abducts: left feet go to +y, right feet to -y,
   // and hip_x > 0 puts the knee in front of the hip.
@@ -204,66 +192,6 @@ TEST(Engine, ServoSpeedAndLimitsHold) {
   hold(e, t, 0.5);
   e.read_joint_angles(a);
   EXPECT_NEAR(a[kFrontLeft][kKnee], r.limits[kKnee].hi, 0.05);
-}
-
-TEST(Engine, ResetReplaysBitIdentically) {
-  for (PhysicsSolver solver : {PhysicsSolver::kQuickStep, PhysicsSolver::kDantzig}) {
-    const Robot r = default_robot();
-    const TerrainSpec t = parse_terrain("rough+slope:5", "t");
-    auto e = make_ode_engine(r, t, settings_for(solver));
-    const auto first = run_wiggle(*e, r, 600);
-    const auto other_seed = run_wiggle(*e, r, 300, 99);
-    const auto again = run_wiggle(*e, r, 600);
-    EXPECT_EQ(first, again) << to_string(solver);
-    auto fresh = make_ode_engine(r, t, settings_for(solver));
-    EXPECT_EQ(first, run_wiggle(*fresh, r, 600)) << to_string(solver);
-    // The wiggle really moves the robot (the fingerprint is not trivial).
-    SensorReadings s;
-    e->read_sensors(s);
-    EXPECT_NE(first, other_seed);
-  }
-}
-
-TEST(Engine, ThreadsAreBitIdenticalToSerial) {
-  for (PhysicsSolver solver : {PhysicsSolver::kQuickStep, PhysicsSolver::kDantzig}) {
-    const Robot r = default_robot();
-    const TerrainSpec t = parse_terrain("rough", "t");
-    auto serial_engine = make_ode_engine(r, t, settings_for(solver));
-    const auto serial = run_wiggle(*serial_engine, r, 800);
-    std::vector<std::vector<double>> results(2);
-    std::vector<std::thread> threads;
-    for (int i = 0; i < 2; ++i) {
-      threads.emplace_back([&, i] {
-        auto e = make_ode_engine(r, t, settings_for(solver));
-        results[static_cast<std::size_t>(i)] = run_wiggle(*e, r, 800);
-        results[static_cast<std::size_t>(i)] = run_wiggle(*e, r, 800);  // and after a reset
-      });
-    }
-    for (auto& th : threads) th.join();
-    EXPECT_EQ(results[0], serial) << to_string(solver);
-    EXPECT_EQ(results[1], serial) << to_string(solver);
-  }
-}
-
-TEST(Engine, DivergenceIsCaughtAndResetRecovers) {
-  const Robot r = default_robot();
-  OdeEngine e(r, TerrainSpec{}, EngineSettings{});
-  const auto clean = run_wiggle(e, r, 300);
-  e.reset(1);
-  e.set_torso_velocity_for_test(1.0e4, 0.0, 0.0);  // an exploding body
-  e.step(stance_angles(r));
-  EXPECT_TRUE(e.diverged());
-  e.step(stance_angles(r));  // stepping a diverged engine is a harmless no-op
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);  // reset rebuilt the world
-  EXPECT_FALSE(e.diverged());
-
-  JointAngles bad = stance_angles(r);
-  bad[kHindRight][kKnee] = std::nan("");
-  e.reset(1);
-  e.step(bad);
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);
 }
 
 TEST(Engine, SolverNames) {

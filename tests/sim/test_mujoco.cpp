@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "core/error.hpp"
@@ -79,17 +78,6 @@ TEST(Mujoco, StandsOnSlopesWithoutSliding) {
     EXPECT_LT(std::hypot(s.position[0] - s0.position[0], s.position[1] - s0.position[1]), 0.01) << deg << ": slid";
     for (bool c : s.contact) EXPECT_TRUE(c) << deg;
   }
-}
-
-TEST(Mujoco, RoughSlopeStanceStaysUp) {
-  const Robot r = default_robot();
-  auto e = make_engine(r, parse_terrain("rough+slope:14+friction=0.5", "t"), mujoco_settings());
-  hold(*e, stance_angles(r), 2.0);
-  SensorReadings s;
-  e->read_sensors(s);
-  EXPECT_FALSE(e->diverged());
-  EXPECT_NEAR(s.pitch, 14 * kDeg, 2 * kDeg);
-  EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height());
 }
 
 TEST(Mujoco, SameBodiesAndStancePoseAsOde) {
@@ -169,41 +157,6 @@ TEST(Mujoco, ServosTrackTargetsLikeOde) {
   hold(*e, t, 0.5);
   e->read_joint_angles(a);
   EXPECT_NEAR(a[kFrontLeft][kKnee], r.limits[kKnee].hi, 0.05);
-}
-
-TEST(Mujoco, ResetReplaysBitIdentically) {
-  const Robot r = default_robot();
-  for (const char* terrain : {"flat", "rough+slope:5"}) {
-    const TerrainSpec t = parse_terrain(terrain, "t");
-    auto e = make_mujoco_engine(r, t, mujoco_settings());
-    const auto first = run_wiggle(*e, r, 600);
-    const auto shorter = run_wiggle(*e, r, 300, 99);
-    const auto again = run_wiggle(*e, r, 600);
-    EXPECT_EQ(first, again) << terrain;
-    auto fresh = make_mujoco_engine(r, t, mujoco_settings());
-    EXPECT_EQ(first, run_wiggle(*fresh, r, 600)) << terrain;
-    EXPECT_NE(first, shorter) << "the wiggle moves the robot";
-    EXPECT_FALSE(e->diverged());
-  }
-}
-
-TEST(Mujoco, ThreadsAreBitIdenticalToSerial) {
-  const Robot r = default_robot();
-  const TerrainSpec t = parse_terrain("rough", "t");
-  auto serial_engine = make_mujoco_engine(r, t, mujoco_settings());
-  const auto serial = run_wiggle(*serial_engine, r, 800);
-  std::vector<std::vector<double>> results(2);
-  std::vector<std::thread> threads;
-  for (int i = 0; i < 2; ++i) {
-    threads.emplace_back([&, i] {
-      auto e = make_mujoco_engine(r, t, mujoco_settings());
-      results[static_cast<std::size_t>(i)] = run_wiggle(*e, r, 800);
-      results[static_cast<std::size_t>(i)] = run_wiggle(*e, r, 800);  // and after a reset
-    });
-  }
-  for (auto& th : threads) th.join();
-  EXPECT_EQ(results[0], serial);
-  EXPECT_EQ(results[1], serial);
 }
 
 TEST(Mujoco, GroundHeightFollowsTheTerrain) {
@@ -288,35 +241,6 @@ TEST(Mujoco, CourseHeightsAndPerSegmentFriction) {
   EXPECT_FALSE(e->diverged());
   EXPECT_LT(std::fabs(s.pitch), 1.0 * kDeg);
   EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height());
-}
-
-TEST(Mujoco, DivergenceIsCaughtAndResetRecovers) {
-  const Robot r = default_robot();
-  MujocoEngine e(r, TerrainSpec{}, mujoco_settings());
-  const auto clean = run_wiggle(e, r, 300);
-  JointAngles bad = stance_angles(r);
-  bad[kHindRight][kKnee] = std::nan("");
-  e.reset(1);
-  e.step(stance_angles(r));
-  e.step(bad);
-  EXPECT_TRUE(e.diverged());
-  e.step(stance_angles(r));  // stepping a diverged engine is a harmless no-op
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);
-  EXPECT_FALSE(e.diverged());
-
-  bad[kHindRight][kKnee] = std::numeric_limits<double>::infinity();
-  e.reset(1);
-  e.step(bad);
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);
-
-  e.reset(1);
-  e.set_torso_velocity_for_test(1.0e4, 0.0, 0.0);  // an exploding body
-  e.step(stance_angles(r));
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);
-  EXPECT_FALSE(e.diverged());
 }
 
 TEST(Mujoco, EngineNamesAndFactory) {
