@@ -67,20 +67,14 @@ double transient_seconds(const Episode& ep) {
 
 // ---- Fig. 6 ------------------------------------------------------------------
 
-std::vector<Figure> write_fig6(const fs::path& dir, const RunData& run) {
-  std::vector<Figure> figs;
-  if (run.generations.empty()) return figs;
-  int max_joints = 1;
-  for (const auto& r : run.generations) max_joints = std::max(max_joints, static_cast<int>(r.neurons_per_joint.size()));
-  max_joints = std::min(max_joints, kMaxEvolvedJoints);
+namespace {
 
+// The best bacterium's structure per generation (Fig. 6's CSV); max_joints columns of neurons.
+Csv structure_csv(const RunData& run, int max_joints) {
   Csv s;
   s.header = {"generation", "joints"};
   for (int j = 0; j < max_joints; ++j) s.header.push_back("neurons.joint" + std::to_string(j + 1));
   s.header.push_back("total_neurons");
-  Csv f;
-  f.header = {"generation", "best_fitness", "mean_fitness", "worst_fitness"};
-  bool positive = true;
   for (const auto& r : run.generations) {
     std::vector<double> row{static_cast<double>(r.generation), static_cast<double>(r.joints)};
     for (int j = 0; j < max_joints; ++j)
@@ -88,71 +82,87 @@ std::vector<Figure> write_fig6(const fs::path& dir, const RunData& run) {
                                                                        : kNaN);
     row.push_back(r.total_neurons);
     s.rows.push_back(row);
+  }
+  return s;
+}
+
+Figure fig6_structure(const fs::path& dir, const RunData& run, const Csv& s, int max_joints, const std::string& xr) {
+  Figure fig;
+  fig.stem = "fig6_structure";
+  fig.title = "Fig. 6: structure of the best bacterium over generations";
+  fig.caption =
+      "The number of evolved joints per leg and the number of neurons in each joint of the best bacterium of "
+      "every generation (from generations.csv), and the network's total neuron count (right axis, 4 legs). "
+      "Joint lines are shifted by a few hundredths so that equal counts do not hide each other.";
+  fig.width = 1000;
+  fig.height = 560;
+  fig.data_files = {fig.stem + ".csv"};
+  s.write(dir / fig.data_files[0]);
+  std::string g = preamble(fig.stem, fig.title, fig.data_files);
+  g += "set title " + gq(fig.title) + "\n" + xr;
+  g += "set xlabel 'generation'\nset ylabel 'joints per leg / neurons per joint'\nset y2label 'neurons in the network'\n";
+  int max_total = 4;
+  for (const auto& r : run.generations) max_total = std::max(max_total, r.total_neurons);
+  g += "set yrange [0:" + num(std::max(4, max_joints) + 0.8) + "]\nset ytics 1 nomirror\nset y2tics nomirror\n";
+  g += "set y2range [0:" + num(1.2 * max_total) + "]\n";
+  g += "set key outside top center horizontal maxrows 2\n";
+  // Each count holds from its generation to the next (steps), with a point at every generation.
+  g += "plot " + gq(fig.data_files[0]) + " using 1:2 with steps lw 4 lc rgb '#222222' title 'joints per leg', " +
+       "'' using 1:2 with points pt 7 ps 0.9 lc rgb '#222222' notitle";
+  for (int j = 0; j < max_joints; ++j) {
+    const std::string y = "($" + std::to_string(3 + j) + "+" + num(0.06 * (j + 1)) + ")";
+    const std::string style = " lc rgb '" + std::string(kSeriesColour[j]) + "'";
+    g += ", '' using 1:" + y + " with steps lw 2.5 dt " + std::to_string(2 + j) + style + " title " +
+         gq("neurons in joint " + std::to_string(j + 1) + " (" + evolved_joint_label(j) + ")") + ", '' using 1:" + y +
+         " with points pt " + std::to_string(5 + 2 * j) + " ps 0.8" + style + " notitle";
+  }
+  g += ", '' using 1:" + std::to_string(3 + max_joints) +
+       " axes x1y2 with steps lw 1.2 lc rgb '#999999' title 'neurons in the network (right axis)'\n";
+  write_file_atomic(dir / (fig.stem + ".gp"), g);
+  return fig;
+}
+
+Figure fig6_fitness(const fs::path& dir, const Csv& f, bool positive, const std::string& xr) {
+  Figure fig;
+  fig.stem = "fig6_fitness";
+  fig.title = "Fig. 6 (cont.): best, mean and worst fitness per generation";
+  fig.caption = std::string("The fitness f of eq. 11 (lower is better) of the best, the mean and the worst bacterium "
+                            "of every generation (generations.csv); a fallen gait scores its fall penalty on top.") +
+                (positive ? " Logarithmic scale." : "");
+  fig.width = 1000;
+  fig.height = 480;
+  fig.data_files = {fig.stem + ".csv"};
+  f.write(dir / fig.data_files[0]);
+  std::string g = preamble(fig.stem, fig.title, fig.data_files);
+  g += "set title " + gq(fig.title) + "\n" + xr;
+  g += "set xlabel 'generation'\nset ylabel 'fitness f (eq. 11)'\n";
+  if (positive) g += "set logscale y\n";
+  g += "plot " + gq(fig.data_files[0]) +
+       " using 1:2 with linespoints pt 7 ps 0.7 lw 2.5 lc rgb '#1f77b4' title 'best', "
+       "'' using 1:3 with linespoints pt 5 ps 0.5 lw 1.5 lc rgb '#2ca02c' title 'mean', "
+       "'' using 1:4 with linespoints pt 9 ps 0.6 lw 1.5 lc rgb '#d62728' title 'worst'\n";
+  write_file_atomic(dir / (fig.stem + ".gp"), g);
+  return fig;
+}
+
+}  // namespace
+
+std::vector<Figure> write_fig6(const fs::path& dir, const RunData& run) {
+  if (run.generations.empty()) return {};
+  int max_joints = 1;
+  for (const auto& r : run.generations) max_joints = std::max(max_joints, static_cast<int>(r.neurons_per_joint.size()));
+  max_joints = std::min(max_joints, kMaxEvolvedJoints);
+  Csv f;
+  f.header = {"generation", "best_fitness", "mean_fitness", "worst_fitness"};
+  bool positive = true;
+  for (const auto& r : run.generations) {
     f.rows.push_back({static_cast<double>(r.generation), r.best, r.mean, r.worst});
     for (double v : {r.best, r.mean, r.worst})
       if (!(v > 0.0)) positive = false;
   }
   const int last = run.generations.back().generation;
   const std::string xr = "set xrange [-0.5:" + num(last + 0.5) + "]\n";
-
-  {
-    Figure fig;
-    fig.stem = "fig6_structure";
-    fig.title = "Fig. 6: structure of the best bacterium over generations";
-    fig.caption =
-        "The number of evolved joints per leg and the number of neurons in each joint of the best bacterium of "
-        "every generation (from generations.csv), and the network's total neuron count (right axis, 4 legs). "
-        "Joint lines are shifted by a few hundredths so that equal counts do not hide each other.";
-    fig.width = 1000;
-    fig.height = 560;
-    fig.data_files = {fig.stem + ".csv"};
-    s.write(dir / fig.data_files[0]);
-    std::string g = preamble(fig.stem, fig.title, fig.data_files);
-    g += "set title " + gq(fig.title) + "\n" + xr;
-    g += "set xlabel 'generation'\nset ylabel 'joints per leg / neurons per joint'\nset y2label 'neurons in the network'\n";
-    int max_total = 4;
-    for (const auto& r : run.generations) max_total = std::max(max_total, r.total_neurons);
-    g += "set yrange [0:" + num(std::max(4, max_joints) + 0.8) + "]\nset ytics 1 nomirror\nset y2tics nomirror\n";
-    g += "set y2range [0:" + num(1.2 * max_total) + "]\n";
-    g += "set key outside top center horizontal maxrows 2\n";
-    // Each count holds from its generation to the next (steps), with a point at every generation.
-    g += "plot " + gq(fig.data_files[0]) + " using 1:2 with steps lw 4 lc rgb '#222222' title 'joints per leg', " +
-         "'' using 1:2 with points pt 7 ps 0.9 lc rgb '#222222' notitle";
-    for (int j = 0; j < max_joints; ++j) {
-      const std::string y = "($" + std::to_string(3 + j) + "+" + num(0.06 * (j + 1)) + ")";
-      const std::string style = " lc rgb '" + std::string(kSeriesColour[j]) + "'";
-      g += ", '' using 1:" + y + " with steps lw 2.5 dt " + std::to_string(2 + j) + style + " title " +
-           gq("neurons in joint " + std::to_string(j + 1) + " (" + evolved_joint_label(j) + ")") + ", '' using 1:" + y +
-           " with points pt " + std::to_string(5 + 2 * j) + " ps 0.8" + style + " notitle";
-    }
-    g += ", '' using 1:" + std::to_string(3 + max_joints) +
-         " axes x1y2 with steps lw 1.2 lc rgb '#999999' title 'neurons in the network (right axis)'\n";
-    write_file_atomic(dir / (fig.stem + ".gp"), g);
-    figs.push_back(fig);
-  }
-  {
-    Figure fig;
-    fig.stem = "fig6_fitness";
-    fig.title = "Fig. 6 (cont.): best, mean and worst fitness per generation";
-    fig.caption = std::string("The fitness f of eq. 11 (lower is better) of the best, the mean and the worst bacterium "
-                              "of every generation (generations.csv); a fallen gait scores its fall penalty on top.") +
-                  (positive ? " Logarithmic scale." : "");
-    fig.width = 1000;
-    fig.height = 480;
-    fig.data_files = {fig.stem + ".csv"};
-    f.write(dir / fig.data_files[0]);
-    std::string g = preamble(fig.stem, fig.title, fig.data_files);
-    g += "set title " + gq(fig.title) + "\n" + xr;
-    g += "set xlabel 'generation'\nset ylabel 'fitness f (eq. 11)'\n";
-    if (positive) g += "set logscale y\n";
-    g += "plot " + gq(fig.data_files[0]) +
-         " using 1:2 with linespoints pt 7 ps 0.7 lw 2.5 lc rgb '#1f77b4' title 'best', "
-         "'' using 1:3 with linespoints pt 5 ps 0.5 lw 1.5 lc rgb '#2ca02c' title 'mean', "
-         "'' using 1:4 with linespoints pt 9 ps 0.6 lw 1.5 lc rgb '#d62728' title 'worst'\n";
-    write_file_atomic(dir / (fig.stem + ".gp"), g);
-    figs.push_back(fig);
-  }
-  return figs;
+  return {fig6_structure(dir, run, structure_csv(run, max_joints), max_joints, xr), fig6_fitness(dir, f, positive, xr)};
 }
 
 // ---- Fig. 7 ------------------------------------------------------------------
@@ -183,24 +193,21 @@ LegPhases leg_phases(const Network& net, const Episode& flat) {
   return out;
 }
 
-Figure write_fig7(const fs::path& dir, const Network& net, const Episode& flat, const LegPhases& phases) {
-  Figure fig;
-  fig.stem = "fig7_joint_signals";
-  fig.title = "Fig. 7: joint-level signals Θ of the best controller on flat ground";
-  fig.width = 1000;
-  fig.height = 900;
-  fig.data_files = {fig.stem + ".csv", fig.stem + "_phases.csv"};
+namespace {
+
+// Θ of every leg and evolved joint per sample (Fig. 7's CSV); lo and hi get the signals' range.
+Csv joint_signals_csv(const Network& net, const Episode& flat, double& lo, double& hi) {
   const int J = net.evolved_joints;
   const auto theta = joint_signals_of(net, flat);
   const std::vector<double> t = flat.column("t");
-
   Csv c;
   c.header = {"t"};
   for (int leg = 0; leg < kLegs; ++leg)
     for (int j = 0; j < J; ++j)
       c.header.push_back(std::string(leg_name(leg)) + "." + phys_joint_name(kEvolvedToPhys[static_cast<std::size_t>(j)]) +
                          ".theta");
-  double lo = 0.0, hi = 0.0;
+  lo = 0.0;
+  hi = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     std::vector<double> row{t[k]};
     for (int leg = 0; leg < kLegs; ++leg)
@@ -212,8 +219,10 @@ Figure write_fig7(const fs::path& dir, const Network& net, const Episode& flat, 
       }
     c.rows.push_back(std::move(row));
   }
-  c.write(dir / fig.data_files[0]);
+  return c;
+}
 
+Csv phases_csv(const LegPhases& phases) {
   Csv p;
   p.header = {"leg", "joint", "period_s", "phase_cycles", "lag_s", "correlation"};
   for (int leg = 0; leg < kLegs; ++leg) {
@@ -222,26 +231,24 @@ Figure write_fig7(const fs::path& dir, const Network& net, const Episode& flat, 
                       phases.period ? *phases.period : kNaN, ph ? ph->cycles : kNaN, ph ? ph->lag_seconds : kNaN,
                       ph ? ph->correlation : kNaN});
   }
-  p.write(dir / fig.data_files[1]);
+  return p;
+}
 
-  std::string caption =
-      "Θ<sub>j</sub> = Σ J<sub>j</sub> y<sub>j</sub> (eq. 4) of every evolved joint, one panel per leg, in the "
-      "episode on flat ground. ";
-  if (phases.period) {
-    caption += "Relative phases: Θ of " + evolved_joint_label(phases.joint) +
-               " of each leg against P1's, by the lag that maximizes their normalized cross-correlation over one period "
-               "(" + fmt("%.3f", *phases.period) + " s, from P1's autocorrelation), after the first " +
-               fmt("%.1f", phases.from_seconds) + " s (dotted line); a phase φ means the leg lags P1 by φ cycles.";
-  } else {
-    caption += "No leg signal oscillates after the start-up transient, so no phase is defined.";
-  }
+// The episode's part that the plot shows (s): the transient and a few cycles after it.
+double fig7_shown_seconds(const std::vector<double>& t, const LegPhases& phases) {
+  double shown = t.empty() ? 0.0 : t.back();
+  if (phases.period) shown = std::min(shown, phases.from_seconds + std::max(3.0, 6.0 * *phases.period));
+  return shown;
+}
+
+std::string fig7_gnuplot(const Figure& fig, int J, const std::vector<double>& t, const LegPhases& phases, double lo,
+                         double hi) {
   std::string g = preamble(fig.stem, fig.title, fig.data_files);
   const double pad = 0.1 * std::max(hi - lo, 1e-3);
   g += "set multiplot layout 4,1 title " + gq(fig.title) + "\n";
   g += "set lmargin 11\nset rmargin 3\nset yrange [" + num(lo - pad) + ":" + num(hi + pad) + "]\n";
   // Show the transient and a few cycles after it, readable at any frequency; the CSV has the whole episode.
-  double shown = t.empty() ? 0.0 : t.back();
-  if (phases.period) shown = std::min(shown, phases.from_seconds + std::max(3.0, 6.0 * *phases.period));
+  const double shown = fig7_shown_seconds(t, phases);
   if (!t.empty()) g += "set xrange [0:" + num(shown) + "]\n";
   g += "set arrow 1 from " + num(phases.from_seconds) + ", graph 0 to " + num(phases.from_seconds) +
        ", graph 1 nohead dt 3 lc rgb '#888888'\n";
@@ -262,7 +269,35 @@ Figure write_fig7(const fs::path& dir, const Network& net, const Episode& flat, 
     g += "\n";
   }
   g += "unset multiplot\n";
-  write_file_atomic(dir / (fig.stem + ".gp"), g);
+  return g;
+}
+
+}  // namespace
+
+Figure write_fig7(const fs::path& dir, const Network& net, const Episode& flat, const LegPhases& phases) {
+  Figure fig;
+  fig.stem = "fig7_joint_signals";
+  fig.title = "Fig. 7: joint-level signals Θ of the best controller on flat ground";
+  fig.width = 1000;
+  fig.height = 900;
+  fig.data_files = {fig.stem + ".csv", fig.stem + "_phases.csv"};
+  const std::vector<double> t = flat.column("t");
+  double lo = 0.0, hi = 0.0;
+  joint_signals_csv(net, flat, lo, hi).write(dir / fig.data_files[0]);
+  phases_csv(phases).write(dir / fig.data_files[1]);
+  std::string caption =
+      "Θ<sub>j</sub> = Σ J<sub>j</sub> y<sub>j</sub> (eq. 4) of every evolved joint, one panel per leg, in the "
+      "episode on flat ground. ";
+  if (phases.period) {
+    caption += "Relative phases: Θ of " + evolved_joint_label(phases.joint) +
+               " of each leg against P1's, by the lag that maximizes their normalized cross-correlation over one period "
+               "(" + fmt("%.3f", *phases.period) + " s, from P1's autocorrelation), after the first " +
+               fmt("%.1f", phases.from_seconds) + " s (dotted line); a phase φ means the leg lags P1 by φ cycles.";
+  } else {
+    caption += "No leg signal oscillates after the start-up transient, so no phase is defined.";
+  }
+  write_file_atomic(dir / (fig.stem + ".gp"), fig7_gnuplot(fig, net.evolved_joints, t, phases, lo, hi));
+  const double shown = fig7_shown_seconds(t, phases);
   if (!t.empty() && shown < t.back())
     caption += " The plot shows the first " + fmt("%.1f", shown) + " s of " + fmt("%.1f", t.back() + flat.dt) +
                " s; the CSV holds the whole episode.";
