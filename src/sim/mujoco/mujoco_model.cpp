@@ -192,12 +192,10 @@ void terrain_xml(Xml& assets, Xml& world, const TerrainSpec& t, const EngineSett
   }
 }
 
-}  // namespace
-
-std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, const EngineSettings& settings) {
+// The header: compiler, physics options and buffers, and the geom and joint defaults.
+void options_xml(Xml& x, const EngineSettings& settings) {
   const double h = settings.step_seconds;
   const double contact_time = kContactTimeSteps * h;  // s
-  Xml x, assets, world;
   x << "<mujoco model=\"quadevo\">\n";
   x << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
   x << "  <option timestep=\"" << h << "\" gravity=\"0 0 " << -kGravity
@@ -215,6 +213,64 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
   x << "      <joint type=\"hinge\" limited=\"true\" damping=\"0\" armature=\"0\"/>\n";
   x << "    </default>\n";
   x << "  </default>\n";
+}
+
+// One leg under the torso: thigh, shank and foot with their hinges (in `world`),
+// and for each hinge its servo's rotor body (`rotors`) and tendon (`tendons`).
+void leg_xml(const Robot& r, int leg, Xml& world, Xml& rotors, Xml& tendons) {
+  const std::string name = leg_name(leg);
+  const double fx = is_hind(leg) ? -1.0 : 1.0;
+  const double sy = is_right(leg) ? -1.0 : 1.0;
+  const Vec3 hip{fx * r.hip_offset[0], sy * r.hip_offset[1], r.hip_offset[2]};
+  const Vec3 foot_offset{r.foot_offset[0], sy * r.foot_offset[1], r.foot_offset[2]};
+  auto joint = [&](int j, const Vec3& pos) {
+    world << "<joint name=\"" << name << "." << phys_joint_name(j) << "\" pos=\"";
+    world.vec(pos);
+    // A MuJoCo hinge's angle is the child's rotation about its axis, so the
+    // leg-local positive axis goes into the model as it is.
+    world << "\" axis=\"";
+    world.vec(positive_joint_axis(leg, j));
+    world << "\" range=\"" << r.limits[static_cast<std::size_t>(j)].lo << ' ' << r.limits[static_cast<std::size_t>(j)].hi
+          << "\"/>\n";
+    const std::string servo = name + "." + phys_joint_name(j);
+    rotors << "    <body name=\"" << servo << ".rotor\"><inertial pos=\"0 0 0\" mass=\"" << kRotorMass
+           << "\" diaginertia=\"" << kRotorInertia << ' ' << kRotorInertia << ' ' << kRotorInertia << "\"/><joint name=\""
+           << servo << ".rotor\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" armature=\"" << kRotorArmature
+           << "\"/></body>\n";
+    tendons << "    <fixed name=\"" << servo << "\" frictionloss=\"" << r.servo.max_torque << "\" solimpfriction=\""
+            << kServoImpedance << ' ' << kServoImpedance << " 0.001\"><joint joint=\"" << servo
+            << "\" coef=\"1\"/><joint joint=\"" << servo << ".rotor\" coef=\"-1\"/></fixed>\n";
+  };
+  // Thigh: the universal hip is two hinges at the hip pivot, hip_y first
+  // (on the torso side), then hip_x (as ODE's axis 1, axis 2).
+  world << "      <body name=\"" << name << ".thigh\" childclass=\"robot\" pos=\"";
+  world.vec(add(hip, {0, 0, -0.5 * r.thigh_length}));
+  world << "\">\n        ";
+  joint(kHipY, {0, 0, 0.5 * r.thigh_length});
+  world << "        ";
+  joint(kHipX, {0, 0, 0.5 * r.thigh_length});
+  world << "        <geom name=\"" << name << ".thigh\" type=\"capsule\" size=\"" << r.thigh_radius << ' '
+        << 0.5 * (r.thigh_length - 2 * r.thigh_radius) << "\" mass=\"" << r.thigh_mass << "\"/>\n";
+  world << "        <body name=\"" << name << ".shank\" pos=\"0 0 " << -0.5 * r.thigh_length - 0.5 * r.shank_length
+        << "\">\n          ";
+  joint(kKnee, {0, 0, 0.5 * r.shank_length});
+  world << "          <geom name=\"" << name << ".shank\" type=\"capsule\" size=\"" << r.shank_radius << ' '
+        << 0.5 * (r.shank_length - 2 * r.shank_radius) << "\" mass=\"" << r.shank_mass << "\"/>\n";
+  world << "          <body name=\"" << name << ".foot\" pos=\"";
+  world.vec(add({0, 0, -0.5 * r.shank_length}, foot_offset));
+  world << "\">\n            ";
+  joint(kAnkle, {-foot_offset[0], -foot_offset[1], -foot_offset[2]});
+  world << "            <geom name=\"" << name << ".foot\" type=\"box\" size=\"";
+  world.vec({0.5 * r.foot_size[0], 0.5 * r.foot_size[1], 0.5 * r.foot_size[2]});
+  world << "\" mass=\"" << r.foot_mass << "\"/>\n";
+  world << "          </body>\n        </body>\n      </body>\n";
+}
+
+}  // namespace
+
+std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, const EngineSettings& settings) {
+  Xml x, assets, world;
+  options_xml(x, settings);
   terrain_xml(assets, world, terrain, settings);
 
   // Zero pose: torso at the origin, every leg straight down, all angles 0;
@@ -225,54 +281,7 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
   world.vec({0.5 * r.torso_size[0], 0.5 * r.torso_size[1], 0.5 * r.torso_size[2]});
   world << "\" mass=\"" << r.torso_mass << "\"/>\n";
   Xml rotors, tendons;
-  for (int leg = 0; leg < kLegs; ++leg) {
-    const std::string name = leg_name(leg);
-    const double fx = is_hind(leg) ? -1.0 : 1.0;
-    const double sy = is_right(leg) ? -1.0 : 1.0;
-    const Vec3 hip{fx * r.hip_offset[0], sy * r.hip_offset[1], r.hip_offset[2]};
-    const Vec3 foot_offset{r.foot_offset[0], sy * r.foot_offset[1], r.foot_offset[2]};
-    auto joint = [&](int j, const Vec3& pos) {
-      world << "<joint name=\"" << name << "." << phys_joint_name(j) << "\" pos=\"";
-      world.vec(pos);
-      // A MuJoCo hinge's angle is the child's rotation about its axis, so the
-      // leg-local positive axis goes into the model as it is.
-      world << "\" axis=\"";
-      world.vec(positive_joint_axis(leg, j));
-      world << "\" range=\"" << r.limits[static_cast<std::size_t>(j)].lo << ' ' << r.limits[static_cast<std::size_t>(j)].hi
-            << "\"/>\n";
-      const std::string servo = name + "." + phys_joint_name(j);
-      rotors << "    <body name=\"" << servo << ".rotor\"><inertial pos=\"0 0 0\" mass=\"" << kRotorMass
-             << "\" diaginertia=\"" << kRotorInertia << ' ' << kRotorInertia << ' ' << kRotorInertia << "\"/><joint name=\""
-             << servo << ".rotor\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" armature=\"" << kRotorArmature
-             << "\"/></body>\n";
-      tendons << "    <fixed name=\"" << servo << "\" frictionloss=\"" << r.servo.max_torque << "\" solimpfriction=\""
-              << kServoImpedance << ' ' << kServoImpedance << " 0.001\"><joint joint=\"" << servo
-              << "\" coef=\"1\"/><joint joint=\"" << servo << ".rotor\" coef=\"-1\"/></fixed>\n";
-    };
-    // Thigh: the universal hip is two hinges at the hip pivot, hip_y first
-    // (on the torso side), then hip_x (as ODE's axis 1, axis 2).
-    world << "      <body name=\"" << name << ".thigh\" childclass=\"robot\" pos=\"";
-    world.vec(add(hip, {0, 0, -0.5 * r.thigh_length}));
-    world << "\">\n        ";
-    joint(kHipY, {0, 0, 0.5 * r.thigh_length});
-    world << "        ";
-    joint(kHipX, {0, 0, 0.5 * r.thigh_length});
-    world << "        <geom name=\"" << name << ".thigh\" type=\"capsule\" size=\"" << r.thigh_radius << ' '
-          << 0.5 * (r.thigh_length - 2 * r.thigh_radius) << "\" mass=\"" << r.thigh_mass << "\"/>\n";
-    world << "        <body name=\"" << name << ".shank\" pos=\"0 0 " << -0.5 * r.thigh_length - 0.5 * r.shank_length
-          << "\">\n          ";
-    joint(kKnee, {0, 0, 0.5 * r.shank_length});
-    world << "          <geom name=\"" << name << ".shank\" type=\"capsule\" size=\"" << r.shank_radius << ' '
-          << 0.5 * (r.shank_length - 2 * r.shank_radius) << "\" mass=\"" << r.shank_mass << "\"/>\n";
-    world << "          <body name=\"" << name << ".foot\" pos=\"";
-    world.vec(add({0, 0, -0.5 * r.shank_length}, foot_offset));
-    world << "\">\n            ";
-    joint(kAnkle, {-foot_offset[0], -foot_offset[1], -foot_offset[2]});
-    world << "            <geom name=\"" << name << ".foot\" type=\"box\" size=\"";
-    world.vec({0.5 * r.foot_size[0], 0.5 * r.foot_size[1], 0.5 * r.foot_size[2]});
-    world << "\" mass=\"" << r.foot_mass << "\"/>\n";
-    world << "          </body>\n        </body>\n      </body>\n";
-  }
+  for (int leg = 0; leg < kLegs; ++leg) leg_xml(r, leg, world, rotors, tendons);
   world << "    </body>\n";
   world << rotors.str();
 
