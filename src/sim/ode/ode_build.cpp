@@ -98,6 +98,45 @@ void OdeEngine::build_course_terrain() {
   dGeomSetCollideBits(ray_, 0);
 }
 
+// A leg's joints at its zero pose: the universal hip (axis 1 hip_y, axis 2
+// hip_x) on the torso, the knee and the ankle hinges, with their limits and
+// the servos' effort.
+void OdeEngine::build_leg_joints(Leg& L, int leg, const Vec3& hip, const Vec3& knee, const Vec3& ankle) {
+  const Robot& r = robot_;
+  const Vec3 ay = ode_axis(leg, kHipY), ax = ode_axis(leg, kHipX);
+  L.hip = dJointCreateUniversal(world_, nullptr);
+  dJointAttach(L.hip, torso_, L.thigh);
+  dJointSetUniversalAnchor(L.hip, hip[0], hip[1], hip[2]);
+  dJointSetUniversalAxis1(L.hip, ay[0], ay[1], ay[2]);
+  dJointSetUniversalAxis2(L.hip, ax[0], ax[1], ax[2]);
+
+  const Vec3 ak = ode_axis(leg, kKnee), aa = ode_axis(leg, kAnkle);
+  L.knee = dJointCreateHinge(world_, nullptr);
+  dJointAttach(L.knee, L.thigh, L.shank);
+  dJointSetHingeAnchor(L.knee, knee[0], knee[1], knee[2]);
+  dJointSetHingeAxis(L.knee, ak[0], ak[1], ak[2]);
+
+  L.ankle = dJointCreateHinge(world_, nullptr);
+  dJointAttach(L.ankle, L.shank, L.foot);
+  dJointSetHingeAnchor(L.ankle, ankle[0], ankle[1], ankle[2]);
+  dJointSetHingeAxis(L.ankle, aa[0], aa[1], aa[2]);
+
+  // Limits and servo effort; the servo's velocity is set every step.
+  const auto& lim = r.limits;
+  dJointSetUniversalParam(L.hip, dParamLoStop, lim[kHipY].lo);
+  dJointSetUniversalParam(L.hip, dParamHiStop, lim[kHipY].hi);
+  dJointSetUniversalParam(L.hip, dParamLoStop2, lim[kHipX].lo);
+  dJointSetUniversalParam(L.hip, dParamHiStop2, lim[kHipX].hi);
+  dJointSetUniversalParam(L.hip, dParamFMax, r.servo.max_torque);
+  dJointSetUniversalParam(L.hip, dParamFMax2, r.servo.max_torque);
+  dJointSetHingeParam(L.knee, dParamLoStop, lim[kKnee].lo);
+  dJointSetHingeParam(L.knee, dParamHiStop, lim[kKnee].hi);
+  dJointSetHingeParam(L.knee, dParamFMax, r.servo.max_torque);
+  dJointSetHingeParam(L.ankle, dParamLoStop, lim[kAnkle].lo);
+  dJointSetHingeParam(L.ankle, dParamHiStop, lim[kAnkle].hi);
+  dJointSetHingeParam(L.ankle, dParamFMax, r.servo.max_torque);
+}
+
 void OdeEngine::build_robot() {
   const Robot& r = robot_;
   auto make_body = [&](const Vec3& pos, dMass& mass) {
@@ -148,38 +187,7 @@ void OdeEngine::build_robot() {
     L.foot_geom = dCreateBox(robot_space_, r.foot_size[0], r.foot_size[1], r.foot_size[2]);
     tag_geom(L.foot_geom, L.foot, leg);
 
-    const Vec3 ay = ode_axis(leg, kHipY), ax = ode_axis(leg, kHipX);
-    L.hip = dJointCreateUniversal(world_, nullptr);
-    dJointAttach(L.hip, torso_, L.thigh);
-    dJointSetUniversalAnchor(L.hip, hip[0], hip[1], hip[2]);
-    dJointSetUniversalAxis1(L.hip, ay[0], ay[1], ay[2]);
-    dJointSetUniversalAxis2(L.hip, ax[0], ax[1], ax[2]);
-
-    const Vec3 ak = ode_axis(leg, kKnee), aa = ode_axis(leg, kAnkle);
-    L.knee = dJointCreateHinge(world_, nullptr);
-    dJointAttach(L.knee, L.thigh, L.shank);
-    dJointSetHingeAnchor(L.knee, knee[0], knee[1], knee[2]);
-    dJointSetHingeAxis(L.knee, ak[0], ak[1], ak[2]);
-
-    L.ankle = dJointCreateHinge(world_, nullptr);
-    dJointAttach(L.ankle, L.shank, L.foot);
-    dJointSetHingeAnchor(L.ankle, ankle[0], ankle[1], ankle[2]);
-    dJointSetHingeAxis(L.ankle, aa[0], aa[1], aa[2]);
-
-    // Limits and servo effort; the servo's velocity is set every step.
-    const auto& lim = r.limits;
-    dJointSetUniversalParam(L.hip, dParamLoStop, lim[kHipY].lo);
-    dJointSetUniversalParam(L.hip, dParamHiStop, lim[kHipY].hi);
-    dJointSetUniversalParam(L.hip, dParamLoStop2, lim[kHipX].lo);
-    dJointSetUniversalParam(L.hip, dParamHiStop2, lim[kHipX].hi);
-    dJointSetUniversalParam(L.hip, dParamFMax, r.servo.max_torque);
-    dJointSetUniversalParam(L.hip, dParamFMax2, r.servo.max_torque);
-    dJointSetHingeParam(L.knee, dParamLoStop, lim[kKnee].lo);
-    dJointSetHingeParam(L.knee, dParamHiStop, lim[kKnee].hi);
-    dJointSetHingeParam(L.knee, dParamFMax, r.servo.max_torque);
-    dJointSetHingeParam(L.ankle, dParamLoStop, lim[kAnkle].lo);
-    dJointSetHingeParam(L.ankle, dParamHiStop, lim[kAnkle].hi);
-    dJointSetHingeParam(L.ankle, dParamFMax, r.servo.max_torque);
+    build_leg_joints(L, leg, hip, knee, ankle);
   }
 }
 

@@ -69,6 +69,7 @@ class OdeEngine final : public Engine {
   void build_terrain();
   void build_course_terrain();
   void build_robot();
+  void build_leg_joints(Leg& leg_bodies, int leg, const Vec3& hip, const Vec3& knee, const Vec3& ankle);
   void place_initial_pose();
   void restore_initial_state();
   void collide();
