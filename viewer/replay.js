@@ -229,22 +229,23 @@
     };
   }
 
-  function start(THREE, root, data) {
-    const canvas = root.querySelector('.qe-canvas');
-    const playBtn = root.querySelector('.qe-play');
-    const slider = root.querySelector('.qe-time');
-    const clock = root.querySelector('.qe-clock');
-    const speedSel = root.querySelector('.qe-speed');
-    const followBox = root.querySelector('.qe-follow');
-    const loopBox = root.querySelector('.qe-loop');
-    const status = root.querySelector('.qe-status');
+  // Times are sorted; [i0, i1, a] with times[i0] <= time < times[i1] and a
+  // the fraction of the way from i0 to i1.
+  function frameAt(times, time) {
+    const nf = times.length;
+    let lo = 0, hi = nf - 1;
+    if (time <= times[0]) return [0, 0, 0];
+    if (time >= times[hi]) return [hi, hi, 0];
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if (times[mid] <= time) lo = mid; else hi = mid;
+    }
+    const a = (time - times[lo]) / Math.max(times[hi] - times[lo], 1e-9);
+    return [lo, hi, a];
+  }
 
-    const bodies = data.bodies, times = data.times, frames = data.frames;
-    const nb = bodies.length, nf = times.length;
-    if (!nb || !nf) throw new Error('the replay has no recorded frames');
-    const duration = times[nf - 1];
-    const torsoIndex = Math.max(0, bodies.findIndex((b) => b.name === 'torso'));
-
+  // Renderer, scene, camera and lights; the sun follows the view (placeCamera).
+  function buildStage(THREE, canvas) {
     const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
     renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     renderer.shadowMap.enabled = true;
@@ -267,12 +268,12 @@
     sun.shadow.camera.near = 0.1;
     sun.shadow.camera.far = 12;
     scene.add(sun, sun.target);
+    return { renderer, scene, camera, sun };
+  }
 
-    scene.add(buildTerrain(THREE, data.terrain));
-    const meshes = bodies.map((b) => buildBody(THREE, b));
-    meshes.forEach((m) => scene.add(m));
-
-    // The torso's path on the ground, and the start line.
+  // The torso's path on the ground, and the start line.
+  function addGroundLines(THREE, scene, data, torsoIndex) {
+    const nb = data.bodies.length, nf = data.times.length, frames = data.frames;
     const path = [];
     for (let k = 0; k < nf; k++) {
       const o = (k * nb + torsoIndex) * 7;
@@ -284,47 +285,32 @@
     scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints([
       new THREE.Vector3(0, y0, groundAt(data.terrain, 0, y0) + 0.004), new THREE.Vector3(0, y1, groundAt(data.terrain, 0, y1) + 0.004)]),
     new THREE.LineBasicMaterial({ color: 0xffffff })));
+  }
 
-    // A post where each switch began, in the colour of the controller switched to.
-    const timeline = data.timeline || null;
-    if (timeline) {
-      const kindOf = {};
-      for (const r of timeline.rows || []) if (r.name === 'controller') for (const s of r.spans) kindOf[s.label] = s.kind;
-      for (const m of timeline.marks || []) {
-        const k = Math.min(nf - 1, Math.max(0, frameAt(m.time)[0]));
-        const o = (k * nb + torsoIndex) * 7;
-        const x = frames[o], y = frames[o + 1], g = groundAt(data.terrain, x, y);
-        const post = new THREE.Mesh(new THREE.CylinderGeometry(0.012, 0.012, 0.5, 8),
-                                    new THREE.MeshStandardMaterial({ color: KIND_COLOURS[kindOf[m.to]] || '#c6a0d8', roughness: 0.5 }));
-        post.rotateX(Math.PI / 2);  // three's cylinder stands along y
-        post.position.set(x, y, g + 0.25);
-        post.name = 'switch';
-        scene.add(post);
-      }
+  // A post where each switch began, in the colour of the controller switched to.
+  function addSwitchPosts(THREE, scene, data, timeline, torsoIndex) {
+    const nb = data.bodies.length, nf = data.times.length, frames = data.frames;
+    const kindOf = {};
+    for (const r of timeline.rows || []) if (r.name === 'controller') for (const s of r.spans) kindOf[s.label] = s.kind;
+    for (const m of timeline.marks || []) {
+      const k = Math.min(nf - 1, Math.max(0, frameAt(data.times, m.time)[0]));
+      const o = (k * nb + torsoIndex) * 7;
+      const x = frames[o], y = frames[o + 1], g = groundAt(data.terrain, x, y);
+      const post = new THREE.Mesh(new THREE.CylinderGeometry(0.012, 0.012, 0.5, 8),
+                                  new THREE.MeshStandardMaterial({ color: KIND_COLOURS[kindOf[m.to]] || '#c6a0d8', roughness: 0.5 }));
+      post.rotateX(Math.PI / 2);  // three's cylinder stands along y
+      post.position.set(x, y, g + 0.25);
+      post.name = 'switch';
+      scene.add(post);
     }
+  }
 
-    // The view: orbit around the target (the torso when following).
-    const view = { azimuth: -1.05, elevation: 0.38, distance: 2.3 };
-    const target = new THREE.Vector3(frames[torsoIndex * 7], frames[torsoIndex * 7 + 1], frames[torsoIndex * 7 + 2]);
-
-    let t = 0, playing = false, last = null, renders = 0, dirty = true;
+  // Every body's mesh at `time`, between the recorded frames around it.
+  function makePoser(THREE, data, meshes) {
+    const nb = data.bodies.length, frames = data.frames;
     const qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
-
-    function frameAt(time) {
-      // Times are sorted; find i with times[i] <= time < times[i+1].
-      let lo = 0, hi = nf - 1;
-      if (time <= times[0]) return [0, 0, 0];
-      if (time >= times[hi]) return [hi, hi, 0];
-      while (hi - lo > 1) {
-        const mid = (lo + hi) >> 1;
-        if (times[mid] <= time) lo = mid; else hi = mid;
-      }
-      const a = (time - times[lo]) / Math.max(times[hi] - times[lo], 1e-9);
-      return [lo, hi, a];
-    }
-
-    function applyPose(time) {
-      const [i0, i1, a] = frameAt(time);
+    return function applyPose(time) {
+      const [i0, i1, a] = frameAt(data.times, time);
       for (let b = 0; b < nb; b++) {
         const o0 = (i0 * nb + b) * 7, o1 = (i1 * nb + b) * 7;
         const m = meshes[b];
@@ -335,7 +321,59 @@
         qb.set(frames[o1 + 4], frames[o1 + 5], frames[o1 + 6], frames[o1 + 3]);
         m.quaternion.copy(qa.slerp(qb, a));
       }
-    }
+    };
+  }
+
+  // Drag to turn the view, wheel to zoom; `changed` asks for a redraw.
+  function bindViewControls(canvas, view, changed) {
+    let drag = null;
+    canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; canvas.setPointerCapture(e.pointerId); });
+    canvas.addEventListener('pointermove', (e) => {
+      if (!drag) return;
+      view.azimuth -= (e.clientX - drag.x) * 0.008;
+      view.elevation = Math.min(Math.max(view.elevation + (e.clientY - drag.y) * 0.006, 0.02), 1.5);
+      drag = { x: e.clientX, y: e.clientY };
+      changed();
+    });
+    canvas.addEventListener('pointerup', () => { drag = null; });
+    canvas.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      view.distance = Math.min(Math.max(view.distance * Math.exp(e.deltaY * 0.001), 0.4), 20);
+      changed();
+    }, { passive: false });
+    window.addEventListener('resize', changed);
+  }
+
+  function start(THREE, root, data) {
+    const canvas = root.querySelector('.qe-canvas');
+    const playBtn = root.querySelector('.qe-play');
+    const slider = root.querySelector('.qe-time');
+    const clock = root.querySelector('.qe-clock');
+    const speedSel = root.querySelector('.qe-speed');
+    const followBox = root.querySelector('.qe-follow');
+    const loopBox = root.querySelector('.qe-loop');
+    const status = root.querySelector('.qe-status');
+
+    const bodies = data.bodies, times = data.times, frames = data.frames;
+    const nb = bodies.length, nf = times.length;
+    if (!nb || !nf) throw new Error('the replay has no recorded frames');
+    const duration = times[nf - 1];
+    const torsoIndex = Math.max(0, bodies.findIndex((b) => b.name === 'torso'));
+
+    const { renderer, scene, camera, sun } = buildStage(THREE, canvas);
+    scene.add(buildTerrain(THREE, data.terrain));
+    const meshes = bodies.map((b) => buildBody(THREE, b));
+    meshes.forEach((m) => scene.add(m));
+    addGroundLines(THREE, scene, data, torsoIndex);
+    const timeline = data.timeline || null;
+    if (timeline) addSwitchPosts(THREE, scene, data, timeline, torsoIndex);
+    const applyPose = makePoser(THREE, data, meshes);
+
+    // The view: orbit around the target (the torso when following).
+    const view = { azimuth: -1.05, elevation: 0.38, distance: 2.3 };
+    const target = new THREE.Vector3(frames[torsoIndex * 7], frames[torsoIndex * 7 + 1], frames[torsoIndex * 7 + 2]);
+
+    let t = 0, playing = false, last = null, renders = 0, dirty = true;
 
     function placeCamera() {
       const torso = meshes[torsoIndex].position;
@@ -409,24 +447,7 @@
     root.addEventListener('keydown', (e) => {
       if (e.key === ' ' && e.target.tagName !== 'BUTTON') { e.preventDefault(); playing ? pause() : play(); }
     });
-
-    // Drag to turn the view, wheel to zoom.
-    let drag = null;
-    canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; canvas.setPointerCapture(e.pointerId); });
-    canvas.addEventListener('pointermove', (e) => {
-      if (!drag) return;
-      view.azimuth -= (e.clientX - drag.x) * 0.008;
-      view.elevation = Math.min(Math.max(view.elevation + (e.clientY - drag.y) * 0.006, 0.02), 1.5);
-      drag = { x: e.clientX, y: e.clientY };
-      dirty = true;
-    });
-    canvas.addEventListener('pointerup', () => { drag = null; });
-    canvas.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      view.distance = Math.min(Math.max(view.distance * Math.exp(e.deltaY * 0.001), 0.4), 20);
-      dirty = true;
-    }, { passive: false });
-    window.addEventListener('resize', () => { dirty = true; });
+    bindViewControls(canvas, view, () => { dirty = true; });
 
     const bar = timeline ? buildTimeline(root, timeline, duration, (x) => { setTime(x); draw(); }) : null;
 
