@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "eval/result_json.hpp"
 #include "cpg/network.hpp"
 #include "genome/expand.hpp"
 #include "report/figures.hpp"
@@ -48,18 +49,6 @@ Episode record(const World& w, const Network& net, const std::string& label, Bod
   return ep;
 }
 
-ojson result_json(const EpisodeResult& r) {
-  ojson j;
-  j["fitness"] = number(r.fitness);
-  j["tilt"] = number(r.tilt);
-  j["remaining"] = number(r.remaining);
-  j["distance"] = number(r.distance);
-  j["fell"] = r.fell;
-  j["diverged"] = r.diverged;
-  j["samples"] = r.samples;
-  j["sim_seconds"] = number(r.sim_seconds);
-  return j;
-}
 
 std::string result_summary(const EpisodeResult& r) {
   return "fitness " + fmt("%.4g", r.fitness) + ", tilt " + fmt("%.3g", r.tilt) + "°, distance " + fmt("%.3g", r.distance) +
@@ -137,8 +126,8 @@ std::string best_html(const RunData& run, const Episode& run_ep, ReportResult& r
                            (then ? (same ? ", reproduced bit for bit" : ", NOT the recorded fitness " + fmt("%.6g", then->fitness)) : ""));
   summary["best"] = {{"source", run.best_source},
                      {"generation", run.best_generation},
-                     {"recorded", then ? json(result_json(*then)) : json(nullptr)},
-                     {"replayed", result_json(now)},
+                     {"recorded", then ? json(episode_result_json(*then)) : json(nullptr)},
+                     {"replayed", episode_result_json(now)},
                      {"reproduced", same}};
   return "<h3>Best bacterium</h3>\n<p>From <code>" + esc(run.best_source) + "</code>" +
          (run.best_generation >= 0 ? ", found in generation " + std::to_string(run.best_generation) : "") +
@@ -249,7 +238,7 @@ Item sensory_item(const fs::path& out, const Network& net, const Episode& rough_
       table({"leg", "time highlighted", "RMS difference of y"}, erow);
   summary["sensory_effect"] = {{"terrain", rough_ep.terrain}, {"sensory_synapses", eff.sensory_synapses},
                                {"threshold", number(eff.threshold)}, {"legs", je},
-                               {"with", result_json(rough_ep.result)}, {"without", result_json(off_ep.result)}};
+                               {"with", episode_result_json(rough_ep.result)}, {"without", episode_result_json(off_ep.result)}};
   return {f, extra};
 }
 
