@@ -28,6 +28,13 @@ class CourseScorer final : public EpisodeObserver, public TraceColumns {
                                     options.estimator.dwell_seconds;
     settle_ = static_cast<int>(std::lround(out_.settle_seconds / dt_));
     per_second_ = std::max(1, static_cast<int>(std::lround(1.0 / dt_)));
+    // The true class of every segment, once: condition_of() builds a
+    // TerrainSpec, which the loop must not.
+    if (is_course(terrain_)) {
+      for (const CourseSegment& seg : terrain_.course) truth_of_segment_.push_back(condition_of(seg).cls);
+    } else {
+      truth_of_segment_.push_back(condition_of(terrain_).cls);
+    }
   }
 
   void begin(const Engine&, int samples) override {
@@ -49,8 +56,7 @@ class CourseScorer final : public EpisodeObserver, public TraceColumns {
     active_before_ = controller_.active();
 
     segment_ = segment_at(v.sensors.position[0]);
-    truth_ = is_course(terrain_) ? condition_of(terrain_.course[static_cast<std::size_t>(segment_)]).cls
-                                 : condition_of(terrain_).cls;
+    truth_ = truth_of_segment_[static_cast<std::size_t>(segment_)];
     const GroundClass said = controller_.estimator().estimate().cls;
     const int t = static_cast<int>(truth_), e = static_cast<int>(said);
     since_change_ = (t == last_truth_) ? since_change_ + 1 : 0;
@@ -113,6 +119,7 @@ class CourseScorer final : public EpisodeObserver, public TraceColumns {
   AdaptResult& out_;
   int settle_ = 0, per_second_ = 1;
   int switches_seen_ = 0, active_before_ = 0;
+  std::vector<GroundClass> truth_of_segment_;
   int segment_ = 0;
   GroundClass truth_{};
   int last_truth_ = -1, since_change_ = 0;

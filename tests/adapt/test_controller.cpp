@@ -1,13 +1,12 @@
 // Switching between library structures (adapt/controller.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
 
 #include "adapt/controller.hpp"
+#include "adapt/course_run.hpp"
 #include "common/counting_allocator.hpp"
 #include "adapt_test_util.hpp"
 #include "genome/expand.hpp"
@@ -224,4 +223,29 @@ TEST(Controller, SelectsTheEntryForTheCondition) {
   EXPECT_EQ(sel(GroundClass::kFlat, 0.0, -1), 0);     // rough stands in
   lib.entries.erase(lib.entries.begin());             // no rough entry either
   EXPECT_EQ(sel(GroundClass::kRough, 0.0, -1), 1);    // the slope entry nearest to level: slope:5
+}
+
+// The adaptive controller in the one control loop (AdaptRunner on
+// EpisodeRunner, its estimator scored by an observer, the reality gap on)
+// allocates nothing per sample: a 4 s episode allocates exactly what a 1 s one
+// does. On a plane: ODE's heightfield collider (courses, rough ground) itself
+// allocates with operator new, which is ODE's, not the loop's.
+TEST(AdaptRunner, TheLoopAllocatesNothingPerSample) {
+  const ControllerLibrary lib = load_library_file(QUADEVO_SOURCE_DIR "/configs/library/library.json");
+  AdaptOptions o;
+  o.rough_baselines.assign(lib.entries.size(), 0.7);  // no calibration walk
+  auto allocations = [&](double seconds) {
+    World w = default_world(parse_terrain("slope:5", "test"));
+    w.episode.seconds = seconds;
+    w.episode.sensor_noise_deg = 1.0;
+    w.episode.contact_error = 0.02;
+    w.episode.control_delay_samples = 2;
+    AdaptRunner runner(w, lib, o);
+    runner.run();  // the first episode sizes everything
+    const test::AllocationCounter counter;
+    const AdaptResult r = runner.run();
+    EXPECT_EQ(r.episode.samples, static_cast<int>(std::lround(seconds / w.episode.control_dt))) << "it must not fall";
+    return counter.count();
+  };
+  EXPECT_EQ(allocations(1.0), allocations(4.0));
 }
