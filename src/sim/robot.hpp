@@ -7,7 +7,9 @@
 // Geometry is given for the front-left leg; the other legs are its mirrors
 // (right legs: y -> -y; hind legs: x -> -x of the hip position only, so all
 // knees bend the same way, like the paper's robot).
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -32,6 +34,20 @@ struct ServoModel {
   double max_torque = 6.0;   // N*m (MX-64 stall torque ~6 N*m at 12 V)
   bool operator==(const ServoModel&) const = default;
 };
+
+// That command, for a target clamped into the joint's limits: what both
+// engines give their joint motors each physics step.
+inline double servo_velocity(const ServoModel& servo, const JointLimit& limit, double target, double angle) {
+  return std::clamp(servo.kp * (std::clamp(target, limit.lo, limit.hi) - angle), -servo.max_speed, servo.max_speed);
+}
+
+// False if any target is NaN or infinite: an engine that gets one marks itself diverged.
+inline bool all_finite(const JointAngles& targets) {
+  for (const auto& leg : targets)
+    for (double v : leg)
+      if (!std::isfinite(v)) return false;
+  return true;
+}
 
 // Soft ground contact as a spring-damper, converted to ODE's ERP/CFM for the
 // physics step in use (so the contact does not change with the step size).

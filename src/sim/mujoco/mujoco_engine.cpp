@@ -244,21 +244,16 @@ void MujocoEngine::update_contacts() {
 
 void MujocoEngine::step(const JointAngles& targets) {
   if (diverged_) return;
-  const ServoModel& servo = robot_.servo;
+  if (!all_finite(targets)) {
+    diverged_ = true;
+    return;
+  }
   for (int leg = 0; leg < kLegs; ++leg) {
     const auto& t = targets[static_cast<std::size_t>(leg)];
-    for (double v : t) {
-      if (!std::isfinite(v)) {
-        diverged_ = true;
-        return;
-      }
-    }
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      const JointLimit& lim = robot_.limits[static_cast<std::size_t>(j)];
-      const double target = std::clamp(t[static_cast<std::size_t>(j)], lim.lo, lim.hi);
       const double angle = data_->qpos[qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]];
-      const double command = std::clamp(servo.kp * (target - angle), -servo.max_speed, servo.max_speed);
-      data_->qvel[rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] = command;
+      data_->qvel[rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] =
+          servo_velocity(robot_.servo, robot_.limits[static_cast<std::size_t>(j)], t[static_cast<std::size_t>(j)], angle);
     }
   }
   if (!guarded_call(&mj_step, model_, data_)) {

@@ -185,19 +185,15 @@ void OdeEngine::collide() {
 
 void OdeEngine::step(const JointAngles& targets) {
   if (diverged_) return;
-  const ServoModel& servo = robot_.servo;
+  if (!all_finite(targets)) {
+    diverged_ = true;
+    return;
+  }
   auto command = [&](double target, double angle, const JointLimit& lim) {
-    const double t = std::clamp(target, lim.lo, lim.hi);
-    return std::clamp(servo.kp * (t - angle), -servo.max_speed, servo.max_speed);
+    return servo_velocity(robot_.servo, lim, target, angle);
   };
   for (int leg = 0; leg < kLegs; ++leg) {
     const auto& t = targets[static_cast<std::size_t>(leg)];
-    for (double v : t) {
-      if (!std::isfinite(v)) {
-        diverged_ = true;
-        return;
-      }
-    }
     const Leg& L = legs_[static_cast<std::size_t>(leg)];
     const auto& lim = robot_.limits;
     dReal hy = 0.0, hx = 0.0;
