@@ -22,56 +22,7 @@ EngineSettings settings_for(PhysicsSolver solver) {
   return s;
 }
 
-class BothSolvers : public ::testing::TestWithParam<PhysicsSolver> {};
-
 }  // namespace
-
-TEST_P(BothSolvers, StanceHoldsOnFlatGroundForTenSeconds) {
-  const Robot r = default_robot();
-  auto e = make_ode_engine(r, parse_terrain("flat", "t"), settings_for(GetParam()));
-  SensorReadings s;
-  e->read_sensors(s);
-  const double h0 = s.height_above_ground;
-  EXPECT_NEAR(h0, e->stance_height(), 1e-12);
-  EXPECT_NEAR(h0 + r.torso_size[2] / 2, 0.55, 0.02);  // Section IV-B: 55 cm tall
-  const JointAngles stance = stance_angles(r);
-  double lowest = h0, highest = h0;
-  for (int i = 0; i < 2000; ++i) {
-    e->step(stance);
-    e->read_sensors(s);
-    lowest = std::min(lowest, s.height_above_ground);
-    highest = std::max(highest, s.height_above_ground);
-    ASSERT_FALSE(e->diverged()) << "step " << i;
-  }
-  EXPECT_GT(lowest, h0 - 0.02);
-  EXPECT_LT(highest, h0 + 0.005);
-  EXPECT_LT(std::fabs(s.pitch), 0.5 * kDeg);
-  EXPECT_LT(std::fabs(s.roll), 0.5 * kDeg);
-  EXPECT_LT(std::hypot(s.position[0], s.position[1]), 0.01);  // no creeping away
-  for (bool c : s.contact) EXPECT_TRUE(c);
-  JointAngles a;
-  e->read_joint_angles(a);
-  for (int leg = 0; leg < kLegs; ++leg)
-    for (int j = 0; j < kJointsPerLeg; ++j) EXPECT_NEAR(a[leg][j], stance[leg][j], 0.02) << leg << " " << j;
-}
-
-TEST_P(BothSolvers, SlopeTiltsNoseUpUphill) {
-  const Robot r = default_robot();
-  for (double deg : {14.0, -14.0}) {
-    auto e = make_ode_engine(r, parse_terrain("slope:" + std::to_string(deg), "t"), settings_for(GetParam()));
-    hold(*e, stance_angles(r), 3.0);
-    SensorReadings s;
-    e->read_sensors(s);
-    // Pitch positive = nose up; the ground rises along +x for a positive slope.
-    EXPECT_NEAR(s.pitch, deg * kDeg, 1.5 * kDeg) << deg;
-    EXPECT_LT(std::fabs(s.roll), 0.5 * kDeg);
-    EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height());
-    for (bool c : s.contact) EXPECT_TRUE(c);
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Solvers, BothSolvers, ::testing::Values(PhysicsSolver::kQuickStep, PhysicsSolver::kDantzig),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
 TEST(Engine, GroundHeightFollowsTheTerrain) {
   const Robot r = default_robot();

@@ -1,10 +1,14 @@
 // The Engine interface's contract, one suite run on every engine: ODE with
-// each solver and MuJoCo. What is particular to one engine stays in
+// each solver and MuJoCo: standing on flat ground and slopes, bit-identical
+// resets and threads, divergence and recovery. What is particular to one engine stays in
 // test_engine.cpp (ODE) and test_mujoco.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,7 +29,14 @@ constexpr double kDeg = M_PI / 180.0;
 struct EngineCase {
   std::string name;
   EngineSettings settings;
+  double stand_seconds = 10.0;  // how long the stance is held on flat ground
+  double tilt_tolerance_deg = 0.5;  // |pitch|, |roll| after it
+  // Checked where set (MuJoCo): the torso at rest after standing (m/s), and
+  // no sliding on a slope within 3 s (m). ODE's stiff contacts jitter at a few
+  // mm/s and QuickStep creeps ~1 cm down slope:14 in 3 s, so these are not its contract.
+  std::optional<double> rest_speed, slide;
 };
+void PrintTo(const EngineCase& c, std::ostream* os) { *os << c.name; }
 
 EngineCase ode_case(PhysicsSolver solver) {
   EngineCase c;
@@ -39,6 +50,10 @@ EngineCase mujoco_case() {
   c.name = "mujoco";
   c.settings.engine = PhysicsEngine::kMuJoCo;
   c.settings.step_seconds = 0.01;
+  c.stand_seconds = 5.0;
+  c.tilt_tolerance_deg = 1.0;  // MuJoCo's soft contacts settle a little less level
+  c.rest_speed = 1e-3;
+  c.slide = 0.01;  // its soft friction creeps a little: ~2 mm down slope:14 in 3 s
   return c;
 }
 
@@ -60,6 +75,55 @@ void explode(Engine& e) {
 }
 
 }  // namespace
+
+TEST_P(EveryEngine, StanceHoldsOnFlatGround) {
+  auto e = make("flat");
+  SensorReadings s;
+  e->read_sensors(s);
+  const double h0 = s.height_above_ground;
+  EXPECT_NEAR(h0, e->stance_height(), 1e-12);
+  EXPECT_NEAR(h0 + robot_.torso_size[2] / 2, 0.55, 0.02);  // Section IV-B: 55 cm tall
+  for (bool c : s.contact) EXPECT_FALSE(c) << "at reset the soles hover 2 mm above the ground";
+  const JointAngles stance = stance_angles(robot_);
+  double lowest = h0, highest = h0;
+  const int steps = static_cast<int>(std::lround(GetParam().stand_seconds / e->settings().step_seconds));
+  for (int i = 0; i < steps; ++i) {
+    e->step(stance);
+    e->read_sensors(s);
+    lowest = std::min(lowest, s.height_above_ground);
+    highest = std::max(highest, s.height_above_ground);
+    ASSERT_FALSE(e->diverged()) << "step " << i;
+  }
+  EXPECT_GT(lowest, h0 - 0.02);
+  EXPECT_LT(highest, h0 + 0.005);
+  EXPECT_LT(std::fabs(s.pitch), GetParam().tilt_tolerance_deg * kDeg);
+  EXPECT_LT(std::fabs(s.roll), GetParam().tilt_tolerance_deg * kDeg);
+  EXPECT_LT(std::hypot(s.position[0], s.position[1]), 0.01);  // no creeping away
+  if (GetParam().rest_speed) EXPECT_LT(std::hypot(s.linear_velocity[0], s.linear_velocity[2]), *GetParam().rest_speed);
+  for (bool c : s.contact) EXPECT_TRUE(c);
+  JointAngles a;
+  e->read_joint_angles(a);
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 0; j < kJointsPerLeg; ++j) EXPECT_NEAR(a[leg][j], stance[leg][j], 0.02) << leg << " " << j;
+}
+
+TEST_P(EveryEngine, StandsOnSlopesNoseUpUphill) {
+  for (double deg : {5.0, 14.0, -14.0}) {
+    auto e = make("slope:" + std::to_string(deg));
+    SensorReadings s0, s;
+    e->read_sensors(s0);
+    hold(*e, stance_angles(robot_), 3.0);
+    e->read_sensors(s);
+    ASSERT_FALSE(e->diverged()) << deg;
+    // Pitch positive = nose up; the ground rises along +x for a positive slope.
+    EXPECT_NEAR(s.pitch, deg * kDeg, 1.5 * kDeg) << deg;
+    EXPECT_LT(std::fabs(s.roll), 0.5 * kDeg) << deg;
+    EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height()) << deg;
+    if (GetParam().slide)
+      EXPECT_LT(std::hypot(s.position[0] - s0.position[0], s.position[1] - s0.position[1]), *GetParam().slide) << deg << ": slid";
+    for (bool c : s.contact) EXPECT_TRUE(c) << deg;
+  }
+}
 
 TEST_P(EveryEngine, RoughSlopeStanceStaysUp) {
   auto e = make("rough+slope:14+friction=0.5");

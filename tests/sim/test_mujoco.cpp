@@ -29,57 +29,6 @@ EngineSettings mujoco_settings(double step = 0.01) {
 
 }  // namespace
 
-TEST(Mujoco, StandsOnFlatGroundForFiveSeconds) {
-  const Robot r = default_robot();
-  auto e = make_engine(r, parse_terrain("flat", "t"), mujoco_settings());
-  ASSERT_NE(dynamic_cast<MujocoEngine*>(e.get()), nullptr);
-  SensorReadings s;
-  e->read_sensors(s);
-  const double h0 = s.height_above_ground;
-  EXPECT_NEAR(h0, e->stance_height(), 1e-12);
-  EXPECT_NEAR(h0 + r.torso_size[2] / 2, 0.55, 0.02);  // Section IV-B: 55 cm tall
-  for (bool c : s.contact) EXPECT_FALSE(c) << "at reset the soles hover 2 mm above the ground";
-  const JointAngles stance = stance_angles(r);
-  double lowest = h0, highest = h0;
-  for (int i = 0; i < 500; ++i) {
-    e->step(stance);
-    e->read_sensors(s);
-    lowest = std::min(lowest, s.height_above_ground);
-    highest = std::max(highest, s.height_above_ground);
-    ASSERT_FALSE(e->diverged()) << "step " << i;
-  }
-  EXPECT_GT(lowest, h0 - 0.02);
-  EXPECT_LT(highest, h0 + 0.005);
-  EXPECT_LT(std::fabs(s.pitch), 1.0 * kDeg);
-  EXPECT_LT(std::fabs(s.roll), 1.0 * kDeg);
-  EXPECT_LT(std::hypot(s.position[0], s.position[1]), 0.01);  // no creeping away
-  EXPECT_LT(std::hypot(s.linear_velocity[0], s.linear_velocity[2]), 1e-3);  // at rest
-  for (bool c : s.contact) EXPECT_TRUE(c);
-  JointAngles a;
-  e->read_joint_angles(a);
-  for (int leg = 0; leg < kLegs; ++leg)
-    for (int j = 0; j < kJointsPerLeg; ++j) EXPECT_NEAR(a[leg][j], stance[leg][j], 0.02) << leg << " " << j;
-}
-
-TEST(Mujoco, StandsOnSlopesWithoutSliding) {
-  const Robot r = default_robot();
-  for (double deg : {5.0, 14.0, -14.0}) {
-    auto e = make_engine(r, parse_terrain("slope:" + std::to_string(deg), "t"), mujoco_settings());
-    SensorReadings s0, s;
-    e->read_sensors(s0);
-    hold(*e, stance_angles(r), 3.0);
-    e->read_sensors(s);
-    ASSERT_FALSE(e->diverged()) << deg;
-    // Pitch positive = nose up; the ground rises along +x for a positive slope.
-    EXPECT_NEAR(s.pitch, deg * kDeg, 1.5 * kDeg) << deg;
-    EXPECT_LT(std::fabs(s.roll), 0.5 * kDeg) << deg;
-    EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height()) << deg;
-    // MuJoCo's soft friction creeps a little: ~2 mm down slope:14 in 3 s.
-    EXPECT_LT(std::hypot(s.position[0] - s0.position[0], s.position[1] - s0.position[1]), 0.01) << deg << ": slid";
-    for (bool c : s.contact) EXPECT_TRUE(c) << deg;
-  }
-}
-
 TEST(Mujoco, SameBodiesAndStancePoseAsOde) {
   Robot r = default_robot();
   r.stance = {0.2, 0.3, 0.6, 0.3};  // abducted: hip_y's axis and sign show too
