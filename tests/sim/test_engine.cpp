@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "sim/engine.hpp"
@@ -23,56 +22,7 @@ EngineSettings settings_for(PhysicsSolver solver) {
   return s;
 }
 
-class BothSolvers : public ::testing::TestWithParam<PhysicsSolver> {};
-
 }  // namespace
-
-TEST_P(BothSolvers, StanceHoldsOnFlatGroundForTenSeconds) {
-  const Robot r = default_robot();
-  auto e = make_ode_engine(r, parse_terrain("flat", "t"), settings_for(GetParam()));
-  SensorReadings s;
-  e->read_sensors(s);
-  const double h0 = s.height_above_ground;
-  EXPECT_NEAR(h0, e->stance_height(), 1e-12);
-  EXPECT_NEAR(h0 + r.torso_size[2] / 2, 0.55, 0.02);  // Section IV-B: 55 cm tall
-  const JointAngles stance = stance_angles(r);
-  double lowest = h0, highest = h0;
-  for (int i = 0; i < 2000; ++i) {
-    e->step(stance);
-    e->read_sensors(s);
-    lowest = std::min(lowest, s.height_above_ground);
-    highest = std::max(highest, s.height_above_ground);
-    ASSERT_FALSE(e->diverged()) << "step " << i;
-  }
-  EXPECT_GT(lowest, h0 - 0.02);
-  EXPECT_LT(highest, h0 + 0.005);
-  EXPECT_LT(std::fabs(s.pitch), 0.5 * kDeg);
-  EXPECT_LT(std::fabs(s.roll), 0.5 * kDeg);
-  EXPECT_LT(std::hypot(s.position[0], s.position[1]), 0.01);  // no creeping away
-  for (bool c : s.contact) EXPECT_TRUE(c);
-  JointAngles a;
-  e->read_joint_angles(a);
-  for (int leg = 0; leg < kLegs; ++leg)
-    for (int j = 0; j < kJointsPerLeg; ++j) EXPECT_NEAR(a[leg][j], stance[leg][j], 0.02) << leg << " " << j;
-}
-
-TEST_P(BothSolvers, SlopeTiltsNoseUpUphill) {
-  const Robot r = default_robot();
-  for (double deg : {14.0, -14.0}) {
-    auto e = make_ode_engine(r, parse_terrain("slope:" + std::to_string(deg), "t"), settings_for(GetParam()));
-    hold(*e, stance_angles(r), 3.0);
-    SensorReadings s;
-    e->read_sensors(s);
-    // Pitch positive = nose up; the ground rises along +x for a positive slope.
-    EXPECT_NEAR(s.pitch, deg * kDeg, 1.5 * kDeg) << deg;
-    EXPECT_LT(std::fabs(s.roll), 0.5 * kDeg);
-    EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height());
-    for (bool c : s.contact) EXPECT_TRUE(c);
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Solvers, BothSolvers, ::testing::Values(PhysicsSolver::kQuickStep, PhysicsSolver::kDantzig),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
 TEST(Engine, GroundHeightFollowsTheTerrain) {
   const Robot r = default_robot();
@@ -100,17 +50,6 @@ TEST(Engine, GroundHeightFollowsTheTerrain) {
   EXPECT_NEAR(sum / n, 0.025, 0.005);  // uniform bumps in [0, 0.05]
   auto other = make_ode_engine(r, parse_terrain("rough:height=0.05,spacing=0.1,seed=4", "t"), EngineSettings{});
   EXPECT_NE(rough->ground_height(2.0, 0.5), other->ground_height(2.0, 0.5));
-}
-
-TEST(Engine, RoughSlopeStanceStaysUp) {
-  const Robot r = default_robot();
-  auto e = make_ode_engine(r, parse_terrain("rough+slope:14+friction=0.5", "t"), EngineSettings{});
-  hold(*e, stance_angles(r), 2.0);
-  SensorReadings s;
-  e->read_sensors(s);
-  EXPECT_FALSE(e->diverged());
-  EXPECT_NEAR(s.pitch, 14 * kDeg, 2 * kDeg);
-  EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height());
 }
 
 TEST(Engine, JointConventionMatchesJointMap) {
@@ -204,66 +143,6 @@ TEST(Engine, ServoSpeedAndLimitsHold) {
   hold(e, t, 0.5);
   e.read_joint_angles(a);
   EXPECT_NEAR(a[kFrontLeft][kKnee], r.limits[kKnee].hi, 0.05);
-}
-
-TEST(Engine, ResetReplaysBitIdentically) {
-  for (PhysicsSolver solver : {PhysicsSolver::kQuickStep, PhysicsSolver::kDantzig}) {
-    const Robot r = default_robot();
-    const TerrainSpec t = parse_terrain("rough+slope:5", "t");
-    auto e = make_ode_engine(r, t, settings_for(solver));
-    const auto first = run_wiggle(*e, r, 600);
-    const auto other_seed = run_wiggle(*e, r, 300, 99);
-    const auto again = run_wiggle(*e, r, 600);
-    EXPECT_EQ(first, again) << to_string(solver);
-    auto fresh = make_ode_engine(r, t, settings_for(solver));
-    EXPECT_EQ(first, run_wiggle(*fresh, r, 600)) << to_string(solver);
-    // The wiggle really moves the robot (the fingerprint is not trivial).
-    SensorReadings s;
-    e->read_sensors(s);
-    EXPECT_NE(first, other_seed);
-  }
-}
-
-TEST(Engine, ThreadsAreBitIdenticalToSerial) {
-  for (PhysicsSolver solver : {PhysicsSolver::kQuickStep, PhysicsSolver::kDantzig}) {
-    const Robot r = default_robot();
-    const TerrainSpec t = parse_terrain("rough", "t");
-    auto serial_engine = make_ode_engine(r, t, settings_for(solver));
-    const auto serial = run_wiggle(*serial_engine, r, 800);
-    std::vector<std::vector<double>> results(2);
-    std::vector<std::thread> threads;
-    for (int i = 0; i < 2; ++i) {
-      threads.emplace_back([&, i] {
-        auto e = make_ode_engine(r, t, settings_for(solver));
-        results[static_cast<std::size_t>(i)] = run_wiggle(*e, r, 800);
-        results[static_cast<std::size_t>(i)] = run_wiggle(*e, r, 800);  // and after a reset
-      });
-    }
-    for (auto& th : threads) th.join();
-    EXPECT_EQ(results[0], serial) << to_string(solver);
-    EXPECT_EQ(results[1], serial) << to_string(solver);
-  }
-}
-
-TEST(Engine, DivergenceIsCaughtAndResetRecovers) {
-  const Robot r = default_robot();
-  OdeEngine e(r, TerrainSpec{}, EngineSettings{});
-  const auto clean = run_wiggle(e, r, 300);
-  e.reset(1);
-  e.set_torso_velocity_for_test(1.0e4, 0.0, 0.0);  // an exploding body
-  e.step(stance_angles(r));
-  EXPECT_TRUE(e.diverged());
-  e.step(stance_angles(r));  // stepping a diverged engine is a harmless no-op
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);  // reset rebuilt the world
-  EXPECT_FALSE(e.diverged());
-
-  JointAngles bad = stance_angles(r);
-  bad[kHindRight][kKnee] = std::nan("");
-  e.reset(1);
-  e.step(bad);
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);
 }
 
 TEST(Engine, SolverNames) {

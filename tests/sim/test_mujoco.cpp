@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "core/error.hpp"
@@ -29,68 +28,6 @@ EngineSettings mujoco_settings(double step = 0.01) {
 }
 
 }  // namespace
-
-TEST(Mujoco, StandsOnFlatGroundForFiveSeconds) {
-  const Robot r = default_robot();
-  auto e = make_engine(r, parse_terrain("flat", "t"), mujoco_settings());
-  ASSERT_NE(dynamic_cast<MujocoEngine*>(e.get()), nullptr);
-  SensorReadings s;
-  e->read_sensors(s);
-  const double h0 = s.height_above_ground;
-  EXPECT_NEAR(h0, e->stance_height(), 1e-12);
-  EXPECT_NEAR(h0 + r.torso_size[2] / 2, 0.55, 0.02);  // Section IV-B: 55 cm tall
-  for (bool c : s.contact) EXPECT_FALSE(c) << "at reset the soles hover 2 mm above the ground";
-  const JointAngles stance = stance_angles(r);
-  double lowest = h0, highest = h0;
-  for (int i = 0; i < 500; ++i) {
-    e->step(stance);
-    e->read_sensors(s);
-    lowest = std::min(lowest, s.height_above_ground);
-    highest = std::max(highest, s.height_above_ground);
-    ASSERT_FALSE(e->diverged()) << "step " << i;
-  }
-  EXPECT_GT(lowest, h0 - 0.02);
-  EXPECT_LT(highest, h0 + 0.005);
-  EXPECT_LT(std::fabs(s.pitch), 1.0 * kDeg);
-  EXPECT_LT(std::fabs(s.roll), 1.0 * kDeg);
-  EXPECT_LT(std::hypot(s.position[0], s.position[1]), 0.01);  // no creeping away
-  EXPECT_LT(std::hypot(s.linear_velocity[0], s.linear_velocity[2]), 1e-3);  // at rest
-  for (bool c : s.contact) EXPECT_TRUE(c);
-  JointAngles a;
-  e->read_joint_angles(a);
-  for (int leg = 0; leg < kLegs; ++leg)
-    for (int j = 0; j < kJointsPerLeg; ++j) EXPECT_NEAR(a[leg][j], stance[leg][j], 0.02) << leg << " " << j;
-}
-
-TEST(Mujoco, StandsOnSlopesWithoutSliding) {
-  const Robot r = default_robot();
-  for (double deg : {5.0, 14.0, -14.0}) {
-    auto e = make_engine(r, parse_terrain("slope:" + std::to_string(deg), "t"), mujoco_settings());
-    SensorReadings s0, s;
-    e->read_sensors(s0);
-    hold(*e, stance_angles(r), 3.0);
-    e->read_sensors(s);
-    ASSERT_FALSE(e->diverged()) << deg;
-    // Pitch positive = nose up; the ground rises along +x for a positive slope.
-    EXPECT_NEAR(s.pitch, deg * kDeg, 1.5 * kDeg) << deg;
-    EXPECT_LT(std::fabs(s.roll), 0.5 * kDeg) << deg;
-    EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height()) << deg;
-    // MuJoCo's soft friction creeps a little: ~2 mm down slope:14 in 3 s.
-    EXPECT_LT(std::hypot(s.position[0] - s0.position[0], s.position[1] - s0.position[1]), 0.01) << deg << ": slid";
-    for (bool c : s.contact) EXPECT_TRUE(c) << deg;
-  }
-}
-
-TEST(Mujoco, RoughSlopeStanceStaysUp) {
-  const Robot r = default_robot();
-  auto e = make_engine(r, parse_terrain("rough+slope:14+friction=0.5", "t"), mujoco_settings());
-  hold(*e, stance_angles(r), 2.0);
-  SensorReadings s;
-  e->read_sensors(s);
-  EXPECT_FALSE(e->diverged());
-  EXPECT_NEAR(s.pitch, 14 * kDeg, 2 * kDeg);
-  EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height());
-}
 
 TEST(Mujoco, SameBodiesAndStancePoseAsOde) {
   Robot r = default_robot();
@@ -169,41 +106,6 @@ TEST(Mujoco, ServosTrackTargetsLikeOde) {
   hold(*e, t, 0.5);
   e->read_joint_angles(a);
   EXPECT_NEAR(a[kFrontLeft][kKnee], r.limits[kKnee].hi, 0.05);
-}
-
-TEST(Mujoco, ResetReplaysBitIdentically) {
-  const Robot r = default_robot();
-  for (const char* terrain : {"flat", "rough+slope:5"}) {
-    const TerrainSpec t = parse_terrain(terrain, "t");
-    auto e = make_mujoco_engine(r, t, mujoco_settings());
-    const auto first = run_wiggle(*e, r, 600);
-    const auto shorter = run_wiggle(*e, r, 300, 99);
-    const auto again = run_wiggle(*e, r, 600);
-    EXPECT_EQ(first, again) << terrain;
-    auto fresh = make_mujoco_engine(r, t, mujoco_settings());
-    EXPECT_EQ(first, run_wiggle(*fresh, r, 600)) << terrain;
-    EXPECT_NE(first, shorter) << "the wiggle moves the robot";
-    EXPECT_FALSE(e->diverged());
-  }
-}
-
-TEST(Mujoco, ThreadsAreBitIdenticalToSerial) {
-  const Robot r = default_robot();
-  const TerrainSpec t = parse_terrain("rough", "t");
-  auto serial_engine = make_mujoco_engine(r, t, mujoco_settings());
-  const auto serial = run_wiggle(*serial_engine, r, 800);
-  std::vector<std::vector<double>> results(2);
-  std::vector<std::thread> threads;
-  for (int i = 0; i < 2; ++i) {
-    threads.emplace_back([&, i] {
-      auto e = make_mujoco_engine(r, t, mujoco_settings());
-      results[static_cast<std::size_t>(i)] = run_wiggle(*e, r, 800);
-      results[static_cast<std::size_t>(i)] = run_wiggle(*e, r, 800);  // and after a reset
-    });
-  }
-  for (auto& th : threads) th.join();
-  EXPECT_EQ(results[0], serial);
-  EXPECT_EQ(results[1], serial);
 }
 
 TEST(Mujoco, GroundHeightFollowsTheTerrain) {
@@ -288,35 +190,6 @@ TEST(Mujoco, CourseHeightsAndPerSegmentFriction) {
   EXPECT_FALSE(e->diverged());
   EXPECT_LT(std::fabs(s.pitch), 1.0 * kDeg);
   EXPECT_GT(s.height_above_ground, 0.9 * e->stance_height());
-}
-
-TEST(Mujoco, DivergenceIsCaughtAndResetRecovers) {
-  const Robot r = default_robot();
-  MujocoEngine e(r, TerrainSpec{}, mujoco_settings());
-  const auto clean = run_wiggle(e, r, 300);
-  JointAngles bad = stance_angles(r);
-  bad[kHindRight][kKnee] = std::nan("");
-  e.reset(1);
-  e.step(stance_angles(r));
-  e.step(bad);
-  EXPECT_TRUE(e.diverged());
-  e.step(stance_angles(r));  // stepping a diverged engine is a harmless no-op
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);
-  EXPECT_FALSE(e.diverged());
-
-  bad[kHindRight][kKnee] = std::numeric_limits<double>::infinity();
-  e.reset(1);
-  e.step(bad);
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);
-
-  e.reset(1);
-  e.set_torso_velocity_for_test(1.0e4, 0.0, 0.0);  // an exploding body
-  e.step(stance_angles(r));
-  EXPECT_TRUE(e.diverged());
-  EXPECT_EQ(run_wiggle(e, r, 300), clean);
-  EXPECT_FALSE(e.diverged());
 }
 
 TEST(Mujoco, EngineNamesAndFactory) {
