@@ -13,6 +13,18 @@
 
 namespace quadevo {
 
+std::string describe_toml_node(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "the string \"" + std::string(*n.value<std::string_view>()) + "\"";
+    case toml::node_type::integer: return std::to_string(*n.value<std::int64_t>());
+    case toml::node_type::floating_point: return format_double(*n.value<double>());
+    case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    default: return "a date/time";
+  }
+}
+
 namespace {
 
 // Every key of the file, in one place: the reader and the writer both walk
@@ -88,17 +100,6 @@ void visit_config(RunConfig& c, V& v) {
                      "eq. 10's l(t): x (forward) or resultant (of x and y, any direction)");
 }
 
-std::string describe_node(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::string: return "the string \"" + std::string(*n.value<std::string_view>()) + "\"";
-    case toml::node_type::integer: return std::to_string(*n.value<std::int64_t>());
-    case toml::node_type::floating_point: return format_double(*n.value<double>());
-    case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    default: return "a date/time";
-  }
-}
 
 std::string range_text(double lo, double hi) {
   std::string s = "[";
@@ -121,7 +122,7 @@ class Reader {
       const toml::node* n = root_.get(name);
       table_ = nullptr;
       if (n) {
-        if (!n->is_table()) throw_input_error(file_, name, "a table [" + std::string(name) + "]", describe_node(*n));
+        if (!n->is_table()) throw_input_error(file_, name, "a table [" + std::string(name) + "]", describe_toml_node(*n));
         table_ = n->as_table();
       }
     }
@@ -131,7 +132,7 @@ class Reader {
     const toml::node* n = find(key);
     if (!n) return;
     const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (!n->is_integer()) throw_input_error(file_, path(key), expected, describe_node(*n));
+    if (!n->is_integer()) throw_input_error(file_, path(key), expected, describe_toml_node(*n));
     const std::int64_t x = *n->value<std::int64_t>();
     if (x < lo || x > hi) throw_input_error(file_, path(key), expected, std::to_string(x));
     out = static_cast<int>(x);
@@ -141,7 +142,7 @@ class Reader {
     const toml::node* n = find(key);
     if (!n) return;
     const char* expected = "a non-negative integer";
-    if (!n->is_integer()) throw_input_error(file_, path(key), expected, describe_node(*n));
+    if (!n->is_integer()) throw_input_error(file_, path(key), expected, describe_toml_node(*n));
     const std::int64_t x = *n->value<std::int64_t>();
     if (x < 0) throw_input_error(file_, path(key), expected, std::to_string(x));
     out = static_cast<std::uint64_t>(x);
@@ -157,7 +158,7 @@ class Reader {
     } else if (n->is_integer()) {
       x = static_cast<double>(*n->value<std::int64_t>());
     } else {
-      throw_input_error(file_, path(key), expected, describe_node(*n));
+      throw_input_error(file_, path(key), expected, describe_toml_node(*n));
     }
     if (!std::isfinite(x) || x < lo || x > hi) throw_input_error(file_, path(key), expected, format_double(x));
     out = x;
@@ -166,14 +167,14 @@ class Reader {
   void boolean(const char* key, bool& out, const char*) {
     const toml::node* n = find(key);
     if (!n) return;
-    if (!n->is_boolean()) throw_input_error(file_, path(key), "true or false", describe_node(*n));
+    if (!n->is_boolean()) throw_input_error(file_, path(key), "true or false", describe_toml_node(*n));
     out = *n->value<bool>();
   }
 
   void string(const char* key, std::string& out, const char*) {
     const toml::node* n = find(key);
     if (!n) return;
-    if (!n->is_string()) throw_input_error(file_, path(key), "a string", describe_node(*n));
+    if (!n->is_string()) throw_input_error(file_, path(key), "a string", describe_toml_node(*n));
     out = std::string(*n->value<std::string_view>());
   }
 
@@ -332,7 +333,7 @@ RunConfig parse_config(const std::string& text, const std::string& source_name) 
   // file's (docs/robot.md), checked by the robot's own reader.
   if (const toml::node* robot = root.get("robot")) {
     if (!robot->is_table())
-      throw_input_error(source_name, "robot", "a table [robot] (an embedded robot, docs/robot.md)", describe_node(*robot));
+      throw_input_error(source_name, "robot", "a table [robot] (an embedded robot, docs/robot.md)", describe_toml_node(*robot));
     std::ostringstream robot_text;
     robot_text << *robot->as_table();
     c.embedded_robot = parse_robot_toml(robot_text.str(), source_name + ": robot");

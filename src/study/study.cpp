@@ -19,18 +19,6 @@ constexpr const char* kStudyFile = "study.toml";
 constexpr const char* kStudyMeta = "study.json";
 constexpr const char* kRunsDir = "runs";
 
-std::string describe(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::string: return "the string \"" + std::string(*n.value<std::string_view>()) + "\"";
-    case toml::node_type::integer: return std::to_string(*n.value<std::int64_t>());
-    case toml::node_type::floating_point: return format_double(*n.value<double>());
-    case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    default: return "a date/time";
-  }
-}
-
 void check_keys(const toml::table& t, const std::set<std::string>& known, const std::string& file,
                 const std::string& where) {
   for (auto&& [k, unused] : t) {
@@ -47,16 +35,16 @@ void check_keys(const toml::table& t, const std::set<std::string>& known, const 
 std::string string_of(const toml::table& t, const char* key, const std::string& file, const std::string& where) {
   const toml::node* n = t.get(key);
   if (!n) return "";
-  if (!n->is_string()) throw_input_error(file, where + key, "a string", describe(*n));
+  if (!n->is_string()) throw_input_error(file, where + key, "a string", describe_toml_node(*n));
   return std::string(*n->value<std::string_view>());
 }
 
 std::vector<std::uint64_t> seeds_of(const toml::node& n, const std::string& file, const std::string& field) {
   const char* expected = "a non-empty array of distinct non-negative integers";
-  if (!n.is_array() || n.as_array()->empty()) throw_input_error(file, field, expected, describe(n));
+  if (!n.is_array() || n.as_array()->empty()) throw_input_error(file, field, expected, describe_toml_node(n));
   std::vector<std::uint64_t> seeds;
   for (const toml::node& e : *n.as_array()) {
-    if (!e.is_integer() || *e.value<std::int64_t>() < 0) throw_input_error(file, field, expected, "an element " + describe(e));
+    if (!e.is_integer() || *e.value<std::int64_t>() < 0) throw_input_error(file, field, expected, "an element " + describe_toml_node(e));
     const auto s = static_cast<std::uint64_t>(*e.value<std::int64_t>());
     for (std::uint64_t t : seeds)
       if (t == s) throw_input_error(file, field, expected, "seed " + std::to_string(s) + " twice");
@@ -135,7 +123,7 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
   }
   toml::table overrides;
   if (const toml::node* s = g.get("set")) {
-    if (!s->is_table()) throw_input_error(file, where + "set", "a table of config keys", describe(*s));
+    if (!s->is_table()) throw_input_error(file, where + "set", "a table of config keys", describe_toml_node(*s));
     flatten(*s->as_table(), "", overrides, file, where + "set");
   }
   RunConfig base;
@@ -256,12 +244,12 @@ Study parse_study(const std::string& text, const std::string& file, const fs::pa
   if (const toml::node* s = root.get("seeds")) seeds = seeds_of(*s, file, "seeds");
   if (const toml::node* w = root.get("workers")) {
     if (!w->is_integer() || *w->value<std::int64_t>() < 0 || *w->value<std::int64_t>() > 1024)
-      throw_input_error(file, "workers", "an integer in [0, 1024]", describe(*w));
+      throw_input_error(file, "workers", "an integer in [0, 1024]", describe_toml_node(*w));
     study.workers = static_cast<int>(*w->value<std::int64_t>());
   }
   const toml::node* groups = root.get("group");
   if (!groups || !groups->is_array_of_tables() || groups->as_array()->empty())
-    throw_input_error(file, "group", "at least one [[group]] table", groups ? describe(*groups) : "none");
+    throw_input_error(file, "group", "at least one [[group]] table", groups ? describe_toml_node(*groups) : "none");
   int index = 0;
   std::set<std::string> names;
   for (const toml::node& g : *groups->as_array()) {

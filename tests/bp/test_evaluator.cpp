@@ -1,5 +1,6 @@
 // The process evaluator: the same results as the serial one, also when a
-// worker is killed from outside in the middle of a batch.
+// worker was killed from outside: the batch meets the dead worker, starts a
+// new one and runs the episode again.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -36,6 +37,15 @@ std::vector<pid_t> children() {
   return out;
 }
 
+// The state letter of /proc/PID/stat ('R', 'S', 'Z', ...), or 0.
+char process_state(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return 0;
+  const auto close = line.rfind(')');
+  return close == std::string::npos || close + 2 >= line.size() ? 0 : line[close + 2];
+}
+
 std::vector<Genome> walking_batch(int n) {
   std::vector<Genome> out;
   for (int i = 0; i < n; ++i) {
@@ -46,7 +56,7 @@ std::vector<Genome> walking_batch(int n) {
   return out;
 }
 
-TEST(ProcessEvaluator, AWorkerKilledMidBatchChangesNoResult) {
+TEST(ProcessEvaluator, AKilledWorkerChangesNoResult) {
   World world = default_world(TerrainSpec{});
   world.episode.seconds = 4.0;
   const std::vector<Genome> genomes = walking_batch(6);
@@ -59,16 +69,14 @@ TEST(ProcessEvaluator, AWorkerKilledMidBatchChangesNoResult) {
   auto eval = make_process_evaluator(world, 2);
   const std::vector<pid_t> workers = children();
   ASSERT_EQ(workers.size(), 2u);
-  std::thread killer([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(150));
-    ::kill(workers[0], SIGKILL);
-  });
+  // Kill a worker at a known point, before it gets its job, and wait until it
+  // is dead (a zombie): the batch then meets a dead worker for certain.
+  ::kill(workers[0], SIGKILL);
+  for (int i = 0; i < 5000 && process_state(workers[0]) != 'Z'; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_EQ(process_state(workers[0]), 'Z');
   std::vector<EpisodeResult> got;
-  const auto t0 = std::chrono::steady_clock::now();
   eval->evaluate(batch, got);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  killer.join();
-  ASSERT_GT(seconds, 0.2) << "the batch ended before the kill: nothing was tested";
   const std::vector<pid_t> now = children();
   EXPECT_EQ(std::count(now.begin(), now.end(), workers[0]), 0) << "the killed worker was replaced";
   EXPECT_EQ(now.size(), 2u);
