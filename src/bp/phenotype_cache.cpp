@@ -169,15 +169,11 @@ void CachingEvaluator::evaluate(const std::vector<const Genome*>& genomes, std::
   slot_.assign(n, -1);
   batch_.clear();
   in_batch_.clear();
-  first_.clear();
   for (std::size_t k = 0; k < n; ++k) {
     keys_[k] = phenotype_key(*genomes[k], coupling_);
     if (cache_.find(keys_[k])) continue;
     const auto [it, fresh] = in_batch_.emplace(keys_[k], static_cast<int>(batch_.size()));
-    if (fresh) {
-      batch_.push_back(genomes[k]);
-      first_.push_back(genomes[k]);
-    }
+    if (fresh) batch_.push_back(genomes[k]);
     slot_[k] = it->second;
   }
   if (!batch_.empty()) inner_.evaluate(batch_, results_);
@@ -187,19 +183,18 @@ void CachingEvaluator::evaluate(const std::vector<const Genome*>& genomes, std::
     out[k] = slot_[k] >= 0 ? results_[static_cast<std::size_t>(slot_[k])] : *cache_.find(keys_[k]);
   // A repeat within the batch whose first copy's network did not stay bounded
   // may differ from it after all: simulate it on its own.
-  batch_.clear();
-  std::vector<std::size_t>& again = again_;
-  again.clear();
+  again_.clear();
+  repeats_.clear();
   for (std::size_t k = 0; k < n; ++k) {
     if (slot_[k] < 0 || out[k].network_bounded) continue;
-    if (genomes[k] == first_[static_cast<std::size_t>(slot_[k])]) continue;  // it is that copy
-    again.push_back(k);
-    batch_.push_back(genomes[k]);
+    if (genomes[k] == batch_[static_cast<std::size_t>(slot_[k])]) continue;  // it is that copy
+    again_.push_back(k);
+    repeats_.push_back(genomes[k]);
   }
-  if (!batch_.empty()) {
-    inner_.evaluate(batch_, repeat_results_);
-    for (std::size_t i = 0; i < again.size(); ++i) out[again[i]] = repeat_results_[i];
-    simulated += static_cast<std::int64_t>(batch_.size());
+  if (!repeats_.empty()) {
+    inner_.evaluate(repeats_, repeat_results_);
+    for (std::size_t i = 0; i < again_.size(); ++i) out[again_[i]] = repeat_results_[i];
+    simulated += static_cast<std::int64_t>(repeats_.size());
   }
   // Insert in batch order, after the batch: the cache's content never depends
   // on which worker finished first.

@@ -75,8 +75,8 @@ class CachingEvaluator final : public BatchEvaluator {
   std::vector<int> slot_;  // per genome: index into the simulated sub-batch, or -1 (cached)
   std::vector<const Genome*> batch_;
   std::vector<EpisodeResult> results_;
-  std::vector<const Genome*> first_;  // the genome simulated for each slot
-  std::vector<std::size_t> again_;
+  std::vector<std::size_t> again_;     // repeats of unbounded results, simulated on their own
+  std::vector<const Genome*> repeats_;
   std::vector<EpisodeResult> repeat_results_;
   std::unordered_map<PhenotypeKey, int, PhenotypeKeyHash> in_batch_;
 };
