@@ -25,6 +25,13 @@ get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIE
 list(FILTER _mujoco_includes EXCLUDE REGEX "libqhull_r")
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_includes}")
 find_package(Threads REQUIRED)
+# MPI (Debian libopenmpi-dev) for --evaluator mpi (docs/distributed.md). Optional:
+# without it quadevo builds and runs the same, and --evaluator mpi says so.
+option(QUADEVO_MPI "Build the MPI evaluator when MPI is found" ON)
+if(QUADEVO_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, from C++
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # -DQUADEVO_SANITIZE=address,undefined: every target with those sanitizers,
 # and any finding stops the program (docs/reliability.md). .ci/run runs the
@@ -71,11 +78,19 @@ quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
 # `quadevo bench`, the measuring tool (its micro-benchmarks are bench/, target quadevo_bench).
 quadevo_module(quadevo_benchmark bench quadevo_bp)
 quadevo_module(quadevo_study study quadevo_report quadevo_bp)
+quadevo_module(quadevo_distributed distributed quadevo_bp)
+if(MPI_CXX_FOUND)
+  target_link_libraries(quadevo_distributed PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(quadevo_distributed PUBLIC QUADEVO_HAVE_MPI=1 OMPI_SKIP_MPICXX=1)
+  find_program(QUADEVO_MPIEXEC NAMES mpirun mpiexec)
+else()
+  target_compile_definitions(quadevo_distributed PUBLIC QUADEVO_HAVE_MPI=0)
+endif()
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(quadevo ${cli_srcs})
 target_compile_options(quadevo PRIVATE ${QUADEVO_WARNINGS})
-target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_benchmark quadevo_report quadevo_adapt quadevo_deploy quadevo_study CLI11::CLI11)
+target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_benchmark quadevo_report quadevo_adapt quadevo_deploy quadevo_study quadevo_distributed CLI11::CLI11)
 target_compile_definitions(quadevo PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Measuring tools that are not part of the CLI (docs/robot.md#slopes).
@@ -124,6 +139,11 @@ if(QUADEVO_BUILD_TESTS)
                            ENVIRONMENT "TMPDIR=${CMAKE_BINARY_DIR}/test-tmp")
     endif()
   endforeach()
+endif()
+
+# The MPI tests (tests/cli/test_mpi.cpp) start quadevo under this mpirun.
+if(QUADEVO_BUILD_TESTS AND QUADEVO_MPIEXEC)
+  target_compile_definitions(test_cli PRIVATE QUADEVO_MPIEXEC="${QUADEVO_MPIEXEC}")
 endif()
 
 if(QUADEVO_BUILD_BENCH)

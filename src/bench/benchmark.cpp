@@ -1,5 +1,7 @@
 #include "bench/benchmark.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -89,14 +91,25 @@ std::vector<Genome> jittered_genomes(int count) {
   return out;
 }
 
-double evals_per_s(const World& world, int workers, const std::vector<Genome>& genomes) {
-  auto evaluator = make_process_evaluator(world, workers);
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Episodes/s of `evaluator` on `genomes`, one batch timed whole; with the
+// CPU seconds this process spent dispatching it (serializing, pipes or
+// messages, waiting in poll).
+double evals_per_s(BatchEvaluator& evaluator, const std::vector<Genome>& genomes, double* dispatch_cpu = nullptr) {
   std::vector<const Genome*> batch;
   for (const auto& g : genomes) batch.push_back(&g);
   std::vector<EpisodeResult> out;
+  const double cpu0 = thread_cpu_seconds();
   const auto t0 = Clock::now();
-  evaluator->evaluate(batch, out);
-  return static_cast<double>(genomes.size()) / since(t0);
+  evaluator.evaluate(batch, out);
+  const double wall = since(t0);
+  if (dispatch_cpu) *dispatch_cpu = thread_cpu_seconds() - cpu0;
+  return static_cast<double>(genomes.size()) / wall;
 }
 
 double cpg_ns_per_step(int joints, int neurons_per_joint, const CpgParams& params) {
@@ -138,8 +151,17 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
   r.engine = config.world.episode.engine == PhysicsEngine::kOde
                  ? std::string("ode/") + to_string(config.world.episode.solver)
                  : std::string(to_string(config.world.episode.engine));
-  r.workers = o.workers > 0 ? o.workers : default_worker_count();
   const World& world = config.world;
+  auto make = [&](const RunConfig& c) {
+    return o.make_evaluator ? o.make_evaluator(c) : make_process_evaluator(c.world, r.workers);
+  };
+  r.evaluator = o.evaluator;
+  r.workers = o.workers > 0 ? o.workers : default_worker_count();
+  std::unique_ptr<BatchEvaluator> scaling;
+  if (o.make_evaluator) {
+    scaling = o.make_evaluator(config);
+    r.workers = scaling->workers();
+  }
 
   r.raw_steps_per_s = raw_steps_per_s(world, o.seconds);
   r.loop_steps_per_s = loop_steps_per_s(world, o.seconds);
@@ -150,8 +172,15 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
                            r.loop_steps_per_s;
   const int count = std::max(4 * r.workers, static_cast<int>(std::ceil(o.seconds / episode_s)) * r.workers);
   const std::vector<Genome> genomes = jittered_genomes(count);
-  r.evals_per_s_1 = evals_per_s(world, 1, genomes);
-  r.evals_per_s_n = evals_per_s(world, r.workers, genomes);
+  {
+    auto one = o.make_evaluator ? make_serial_evaluator(world) : make_process_evaluator(world, 1);
+    r.evals_per_s_1 = evals_per_s(*one, genomes);
+  }
+  if (!scaling) scaling = make_process_evaluator(world, r.workers);
+  double dispatch_cpu = 0;
+  r.evals_per_s_n = evals_per_s(*scaling, genomes, &dispatch_cpu);
+  scaling.reset();
+  r.dispatch_cpu_us_per_episode = 1e6 * dispatch_cpu / static_cast<double>(genomes.size());
   r.parallel_efficiency = r.evals_per_s_n / (r.workers * r.evals_per_s_1);
 
   for (const auto& [joints, per_joint] : std::vector<std::pair<int, int>>{{1, 2}, {2, 2}, {2, 4}})
@@ -166,7 +195,7 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
     r.generation_individuals = c.bp.individuals;
     r.generation_measured = snap.generation + 1;
     r.generation_source = o.from_run;
-    auto workers = make_process_evaluator(c.world, r.workers);
+    auto workers = make(c);
     CachingEvaluator evaluator(*workers, c.world.cpg.coupling, snap.cache, c.bp.phenotype_cache);
     BacterialProgramming bp(c, evaluator);
     const auto t1 = Clock::now();
@@ -184,7 +213,7 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
     c.bp.individuals = o.generation_individuals;
     r.generation_individuals = c.bp.individuals;
     r.generation_source = "random population";
-    auto workers = make_process_evaluator(c.world, r.workers);
+    auto workers = make(c);
     PhenotypeCache cache;
     CachingEvaluator evaluator(*workers, c.world.cpg.coupling, cache, c.bp.phenotype_cache);
     BacterialProgramming bp(c, evaluator);
@@ -214,7 +243,9 @@ std::string bench_report_json(const BenchReport& r) {
   j["evals_per_s_1"] = r.evals_per_s_1;
   j["evals_per_s_n"] = r.evals_per_s_n;
   j["workers"] = r.workers;
+  j["evaluator"] = r.evaluator;
   j["parallel_efficiency"] = r.parallel_efficiency;
+  j["dispatch_cpu_us_per_episode"] = r.dispatch_cpu_us_per_episode;
   nlohmann::ordered_json cpg;
   for (const auto& [n, ns] : r.cpg_ns_per_step) cpg[std::to_string(n)] = ns;
   j["cpg_ns_per_step"] = cpg;
@@ -252,9 +283,10 @@ std::string bench_report_table(const BenchReport& r) {
   row("evals/s, 1 worker", num(r.evals_per_s_1, "%.2f"), "10 s episodes of walking gaits");
   std::string workers_row = "evals/s, ";
   workers_row += std::to_string(r.workers);
-  workers_row += " workers";
-  row(workers_row.c_str(), num(r.evals_per_s_n, "%.2f"), "");
-  row("parallel efficiency", num(r.parallel_efficiency, "%.3f"), "");
+  workers_row += r.evaluator == "mpi" ? " ranks" : " workers";
+  row(workers_row.c_str(), num(r.evals_per_s_n, "%.2f"), r.evaluator == "mpi" ? "worker ranks of the MPI evaluator" : "");
+  row("parallel efficiency", num(r.parallel_efficiency, "%.3f"), "against 1 local worker");
+  row("dispatch CPU", num(r.dispatch_cpu_us_per_episode, "%.1f us"), "the dispatcher's CPU per episode (master or pool parent)");
   row("sim s per core-s", num(r.sim_seconds_per_core_s, "%.0f"), "simulated robot-seconds per core-second, walking gaits");
   for (const auto& [n, ns] : r.cpg_ns_per_step)
     row(("cpg, " + std::to_string(n) + " neurons").c_str(), num(ns, "%.0f ns"), "per 0.01 s control step");

@@ -4,9 +4,12 @@
 // time of one Table II generation (docs/performance.md). A measuring tool
 // on top of bp (it times bp's evaluators and one generation), not part of
 // the algorithm.
+#include <functional>
 #include <map>
+#include <memory>
 #include <string>
 
+#include "bp/evaluator.hpp"
 #include "config/run_config.hpp"
 
 namespace quadevo {
@@ -20,6 +23,11 @@ struct BenchOptions {
   // random population. A late checkpoint, where walkers dominate, gives the
   // projection that holds for a whole run; generation 1 is a lower bound.
   std::string from_run;
+  // Makes the evaluator of the scaling and generation measurements (the MPI
+  // one: docs/distributed.md); empty: `workers` local processes. With it the
+  // one-worker baseline runs in this process, which must not fork.
+  std::function<std::unique_ptr<BatchEvaluator>(const RunConfig&)> make_evaluator;
+  std::string evaluator = "local";  // its name, for the report
 };
 
 struct BenchReport {
@@ -28,8 +36,10 @@ struct BenchReport {
   double loop_to_raw = 0;
   double evals_per_s_1 = 0;      // episodes/s with 1 worker process
   double evals_per_s_n = 0;      // episodes/s with `workers` processes
-  int workers = 0;
+  int workers = 0;                 // worker processes, or worker ranks under MPI
+  std::string evaluator;           // "local" or "mpi"
   double parallel_efficiency = 0;  // evals_per_s_n / (workers * evals_per_s_1)
+  double dispatch_cpu_us_per_episode = 0;  // the dispatching process's CPU per episode of the scaling run (us)
   std::map<int, double> cpg_ns_per_step;  // neurons -> ns per 0.01 s control step
   long generation_evaluations = 0;  // episodes requested in the measured generation (mutation + transfer)
   long generation_simulated = 0;    // of them simulated (the rest from the phenotype cache)

@@ -17,6 +17,17 @@
 
 namespace quadevo {
 
+GenomeLimits widest_genome_limits() {
+  GenomeLimits l;
+  l.joints_min = 1;
+  l.joints_max = kMaxEvolvedJoints;
+  l.neurons_min = 1;
+  l.neurons_max = 1 << 20;
+  l.weight_min = l.sensor_min = -1e300;
+  l.weight_max = l.sensor_max = 1e300;
+  return l;
+}
+
 int default_worker_count() {
   const unsigned n = std::thread::hardware_concurrency();
   return n == 0 ? 1 : static_cast<int>(n);
@@ -63,23 +74,11 @@ bool read_all(int fd, void* data, std::size_t n) {
   return true;
 }
 
-// The widest limits, so a worker accepts every genome the parent made.
-GenomeLimits any_limits() {
-  GenomeLimits l;
-  l.joints_min = 1;
-  l.joints_max = kMaxEvolvedJoints;
-  l.neurons_min = 1;
-  l.neurons_max = 1 << 20;
-  l.weight_min = l.sensor_min = -1e300;
-  l.weight_max = l.sensor_max = 1e300;
-  return l;
-}
-
 [[noreturn]] void worker_main(const World& world, int job_fd, int result_fd) {
   ::signal(SIGINT, SIG_IGN);  // the parent decides when to stop
   ::signal(SIGTERM, SIG_DFL);
   EpisodeRunner runner(world);
-  const GenomeLimits limits = any_limits();
+  const GenomeLimits limits = widest_genome_limits();
   std::string text;
   for (;;) {
     std::uint32_t len = 0;

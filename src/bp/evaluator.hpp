@@ -43,4 +43,8 @@ std::unique_ptr<BatchEvaluator> make_process_evaluator(const World& world, int w
 
 int default_worker_count();
 
+// The widest limits, with which a worker reads the genomes it is sent: the
+// master checked them against the run's limits already.
+GenomeLimits widest_genome_limits();
+
 }  // namespace quadevo

@@ -195,7 +195,7 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resu
 }
 
 RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState st) {
-  auto workers = make_process_evaluator(config.world, config.workers);
+  auto workers = options.make_evaluator ? options.make_evaluator(config) : make_process_evaluator(config.world, config.workers);
   // With the cache off every genome is simulated (the cache stays empty).
   PhenotypeCache unused;
   CachingEvaluator evaluator(*workers, config.world.cpg.coupling, config.bp.phenotype_cache ? st.cache : unused, config.bp.phenotype_cache);

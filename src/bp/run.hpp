@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "bp/bacterial.hpp"
+#include "bp/evaluator.hpp"
 #include "bp/phenotype_cache.hpp"
 #include "config/run_config.hpp"
 
@@ -38,6 +40,10 @@ struct RunOptions {
   // After every batch inside a generation: (generation, episodes in it so far,
   // episodes in the run so far, wall seconds of the run so far).
   std::function<void(int, std::int64_t, std::int64_t, double)> on_batch;
+  // Makes the run's evaluator from its configuration; empty: worker processes
+  // on this machine (make_process_evaluator with config.workers). The MPI
+  // evaluator (distributed/mpi_session.hpp) comes in here.
+  std::function<std::unique_ptr<BatchEvaluator>(const RunConfig&)> make_evaluator;
 };
 
 enum class RunOutcome { kFinished, kInterrupted };

@@ -6,6 +6,7 @@
 
 #include "bench/benchmark.hpp"
 #include "cli/commands.hpp"
+#include "cli/evaluator_option.hpp"
 #include "config/world_flags.hpp"
 
 namespace quadevo::cli {
@@ -35,8 +36,15 @@ void add_bench_command(CLI::App& app, int& status) {
                   "instead of generation 1 of a random population");
   auto* p = cmd->add_option("--preset", o->preset, "World and algorithm to measure")->capture_default_str();
   cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
+  add_evaluator_option(cmd, o->bench.evaluator);
   cmd->add_option("--engine", o->engine, "Physics engine to measure: ode or mujoco (default: the configuration's)");
   cmd->callback([o, &status] {
+    const std::unique_ptr<MpiSession> mpi = join_evaluator(o->bench.evaluator, o->bench.workers);
+    if (mpi && !mpi->is_master()) {
+      status = mpi->serve();
+      return;
+    }
+    o->bench.make_evaluator = evaluator_factory(mpi.get());
     // bench's --seconds is wall time per measurement, not the episode length: not a world flag.
     WorldFlags flags;
     if (o->config_file.empty()) flags.preset = o->preset;

@@ -12,6 +12,7 @@
 #include "config/run_config.hpp"
 #include "bp/run.hpp"
 #include "cli/commands.hpp"
+#include "cli/evaluator_option.hpp"
 #include "core/error.hpp"
 
 namespace quadevo::cli {
@@ -23,6 +24,7 @@ extern "C" void on_sigint(int) { g_stop.store(true); }
 
 struct EvolveOptions {
   std::string config_file, preset, out, resume, terrain;
+  std::string evaluator = "local";
   int workers = 0;
   std::uint64_t seed = 0;
   bool seed_given = false;
@@ -69,12 +71,21 @@ void add_evolve_command(CLI::App& app, int& status) {
   auto* out_opt = cmd->add_option("--out", o->out, "Run directory to create");
   auto* resume_opt = cmd->add_option("--resume", o->resume, "Continue the run in this directory");
   cmd->add_option("--workers", o->workers, "Worker processes (default: one per core)")->check(CLI::Range(1, 1024));
+  add_evaluator_option(cmd, o->evaluator);
   auto* seed_opt = cmd->add_option("--seed", o->seed, "Master random seed (overrides the config)");
   auto* terrain_opt = cmd->add_option("--terrain", o->terrain, "Terrain spec (overrides the config), e.g. rough+slope:14");
   config_opt->excludes(preset_opt);
   resume_opt->excludes(config_opt)->excludes(preset_opt)->excludes(out_opt)->excludes(seed_opt)->excludes(terrain_opt);
   cmd->callback([o, &status, seed_opt] {
+    const std::unique_ptr<MpiSession> mpi = join_evaluator(o->evaluator, o->workers);
+    if (mpi && !mpi->is_master()) {
+      status = mpi->serve();
+      return;
+    }
     RunOptions run;
+    run.make_evaluator = evaluator_factory(mpi.get());
+    if (mpi) explain_mpi_termination("quadevo evolve --resume " + (o->resume.empty() ? o->out : o->resume) +
+                                     " (add --evaluator mpi under mpirun)");
     run.stop = &g_stop;
     const bool tty = ::isatty(STDERR_FILENO) != 0;
     run.on_generation = [tty](const GenerationReport& r) { print_progress(r, tty); };
@@ -105,6 +116,7 @@ void add_evolve_command(CLI::App& app, int& status) {
         config.terrain = o->terrain;
         resolve_robot_and_terrain(config, "--terrain");
       }
+      if (mpi) mpi->check_rank_count(config);  // before the run directory exists
       dir = o->out;
       run.dir = dir;
       outcome = start_run(config, run);

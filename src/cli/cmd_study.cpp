@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/evaluator_option.hpp"
 #include "core/error.hpp"
 #include "study/study.hpp"
 #include "study/summary.hpp"
@@ -22,6 +23,7 @@ extern "C" void on_study_sigint(int) { g_study_stop.store(true); }
 
 struct StudyCliOptions {
   std::string file, out, resume, summarize_dir;
+  std::string evaluator = "local";
   int workers = 0;
 };
 
@@ -55,6 +57,7 @@ void add_study_command(CLI::App& app, int& status) {
   auto* resume_opt = cmd->add_option("--resume", o->resume, "Continue the study in this directory");
   cmd->add_option("--workers", o->workers, "Worker processes per run (default: the study's, else one per core)")
       ->check(CLI::Range(1, 1024));
+  add_evaluator_option(cmd, o->evaluator);
   resume_opt->excludes(out_opt);
   CLI::App* summarize = cmd->add_subcommand(
       "summarize", "Write DIR/summary.csv (one row per run, from its files and a replay of its best genome), "
@@ -67,7 +70,15 @@ void add_study_command(CLI::App& app, int& status) {
   });
   cmd->callback([o, &status, cmd, summarize] {
     if (summarize->parsed()) return;
+    const std::unique_ptr<MpiSession> mpi = join_evaluator(o->evaluator, o->workers);
+    if (mpi && !mpi->is_master()) {
+      status = mpi->serve();
+      return;
+    }
     StudyOptions opts;
+    opts.make_evaluator = evaluator_factory(mpi.get());
+    if (mpi) explain_mpi_termination("quadevo study --resume " + (o->resume.empty() ? o->out : o->resume) +
+                                     " (add --evaluator mpi under mpirun)");
     opts.workers = o->workers;
     opts.stop = &g_study_stop;
     opts.on_progress = print_progress;

@@ -196,6 +196,7 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
     RunOptions run;
     run.dir = cell.dir;
     run.stop = options.stop;
+    run.make_evaluator = options.make_evaluator;
     const int later = progress.runs - finished - 1;  // cells after this one
     run.on_generation = [&](const GenerationReport& r) {
       progress.generation = r;

@@ -63,6 +63,7 @@ struct StudyOptions {
   int workers = 0;                           // > 0 overrides the study's and every run's count
   const std::atomic<bool>* stop = nullptr;   // raised by SIGINT
   std::function<void(const StudyProgress&)> on_progress;
+  std::function<std::unique_ptr<BatchEvaluator>(const RunConfig&)> make_evaluator;  // RunOptions::make_evaluator of every run
 };
 
 // Start a study in options.dir (new or empty): writes DIR/study.toml (the
