@@ -133,6 +133,30 @@ TEST(Mpi, TwoThreeAndFourRanksGiveTheSameRunAsOneWorker) {
   fs::remove_all(dir);
 }
 
+// Two network stacks, as on two machines: tests/cli/mpi_netns.sh puts the
+// worker ranks in their own network namespace, reached over a veth pair.
+TEST(Mpi, RanksInAnotherNetworkNamespaceGiveTheSameRun) {
+  REQUIRE_MPI();
+  if (::geteuid() != 0 || std::system("command -v ip >/dev/null 2>&1") != 0) {
+    QUADEVO_SKIP_UNLESS_CI("network namespaces need root and iproute2");
+    return;
+  }
+  const fs::path dir = scratch_dir("mpi_netns");
+  write_text(dir / "tiny.toml", kTinyConfig);
+  const std::string cfg = (dir / "tiny.toml").string();
+  const auto local = run_quadevo("evolve --config " + cfg + " --workers 1 --out " + (dir / "w1").string());
+  ASSERT_EQ(local.status, 0) << local.err;
+#ifdef QUADEVO_MPIEXEC
+  const std::string cmd = std::string("sh ") + QUADEVO_SOURCE_DIR + "/tests/cli/mpi_netns.sh " + QUADEVO_MPIEXEC + " " +
+                          QUADEVO_BINARY + " evolve --config " + cfg + " --evaluator mpi --out " + (dir / "ns").string() +
+                          " >" + (dir / "log").string() + " 2>&1";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << slurp(dir / "log");
+#endif
+  expect_same_run(dir / "w1", dir / "ns");
+  fs::remove_all(dir);
+}
+
 TEST(Mpi, LostRankStopsTheRunAndResumeLocallyOrUnderMpiFinishesIt) {
   REQUIRE_MPI();
   const fs::path dir = scratch_dir("mpi_lost_rank");
