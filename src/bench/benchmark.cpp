@@ -143,6 +143,30 @@ std::string machine_text() {
   return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
 }
 
+// Under the phenotype cache: records each batch that reaches the workers
+// and the wall time spent inside them.
+class RecordingEvaluator final : public BatchEvaluator {
+ public:
+  explicit RecordingEvaluator(BatchEvaluator& inner) : inner_(inner) {}
+  void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
+    const auto t0 = Clock::now();
+    inner_.evaluate(genomes, out);
+    inside_seconds += since(t0);
+    std::vector<int> samples;
+    for (const auto& r : out) samples.push_back(r.samples);
+    batches.push_back(std::move(samples));
+    episodes_ += static_cast<std::int64_t>(genomes.size());
+  }
+  int workers() const override { return inner_.workers(); }
+  double idle_worker_seconds() const override { return inner_.idle_worker_seconds(); }
+
+  std::vector<std::vector<int>> batches;
+  double inside_seconds = 0;
+
+ private:
+  BatchEvaluator& inner_;
+};
+
 }  // namespace
 
 BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
@@ -196,12 +220,15 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
     r.generation_measured = snap.generation + 1;
     r.generation_source = o.from_run;
     auto workers = make(c);
-    CachingEvaluator evaluator(*workers, c.world.cpg.coupling, snap.cache, c.bp.phenotype_cache);
+    RecordingEvaluator recorder(*workers);
+    CachingEvaluator evaluator(recorder, c.world.cpg.coupling, snap.cache, c.bp.phenotype_cache);
     BacterialProgramming bp(c, evaluator);
     const auto t1 = Clock::now();
     bp.bacterial_mutation(snap.population, r.generation_measured);
     bp.gene_transfer(snap.population, r.generation_measured);
     r.generation_seconds = since(t1);
+    r.generation_batch_samples = std::move(recorder.batches);
+    r.generation_master_seconds = r.generation_seconds - recorder.inside_seconds;
     r.generation_evaluations = static_cast<long>(bp.evaluations());
     r.generation_simulated = static_cast<long>(evaluator.episodes());
     r.generation_idle_worker_seconds = evaluator.idle_worker_seconds();
@@ -214,12 +241,15 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
     r.generation_individuals = c.bp.individuals;
     r.generation_source = "random population";
     auto workers = make(c);
+    RecordingEvaluator recorder(*workers);
     PhenotypeCache cache;
-    CachingEvaluator evaluator(*workers, c.world.cpg.coupling, cache, c.bp.phenotype_cache);
+    CachingEvaluator evaluator(recorder, c.world.cpg.coupling, cache, c.bp.phenotype_cache);
     BacterialProgramming bp(c, evaluator);
     const auto t0 = Clock::now();
     auto pop = bp.initial_population();
     const double init_s = since(t0);
+    const double init_inside = recorder.inside_seconds;
+    const std::size_t initial_batches = recorder.batches.size();
     const auto before = bp.evaluations();
     const auto simulated_before = evaluator.episodes();
     const double idle_before = evaluator.idle_worker_seconds();
@@ -227,6 +257,8 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
     bp.bacterial_mutation(pop, 1);
     bp.gene_transfer(pop, 1);
     r.generation_seconds = since(t1);
+    r.generation_batch_samples.assign(recorder.batches.begin() + static_cast<long>(initial_batches), recorder.batches.end());
+    r.generation_master_seconds = r.generation_seconds - (recorder.inside_seconds - init_inside);
     r.generation_evaluations = static_cast<long>(bp.evaluations() - before);
     r.generation_simulated = static_cast<long>(evaluator.episodes() - simulated_before);
     r.generation_idle_worker_seconds = evaluator.idle_worker_seconds() - idle_before;
@@ -254,6 +286,8 @@ std::string bench_report_json(const BenchReport& r) {
   j["generation_simulated"] = r.generation_simulated;
   j["generation_seconds"] = r.generation_seconds;
   j["generation_idle_worker_seconds"] = r.generation_idle_worker_seconds;
+  j["generation_master_seconds"] = r.generation_master_seconds;
+  j["generation_batch_samples"] = r.generation_batch_samples;
   j["projected_run_seconds"] = r.projected_run_seconds;
   j["generation_individuals"] = r.generation_individuals;
   j["generation_measured"] = r.generation_measured;

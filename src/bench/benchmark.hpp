@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "bp/evaluator.hpp"
 #include "config/run_config.hpp"
@@ -49,6 +50,13 @@ struct BenchReport {
   int generation_measured = 1;       // which generation was timed (1, or the checkpoint's + 1)
   std::string generation_source;     // "random population" or the run directory
   double generation_idle_worker_seconds = 0;  // workers idle at the ends of its batches, summed
+  // The measured generation's batches as they reached the evaluator (after
+  // the phenotype cache), in dispatch order: each episode's control samples.
+  // With the per-sample and per-episode costs below they let a projection
+  // schedule the same generation on any number of workers
+  // (scripts/project_cluster.py).
+  std::vector<std::vector<int>> generation_batch_samples;
+  double generation_master_seconds = 0;  // of generation_seconds, outside the evaluator (the algorithm, files)
   double sim_seconds_per_core_s = 0;  // simulated robot-seconds per core-second, walking gaits
   std::string machine;             // CPU model and core count
   std::string engine;              // physics engine measured ("ode" with its solver, or "mujoco")
