@@ -1,0 +1,230 @@
+#include "study/summary_tables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "core/files.hpp"
+#include "report/replay.hpp"
+#include "report/tools.hpp"
+
+namespace quadevo::summary {
+
+std::string num(double x) { return std::isnan(x) ? "" : format_double(x); }
+
+namespace {
+
+// ---- statistics ------------------------------------------------------------
+
+struct Stats {
+  int n = 0;
+  double mean = NAN, sd = NAN, min = NAN, max = NAN;
+};
+Stats stats_of(const std::vector<double>& xs) {
+  Stats s;
+  std::vector<double> v;
+  for (double x : xs)
+    if (std::isfinite(x)) v.push_back(x);
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  s.mean = sum / s.n;
+  double ss = 0.0;
+  for (double x : v) ss += (x - s.mean) * (x - s.mean);
+  s.sd = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0.0;
+  s.min = *std::min_element(v.begin(), v.end());
+  s.max = *std::max_element(v.begin(), v.end());
+  return s;
+}
+
+std::string fmt(const char* f, double x) { return std::isfinite(x) ? format_number(f, x) : "–"; }
+
+// "mean ± sd [min–max]" with printf format f; "–" without data.
+std::string stat_text(const Stats& s, const char* f) {
+  if (s.n == 0) return "–";
+  if (s.n == 1) return fmt(f, s.mean);
+  return fmt(f, s.mean) + " ± " + fmt(f, s.sd) + " [" + fmt(f, s.min) + "–" + fmt(f, s.max) + "]";
+}
+
+
+}  // namespace
+
+std::string markdown_table(const Table& t) {
+  std::string out;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    out += "|";
+    for (const auto& cell : t[r]) out += " " + cell + " |";
+    out += "\n";
+    if (r == 0) {
+      out += "|";
+      for (std::size_t c = 0; c < t[0].size(); ++c) out += " --- |";
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+std::string html_table(const Table& t) {
+  std::string out = "<table>\n";
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    out += "<tr>";
+    for (const auto& cell : t[r]) out += (r == 0 ? "<th>" : "<td>") + report::html_escape(cell) + (r == 0 ? "</th>" : "</td>");
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
+namespace {
+
+std::vector<std::string> group_order(const std::vector<SummaryRow>& rows) {
+  std::vector<std::string> order;
+  for (const auto& r : rows)
+    if (std::find(order.begin(), order.end(), r.group) == order.end()) order.push_back(r.group);
+  return order;
+}
+
+std::vector<const SummaryRow*> measured_rows(const std::vector<SummaryRow>& rows, const std::string& group) {
+  std::vector<const SummaryRow*> out;
+  for (const auto& r : rows)
+    if (r.group == group && r.generations_done >= 0) out.push_back(&r);
+  return out;
+}
+
+template <class F>
+Stats stat(const std::vector<const SummaryRow*>& rows, F f) {
+  std::vector<double> v;
+  for (const SummaryRow* r : rows) v.push_back(f(*r));
+  return stats_of(v);
+}
+
+}  // namespace
+
+Table groups_table(const std::vector<SummaryRow>& rows) {
+  Table t = {{"group", "terrain", "coupling", "engine", "budget (N_ind × N_gen)", "runs finished", "best fitness",
+              "distance (m)", "tilt (°)", "falls", "joints", "neurons (4 legs)", "neurons / 24", "multiply-adds / conventional",
+              "oscillates open loop"}};
+  for (const std::string& g : group_order(rows)) {
+    const auto rs = measured_rows(rows, g);
+    const SummaryRow* first = nullptr;
+    int total = 0, finished = 0;
+    for (const auto& r : rows)
+      if (r.group == g) {
+        if (!first) first = &r;
+        ++total;
+        finished += r.status == "finished";
+      }
+    int falls = 0, osc = 0;
+    for (const SummaryRow* r : rs) {
+      falls += r->fell;
+      osc += r->open_loop_oscillates;
+    }
+    const std::string n = std::to_string(rs.size());
+    t.push_back({g, first->terrain, first->coupling, first->engine,
+                 std::to_string(first->individuals) + " × " + std::to_string(first->generations),
+                 std::to_string(finished) + " of " + std::to_string(total),
+                 stat_text(stat(rs, [](const SummaryRow& r) { return r.best_fitness; }), "%.2f"),
+                 stat_text(stat(rs, [](const SummaryRow& r) { return r.distance; }), "%.2f"),
+                 stat_text(stat(rs, [](const SummaryRow& r) { return r.tilt; }), "%.1f"),
+                 rs.empty() ? "–" : std::to_string(falls) + " of " + n,
+                 stat_text(stat(rs, [](const SummaryRow& r) { return static_cast<double>(r.joints); }), "%.1f"),
+                 stat_text(stat(rs, [](const SummaryRow& r) { return static_cast<double>(r.total_neurons); }), "%.1f"),
+                 stat_text(stat(rs, [](const SummaryRow& r) { return r.cost_neurons; }), "%.2f"),
+                 stat_text(stat(rs, [](const SummaryRow& r) { return r.cost_multiply_adds; }), "%.2f"),
+                 rs.empty() ? "–" : std::to_string(osc) + " of " + n});
+  }
+  return t;
+}
+
+std::string opt_text(const std::optional<double>& x, const char* f) { return x ? fmt(f, *x) : "–"; }
+
+Table runs_table(const std::vector<SummaryRow>& rows) {
+  Table t = {{"run", "status", "generations", "episodes (simulated)", "wall", "best fitness", "structure", "distance (m)",
+              "tilt (°)", "fell", "phase P1–P3, P2–P4, P1–P2 (cycles)", "in ODE"}};
+  for (const auto& r : rows) {
+    if (r.generations_done < 0) {
+      t.push_back({r.run, r.status, "–", "–", "–", "–", "–", "–", "–", "–", "–", "–"});
+      continue;
+    }
+    t.push_back({r.run, r.status, std::to_string(r.generations_done) + " of " + std::to_string(r.generations),
+                 std::to_string(r.episodes) + " (" + std::to_string(r.simulated) + ")",
+                 fmt("%.0f s", r.wall_seconds), fmt("%.3f", r.best_fitness),
+                 std::to_string(r.joints) + " joints, " + r.neurons_per_joint + " (" + std::to_string(r.total_neurons) + ")",
+                 fmt("%.2f", r.distance), fmt("%.1f", r.tilt), r.fell ? "yes" : "no",
+                 opt_text(r.phase_p1_p3, "%.2f") + ", " + opt_text(r.phase_p2_p4, "%.2f") + ", " + opt_text(r.phase_p1_p2, "%.2f"),
+                 r.ode_distance ? fmt("%.2f m", *r.ode_distance) + (*r.ode_fell ? ", fell" : "") : "–"});
+  }
+  return t;
+}
+
+// The paper's findings, against the rows of the groups on their terrains.
+Table claims_table(const std::vector<SummaryRow>& rows) {
+  Table t = {{"paper's finding", "group", "measured (mean ± sd, n)", "verdict"}};
+  auto share = [](int k, std::size_t n) { return std::to_string(k) + " of " + std::to_string(n); };
+  auto verdict = [](int k, std::size_t n) {
+    if (n == 0) return std::string("not run");
+    if (k == static_cast<int>(n)) return std::string("reproduced");
+    return k > 0 ? std::string("partly reproduced") : std::string("not reproduced");
+  };
+  for (const std::string& g : group_order(rows)) {
+    const auto rs = measured_rows(rows, g);
+    if (rs.empty()) continue;
+    const std::string terrain = rs.front()->terrain;
+    const std::size_t n = rs.size();
+    if (terrain == "flat") {
+      int two = 0, two_two = 0;
+      for (const SummaryRow* r : rs) {
+        two += r->joints == 2;
+        two_two += r->neurons_per_joint == "2;2";
+      }
+      t.push_back({"flat: 2 joints per leg (hip-x, knee)", g,
+                   stat_text(stat(rs, [](const SummaryRow& r) { return static_cast<double>(r.joints); }), "%.2f") +
+                       " joints; 2 joints in " + share(two, n),
+                   verdict(two, n)});
+      t.push_back({"flat: 2 + 2 neurons, 16 in all", g,
+                   stat_text(stat(rs, [](const SummaryRow& r) { return static_cast<double>(r.total_neurons); }), "%.1f") +
+                       " neurons; 2;2 in " + share(two_two, n),
+                   verdict(two_two, n)});
+      int walk = 0;
+      for (const SummaryRow* r : rs) {
+        walk += r->phase_p1_p3 && r->phase_p2_p4 &&
+                std::min(*r->phase_p1_p3, 1 - *r->phase_p1_p3) < 0.125 && std::min(*r->phase_p2_p4, 1 - *r->phase_p2_p4) < 0.125;
+      }
+      t.push_back({"flat: P1 and P3 in phase, P2 and P4 nearly so (Fig. 7)", g,
+                   "within 1/8 cycle in " + share(walk, n), verdict(walk, n)});
+    } else if (terrain.rfind("rough", 0) == 0 && terrain.find("slope") == std::string::npos) {
+      int three = 0, sixteen = 0;
+      for (const SummaryRow* r : rs) {
+        three += r->joints == 3;
+        sixteen += r->total_neurons == 16;
+      }
+      t.push_back({"rough: 3 joints per leg", g,
+                   stat_text(stat(rs, [](const SummaryRow& r) { return static_cast<double>(r.joints); }), "%.2f") +
+                       " joints; 3 in " + share(three, n),
+                   verdict(three, n)});
+      t.push_back({"rough: 16 motor neurons", g,
+                   stat_text(stat(rs, [](const SummaryRow& r) { return static_cast<double>(r.total_neurons); }), "%.1f") +
+                       " neurons; 16 in " + share(sixteen, n),
+                   verdict(sixteen, n)});
+    }
+    if (terrain.find("slope") != std::string::npos) {
+      int climbs = 0;
+      for (const SummaryRow* r : rs) climbs += !r->fell && r->distance >= 0.5;  // >= 5 cm/s over 10 s
+      t.push_back({"walks up the slope (Fig. 5)", g, "≥ 0.5 m up without a fall in " + share(climbs, n), verdict(climbs, n)});
+    }
+    int cheap = 0;
+    for (const SummaryRow* r : rs) cheap += r->cost_neurons <= 0.67 + 1e-9;
+    t.push_back({"cost reduced to 67 % (16 of 24 neurons)", g,
+                 stat_text(stat(rs, [](const SummaryRow& r) { return r.cost_neurons; }), "%.2f") + " of 24 neurons; " +
+                     stat_text(stat(rs, [](const SummaryRow& r) { return r.cost_multiply_adds; }), "%.2f") +
+                     " of the conventional multiply-adds; ≤ 67 % of the neurons in " + share(cheap, n),
+                 verdict(cheap, n)});
+  }
+  return t;
+}
+
+// ---- figures over the seeds --------------------------------------------------
+
+
+}  // namespace quadevo::summary
