@@ -25,6 +25,7 @@ get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIE
 list(FILTER _mujoco_includes EXCLUDE REGEX "libqhull_r")
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_includes}")
 find_package(Threads REQUIRED)
+find_package(Pagmo REQUIRED)  # Debian libpagmo-dev: CMA-ES (docs/optimisers.md)
 # MPI (Debian libopenmpi-dev) for --evaluator mpi (docs/distributed.md). Optional:
 # without it quadevo builds and runs the same, and --evaluator mpi says so.
 option(QUADEVO_MPI "Build the MPI evaluator when MPI is found" ON)
@@ -71,7 +72,7 @@ quadevo_module(quadevo_genome genome quadevo_cpg)
 quadevo_module(quadevo_sim sim quadevo_core quadevo_body PkgConfig::ODE mujoco::mujoco)
 quadevo_module(quadevo_eval eval quadevo_body quadevo_genome quadevo_sim)
 quadevo_module(quadevo_config config quadevo_eval)
-quadevo_module(quadevo_bp bp quadevo_config Threads::Threads)
+quadevo_module(quadevo_bp bp quadevo_config Threads::Threads Pagmo::pagmo)
 quadevo_module(quadevo_report report quadevo_config)
 quadevo_module(quadevo_adapt adapt quadevo_config)
 quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)

@@ -9,7 +9,7 @@ packages=(
   build-essential cmake pkg-config git
   libode-dev libmujoco-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libopenmpi-dev openmpi-bin iproute2
+  libopenmpi-dev openmpi-bin iproute2 libpagmo-dev
   gnuplot-nox graphviz chromium
 )
 # The report's 3D replay (three.js) and its browser test (playwright-core) come

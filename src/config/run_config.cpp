@@ -1,5 +1,6 @@
 #include "config/run_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -42,6 +43,21 @@ void visit_config(RunConfig& c, V& v) {
   v.integer("infections", c.bp.infections, 0, 100000, "N_inf gene transfers per generation");
   v.boolean("phenotype_cache", c.bp.phenotype_cache,
             "reuse the score of a genome whose phenotype was simulated before (exact: the same run either way)");
+  v.choice("algorithm", c.bp.algorithm, {"bacterial", "cmaes", "ga", "random"},
+           "the optimiser (docs/optimisers.md), bacterial being the paper's");
+  v.integer("budget", c.bp.budget, 0, 1000000000,
+            "stop after the last whole generation within this many episodes requested; 0 = no budget");
+
+  v.section("ga", "the genetic algorithm, bp.algorithm = \"ga\"");
+  v.integer("tournament", c.ga.tournament, 1, 1000, "tournament size of parent selection");
+  v.integer("elite", c.ga.elite, 0, 100000, "best individuals kept unchanged into the next generation");
+  v.real("crossover", c.ga.crossover, 0.0, 1.0, "chance a child gets a subtree of a second parent");
+  v.real("mutation", c.ga.mutation, 0.0, 1.0, "chance a child has one node mutated");
+
+  v.section("cmaes", "CMA-ES on a fixed structure, bp.algorithm = \"cmaes\" (pagmo2)");
+  v.real("sigma0", c.cmaes.sigma0, 1e-6, 1.0, "initial step size, as a fraction of each weight's range");
+  v.string("structure", c.cmaes.structure,
+           "\"paper\" (hip-x and knee, a + and a - neuron each) or a genome file whose joints, neurons and operators are kept");
 
   v.section("genome", "the search space");
   v.integer("joints_min", c.limits.joints_min, 1, 4, "N_joint_min");
@@ -178,6 +194,19 @@ class Reader {
     out = std::string(*n->value<std::string_view>());
   }
 
+  // A string that must be one of `choices`.
+  void choice(const char* key, std::string& out, const std::vector<std::string>& choices, const char* doc) {
+    std::string text;
+    string(key, text, doc);
+    if (text.empty() && !find(key)) return;
+    if (std::find(choices.begin(), choices.end(), text) == choices.end()) {
+      std::string names;
+      for (const auto& c : choices) names += (names.empty() ? "" : ", ") + c;
+      throw_input_error(file_, path(key), "one of " + names, "the string \"" + text + "\"");
+    }
+    out = text;
+  }
+
   void solver(const char* key, PhysicsSolver& out, const char* doc) {
     std::string text;
     string(key, text, doc);
@@ -280,6 +309,11 @@ class Writer {
   }
   void string(const char* key, std::string& v, const char* doc) { line(key, toml_string(v), doc); }
   void boolean(const char* key, bool& v, const char* doc) { line(key, v ? "true" : "false", doc); }
+  void choice(const char* key, std::string& v, const std::vector<std::string>& choices, const char* doc) {
+    std::string names;
+    for (const auto& c : choices) names += (names.empty() ? "" : ", ") + c;
+    line(key, toml_string(v), std::string(doc) + "; one of " + names);
+  }
   void solver(const char* key, PhysicsSolver& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   void coupling(const char* key, CouplingMode& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
   void engine(const char* key, PhysicsEngine& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }

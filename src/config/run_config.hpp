@@ -20,12 +20,30 @@ struct BpParams {
   int clones = 10;        // N_clones
   int infections = 30;    // N_inf
   bool phenotype_cache = true;  // docs/performance.md#phenotype-cache
+  std::string algorithm = "bacterial";  // the optimiser: bacterial, cmaes, ga or random (docs/optimisers.md)
+  int budget = 0;  // episodes requested; the run ends at the last whole generation within it (0 = none)
+};
+
+// The genetic algorithm (bp.algorithm = "ga"; docs/optimisers.md#ga).
+struct GaParams {
+  int tournament = 3;      // tournament size
+  int elite = 2;           // best kept unchanged
+  double crossover = 0.8;  // chance of a subtree crossover per child
+  double mutation = 1.0;   // chance of one node mutation per child
+};
+
+// CMA-ES on a fixed structure (bp.algorithm = "cmaes"; docs/optimisers.md#cma-es).
+struct CmaesParams {
+  double sigma0 = 0.3;             // initial step size in the unit box of the weights
+  std::string structure = "paper";  // or a genome file: its joints, neurons and operators
 };
 
 struct RunConfig {
   std::uint64_t seed = 1;
   int workers = 0;           // 0 = one per core
   BpParams bp;
+  GaParams ga;
+  CmaesParams cmaes;
   GenomeLimits limits;
   std::string robot_file;    // empty = the built-in paper quadruped
   // The robot itself, from a [robot] table: a run's config.toml embeds the

@@ -1,0 +1,200 @@
+// CMA-ES on a fixed structure, from pagmo2 (docs/optimisers.md#cma-es).
+//
+// pagmo's cmaes evaluates its samples one fitness call at a time, and has no
+// batch hook in 2.18. The samples of one generation are drawn before any of
+// them is evaluated, so a copy of the algorithm (its random engine included)
+// is run first against a problem that only records the points; those are
+// evaluated as one batch by our evaluator; then the algorithm itself runs
+// against a problem that answers from the batch, and checks that it asks for
+// exactly the recorded points.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/archive/text_iarchive.hpp>
+#include <boost/archive/text_oarchive.hpp>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/s11n.hpp>
+
+#include "bp/optimisers_impl.hpp"
+#include "core/error.hpp"
+#include "genome/json.hpp"
+
+namespace quadevo {
+
+namespace {
+
+// Shared by the copies pagmo makes of the problem.
+struct Exchange {
+  bool recording = true;
+  std::vector<pagmo::vector_double> points;  // recorded, in the order asked
+  std::vector<double> fitness;                // the answers, same order
+  std::size_t next = 0;
+};
+
+struct ExchangeProblem {
+  std::shared_ptr<Exchange> exchange;
+  std::size_t dimension = 1;
+
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    Exchange& e = *exchange;
+    if (e.recording) {
+      e.points.push_back(x);
+      return {0.0};
+    }
+    if (e.next >= e.points.size() || e.points[e.next] != x)
+      throw std::logic_error("cmaes: the algorithm asked for another point than its copy did");
+    return {e.fitness[e.next++]};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {pagmo::vector_double(dimension, 0.0), pagmo::vector_double(dimension, 1.0)};
+  }
+};
+
+std::string hex(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a", x);
+  return buf;
+}
+
+class Cmaes final : public Optimiser {
+ public:
+  Cmaes(const RunConfig& config, BatchEvaluator& evaluator, const std::atomic<bool>* stop, FixedStructure structure)
+      : Optimiser(evaluator, stop),
+        config_(config),
+        structure_(std::move(structure)),
+        exchange_(std::make_shared<Exchange>()),
+        problem_(ExchangeProblem{exchange_, static_cast<std::size_t>(structure_.dimension())}),
+        // One generation per evolve(), state kept between calls (memory), samples
+        // clipped into the box, the tolerances off: the run's budget stops it.
+        algorithm_(pagmo::cmaes(1, -1, -1, -1, -1, config.cmaes.sigma0, 0.0, 0.0, true, true,
+                                static_cast<unsigned>(mix64(config.seed ^ kCmaesPhase) & 0xffffffffu))),
+        samples_(problem_) {}
+
+  std::vector<Bacterium> initial_population() override {
+    std::vector<pagmo::vector_double> points;
+    for (int i = 0; i < config_.bp.individuals; ++i) {
+      Rng rng = Rng::stream(config_.seed, {kCmaesPhase, 0, static_cast<std::uint64_t>(i)});
+      pagmo::vector_double x(static_cast<std::size_t>(structure_.dimension()));
+      for (double& v : x) v = rng.uniform();
+      points.push_back(std::move(x));
+    }
+    std::vector<Bacterium> evaluated = evaluate_points(points);
+    samples_ = pagmo::population(problem_);
+    for (std::size_t i = 0; i < points.size(); ++i) samples_.push_back(points[i], {score(evaluated[i].result)});
+    return evaluated;
+  }
+
+  void next_generation(std::vector<Bacterium>& population, int) override {
+    exchange_->recording = true;
+    exchange_->points.clear();
+    pagmo::algorithm probe = algorithm_;
+    probe.evolve(samples_);
+    std::vector<Bacterium> evaluated = evaluate_points(exchange_->points);
+    exchange_->recording = false;
+    exchange_->fitness.clear();
+    for (const auto& b : evaluated) exchange_->fitness.push_back(score(b.result));
+    exchange_->next = 0;
+    samples_ = algorithm_.evolve(samples_);
+    if (exchange_->next != exchange_->points.size())
+      throw std::logic_error("cmaes: the algorithm asked for fewer points than its copy did");
+    std::vector<Bacterium> pool = population;
+    for (auto& b : evaluated) pool.push_back(std::move(b));
+    population = best_of(std::move(pool), population.size());
+  }
+
+  // The algorithm as pagmo serialises it (Boost text archive), then the samples.
+  std::string save_state() const override {
+    std::ostringstream s;
+    {
+      boost::archive::text_oarchive archive(s);
+      archive << algorithm_;
+    }
+    s << "\nsamples " << samples_.size() << "\n";
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      for (double v : samples_.get_x()[i]) s << hex(v) << ' ';
+      s << hex(samples_.get_f()[i][0]) << "\n";
+    }
+    return s.str();
+  }
+
+  void load_state(const std::string& text, const std::string& source) override {
+    try {
+      const auto at = text.rfind("\nsamples ");
+      if (at == std::string::npos) throw std::runtime_error("no samples");
+      std::istringstream a(text.substr(0, at));
+      {
+        boost::archive::text_iarchive archive(a);
+        archive >> algorithm_;
+      }
+      std::istringstream s(text.substr(at + 9));
+      std::size_t n = 0;
+      s >> n;
+      samples_ = pagmo::population(problem_);
+      for (std::size_t i = 0; i < n; ++i) {
+        pagmo::vector_double x(static_cast<std::size_t>(structure_.dimension()));
+        std::string word;
+        for (double& v : x) {
+          s >> word;
+          v = std::strtod(word.c_str(), nullptr);
+        }
+        s >> word;
+        if (!s) throw std::runtime_error("truncated samples");
+        samples_.push_back(x, {std::strtod(word.c_str(), nullptr)});
+      }
+    } catch (const std::exception& e) {
+      throw_input_error(source, "optimiser_state", "the CMA-ES state this quadevo saves", e.what());
+    }
+  }
+
+ private:
+  static double score(const EpisodeResult& r) { return std::isfinite(r.fitness) ? r.fitness : 1e300; }
+
+  std::vector<Bacterium> evaluate_points(const std::vector<pagmo::vector_double>& points) {
+    std::vector<Bacterium> out(points.size());
+    std::vector<const Genome*> batch;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      out[i].genome = structure_.decode(points[i]);
+      batch.push_back(&out[i].genome);
+    }
+    std::vector<EpisodeResult> results;
+    evaluate(batch, results);
+    for (std::size_t i = 0; i < points.size(); ++i) out[i].result = results[i];
+    return out;
+  }
+
+  const RunConfig& config_;
+  FixedStructure structure_;
+  std::shared_ptr<Exchange> exchange_;
+  pagmo::problem problem_;
+  pagmo::algorithm algorithm_;
+  pagmo::population samples_;
+};
+
+}  // namespace
+
+std::unique_ptr<Optimiser> make_cmaes(const RunConfig& config, BatchEvaluator& evaluator, const std::atomic<bool>* stop) {
+  if (config.bp.individuals < 5)
+    throw_input_error("bp.individuals", "", "at least 5 with bp.algorithm = \"cmaes\" (pagmo's CMA-ES)",
+                      std::to_string(config.bp.individuals));
+  Genome shape = FixedStructure::paper_shape();
+  if (config.cmaes.structure != "paper") {
+    GenomeLimits any = config.limits;
+    any.joints_min = 1;
+    any.joints_max = 4;
+    any.neurons_min = 1;
+    any.neurons_max = 8;
+    shape = load_genome_file(config.cmaes.structure, any);
+  }
+  return std::make_unique<Cmaes>(config, evaluator, stop, FixedStructure(shape, config.limits));
+}
+
+}  // namespace quadevo
