@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/output_error.hpp"
 
 namespace quadevo {
 
@@ -82,7 +83,7 @@ void header(unsigned char* p, std::uint64_t world_fingerprint) {
 }
 
 [[noreturn]] void io_error(const fs::path& path, const char* what) {
-  throw std::runtime_error(path.string() + ": " + what + ": " + std::strerror(errno));
+  throw OutputError(path.string() + ": " + what + ": " + std::strerror(errno));
 }
 
 }  // namespace
@@ -137,6 +138,11 @@ PhenotypeCache PhenotypeCache::load_file(const fs::path& path, std::size_t count
   if (std::memcmp(head.data() + 24, want.data() + 24, 8) != 0)
     throw_input_error(path.string(), "header", "the phenotype cache of this run's world (config.toml)",
                       "the cache of another world");
+  // A count the file cannot hold is refused before anything is reserved for it.
+  const std::uintmax_t bytes = fs::file_size(path);
+  if ((bytes - kHeaderBytes) / kRecordBytes < count)
+    throw_input_error(path.string(), "records", std::to_string(count) + " records (checkpoint.json)",
+                      std::to_string((bytes - kHeaderBytes) / kRecordBytes));
   std::vector<unsigned char> rec(kRecordBytes);
   cache.entries_.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {

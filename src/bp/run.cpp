@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bp/bacterial.hpp"
+#include "bp/checkpoint.hpp"
 #include "bp/phenotype_cache.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -28,29 +29,6 @@ constexpr const char* kGenerationsFile = "generations.csv";
 constexpr const char* kBestFile = "best.json";
 constexpr const char* kHistoryDir = "history";
 constexpr const char* kPhenotypeFile = "phenotypes.bin";
-
-// JSON has no NaN or infinity: store them as null.
-json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-double number_from(const json& j) { return j.is_null() ? NAN : j.get<double>(); }
-
-json result_to_json(const EpisodeResult& r) {
-  return json{{"fitness", number(r.fitness)}, {"tilt", number(r.tilt)},       {"remaining", number(r.remaining)},
-              {"distance", number(r.distance)}, {"fell", r.fell},            {"diverged", r.diverged},
-              {"samples", r.samples},          {"sim_seconds", number(r.sim_seconds)}};
-}
-
-EpisodeResult result_from_json(const json& j) {
-  EpisodeResult r;
-  r.fitness = number_from(j.at("fitness"));
-  r.tilt = number_from(j.at("tilt"));
-  r.remaining = number_from(j.at("remaining"));
-  r.distance = number_from(j.at("distance"));
-  r.fell = j.at("fell").get<bool>();
-  r.diverged = j.at("diverged").get<bool>();
-  r.samples = j.at("samples").get<int>();
-  r.sim_seconds = number_from(j.at("sim_seconds"));
-  return r;
-}
 
 struct RunState {
   int next_generation = 0;  // 0 = the initial population is still to be made
@@ -121,6 +99,12 @@ std::uint64_t world_fingerprint(const fs::path& dir) {
   return h;
 }
 
+// best.json: the best of the population as it stands, with the generation that found it.
+void write_best(const fs::path& dir, const RunConfig& config, const RunState& st) {
+  const Bacterium& best = st.population[static_cast<std::size_t>(rank_population(st.population).front())];
+  write_file_atomic(dir / kBestFile, genome_to_text(best.genome, genome_meta(config, best, st.best_generation)));
+}
+
 void save_generation(const fs::path& dir, const RunConfig& config, RunState& st, int generation) {
   const std::vector<int> order = rank_population(st.population);
   const Bacterium& best = st.population[static_cast<std::size_t>(order.front())];
@@ -129,7 +113,7 @@ void save_generation(const fs::path& dir, const RunConfig& config, RunState& st,
   std::snprintf(name, sizeof name, "gen_%04d.json", generation);
   fs::create_directories(dir / kHistoryDir);
   write_file_atomic(dir / kHistoryDir / name, genome_to_text(best.genome, genome_meta(config, best, generation)));
-  write_file_atomic(dir / kBestFile, genome_to_text(best.genome, genome_meta(config, best, st.best_generation)));
+  write_best(dir, config, st);
 
   std::string csv = generations_csv_header() + "\n";
   for (const auto& row : st.rows) csv += row + "\n";
@@ -140,19 +124,16 @@ void save_generation(const fs::path& dir, const RunConfig& config, RunState& st,
   st.cache_saved = st.cache.size();
 
   // Last: the checkpoint says this generation is complete.
-  json pop = json::array();
-  for (const auto& b : st.population) pop.push_back({{"genome", genome_to_json(b.genome)}, {"result", result_to_json(b.result)}});
-  const json ckpt{{"format", "quadevo-checkpoint"},
-                  {"version", 1},
-                  {"generation", generation},
-                  {"total_evaluations", st.total_evaluations},
-                  {"total_simulated", st.total_simulated},
-                  {"phenotype_cache_records", st.cache_saved},
-                  {"wall_seconds", st.wall_seconds},
-                  {"best_generation", st.best_generation},
-                  {"rows", st.rows},
-                  {"population", pop}};
-  write_file_atomic(dir / kCheckpointFile, ckpt.dump(1) + "\n");
+  Checkpoint c;
+  c.generation = generation;
+  c.total_evaluations = st.total_evaluations;
+  c.total_simulated = st.total_simulated;
+  c.phenotype_cache_records = st.cache_saved;
+  c.wall_seconds = st.wall_seconds;
+  c.best_generation = st.best_generation;
+  c.rows = st.rows;
+  c.population = st.population;
+  write_file_atomic(dir / kCheckpointFile, checkpoint_to_text(c));
 }
 
 // `resuming`: this process continues the run, so the cache file is cut back
@@ -164,31 +145,16 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resu
     if (resuming) fs::remove(dir / kPhenotypeFile);
     return st;
   }
-  json j;
-  try {
-    j = json::parse(read_file(path));
-    if (j.at("format") != "quadevo-checkpoint" || j.at("version") != 1)
-      throw_input_error(path.string(), "format", "\"quadevo-checkpoint\" version 1");
-    st.next_generation = j.at("generation").get<int>() + 1;
-    st.total_evaluations = j.at("total_evaluations").get<std::int64_t>();
-    st.wall_seconds = j.at("wall_seconds").get<double>();
-    st.best_generation = j.at("best_generation").get<int>();
-    // Checkpoints from before the phenotype cache: every episode was simulated.
-    st.total_simulated = j.value("total_simulated", st.total_evaluations);
-    st.cache_saved = j.value("phenotype_cache_records", std::size_t{0});
-    st.rows = j.at("rows").get<std::vector<std::string>>();
-    for (const auto& b : j.at("population")) {
-      Bacterium bac;
-      bac.genome = genome_from_json(b.at("genome"), path.string(), config.limits);
-      bac.result = result_from_json(b.at("result"));
-      st.population.push_back(std::move(bac));
-    }
-  } catch (const json::exception& e) {
-    throw InputError(path.string() + ": expected a quadevo checkpoint: " + e.what());
-  }
-  if (static_cast<int>(st.population.size()) != config.bp.individuals)
-    throw_input_error(path.string(), "population", std::to_string(config.bp.individuals) + " bacteria (bp.individuals)",
-                      std::to_string(st.population.size()));
+  // Every field is checked before anything in the directory changes.
+  Checkpoint c = checkpoint_from_text(read_file(path), path.string(), config);
+  st.next_generation = c.generation + 1;
+  st.total_evaluations = c.total_evaluations;
+  st.total_simulated = c.total_simulated;
+  st.cache_saved = c.phenotype_cache_records;
+  st.wall_seconds = c.wall_seconds;
+  st.best_generation = c.best_generation;
+  st.rows = std::move(c.rows);
+  st.population = std::move(c.population);
   st.best_fitness = st.population[static_cast<std::size_t>(rank_population(st.population).front())].result.fitness;
   st.cache = PhenotypeCache::load_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(dir), resuming);
   return st;
@@ -320,8 +286,13 @@ RunOutcome resume_run(const RunOptions& options, int workers) {
     throw InputError(dir.string() + ": expected a run directory made by `quadevo evolve` (with its config.toml), got none");
   RunConfig config = load_config_file((dir / kConfigFile).string());
   if (workers > 0) config.workers = workers;
+  RunState st = load_checkpoint(dir, config);  // a bad checkpoint is refused before anything changes
   remove_stale_temporaries(dir);
-  RunState st = load_checkpoint(dir, config);
+  // A deleted best.json is the checkpoint's best: the same bytes as before.
+  if (st.next_generation > 0 && !fs::exists(dir / kBestFile)) {
+    write_best(dir, config, st);
+    std::fprintf(stderr, "%s: was missing; written again from checkpoint.json\n", (dir / kBestFile).c_str());
+  }
   if (st.next_generation > config.bp.generations) return RunOutcome::kFinished;
   return execute(config, options, std::move(st));
 }

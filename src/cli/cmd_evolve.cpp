@@ -12,6 +12,7 @@
 #include "config/run_config.hpp"
 #include "bp/run.hpp"
 #include "cli/commands.hpp"
+#include "core/output_error.hpp"
 #include "core/error.hpp"
 
 namespace quadevo::cli {
@@ -88,8 +89,9 @@ void add_evolve_command(CLI::App& app, int& status) {
     }
     std::signal(SIGINT, on_sigint);
 
-    RunOutcome outcome;
+    RunOutcome outcome = RunOutcome::kFinished;
     std::string dir;
+    try {
     if (!o->resume.empty()) {
       dir = o->resume;
       run.dir = dir;
@@ -108,6 +110,12 @@ void add_evolve_command(CLI::App& app, int& status) {
       dir = o->out;
       run.dir = dir;
       outcome = start_run(config, run);
+    }
+    } catch (const OutputError& e) {
+      // A full disk or an unwritable directory: what was in place stays.
+      if (dir.empty() || !is_run_directory(dir)) throw;
+      throw OutputError(std::string(e.what()) + "\n  the last whole generation is kept in " + dir +
+                        "; once it can be written again, continue with: quadevo evolve --resume " + dir);
     }
     if (outcome == RunOutcome::kInterrupted) {
       std::fprintf(stderr, "\ninterrupted: the last whole generation is saved in %s\n"

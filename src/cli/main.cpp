@@ -1,10 +1,12 @@
 // quadevo: evolve the sensory-motor interconnection of a quadruped's CPG.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/output_error.hpp"
 #include "core/version.hpp"
 
 int main(int argc, char** argv) {
@@ -42,6 +44,12 @@ int main(int argc, char** argv) {
   } catch (const quadevo::InputError& e) {
     std::cerr << "quadevo: error: " << e.what() << "\n";
     return 2;
+  } catch (const quadevo::OutputError& e) {
+    std::cerr << "quadevo: error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "quadevo: error: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "quadevo: internal error: " << e.what() << "\n";
     return 1;

@@ -1,6 +1,7 @@
 #include "config/run_config.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
@@ -313,6 +314,9 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
 }  // namespace
 
 void resolve_robot_and_terrain(RunConfig& c, const std::string& source_name) {
+  std::error_code ec;
+  if (!c.embedded_robot && !c.robot_file.empty() && !std::filesystem::is_regular_file(c.robot_file, ec))
+    throw_input_error(source_name, "world.robot", "a robot file (docs/robot.md)", "\"" + c.robot_file + "\" (no such file)");
   c.world.robot = c.embedded_robot ? *c.embedded_robot
                                    : c.robot_file.empty() ? default_robot() : load_robot_file(c.robot_file);
   c.world.terrain = parse_terrain(c.terrain, source_name + ": world.terrain");

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/output_error.hpp"
 
 namespace quadevo {
 
@@ -43,7 +44,7 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
   const std::filesystem::path tmp =
       path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(tmp.string() + ": cannot create: " + std::strerror(errno));
+  if (fd < 0) throw OutputError(tmp.string() + ": cannot create: " + std::strerror(errno));
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -53,20 +54,21 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
       const int err = errno;
       ::close(fd);
       ::unlink(tmp.c_str());
-      throw std::runtime_error(tmp.string() + ": write failed: " + std::strerror(err));
+      throw OutputError(tmp.string() + ": write failed: " + std::strerror(err));
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const int err = errno;
     ::unlink(tmp.c_str());
-    throw std::runtime_error(tmp.string() + ": cannot flush: " + std::strerror(errno));
+    throw OutputError(tmp.string() + ": cannot flush: " + std::strerror(err));
   }
   stop_if_test_hook(path, true);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
-    throw std::runtime_error(path.string() + ": cannot rename into place: " + std::strerror(err));
+    throw OutputError(path.string() + ": cannot rename into place: " + std::strerror(err));
   }
   stop_if_test_hook(path, false);
 }

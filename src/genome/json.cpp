@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/json_text.hpp"
 #include "genome/names.hpp"
 #include "genome/ops.hpp"
 
@@ -200,85 +201,6 @@ class Reader {
   std::string file_;
 };
 
-// nlohmann keeps one value of a repeated object key silently; a genome file
-// with two "weight"s is a mistake, so the parser callback rejects it.
-class DuplicateKeyGuard {
- public:
-  explicit DuplicateKeyGuard(const std::string& file) : file_(file_label(file)) {}
-
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start: {
-        std::string label;
-        if (!frames_.empty()) {
-          Frame& parent = frames_.back();
-          label = parent.array ? "[" + std::to_string(parent.count++) + "]" : parent.key;
-        }
-        frames_.push_back({event == json::parse_event_t::array_start, 0, label, {}, {}});
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!frames_.empty()) frames_.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        Frame& top = frames_.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second)
-          throw_input_error(file_, child(path(), top.key), "each key once per object", "a repeated key");
-        break;
-      }
-      case json::parse_event_t::value:
-        if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
-        break;
-    }
-    return true;
-  }
-
- private:
-  struct Frame {
-    bool array;
-    std::size_t count;  // elements seen so far (arrays)
-    std::string label;  // how the parent reaches this container
-    std::string key;    // current key (objects)
-    std::set<std::string> keys;
-  };
-
-  // Path of the innermost container.
-  std::string path() const {
-    std::string p;
-    for (std::size_t i = 1; i < frames_.size(); ++i) {
-      const std::string& label = frames_[i].label;
-      if (!label.empty() && label.front() == '[')
-        p += label;
-      else
-        p = child(p, label);
-    }
-    return p;
-  }
-
-  std::string file_;
-  std::vector<Frame> frames_;
-};
-
-json parse_text(const std::string& text, const std::string& file) {
-  try {
-    return json::parse(text, DuplicateKeyGuard(file));
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    // Drop nlohmann's "[json.exception.parse_error.101] " tag.
-    if (const auto end = what.find("] "); !what.empty() && what.front() == '[' && end != std::string::npos)
-      what = what.substr(end + 2);
-    throw_input_error(file, "", "valid JSON", what + " (byte " + std::to_string(e.byte) + ")");
-  } catch (const json::exception& e) {
-    std::string what = e.what();
-    if (const auto end = what.find("] "); !what.empty() && what.front() == '[' && end != std::string::npos)
-      what = what.substr(end + 2);
-    throw_input_error(file, "", "valid JSON", what);
-  }
-}
-
 // The exact text nlohmann writes for `v` (shortest round-trip for doubles).
 std::string number_text(double v) { return json(v).dump(); }
 
@@ -367,7 +289,7 @@ GenomeDocument genome_document_from_json(const json& j, const std::string& file,
 
 GenomeDocument genome_document_from_text(const std::string& text, const std::string& file,
                                          const GenomeLimits& limits) {
-  return genome_document_from_json(parse_text(text, file), file, limits);
+  return genome_document_from_json(parse_json_text(text, file_label(file)), file, limits);
 }
 
 GenomeDocument load_genome_document(const std::filesystem::path& path, const GenomeLimits& limits) {
@@ -387,7 +309,7 @@ Genome load_genome_file(const std::filesystem::path& path, const GenomeLimits& l
 }
 
 json genome_meta_from_text(const std::string& text, const std::string& file) {
-  const json j = parse_text(text, file);
+  const json j = parse_json_text(text, file_label(file));
   const Reader reader(file);
   reader.check_header(j);
   return reader.meta(j);
