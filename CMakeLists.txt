@@ -35,6 +35,16 @@ if(QUADEVO_SANITIZE)
   add_link_options(-fsanitize=${QUADEVO_SANITIZE})
 endif()
 
+# -DQUADEVO_FUZZ=ON (clang only): the libFuzzer targets fuzz_* (fuzz/,
+# scripts/fuzz.sh); give -DQUADEVO_SANITIZE=address,undefined with it.
+option(QUADEVO_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(QUADEVO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "QUADEVO_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # One static library per folder: each is one idea, and a module only sees
@@ -125,6 +135,31 @@ if(QUADEVO_BUILD_TESTS)
     endif()
   endforeach()
 endif()
+
+# One fuzz target per parser (fuzz/fuzz_KIND.cpp), linked with what it parses.
+# Without QUADEVO_FUZZ each is a replay tool, and the ctest fuzz_regressions_KIND
+# runs it on the committed crash inputs (tests/data/fuzz/KIND) and the bad
+# corpus (tests/data/bad/KIND): every one must return or throw InputError.
+foreach(pair genome:quadevo_genome config:quadevo_config robot:quadevo_sim library:quadevo_adapt
+             terrain:quadevo_sim checkpoint:quadevo_bp study:quadevo_study)
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 kind)
+  list(GET pair 1 lib)
+  if(QUADEVO_FUZZ)
+    add_executable(fuzz_${kind} fuzz/fuzz_${kind}.cpp)
+    target_link_options(fuzz_${kind} PRIVATE -fsanitize=fuzzer)
+  elseif(QUADEVO_BUILD_TESTS)
+    add_executable(fuzz_${kind} fuzz/fuzz_${kind}.cpp fuzz/replay_main.cpp)
+    add_test(NAME fuzz_regressions_${kind}
+             COMMAND fuzz_${kind} ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/fuzz/${kind} ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/bad/${kind})
+    set_tests_properties(fuzz_regressions_${kind} PROPERTIES TIMEOUT 300)
+  else()
+    continue()
+  endif()
+  target_include_directories(fuzz_${kind} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(fuzz_${kind} PRIVATE ${QUADEVO_WARNINGS})
+  target_link_libraries(fuzz_${kind} PRIVATE ${lib})
+endforeach()
 
 if(QUADEVO_BUILD_BENCH)
   find_package(benchmark QUIET)

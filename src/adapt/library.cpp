@@ -8,6 +8,7 @@
 
 #include "config/run_config.hpp"
 #include "core/error.hpp"
+#include "core/json_text.hpp"
 #include "core/files.hpp"
 #include "genome/json.hpp"
 
@@ -41,31 +42,8 @@ std::string describe(const json& v) {
   return (v.is_string() ? "string " : v.is_boolean() ? "boolean " : "number ") + text;
 }
 
-json parse_json(const std::string& text, const std::string& file) {
-  // Duplicate keys are an error, as in genome files.
-  std::vector<std::set<std::string>> keys;
-  std::string duplicate;
-  json::parser_callback_t guard = [&](int, json::parse_event_t event, json& parsed) {
-    if (event == json::parse_event_t::object_start) keys.emplace_back();
-    if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    if (event == json::parse_event_t::key && !keys.empty() && duplicate.empty()) {
-      const std::string k = parsed.get<std::string>();
-      if (!keys.back().insert(k).second) duplicate = k;
-    }
-    return true;
-  };
-  json j;
-  try {
-    j = json::parse(text, guard);
-  } catch (const json::exception& e) {
-    std::string what = e.what();
-    if (const auto end = what.find("] "); !what.empty() && what.front() == '[' && end != std::string::npos)
-      what = what.substr(end + 2);
-    throw_input_error(file, "", "valid JSON", what);
-  }
-  if (!duplicate.empty()) throw_input_error(file, "", "each key at most once per object", "'" + duplicate + "' twice");
-  return j;
-}
+// Duplicate keys and absurd nesting are errors, as in genome files.
+json parse_json(const std::string& text, const std::string& file) { return parse_json_text(text, file); }
 
 class Reader {
  public:

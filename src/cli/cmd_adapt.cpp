@@ -173,6 +173,7 @@ void write_adapt_replay(const AdaptCliOptions& o, const World& w, const Controll
 
 void run_adapt(AdaptCliOptions& o) {
   const ControllerLibrary lib = load_library_file(o.library_file);
+  if (lib.entries.empty()) throw_input_error(o.library_file, "entries", "at least one entry (quadevo library add)", "none");
   WorldFlags flags;  // adapt's --seconds has its own default (60 s), so it is always given
   flags.terrain = o.terrain;
   if (!o.robot_file.empty()) flags.robot_file = o.robot_file;

@@ -19,14 +19,21 @@ class DuplicateKeyGuard {
  public:
   explicit DuplicateKeyGuard(const std::string& file) : file_(file) {}
 
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+  bool operator()(int depth, json::parse_event_t event, json& parsed) {
     switch (event) {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start: {
+        if (depth >= kMaxJsonDepth)
+          throw_input_error(file_, path(), "at most " + std::to_string(kMaxJsonDepth) + " levels of nested arrays and objects",
+                            "deeper");
         std::string label;
         if (!frames_.empty()) {
           Frame& parent = frames_.back();
-          label = parent.array ? "[" + std::to_string(parent.count++) + "]" : parent.key;
+          if (parent.array) {  // appended: GCC 12 warns falsely (-Wrestrict) on "[" + temporary
+            label.append("[").append(std::to_string(parent.count++)).append("]");
+          } else {
+            label = parent.key;
+          }
         }
         frames_.push_back({event == json::parse_event_t::array_start, 0, label, {}, {}});
         break;

@@ -7,6 +7,10 @@
 
 namespace quadevo {
 
+// Deeper JSON is refused while it is parsed: no quadevo file nests beyond 8
+// levels, and copying or printing a tree 100,000 deep overflows the stack.
+constexpr int kMaxJsonDepth = 64;
+
 // Throws InputError "<file>: expected valid JSON, got ..." or
 // "<file>: <path>: expected each key once per object, got a repeated key".
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);

@@ -208,7 +208,7 @@ Robot parse_robot_toml(const std::string& text, const std::string& where) {
     root = toml::parse(text, where);
   } catch (const toml::parse_error& e) {
     std::ostringstream ss;
-    ss << where << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    ss << where << ":" << e.source().begin.line << ":" << e.source().begin.column << ": expected valid TOML: " << e.description();
     throw InputError(ss.str());
   }
   Robot r = default_robot();

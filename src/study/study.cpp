@@ -139,7 +139,8 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
     if (!fs::is_regular_file(p)) throw_input_error(file, where + "config", "a config file", "\"" + p.string() + "\" (not found)");
     base = load_config_file(p.string());
   }
-  if (overrides.contains("world") && overrides["world"].as_table()->contains("robot")) base.embedded_robot.reset();
+  // (set.world = 3 is no table: apply_config_overrides names it)
+  if (const toml::table* world = overrides["world"].as_table(); world && world->contains("robot")) base.embedded_robot.reset();
   apply_config_overrides(base, overrides, file + ": " + where + "set");
   for (std::uint64_t seed : out.seeds) {
     RunConfig c = base;

@@ -122,7 +122,7 @@ TEST(Library, MalformedFilesNameTheFileAndField) {
   EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 1, "entries": [], "x": 1})"),
             "lib.json: x: expected one of the keys format, version, entries, got an unknown key");
   EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "format": "x", "version": 1, "entries": []})"),
-            "lib.json: expected each key at most once per object, got 'format' twice");
+            "lib.json: format: expected each key once per object, got a repeated key");
   EXPECT_EQ(error_of(with_entries(R"({"genome_file": "g.json"})")),
             "lib.json: entries[0].label: expected a string, got nothing (the key is missing)");
   EXPECT_EQ(error_of(with_entries(R"({"label": "flat"})")),

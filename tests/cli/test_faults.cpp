@@ -65,7 +65,8 @@ class Faults : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = scratch_dir("faults");
     write_text(dir_ / "run.toml", kConfig);
-    const auto r = run_quadevo("evolve --config " + (dir_ / "run.toml").string() + " --out " + whole().string());
+    const auto r = run_quadevo("evolve --config " + (dir_ / "run.toml").string() + " --out " + whole().string() +
+                               " --workers 2");
     ASSERT_EQ(r.status, 0) << r.err;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -194,9 +195,10 @@ TEST_F(Faults, ACheckpointWithOneByteChangedIsRefused) {
   const fs::path run = dir_ / "corrupt";
   fs::copy(whole(), run, fs::copy_options::recursive);
   const std::string best = slurp(run / "best.json"), cache = slurp(run / "phenotypes.bin");
-  int refused = 0, checksum = 0;
+  int tried = 0, refused = 0, checksum = 0;
   for (std::size_t at = 3; at < good.size(); at += good.size() / 37) {
     if (std::isspace(static_cast<unsigned char>(good[at]))) continue;
+    ++tried;
     std::string bad = good;
     bad[at] = good[at] == '7' ? '8' : (std::isdigit(static_cast<unsigned char>(good[at])) ? '7' : good[at] ^ 1);
     write_text(run / "checkpoint.json", bad);
@@ -212,7 +214,8 @@ TEST_F(Faults, ACheckpointWithOneByteChangedIsRefused) {
     EXPECT_EQ(slurp(run / "best.json"), best);
     EXPECT_EQ(slurp(run / "phenotypes.bin"), cache);
   }
-  EXPECT_GE(refused, 30);
+  EXPECT_GE(tried, 20);
+  EXPECT_GE(refused, tried - 3) << "only a digit beyond a double's precision may read the same";
   EXPECT_GE(checksum, 10) << "most changes are caught by the checksum, not by a field's range";
 }
 

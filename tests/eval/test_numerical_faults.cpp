@@ -1,7 +1,7 @@
 // Numerical faults (issue 16): a network that blows up, a robot of extreme
 // (but plausible-bounded) masses and a ground without friction must each be a
-// scored episode in both engines: no crash, no hang, no NaN score, and never
-// better than the reference gait on ordinary ground.
+// scored episode in both engines: no crash, no hang, no NaN score; the first
+// two never score better than the reference gait on ordinary ground.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -49,7 +49,7 @@ void expect_scored(const Timed& t, const World& w, double reference, const std::
               r.distance, r.tilt, r.fell, r.diverged, r.samples, t.seconds);
   EXPECT_FALSE(std::isnan(r.fitness)) << what;
   EXPECT_LT(t.seconds, 60.0) << what << ": no hang";
-  EXPECT_GT(r.fitness, reference) << what << ": worse than the reference gait";
+  EXPECT_GT(r.fitness, reference) << what << ": worse than the reference gait (" << reference << ")";
   if (r.diverged) EXPECT_EQ(r.fitness, w.fitness.diverged_fitness) << what;
   EXPECT_LE(r.samples, w.episode.sample_count()) << what;
 }
@@ -92,11 +92,17 @@ TEST_P(NumericalFaults, ExtremeMassesAreAScoredFailure) {
                 std::string(name(GetParam())) + " 1 g torso on 1000 kg legs");
 }
 
-TEST_P(NumericalFaults, AGroundWithoutFrictionIsAScoredFailure) {
+// Without friction no horizontal force acts on the robot, so its centre of
+// mass stays put: the torso can only shift by swinging the legs. It is not
+// always a worse score than the reference gait's (MuJoCo shifts the torso
+// 0.23 m forward in 3 s, more than that gait walks there), so the test bounds
+// the distance instead. The terrain spec refuses mu = 0; the engines must not crash on it.
+TEST_P(NumericalFaults, AGroundWithoutFrictionIsScoredAndGoesNowhere) {
   World w = world_in(GetParam());
-  w.terrain.friction = 0.0;  // the terrain spec refuses it (friction=MU needs MU > 0); the engines must not
-  expect_scored(run_timed(w, expand(reference_walking_genome())), w, reference_fitness(GetParam()),
-                std::string(name(GetParam())) + " mu = 0");
+  w.terrain.friction = 0.0;
+  const Timed t = run_timed(w, expand(reference_walking_genome()));
+  expect_scored(t, w, -INFINITY, std::string(name(GetParam())) + " mu = 0");
+  EXPECT_LT(std::fabs(t.result.distance), 0.3) << "no walking on ice";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothEngines, NumericalFaults, ::testing::Values(PhysicsEngine::kOde, PhysicsEngine::kMuJoCo),

@@ -114,7 +114,7 @@ case(G, "joints_object.json", genome_with(lambda g: g.__setitem__("joints", {}))
 case(G, "unknown_key.json", genome_with(lambda g: g.__setitem__("colour", "red")), "colour")
 case(G, "weight_string.json", genome_with(set_motor("weight", "heavy")), M0 + ".weight")
 case(G, "weight_huge.json", genome_with(set_motor("weight", 1e300)), M0 + ".weight")
-case(G, "weight_overflow.json", genome_with(set_motor("weight", 1.0)).replace('"weight": 1.0', '"weight": 1e400'), M0 + ".weight")
+case(G, "weight_overflow.json", genome_with(set_motor("weight", 1.0)).replace('"weight": 1.0', '"weight": 1e400'), "number overflow")
 case(G, "weight_nan.json", genome_with(set_motor("weight", 1.0)).replace('"weight": 1.0', '"weight": NaN'), "valid JSON")
 case(G, "joint_out_of_range.json", genome_with(set_motor("joint", 7)), M0 + ".joint")
 case(G, "joint_negative.json", genome_with(set_motor("joint", -1)), M0 + ".joint")
@@ -196,6 +196,7 @@ case(S, "seeds_not_array.toml", "seeds = 3\n" + group, "seeds")
 case(S, "repeated_seed.toml", "seeds = [4, 4]\n" + group, "seeds")
 case(S, "set_unknown_key.toml", "seeds = [1]\n" + group + "[group.set]\nbp.individualz = 3\n", "bp.individualz")
 case(S, "set_out_of_range.toml", "seeds = [1]\n" + group + "[group.set]\nbp.individuals = 0\n", "bp.individuals")
+case(S, "set_world_not_table.toml", "seeds = [1]\n" + group + "[group.set]\nworld = 3\n", "world")  # was a null dereference
 case(S, "set_nan.toml", "seeds = [1]\n" + group + "[group.set]\ncpg.tau = nan\n", "cpg.tau")
 case(S, "unknown_top_key.toml", "seeds = [1]\ncolour = 3\n" + group, "colour")
 case(S, "preset_and_config.toml", 'seeds = [1]\n[[group]]\nname = "g"\npreset = "quick"\nconfig = "x.toml"\n', "group[0].preset")
@@ -215,7 +216,7 @@ valid = {"format": "quadevo-checkpoint", "version": 1, "generation": 2, "total_e
          "total_simulated": 6, "phenotype_cache_records": 0, "wall_seconds": 1.5, "best_generation": 0,
          "rows": ["0,2,100,100,100,1,1,4,0,1,2,2,0.1", "1,2,100,100,100,1,1,4,0,1,2,2,0.2",
                   "2,2,100,100,100,1,1,4,0,1,2,2,0.3"],
-         "population": [{"genome": g1, "result": res}, {"genome": g1, "result": res}]}
+         "population": [{"genome": g1, "result": dict(res)}, {"genome": g1, "result": dict(res)}]}
 
 
 def ckpt_with(edit):
