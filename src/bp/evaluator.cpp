@@ -1,11 +1,13 @@
 #include "bp/evaluator.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -75,6 +77,18 @@ GenomeLimits any_limits() {
   return l;
 }
 
+// Test hook: with $QUADEVO_TEST_WORKER_STOP=FILE, the one worker that first
+// creates FILE stops itself (SIGSTOP) holding its job, so that a test can
+// kill a worker in the middle of a batch (tests/cli/test_faults.cpp).
+void stop_if_worker_test_hook() {
+  static const char* const flag = std::getenv("QUADEVO_TEST_WORKER_STOP");
+  if (!flag || !*flag) return;
+  const int fd = ::open(flag, O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd < 0) return;  // another worker took it
+  ::close(fd);
+  ::raise(SIGSTOP);
+}
+
 [[noreturn]] void worker_main(const World& world, int job_fd, int result_fd) {
   ::signal(SIGINT, SIG_IGN);  // the parent decides when to stop
   ::signal(SIGTERM, SIG_DFL);
@@ -86,6 +100,7 @@ GenomeLimits any_limits() {
     if (!read_all(job_fd, &len, sizeof len)) ::_exit(0);
     text.resize(len);
     if (!read_all(job_fd, text.data(), len)) ::_exit(0);
+    stop_if_worker_test_hook();
     const Genome g = genome_from_text(text, "worker job", limits);
     const EpisodeResult r = runner.run(expand(g));
     if (!write_all(result_fd, &r, sizeof r)) ::_exit(0);

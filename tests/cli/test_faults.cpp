@@ -172,18 +172,30 @@ std::vector<pid_t> children_of(pid_t pid) {
   return out;
 }
 
-// A worker dies between two batches of a run: the run replaces it and its
-// files are those of an uninterrupted run (tests/bp/test_evaluator.cpp kills
-// one inside a batch of the evaluator itself).
-TEST_F(Faults, AWorkerKilledMidRunChangesNothing) {
-  const fs::path run = dir_ / "worker", err = dir_ / "worker.err";
-  const pid_t pid = start(run, err, [] {}, "history/gen_0000.json");
-  ASSERT_TRUE(wait_stopped(pid)) << slurp(err);
-  const std::vector<pid_t> workers = children_of(pid);
-  ASSERT_EQ(workers.size(), 2u);
-  ::kill(workers[0], SIGKILL);
-  ::kill(pid, SIGCONT);
+// The state letter of /proc/PID/stat ('R', 'S', 'T', ...), or 0.
+char state_of(pid_t pid) {
+  const std::string line = slurp("/proc/" + std::to_string(pid) + "/stat");
+  const auto close = line.rfind(')');
+  return close == std::string::npos || close + 2 >= line.size() ? 0 : line[close + 2];
+}
+
+// A worker is killed holding a job, in the middle of a batch (it stopped
+// itself there: the QUADEVO_TEST_WORKER_STOP hook of bp/evaluator.cpp). The
+// run gives the job to a fresh worker, and its files are an uninterrupted run's.
+TEST_F(Faults, AWorkerKilledInTheMiddleOfABatchChangesNothing) {
+  const fs::path run = dir_ / "worker", err = dir_ / "worker.err", flag = dir_ / "worker.flag";
+  const pid_t pid = start(run, err, [flag] { ::setenv("QUADEVO_TEST_WORKER_STOP", flag.c_str(), 1); });
+  pid_t stopped = -1;
+  for (int i = 0; i < 60000 && stopped < 0; ++i) {
+    for (pid_t w : children_of(pid))
+      if (state_of(w) == 'T') stopped = w;
+    if (stopped < 0) ::usleep(1000);
+  }
+  ASSERT_GT(stopped, 0) << "no worker stopped at its job: " << slurp(err);
+  EXPECT_TRUE(fs::exists(flag));
+  ::kill(stopped, SIGKILL);
   EXPECT_EQ(wait_exit(pid), 0) << slurp(err);
+  EXPECT_EQ(state_of(stopped), 0) << "the killed worker was reaped";
   expect_same_run(run, whole());
 }
 
@@ -214,6 +226,10 @@ TEST_F(Faults, ACheckpointWithOneByteChangedIsRefused) {
     EXPECT_EQ(slurp(run / "best.json"), best);
     EXPECT_EQ(slurp(run / "phenotypes.bin"), cache);
   }
+  // Repaired (the good checkpoint back), the resume goes on as if nothing happened.
+  write_text(run / "checkpoint.json", good);
+  EXPECT_EQ(run_quadevo("evolve --resume " + run.string()).status, 0);
+  expect_same_run(run, whole());
   EXPECT_GE(tried, 20);
   EXPECT_GE(refused, tried - 3) << "only a digit beyond a double's precision may read the same";
   EXPECT_GE(checksum, 10) << "most changes are caught by the checksum, not by a field's range";
