@@ -162,6 +162,8 @@ std::string checkpoint_to_text(const Checkpoint& c) {
          {"best_generation", c.best_generation},
          {"rows", c.rows},
          {"population", std::move(pop)}};
+  if (!c.optimiser_state.empty()) j["optimiser_state"] = c.optimiser_state;
+  if (c.budget_reached) j["budget_reached"] = true;
   j["checksum"] = checkpoint_checksum(j);
   return j.dump(1) + "\n";
 }
@@ -170,7 +172,8 @@ Checkpoint checkpoint_from_text(const std::string& text, const std::string& file
   const Reader rd(file);
   json j = parse_json_text(text, file);
   rd.object(j, "", {"format", "version", "generation", "total_evaluations", "total_simulated", "phenotype_cache_records",
-                    "wall_seconds", "best_generation", "rows", "population", "checksum"});
+                    "wall_seconds", "best_generation", "rows", "population", "optimiser_state", "budget_reached",
+                    "checksum"});
   const json& format = rd.at(j, "", "format", "\"quadevo-checkpoint\"");
   if (format != kFormat) rd.fail("format", "\"quadevo-checkpoint\"", describe(format));
   rd.integer(rd.at(j, "", "version", "1"), "version", 1, 1, "the version this program reads");
@@ -201,6 +204,14 @@ Checkpoint checkpoint_from_text(const std::string& text, const std::string& file
     c.rows.push_back(rows[i].get<std::string>());
   }
   read_population(j, rd, config, c);
+  if (j.contains("optimiser_state")) {
+    if (!j["optimiser_state"].is_string()) rd.fail("optimiser_state", "a string", describe(j["optimiser_state"]));
+    c.optimiser_state = j["optimiser_state"].get<std::string>();
+  }
+  if (j.contains("budget_reached")) {
+    if (!j["budget_reached"].is_boolean()) rd.fail("budget_reached", "true or false", describe(j["budget_reached"]));
+    c.budget_reached = j["budget_reached"].get<bool>();
+  }
   return c;
 }
 

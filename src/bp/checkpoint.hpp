@@ -23,6 +23,11 @@ struct Checkpoint {
   int best_generation = 0;           // generation that found the current best
   std::vector<std::string> rows;     // generations.csv rows, one per generation 0..generation
   std::vector<Bacterium> population;
+  // What the optimiser keeps beyond the population (Optimiser::save_state;
+  // CMA-ES's), written only when not empty: a BP checkpoint is as before.
+  std::string optimiser_state;
+  // The next generation would pass bp.budget: the run is finished. Written only when true.
+  bool budget_reached = false;
 };
 
 // The file's text, with its checksum.

@@ -7,6 +7,11 @@
 // evaluated as one batch by our evaluator; then the algorithm itself runs
 // against a problem that answers from the batch, and checks that it asks for
 // exactly the recorded points.
+//
+// The checkpoint keeps every fitness value CMA-ES was given, not pagmo's
+// serialised object (which holds a scratch vector pagmo never initialises,
+// so its bytes would differ between runs). A resume replays the algorithm
+// on them, without physics, to the same state.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -16,13 +21,10 @@
 #include <utility>
 #include <vector>
 
-#include <boost/archive/text_iarchive.hpp>
-#include <boost/archive/text_oarchive.hpp>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
-#include <pagmo/s11n.hpp>
 
 #include "bp/optimisers_impl.hpp"
 #include "core/error.hpp"
@@ -38,6 +40,7 @@ struct Exchange {
   std::vector<pagmo::vector_double> points;  // recorded, in the order asked
   std::vector<double> fitness;                // the answers, same order
   std::size_t next = 0;
+  bool check_points = true;  // false while a resume replays the recorded fitness
 };
 
 struct ExchangeProblem {
@@ -50,7 +53,7 @@ struct ExchangeProblem {
       e.points.push_back(x);
       return {0.0};
     }
-    if (e.next >= e.points.size() || e.points[e.next] != x)
+    if (e.next >= e.fitness.size() || (e.check_points && (e.next >= e.points.size() || e.points[e.next] != x)))
       throw std::logic_error("cmaes: the algorithm asked for another point than its copy did");
     return {e.fitness[e.next++]};
   }
@@ -80,16 +83,11 @@ class Cmaes final : public Optimiser {
         samples_(problem_) {}
 
   std::vector<Bacterium> initial_population() override {
-    std::vector<pagmo::vector_double> points;
-    for (int i = 0; i < config_.bp.individuals; ++i) {
-      Rng rng = Rng::stream(config_.seed, {kCmaesPhase, 0, static_cast<std::uint64_t>(i)});
-      pagmo::vector_double x(static_cast<std::size_t>(structure_.dimension()));
-      for (double& v : x) v = rng.uniform();
-      points.push_back(std::move(x));
-    }
+    const std::vector<pagmo::vector_double> points = initial_points();
     std::vector<Bacterium> evaluated = evaluate_points(points);
-    samples_ = pagmo::population(problem_);
-    for (std::size_t i = 0; i < points.size(); ++i) samples_.push_back(points[i], {score(evaluated[i].result)});
+    std::vector<double> f;
+    for (const auto& b : evaluated) f.push_back(score(b.result));
+    start(points, f);
     return evaluated;
   }
 
@@ -103,7 +101,9 @@ class Cmaes final : public Optimiser {
     exchange_->fitness.clear();
     for (const auto& b : evaluated) exchange_->fitness.push_back(score(b.result));
     exchange_->next = 0;
+    exchange_->check_points = true;
     samples_ = algorithm_.evolve(samples_);
+    history_.insert(history_.end(), exchange_->fitness.begin(), exchange_->fitness.end());
     if (exchange_->next != exchange_->points.size())
       throw std::logic_error("cmaes: the algorithm asked for fewer points than its copy did");
     std::vector<Bacterium> pool = population;
@@ -111,51 +111,63 @@ class Cmaes final : public Optimiser {
     population = best_of(std::move(pool), population.size());
   }
 
-  // The algorithm as pagmo serialises it (Boost text archive), then the samples.
+  // Every fitness value given to CMA-ES so far, in order, as hex floats.
   std::string save_state() const override {
-    std::ostringstream s;
-    {
-      boost::archive::text_oarchive archive(s);
-      archive << algorithm_;
-    }
-    s << "\nsamples " << samples_.size() << "\n";
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      for (double v : samples_.get_x()[i]) s << hex(v) << ' ';
-      s << hex(samples_.get_f()[i][0]) << "\n";
-    }
-    return s.str();
+    std::string s = "quadevo-cmaes-fitness 1 " + std::to_string(history_.size()) + "\n";
+    for (double f : history_) s += hex(f) + "\n";
+    return s;
   }
 
+  // Replays the recorded fitness: generation 0's points come from our streams,
+  // every later generation's from the algorithm itself.
   void load_state(const std::string& text, const std::string& source) override {
-    try {
-      const auto at = text.rfind("\nsamples ");
-      if (at == std::string::npos) throw std::runtime_error("no samples");
-      std::istringstream a(text.substr(0, at));
-      {
-        boost::archive::text_iarchive archive(a);
-        archive >> algorithm_;
-      }
-      std::istringstream s(text.substr(at + 9));
-      std::size_t n = 0;
-      s >> n;
-      samples_ = pagmo::population(problem_);
-      for (std::size_t i = 0; i < n; ++i) {
-        pagmo::vector_double x(static_cast<std::size_t>(structure_.dimension()));
-        std::string word;
-        for (double& v : x) {
-          s >> word;
-          v = std::strtod(word.c_str(), nullptr);
-        }
-        s >> word;
-        if (!s) throw std::runtime_error("truncated samples");
-        samples_.push_back(x, {std::strtod(word.c_str(), nullptr)});
-      }
-    } catch (const std::exception& e) {
-      throw_input_error(source, "optimiser_state", "the CMA-ES state this quadevo saves", e.what());
+    std::istringstream in(text);
+    std::string magic;
+    int version = 0;
+    std::size_t n = 0;
+    in >> magic >> version >> n;
+    const auto lambda = static_cast<std::size_t>(config_.bp.individuals);
+    if (!in || magic != "quadevo-cmaes-fitness" || version != 1 || n < lambda || n % lambda != 0)
+      throw_input_error(source, "optimiser_state",
+                        "\"quadevo-cmaes-fitness 1 N\" and N fitness values, N a multiple of bp.individuals", "other text");
+    std::vector<double> f(n);
+    for (double& v : f) {
+      std::string word;
+      in >> word;
+      char* end = nullptr;
+      v = std::strtod(word.c_str(), &end);
+      if (!in || end == word.c_str() || *end != '\0') throw_input_error(source, "optimiser_state", "a hex float", word);
+    }
+    start(initial_points(), std::vector<double>(f.begin(), f.begin() + static_cast<long>(lambda)));
+    exchange_->recording = false;
+    exchange_->check_points = false;
+    for (std::size_t at = lambda; at < n; at += lambda) {
+      exchange_->fitness.assign(f.begin() + static_cast<long>(at), f.begin() + static_cast<long>(at + lambda));
+      exchange_->next = 0;
+      samples_ = algorithm_.evolve(samples_);
+      history_.insert(history_.end(), exchange_->fitness.begin(), exchange_->fitness.end());
     }
   }
 
  private:
+  // Generation 0: uniform points of the unit box, from our own streams.
+  std::vector<pagmo::vector_double> initial_points() const {
+    std::vector<pagmo::vector_double> points;
+    for (int i = 0; i < config_.bp.individuals; ++i) {
+      Rng rng = Rng::stream(config_.seed, {kCmaesPhase, 0, static_cast<std::uint64_t>(i)});
+      pagmo::vector_double x(static_cast<std::size_t>(structure_.dimension()));
+      for (double& v : x) v = rng.uniform();
+      points.push_back(std::move(x));
+    }
+    return points;
+  }
+
+  void start(const std::vector<pagmo::vector_double>& points, const std::vector<double>& fitness) {
+    samples_ = pagmo::population(problem_);
+    for (std::size_t i = 0; i < points.size(); ++i) samples_.push_back(points[i], {fitness[i]});
+    history_ = fitness;
+  }
+
   static double score(const EpisodeResult& r) { return std::isfinite(r.fitness) ? r.fitness : 1e300; }
 
   std::vector<Bacterium> evaluate_points(const std::vector<pagmo::vector_double>& points) {
@@ -177,6 +189,7 @@ class Cmaes final : public Optimiser {
   pagmo::problem problem_;
   pagmo::algorithm algorithm_;
   pagmo::population samples_;
+  std::vector<double> history_;  // every fitness value given to the algorithm
 };
 
 }  // namespace

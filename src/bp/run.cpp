@@ -10,6 +10,7 @@
 
 #include "bp/bacterial.hpp"
 #include "bp/checkpoint.hpp"
+#include "bp/optimiser.hpp"
 #include "bp/phenotype_cache.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -41,6 +42,36 @@ struct RunState {
   double wall_seconds = 0.0;
   int best_generation = 0;  // generation that found the current best
   double best_fitness = INFINITY;
+  std::string optimiser_state;  // Optimiser::save_state() at the checkpoint
+  bool budget_reached = false;
+};
+
+// Thrown before a batch that would take the run past bp.budget.
+struct BudgetReached {};
+
+// Counts the episodes requested (above the phenotype cache, as generations.csv
+// does) and refuses a batch that would pass the budget: the run then ends
+// at its last whole generation, which used no more than the budget.
+class BudgetEvaluator final : public BatchEvaluator {
+ public:
+  BudgetEvaluator(BatchEvaluator& inner, std::int64_t budget, std::int64_t requested)
+      : inner_(inner), budget_(budget), requested_(requested) {}
+  void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
+    const auto n = static_cast<std::int64_t>(genomes.size());
+    if (budget_ > 0 && requested_ + n > budget_) throw BudgetReached{};
+    requested_ += n;
+    inner_.evaluate(genomes, out);
+    episodes_ = inner_.episodes();
+  }
+  int workers() const override { return inner_.workers(); }
+  double idle_worker_seconds() const override { return inner_.idle_worker_seconds(); }
+  // The generation began at the checkpoint's count again (a resumed run).
+  void restart_at(std::int64_t requested) { requested_ = requested; }
+
+ private:
+  BatchEvaluator& inner_;
+  std::int64_t budget_;
+  std::int64_t requested_;
 };
 
 std::string csv_row(const GenerationReport& r) {
@@ -133,6 +164,8 @@ void save_generation(const fs::path& dir, const RunConfig& config, RunState& st,
   c.best_generation = st.best_generation;
   c.rows = st.rows;
   c.population = st.population;
+  c.optimiser_state = st.optimiser_state;
+  c.budget_reached = st.budget_reached;
   write_file_atomic(dir / kCheckpointFile, checkpoint_to_text(c));
 }
 
@@ -155,6 +188,8 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resu
   st.best_generation = c.best_generation;
   st.rows = std::move(c.rows);
   st.population = std::move(c.population);
+  st.optimiser_state = std::move(c.optimiser_state);
+  st.budget_reached = c.budget_reached;
   st.best_fitness = st.population[static_cast<std::size_t>(rank_population(st.population).front())].result.fitness;
   st.cache = PhenotypeCache::load_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(dir), resuming);
   return st;
@@ -165,7 +200,9 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
   // With the cache off every genome is simulated (the cache stays empty).
   PhenotypeCache unused;
   CachingEvaluator evaluator(*workers, config.world.cpg.coupling, config.bp.phenotype_cache ? st.cache : unused, config.bp.phenotype_cache);
-  BacterialProgramming bp(config, evaluator, options.stop);
+  BudgetEvaluator budgeted(evaluator, config.bp.budget, st.total_evaluations);
+  std::unique_ptr<Optimiser> opt = make_optimiser(config, budgeted, options.stop);
+  if (st.next_generation > 0) opt->load_state(st.optimiser_state, (options.dir / kCheckpointFile).string());
   const auto t0 = std::chrono::steady_clock::now();
   const double wall_before = st.wall_seconds;
   std::int64_t simulated_before = 0;  // evaluator.episodes() when the generation began
@@ -192,7 +229,7 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
   int current_generation = st.next_generation;
   std::int64_t generation_start = 0;
   if (options.on_batch) {
-    bp.set_batch_callback([&](std::int64_t evaluations) {
+    opt->set_batch_callback([&](std::int64_t evaluations) {
       const double wall = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       options.on_batch(current_generation, evaluations - generation_start,
                        st.total_evaluations + evaluations - generation_start, wall);
@@ -200,20 +237,27 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
   }
   try {
     if (st.next_generation == 0) {
-      st.population = bp.initial_population();
-      finish_generation(0, bp.evaluations());
+      st.population = opt->initial_population();
+      st.optimiser_state = opt->save_state();
+      finish_generation(0, opt->evaluations());
       st.next_generation = 1;
     }
     for (int g = st.next_generation; g <= config.bp.generations; ++g) {
-      const std::int64_t before = bp.evaluations();
+      const std::int64_t before = opt->evaluations();
       current_generation = g;
       generation_start = before;
-      bp.bacterial_mutation(st.population, g);
-      bp.gene_transfer(st.population, g);
-      finish_generation(g, bp.evaluations() - before);
+      opt->next_generation(st.population, g);
+      st.optimiser_state = opt->save_state();
+      finish_generation(g, opt->evaluations() - before);
     }
   } catch (const Interrupted&) {
     return RunOutcome::kInterrupted;
+  } catch (const BudgetReached&) {
+    // The generation in progress would pass bp.budget: the last whole one ends the run.
+    const fs::path path = options.dir / kCheckpointFile;
+    Checkpoint c = checkpoint_from_text(read_file(path), path.string(), config);
+    c.budget_reached = true;
+    write_file_atomic(path, checkpoint_to_text(c));
   }
   return RunOutcome::kFinished;
 }
@@ -280,6 +324,13 @@ CheckpointSnapshot read_checkpoint(const fs::path& dir) {
   return snap;
 }
 
+bool run_is_finished(const fs::path& dir) {
+  if (!is_run_directory(dir) || !fs::is_regular_file(dir / kCheckpointFile)) return false;
+  const RunConfig config = load_config_file((dir / kConfigFile).string());
+  const Checkpoint c = checkpoint_from_text(read_file(dir / kCheckpointFile), (dir / kCheckpointFile).string(), config);
+  return c.generation >= config.bp.generations || c.budget_reached;
+}
+
 RunOutcome resume_run(const RunOptions& options, int workers) {
   const fs::path& dir = options.dir;
   if (!is_run_directory(dir))
@@ -293,7 +344,7 @@ RunOutcome resume_run(const RunOptions& options, int workers) {
     write_best(dir, config, st);
     std::fprintf(stderr, "%s: was missing; written again from checkpoint.json\n", (dir / kBestFile).c_str());
   }
-  if (st.next_generation > config.bp.generations) return RunOutcome::kFinished;
+  if (st.next_generation > config.bp.generations || st.budget_reached) return RunOutcome::kFinished;
   return execute(config, options, std::move(st));
 }
 

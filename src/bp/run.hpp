@@ -56,6 +56,11 @@ RunOutcome start_run(const RunConfig& config, const RunOptions& options);
 // was killed before the first one). `workers` > 0 overrides the saved count.
 RunOutcome resume_run(const RunOptions& options, int workers);
 
+// True if the run in dir has nothing left to do: its checkpoint is of
+// generation bp.generations, or the next generation would pass bp.budget.
+// Throws InputError for a damaged checkpoint.
+bool run_is_finished(const std::filesystem::path& dir);
+
 // True if dir holds a run of ours (its config.toml).
 bool is_run_directory(const std::filesystem::path& dir);
 

@@ -330,6 +330,9 @@ class Writer {
 };
 
 void check_cross_fields(const RunConfig& c, const std::string& file) {
+  if (c.bp.budget > 0 && c.bp.budget < c.bp.individuals)
+    throw_input_error(file, "bp.budget", "0 (none) or at least bp.individuals (" + std::to_string(c.bp.individuals) +
+                      "), the episodes of generation 0", std::to_string(c.bp.budget));
   if (c.limits.joints_min > c.limits.joints_max)
     throw_input_error(file, "genome.joints_max", "at least genome.joints_min (" + std::to_string(c.limits.joints_min) + ")",
                       std::to_string(c.limits.joints_max));

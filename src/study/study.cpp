@@ -167,17 +167,6 @@ double run_wall_seconds(const fs::path& dir) {
   }
 }
 
-bool run_finished(const fs::path& dir, const RunConfig& config) {
-  const fs::path ckpt = dir / "checkpoint.json";
-  if (!fs::is_regular_file(ckpt)) return false;
-  try {
-    const auto j = nlohmann::json::parse(read_file(ckpt));
-    return j.at("generation").get<int>() >= config.bp.generations;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 RunOutcome run_cells(const Study& study, const StudyOptions& options) {
   const std::vector<StudyCell> cells = study_cells(study, options.dir);
   fs::create_directories(options.dir / kRunsDir);
@@ -187,7 +176,7 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
   int finished = 0;
   for (const StudyCell& cell : cells) {
     const RunConfig& config = study.groups[static_cast<std::size_t>(cell.group)].cells[static_cast<std::size_t>(cell.seed_index)];
-    if (is_run_directory(cell.dir) && run_finished(cell.dir, config)) {
+    if (run_is_finished(cell.dir)) {
       ++finished;
       finished_wall += run_wall_seconds(cell.dir);
       continue;

@@ -174,7 +174,7 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
       const report::RunData run = report::load_run(cell.dir);
       if (!run.generations.empty() && run.best) {
         row.generations_done = run.generations.back().generation;
-        row.status = row.generations_done >= run.config.bp.generations ? "finished" : "unfinished";
+        row.status = run_is_finished(cell.dir) ? "finished" : "unfinished";
         row.episodes = run.total_evaluations;
         row.simulated = run.total_simulated;
         row.wall_seconds = run.wall_seconds;

@@ -80,6 +80,7 @@ std::map<std::string, std::string> run_files(const fs::path& dir) {
     } else if (name == "checkpoint.json") {
       auto j = nlohmann::json::parse(text);
       j.erase("wall_seconds");
+      j.erase("checksum");  // over the wall times too
       for (auto& row : j["rows"]) row = without_last_column(row.get<std::string>());
       text = j.dump(1);
     } else if (name == "config.toml") {

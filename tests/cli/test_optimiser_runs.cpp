@@ -1,0 +1,131 @@
+// bp.algorithm through `quadevo evolve`: every optimiser is the same run for 1
+// and 2 workers and after a kill and resume, and stops within bp.budget.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_util.hpp"
+
+namespace quadevo::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string tiny(const std::string& algorithm, int budget = 0) {
+  return "seed = 7\n[bp]\nindividuals = 6\ngenerations = 3\nclones = 2\ninfections = 2\nalgorithm = \"" + algorithm +
+         "\"\nbudget = " + std::to_string(budget) +
+         "\n[genome]\njoints_max = 2\nneurons_max = 2\n[episode]\nseconds = 0.5\n";
+}
+
+// Everything but wall times (the csv's last column; the checkpoint's
+// wall_seconds, rows and checksum).
+std::string comparable(const fs::path& run) {
+  std::string out;
+  std::istringstream csv(slurp(run / "generations.csv"));
+  for (std::string line; std::getline(csv, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  auto j = nlohmann::json::parse(slurp(run / "checkpoint.json"));
+  for (const char* k : {"wall_seconds", "rows", "checksum"}) j.erase(k);
+  return out + j.dump() + slurp(run / "best.json") + slurp(run / "phenotypes.bin");
+}
+
+int run_stopped_at(const fs::path& cfg, const fs::path& run, const std::string& stop_at) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::setenv("QUADEVO_TEST_STOP_AT", stop_at.c_str(), 1);
+    std::freopen("/dev/null", "w", stderr);
+    ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "evolve", "--config", cfg.c_str(), "--out", run.c_str(), "--workers", "2",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int st = 0;
+  ::waitpid(pid, &st, WUNTRACED);
+  const bool stopped = WIFSTOPPED(st);
+  ::kill(-pid, SIGKILL);
+  ::kill(-pid, SIGCONT);
+  ::waitpid(pid, &st, 0);
+  return stopped ? 0 : 1;
+}
+
+TEST(OptimiserRuns, EveryAlgorithmIsTheSameForOneAndTwoWorkersAndAfterKillAndResume) {
+  const fs::path dir = scratch_dir("optimiser_runs");
+  for (const char* algorithm : {"bacterial", "cmaes", "ga", "random"}) {
+    SCOPED_TRACE(algorithm);
+    const fs::path cfg = dir / (std::string(algorithm) + ".toml");
+    write_text(cfg, tiny(algorithm));
+    const fs::path w1 = dir / (std::string(algorithm) + "-w1"), w2 = dir / (std::string(algorithm) + "-w2"),
+                   killed = dir / (std::string(algorithm) + "-killed");
+    const auto a = run_quadevo("evolve --config " + cfg.string() + " --out " + w1.string() + " --workers 1");
+    ASSERT_EQ(a.status, 0) << a.err;
+    const auto b = run_quadevo("evolve --config " + cfg.string() + " --out " + w2.string() + " --workers 2");
+    ASSERT_EQ(b.status, 0) << b.err;
+    EXPECT_EQ(comparable(w1), comparable(w2));
+    EXPECT_NE(slurp(w1 / "config.toml").find("algorithm = \"" + std::string(algorithm) + "\""), std::string::npos);
+    // Killed inside generation 2 (generation 1's history written), then resumed.
+    ASSERT_EQ(run_stopped_at(cfg, killed, "history/gen_0001.json"), 0) << "the run did not reach generation 1";
+    const auto r = run_quadevo("evolve --resume " + killed.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(comparable(w1), comparable(killed));
+    // The best genome replays its recorded score.
+    const auto replay = run_quadevo("simulate " + (w1 / "best.json").string() + " --config " + (w1 / "config.toml").string());
+    ASSERT_EQ(replay.status, 0) << replay.err;
+    EXPECT_EQ(nlohmann::json::parse(replay.out)["fitness"],
+              nlohmann::json::parse(slurp(w1 / "best.json"))["meta"]["result"]["fitness"]);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(OptimiserRuns, EveryAlgorithmStopsWithinTheBudget) {
+  const fs::path dir = scratch_dir("optimiser_budget");
+  for (const char* algorithm : {"bacterial", "cmaes", "ga", "random"}) {
+    SCOPED_TRACE(algorithm);
+    const int budget = 15;
+    const fs::path cfg = dir / (std::string(algorithm) + ".toml");
+    std::string text = tiny(algorithm, budget);
+    text.replace(text.find("generations = 3"), 15, "generations = 50");
+    write_text(cfg, text);
+    const fs::path run = dir / algorithm;
+    const auto a = run_quadevo("evolve --config " + cfg.string() + " --out " + run.string() + " --workers 1");
+    ASSERT_EQ(a.status, 0) << a.err;
+    const auto ckpt = nlohmann::json::parse(slurp(run / "checkpoint.json"));
+    EXPECT_EQ(ckpt["budget_reached"], true);
+    EXPECT_LE(ckpt["total_evaluations"].get<long>(), budget);
+    EXPECT_LT(ckpt["generation"].get<int>(), 50);
+    // A resume has nothing left to do and changes nothing.
+    const std::string before = comparable(run);
+    const auto r = run_quadevo("evolve --resume " + run.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(before, comparable(run));
+  }
+  fs::remove_all(dir);
+}
+
+TEST(OptimiserRuns, BadAlgorithmAndBudgetNameTheChoices) {
+  const fs::path dir = scratch_dir("optimiser_bad");
+  write_text(dir / "a.toml", "[bp]\nalgorithm = \"pso\"\n");
+  const auto a = run_quadevo("evolve --config " + (dir / "a.toml").string() + " --out " + (dir / "r").string());
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find("a.toml: bp.algorithm: expected one of bacterial, cmaes, ga, random, got the string \"pso\""),
+            std::string::npos)
+      << a.err;
+  write_text(dir / "b.toml", "[bp]\nindividuals = 10\nbudget = 5\n");
+  const auto b = run_quadevo("evolve --config " + (dir / "b.toml").string() + " --out " + (dir / "r").string());
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.err.find("bp.budget"), std::string::npos) << b.err;
+  write_text(dir / "c.toml", "[bp]\nindividuals = 4\nalgorithm = \"cmaes\"\n");
+  const auto c = run_quadevo("evolve --config " + (dir / "c.toml").string() + " --out " + (dir / "r2").string());
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("bp.individuals"), std::string::npos) << c.err;
+  EXPECT_FALSE(fs::exists(dir / "r"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace quadevo::test
