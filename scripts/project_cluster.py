@@ -7,9 +7,12 @@ generation_batch_samples: each batch as it reached the evaluator, each
 episode's control samples, in dispatch order) and the run directories they
 were measured from. The model:
 
-- an episode of s samples costs a + b*s seconds on one core, with b from the
-  bench's loop rate (physics steps/s in full episodes) and a from its
-  one-worker rate on full-length walking episodes;
+- an episode of s samples costs b*s seconds on one worker, b calibrated on
+  the measured generation itself: the workers' busy time (workers x wall -
+  their idle time at batch ends - the master's own time) over the samples
+  it simulated. (The bench's loop rate on its reference trot gives a b 2-4x
+  lower: the evolved gaits of a real generation cost more per sample; that
+  rate is printed for comparison.);
 - a batch on W worker ranks takes what greedy dispatch in the recorded order
   gives (each free worker takes the next episode), and no less than the
   master's dispatch CPU per episode times the batch;
@@ -72,18 +75,22 @@ def main():
         substeps = config_value(run_dir, "physics_substeps", 1)
         control_samples = config_value(run_dir, "seconds", 10.0) / config_value(run_dir, "control_dt", 0.01)
         generations = int(config_value(run_dir, "generations", 50))
-        b = substeps / bench["loop_steps_per_s"]
-        a = max(0.0, 1.0 / bench["evals_per_s_1"] - b * control_samples)
+        w = bench["workers"]
+        samples = sum(sum(x) for x in bench["generation_batch_samples"])
+        busy = w * (bench["generation_seconds"] - bench["generation_master_seconds"]) - bench["generation_idle_worker_seconds"]
+        b = busy / samples
+        b_trot = substeps / bench["loop_steps_per_s"]
+        a = 0.0
         cost = lambda s: a + b * s
         episodes = sum(len(x) for x in bench["generation_batch_samples"])
-        w = bench["workers"]
         model = generation_seconds(bench, cost, w)
         lines += ["## %s" % name, "",
                   "From `%s` (generation %d of `%s`: %d batches, %d episodes simulated; %s evaluator, %d workers, %s)."
                   % (bench_file, bench["generation_measured"], run_dir, len(bench["generation_batch_samples"]),
                      episodes, bench["evaluator"], w, bench["machine"]),
-                  "Episode cost: %.4f s + %.3g s per control sample; master: %.1f us per episode and %.2f s per generation."
-                  % (a, b, bench["dispatch_cpu_us_per_episode"], bench["generation_master_seconds"]), "",
+                  "Episode cost: %.3g s per control sample, calibrated on this generation (the reference trot's loop rate gives %.3g); "
+                  "master: %.1f us of CPU per episode (an upper bound: it includes its polling while idle) and %.2f s per generation."
+                  % (b, b_trot, bench["dispatch_cpu_us_per_episode"], bench["generation_master_seconds"]), "",
                   "| cores | worker ranks | one generation | one run (%d + 1 generations) | %d runs in one job | %d runs as a job array |"
                   % (generations, runs, runs),
                   "|---:|---:|---:|---:|---:|---:|",
