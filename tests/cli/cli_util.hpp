@@ -51,6 +51,21 @@ inline CommandResult run_quadevo(const std::string& args) {
   return r;
 }
 
+// The tiny world of the determinism tests: 4 bacteria, 2 generations, 1 s episodes.
+inline const char* const kTinyRunConfig =
+    "seed = 5\n"
+    "[bp]\nindividuals = 4\ngenerations = 2\nclones = 2\ninfections = 2\n"
+    "[genome]\njoints_max = 2\nneurons_max = 2\n"
+    "[episode]\nseconds = 1.0\n";
+
+// CSV text without the last column of each line (generations.csv's wall_seconds).
+inline std::string without_last_column(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
 inline void write_text(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }

@@ -17,20 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The tiny world of the determinism tests: 4 bacteria, 2 generations, 1 s episodes.
-const char* kTinyConfig =
-    "seed = 5\n"
-    "[bp]\nindividuals = 4\ngenerations = 2\nclones = 2\ninfections = 2\n"
-    "[genome]\njoints_max = 2\nneurons_max = 2\n"
-    "[episode]\nseconds = 1.0\n";
+const char* const kTinyConfig = kTinyRunConfig;
 
 // generations.csv without its last column (wall_seconds).
-std::string csv_without_wall(const fs::path& p) {
-  std::istringstream in(slurp(p));
-  std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
+std::string csv_without_wall(const fs::path& p) { return without_last_column(slurp(p)); }
 
 fs::path tiny_config(const fs::path& dir) {
   write_text(dir / "tiny.toml", kTinyConfig);

@@ -21,11 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kTinyConfig =
-    "seed = 5\n"
-    "[bp]\nindividuals = 4\ngenerations = 2\nclones = 2\ninfections = 2\n"
-    "[genome]\njoints_max = 2\nneurons_max = 2\n"
-    "[episode]\nseconds = 1.0\n";
+const char* const kTinyConfig = kTinyRunConfig;
 
 #ifdef QUADEVO_MPIEXEC
 // `mpirun -np N quadevo ARGS` with `env` (NAME=value ...) passed to every rank.
@@ -62,13 +58,6 @@ CommandResult run_mpi(int, const std::string&, const std::string& = "", const st
 // A run directory's files with what may differ between two runs of the same
 // result taken out: wall times (generations.csv's last column, the
 // checkpoint's wall_seconds) and config.toml's worker count.
-std::string without_last_column(const std::string& text) {
-  std::istringstream in(text);
-  std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
-
 std::map<std::string, std::string> run_files(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
