@@ -45,6 +45,12 @@ std::string text_of(const toml::node& n) {
   return ss.str();
 }
 
+// A TOML number as a double. Not node::value<double>(): it is empty for an
+// integer that no double holds exactly (4444444444444444440, found by fuzz_robot).
+double as_double(const toml::node& n) {
+  return n.is_floating_point() ? n.as_floating_point()->get() : static_cast<double>(n.as_integer()->get());
+}
+
 // Reads one table of the file, remembering which keys were used so that
 // unknown (misspelt) keys can be reported.
 class TableReader {
@@ -56,7 +62,7 @@ class TableReader {
     const toml::node* n = find(key);
     if (!n) return;
     if (!n->is_number()) throw_input_error(where_, field(key), "a number", text_of(*n));
-    out = n->value<double>().value();
+    out = as_double(*n);
   }
   void integer(const char* key, int& out) {
     const toml::node* n = find(key);
@@ -85,7 +91,7 @@ class TableReader {
       if (!e.is_number()) {
         throw_input_error(where_, field(key) + "[" + std::to_string(i) + "]", "a number", text_of(e));
       }
-      out[i] = e.value<double>().value();
+      out[i] = as_double(e);
     }
   }
   void limit(const char* key, JointLimit& out) {

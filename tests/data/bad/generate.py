@@ -67,6 +67,7 @@ case(R, "mass_string.toml", '[torso]\nmass = "heavy"\n', "torso.mass")
 case(R, "mass_huge.toml", "[torso]\nmass = 1e308\n", "torso.mass")
 case(R, "mass_negative.toml", "[thigh]\nmass = -0.35\n", "thigh.mass")
 case(R, "mass_nan.toml", "[shank]\nmass = nan\n", "shank.mass")
+case(R, "mass_integer_not_a_double.toml", "[torso]\nmass = 4444444444444444440\n", "torso.mass")  # fuzz_robot: was "bad optional access"
 case(R, "length_inf.toml", "[thigh]\nlength = inf\n", "thigh.length")
 case(R, "size_short.toml", "[torso]\nsize = [0.4, 0.24]\n", "torso.size")
 case(R, "size_huge_array.toml", "[torso]\nsize = [" + ",".join(["0.1"] * 100000) + "]\n", "torso.size")
