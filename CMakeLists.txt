@@ -99,6 +99,20 @@ if(QUADEVO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # One test binary per module, so that a module's tests build without the rest.
+  # Each build's tests get their own temporary folder, so that two builds' suites
+  # (a worktree, a sanitizer build) running at once never share a scratch path.
+  set(QUADEVO_TEST_ENV "TMPDIR=${CMAKE_BINARY_DIR}/test-tmp")
+  set(QUADEVO_TEST_TIMEOUT 300)
+  if(QUADEVO_SANITIZE)
+    # Every finding fails its test; leaks that are ODE's or MuJoCo's own are
+    # suppressed, one reason a line (scripts/lsan.supp). Episodes run about 3x
+    # slower under ASan.
+    list(APPEND QUADEVO_TEST_ENV
+         "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1"
+         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/scripts/lsan.supp:print_suppressions=0"
+         "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    set(QUADEVO_TEST_TIMEOUT 900)
+  endif()
   foreach(mod core body cpg genome sim eval config bp report adapt deploy study cli)
     file(GLOB tsrcs CONFIGURE_DEPENDS tests/${mod}/*.cpp)
     if(tsrcs)
@@ -128,10 +142,8 @@ if(QUADEVO_BUILD_TESTS)
       target_link_libraries(test_${mod} PRIVATE GTest::gtest_main Threads::Threads)
       target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
       target_compile_definitions(test_${mod} PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-      # Each build's tests get their own temporary folder, so that two builds' suites
-      # (a worktree, a sanitizer build) running at once never share a scratch path.
-      gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
-                           ENVIRONMENT "TMPDIR=${CMAKE_BINARY_DIR}/test-tmp")
+      gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT}
+                           ENVIRONMENT "${QUADEVO_TEST_ENV}")
     endif()
   endforeach()
 endif()
@@ -152,7 +164,7 @@ foreach(pair genome:quadevo_genome config:quadevo_config robot:quadevo_sim libra
     add_executable(fuzz_${kind} fuzz/fuzz_${kind}.cpp fuzz/replay_main.cpp)
     add_test(NAME fuzz_regressions_${kind}
              COMMAND fuzz_${kind} ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/fuzz/${kind} ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/bad/${kind})
-    set_tests_properties(fuzz_regressions_${kind} PROPERTIES TIMEOUT 300)
+    set_tests_properties(fuzz_regressions_${kind} PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
   else()
     continue()
   endif()
