@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/toml_text.hpp"
 
 namespace quadevo {
 
@@ -256,14 +257,7 @@ class Reader {
   std::map<std::string, std::vector<std::string>> keys_;
 };
 
-std::string toml_string(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
+std::string toml_string(const std::string& s) { return toml_basic_string(s); }
 
 class Writer {
  public:

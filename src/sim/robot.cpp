@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/toml_text.hpp"
 
 namespace quadevo {
 
@@ -294,13 +295,7 @@ Robot load_robot_file(const std::filesystem::path& path) {
 
 std::string robot_to_toml(const Robot& r) {
   std::ostringstream s;
-  // A TOML basic string: escape quotes and backslashes.
-  std::string name;
-  for (char c : r.name) {
-    if (c == '"' || c == '\\') name += '\\';
-    name += c;
-  }
-  s << "name = \"" << name << "\"\n\n";
+  s << "name = " << toml_basic_string(r.name) << "\n\n";
   s << "[torso]\nsize = " << toml_vec(r.torso_size.data(), 3) << "\nmass = " << toml_double(r.torso_mass) << "\n\n";
   s << "[hip]\noffset = " << toml_vec(r.hip_offset.data(), 3) << "\n\n";
   s << "[thigh]\nlength = " << toml_double(r.thigh_length) << "\nradius = " << toml_double(r.thigh_radius)
