@@ -49,13 +49,15 @@ for t in "${targets[@]}"; do
   mkdir -p "build-fuzz/corpus/$t" "build-fuzz/crashes/$t"
   echo "fuzz.sh: $t for $seconds s"
   # -rss_limit_mb: a parser may hold what it reads, not 2 GB of it; -timeout: a hang is a finding.
-  if ! build-fuzz/fuzz_"$t" "build-fuzz/corpus/$t" "build-fuzz/seeds/$t" tests/data/bad/"$t" \
+  # New inputs go to the first folder only; the others (committed) are read.
+  mkdir -p "tests/data/fuzz/$t"
+  if ! build-fuzz/fuzz_"$t" "build-fuzz/corpus/$t" "build-fuzz/seeds/$t" tests/data/bad/"$t" tests/data/fuzz/"$t" \
        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
        -artifact_prefix="build-fuzz/crashes/$t/" -print_final_stats=1 2> "build-fuzz/$t.log"; then
     echo "fuzz.sh: $t FOUND A PROBLEM: see build-fuzz/$t.log and build-fuzz/crashes/$t/" >&2
     status=1
   fi
-  grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|^#[0-9]+.*DONE" "build-fuzz/$t.log" | sed "s/^/  $t: /" || true
-  tail -n 20 "build-fuzz/$t.log" | grep -E "cov: [0-9]+" | tail -1 | sed "s/^/  $t: /" || true
+  # Executions, edges covered (cov) and corpus size, as docs/reliability.md#fuzzing gives them.
+  grep -E "cov: [0-9]+" "build-fuzz/$t.log" | tail -1 | sed "s/^/  $t: /" || true
 done
 exit $status
