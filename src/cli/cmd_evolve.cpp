@@ -58,28 +58,6 @@ void print_progress(const GenerationReport& r, bool tty) {
   std::fflush(stderr);
 }
 
-// Runs --resume DIR or a new run into --out DIR; `dir` is set once known.
-RunOutcome start_or_resume(const EvolveOptions& o, bool seed_given, RunOptions& run, std::string& dir) {
-  if (!o.resume.empty()) {
-    dir = o.resume;
-    run.dir = dir;
-    return resume_run(run, o.workers);
-  }
-  if (o.out.empty()) throw_input_error("--out", "", "a run directory (quadevo evolve --preset quick --out DIR)");
-  if (o.config_file.empty() && o.preset.empty())
-    throw_input_error("evolve", "--config/--preset", "a configuration file or a preset name");
-  RunConfig config = o.config_file.empty() ? preset_config(o.preset) : load_config_file(o.config_file);
-  if (seed_given) config.seed = o.seed;
-  if (o.workers > 0) config.workers = o.workers;
-  if (!o.terrain.empty()) {
-    config.terrain = o.terrain;
-    resolve_robot_and_terrain(config, "--terrain");
-  }
-  dir = o.out;
-  run.dir = dir;
-  return start_run(config, run);
-}
-
 }  // namespace
 
 void add_evolve_command(CLI::App& app, int& status) {
@@ -111,10 +89,28 @@ void add_evolve_command(CLI::App& app, int& status) {
     }
     std::signal(SIGINT, on_sigint);
 
+    RunOutcome outcome = RunOutcome::kFinished;
     std::string dir;
-    RunOutcome outcome;
     try {
-      outcome = start_or_resume(*o, seed_opt->count() > 0, run, dir);
+    if (!o->resume.empty()) {
+      dir = o->resume;
+      run.dir = dir;
+      outcome = resume_run(run, o->workers);
+    } else {
+      if (o->out.empty()) throw_input_error("--out", "", "a run directory (quadevo evolve --preset quick --out DIR)");
+      if (o->config_file.empty() && o->preset.empty())
+        throw_input_error("evolve", "--config/--preset", "a configuration file or a preset name");
+      RunConfig config = o->config_file.empty() ? preset_config(o->preset) : load_config_file(o->config_file);
+      if (*seed_opt) config.seed = o->seed;
+      if (o->workers > 0) config.workers = o->workers;
+      if (!o->terrain.empty()) {
+        config.terrain = o->terrain;
+        resolve_robot_and_terrain(config, "--terrain");
+      }
+      dir = o->out;
+      run.dir = dir;
+      outcome = start_run(config, run);
+    }
     } catch (const OutputError& e) {
       // A full disk or an unwritable directory: what was in place stays.
       if (dir.empty() || !is_run_directory(dir)) throw;
