@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/toml_text.hpp"
 
 namespace quadevo {
 
@@ -45,6 +46,12 @@ std::string text_of(const toml::node& n) {
   return ss.str();
 }
 
+// A TOML number as a double. Not node::value<double>(): it is empty for an
+// integer that no double holds exactly (4444444444444444440, found by fuzz_robot).
+double as_double(const toml::node& n) {
+  return n.is_floating_point() ? n.as_floating_point()->get() : static_cast<double>(n.as_integer()->get());
+}
+
 // Reads one table of the file, remembering which keys were used so that
 // unknown (misspelt) keys can be reported.
 class TableReader {
@@ -56,7 +63,7 @@ class TableReader {
     const toml::node* n = find(key);
     if (!n) return;
     if (!n->is_number()) throw_input_error(where_, field(key), "a number", text_of(*n));
-    out = n->value<double>().value();
+    out = as_double(*n);
   }
   void integer(const char* key, int& out) {
     const toml::node* n = find(key);
@@ -85,7 +92,7 @@ class TableReader {
       if (!e.is_number()) {
         throw_input_error(where_, field(key) + "[" + std::to_string(i) + "]", "a number", text_of(e));
       }
-      out[i] = e.value<double>().value();
+      out[i] = as_double(e);
     }
   }
   void limit(const char* key, JointLimit& out) {
@@ -288,13 +295,7 @@ Robot load_robot_file(const std::filesystem::path& path) {
 
 std::string robot_to_toml(const Robot& r) {
   std::ostringstream s;
-  // A TOML basic string: escape quotes and backslashes.
-  std::string name;
-  for (char c : r.name) {
-    if (c == '"' || c == '\\') name += '\\';
-    name += c;
-  }
-  s << "name = \"" << name << "\"\n\n";
+  s << "name = " << toml_basic_string(r.name) << "\n\n";
   s << "[torso]\nsize = " << toml_vec(r.torso_size.data(), 3) << "\nmass = " << toml_double(r.torso_mass) << "\n\n";
   s << "[hip]\noffset = " << toml_vec(r.hip_offset.data(), 3) << "\n\n";
   s << "[thigh]\nlength = " << toml_double(r.thigh_length) << "\nradius = " << toml_double(r.thigh_radius)
