@@ -12,6 +12,13 @@
 // serialised object (which holds a scratch vector pagmo never initialises,
 // so its bytes would differ between runs). A resume replays the algorithm
 // on them, without physics, to the same state.
+// libpagmo is built without ASan, where Eigen takes glibc's malloc as aligned.
+// Under ASan Eigen would switch to its own aligned allocator in the inline
+// parts of pagmo compiled here, and libpagmo would free() those blocks.
+#if defined(__SANITIZE_ADDRESS__) && !defined(EIGEN_MALLOC_ALREADY_ALIGNED)
+#define EIGEN_MALLOC_ALREADY_ALIGNED 1
+#endif
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
