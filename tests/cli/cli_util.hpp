@@ -34,13 +34,12 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return dir;
 }
 
-// `args` is appended to the binary's path and run by /bin/sh.
-inline CommandResult run_quadevo(const std::string& args) {
+// `command` run by /bin/sh with stdin from /dev/null, its stdout and stderr captured.
+inline CommandResult run_shell(const std::string& command) {
   static int counter = 0;
   const auto base = std::filesystem::temp_directory_path() /
                     ("quadevo_cli_out_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  const std::string cmd = std::string(QUADEVO_BINARY) + " " + args + " >" + base.string() + ".out 2>" +
-                          base.string() + ".err </dev/null";
+  const std::string cmd = command + " >" + base.string() + ".out 2>" + base.string() + ".err </dev/null";
   const int raw = std::system(cmd.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -50,6 +49,9 @@ inline CommandResult run_quadevo(const std::string& args) {
   std::filesystem::remove(base.string() + ".err");
   return r;
 }
+
+// `args` is appended to the binary's path and run by /bin/sh.
+inline CommandResult run_quadevo(const std::string& args) { return run_shell(std::string(QUADEVO_BINARY) + " " + args); }
 
 // The tiny world of the determinism tests: 4 bacteria, 2 generations, 1 s episodes.
 inline const char* const kTinyRunConfig =

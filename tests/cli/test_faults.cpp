@@ -34,12 +34,7 @@ const char* kConfig =
     "[genome]\njoints_max = 2\nneurons_max = 2\n"
     "[episode]\nseconds = 0.5\n";
 
-std::string csv_without_wall(const fs::path& p) {
-  std::istringstream in(slurp(p));
-  std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
+std::string csv_without_wall(const fs::path& p) { return without_last_column(slurp(p)); }
 
 // The files a resumed run must have as the uninterrupted one did.
 void expect_same_run(const fs::path& run, const fs::path& whole) {

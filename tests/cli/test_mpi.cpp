@@ -32,27 +32,15 @@ const char* const kNoLeakCheck = "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=
 // `mpirun -np N quadevo ARGS` with `env` (NAME=value ...) passed to every rank.
 // Tests run as root in CI, which Open MPI refuses unless told.
 CommandResult run_mpi(int ranks, const std::string& args, const std::string& env = "", const std::string& mca = "") {
-  static int counter = 0;
-  const auto base = fs::temp_directory_path() / ("quadevo_mpi_out_" + std::to_string(::getpid()) + "_" +
-                                                 std::to_string(counter++));
   std::string exports;
   for (std::size_t at = 0; at < env.size();) {
     const auto end = std::min(env.find(' ', at), env.size());
     exports += " -x " + env.substr(at, env.find('=', at) - at);
     at = end + 1;
   }
-  const std::string cmd = "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(kNoLeakCheck) + " " + env + " " +
-                          QUADEVO_MPIEXEC + " --oversubscribe " + mca + " -np " + std::to_string(ranks) + exports + " " +
-                          QUADEVO_BINARY + " " + args + " >" + base.string() + ".out 2>" + base.string() +
-                          ".err </dev/null";
-  const int raw = std::system(cmd.c_str());
-  CommandResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(base.string() + ".out");
-  r.err = slurp(base.string() + ".err");
-  fs::remove(base.string() + ".out");
-  fs::remove(base.string() + ".err");
-  return r;
+  return run_shell("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(kNoLeakCheck) + " " + env +
+                   " " + QUADEVO_MPIEXEC + " --oversubscribe " + mca + " -np " + std::to_string(ranks) + exports + " " +
+                   QUADEVO_BINARY + " " + args);
 }
 #define REQUIRE_MPI()
 #else
