@@ -217,6 +217,7 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
       st.best_fitness = r.best_fitness;
       st.best_generation = generation;
     }
+    r.budget = config.bp.budget;
     r.evaluations = evaluations;
     r.total_evaluations = st.total_evaluations;
     r.simulated = simulated;
@@ -278,6 +279,19 @@ void remove_stale_temporaries(const fs::path& dir) {
 }
 
 }  // namespace
+
+double fraction_done(const GenerationReport& r) {
+  double done = r.generations > 0 ? static_cast<double>(r.generation) / r.generations : 1.0;
+  if (r.budget > 0) done = std::max(done, static_cast<double>(r.total_evaluations) / static_cast<double>(r.budget));
+  return std::min(done, 1.0);
+}
+
+std::string progress_text(const GenerationReport& r) {
+  if (r.budget > 0)
+    return "episodes " + std::to_string(r.total_evaluations) + "/" + std::to_string(r.budget) + " (gen " +
+           std::to_string(r.generation) + ")";
+  return "gen " + std::to_string(r.generation) + "/" + std::to_string(r.generations);
+}
 
 std::string generations_csv_header() {
   return "generation,evaluations,best_fitness,mean_fitness,worst_fitness,best_joints,best_neurons_per_joint,"

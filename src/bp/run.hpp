@@ -21,6 +21,7 @@ namespace quadevo {
 struct GenerationReport {
   int generation = 0;      // 0 = the initial population
   int generations = 0;     // N_gen
+  std::int64_t budget = 0; // bp.budget: episodes requested at most (0 = none)
   std::int64_t evaluations = 0;        // episodes requested in this generation
   std::int64_t total_evaluations = 0;  // episodes requested so far
   std::int64_t simulated = 0;          // of them simulated (the rest came from the phenotype cache)
@@ -32,6 +33,12 @@ struct GenerationReport {
   double best_distance = 0.0, best_tilt = 0.0;
   double wall_seconds = 0.0;  // since the run started, summed over resumes
 };
+
+// How far the run is, in [0, 1]: generations against N_gen, or episodes
+// against bp.budget, whichever is further.
+double fraction_done(const GenerationReport& r);
+// "gen 12/50", or with a budget "episodes 4208/5000 (gen 3)".
+std::string progress_text(const GenerationReport& r);
 
 struct RunOptions {
   std::filesystem::path dir;

@@ -40,12 +40,12 @@ std::string clock_text(double seconds) {
 
 // On a terminal one line is redrawn as a bar; on a pipe one line per generation.
 void print_progress(const GenerationReport& r, bool tty) {
-  const double done = r.generations > 0 ? static_cast<double>(r.generation) / r.generations : 1.0;
+  const double done = fraction_done(r);
   const double rate = r.wall_seconds > 0 ? static_cast<double>(r.total_evaluations) / r.wall_seconds : 0.0;
   const double left = r.generation > 0 ? r.wall_seconds * (1.0 - done) / done : 0.0;
   char line[256];
-  std::snprintf(line, sizeof line, "gen %d/%d  best %.4f  (%d joints, %s neurons)  %.1f eval/s  left %s",
-                r.generation, r.generations, r.best_fitness, r.best_joints, r.best_neurons_per_joint.c_str(), rate,
+  std::snprintf(line, sizeof line, "%s  best %.4f  (%d joints, %s neurons)  %.1f eval/s  left %s",
+                progress_text(r).c_str(), r.best_fitness, r.best_joints, r.best_neurons_per_joint.c_str(), rate,
                 r.generation > 0 ? clock_text(left).c_str() : "?");
   if (tty) {
     const int width = 24;
@@ -53,7 +53,7 @@ void print_progress(const GenerationReport& r, bool tty) {
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(width, '.');
     std::fprintf(stderr, "\r[%s] %s\033[K", bar.c_str(), line);
-    if (r.generation == r.generations) std::fputc('\n', stderr);
+    if (done >= 1.0) std::fputc('\n', stderr);
   } else {
     std::fprintf(stderr, "%s\n", line);
   }

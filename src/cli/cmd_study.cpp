@@ -39,8 +39,8 @@ void print_progress(const StudyProgress& p) {
     std::fprintf(stderr, "study: %d of %d runs done\n", p.runs_done, p.runs);
   } else {
     const GenerationReport& g = p.generation;
-    std::fprintf(stderr, "study: %d of %d runs done | %s gen %d/%d best %.4f (%d joints, %s) | left %s\n", p.runs_done,
-                 p.runs, p.current.c_str(), g.generation, g.generations, g.best_fitness, g.best_joints,
+    std::fprintf(stderr, "study: %d of %d runs done | %s %s best %.4f (%d joints, %s) | left %s\n", p.runs_done,
+                 p.runs, p.current.c_str(), progress_text(g).c_str(), g.best_fitness, g.best_joints,
                  g.best_neurons_per_joint.c_str(), p.seconds_left >= 0 ? hms(p.seconds_left).c_str() : "?");
   }
   std::fflush(stderr);

@@ -190,7 +190,7 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
     const int later = progress.runs - finished - 1;  // cells after this one
     run.on_generation = [&](const GenerationReport& r) {
       progress.generation = r;
-      const double done = r.generations > 0 ? static_cast<double>(r.generation) / r.generations : 1.0;
+      const double done = fraction_done(r);
       const double this_total = done > 0 ? r.wall_seconds / done : -1.0;
       const double per_run = finished > 0 ? finished_wall / finished : this_total;
       progress.seconds_left = (r.generation > 0 && this_total > 0) ? (this_total - r.wall_seconds) + later * per_run : -1.0;

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/json_text.hpp"
 #include "cpg/oscillator.hpp"
 #include "genome/expand.hpp"
 #include "report/analysis.hpp"
@@ -23,6 +24,8 @@ namespace quadevo {
 
 namespace fs = std::filesystem;
 using summary::claims_table;
+using summary::compares_optimisers;
+using summary::optimiser_table;
 using summary::groups_table;
 using summary::html_table;
 using summary::markdown_table;
@@ -31,6 +34,12 @@ using summary::runs_table;
 using summary::write_figures;
 
 namespace {
+
+const std::string kOptimiserNote =
+    "Best fitness is each run's best within its budget (lower is better). A walking gait goes at least 0.2 m/s "
+    "(2 m in 10 s) without a fall; its episodes are those requested until the best of a generation first walked. "
+    "U counts the pairs of runs in which the bacterial run has the lower fitness (ties 1/2); p is the two-sided "
+    "Mann–Whitney p: exact (every split of the pooled values) or normal, as its cell says.";
 
 // ---- measuring one run -------------------------------------------------------
 
@@ -103,6 +112,35 @@ void measure_best(const report::RunData& run, SummaryRow& row) {
   }
 }
 
+// Episodes requested through the first generation whose best (history/)
+// walked; history files that are missing or unreadable count as not walking.
+std::optional<std::int64_t> episodes_to_walk(const report::RunData& run, double episode_seconds) {
+  std::map<int, fs::path> history;
+  if (fs::is_directory(run.dir / "history"))
+    for (const auto& e : fs::directory_iterator(run.dir / "history")) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("gen_", 0) != 0 || e.path().extension() != ".json") continue;
+      const std::string digits = name.substr(4, name.size() - 9);
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+      history[std::stoi(digits)] = e.path();
+    }
+  std::int64_t episodes = 0;
+  for (const report::GenerationRow& g : run.generations) {
+    episodes += g.evaluations;
+    const auto it = history.find(g.generation);
+    if (it == history.end()) continue;
+    try {
+      const nlohmann::json doc = parse_json_text(read_file(it->second), it->second.string());
+      if (!doc.contains("meta") || !doc.at("meta").contains("result")) continue;
+      const EpisodeResult r = report::result_from_meta(doc.at("meta").at("result"));
+      if (is_walking_gait(r.distance, r.fell || r.diverged, episode_seconds)) return episodes;
+    } catch (const std::exception&) {
+      continue;
+    }
+  }
+  return std::nullopt;
+}
+
 // ---- CSV -----------------------------------------------------------------------
 
 const std::vector<std::string>& columns() {
@@ -110,7 +148,8 @@ const std::vector<std::string>& columns() {
       "group", "run", "seed", "status", "generations_done", "terrain", "coupling", "engine", "individuals",
       "generations", "episodes", "simulated", "wall_seconds", "best_fitness", "joints", "neurons_per_joint",
       "total_neurons", "distance", "tilt", "fell", "cost_multiply_adds", "cost_neurons", "period", "phase_p1_p3",
-      "phase_p2_p4", "phase_p1_p2", "open_loop_oscillates", "open_loop_swing", "ode_distance", "ode_fell"};
+      "phase_p2_p4", "phase_p1_p2", "open_loop_oscillates", "open_loop_swing", "ode_distance", "ode_fell",
+      "algorithm", "budget", "episode_seconds", "episodes_to_walk"};
   return c;
 }
 
@@ -154,6 +193,10 @@ std::vector<std::string> split_csv(const std::string& line) {
 
 }  // namespace
 
+bool is_walking_gait(double distance, bool fell, double episode_seconds) {
+  return !fell && std::isfinite(distance) && distance >= 0.2 * episode_seconds;
+}
+
 std::vector<SummaryRow> summarize_study(const fs::path& dir) {
   const Study study = load_study_directory(dir);
   std::vector<SummaryRow> rows;
@@ -169,6 +212,9 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
     row.engine = to_string(c.world.episode.engine);
     row.individuals = c.bp.individuals;
     row.generations = c.bp.generations;
+    row.algorithm = c.bp.algorithm;
+    row.budget = c.bp.budget;
+    row.episode_seconds = c.world.episode.seconds;
     row.status = "not started";
     if (fs::is_regular_file(cell.dir / "config.toml")) {
       const report::RunData run = report::load_run(cell.dir);
@@ -179,6 +225,7 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
         row.simulated = run.total_simulated;
         row.wall_seconds = run.wall_seconds;
         measure_best(run, row);
+        row.episodes_to_walk = episodes_to_walk(run, row.episode_seconds);
       }
     }
     rows.push_back(std::move(row));
@@ -198,7 +245,8 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
         r.neurons_per_joint, std::to_string(r.total_neurons), num(r.distance), num(r.tilt), r.fell ? "1" : "0",
         num(r.cost_multiply_adds), num(r.cost_neurons), opt(r.period), opt(r.phase_p1_p3), opt(r.phase_p2_p4),
         opt(r.phase_p1_p2), r.open_loop_oscillates ? "1" : "0", num(r.open_loop_swing), opt(r.ode_distance),
-        r.ode_fell ? (*r.ode_fell ? "1" : "0") : ""};
+        r.ode_fell ? (*r.ode_fell ? "1" : "0") : "", r.algorithm, std::to_string(r.budget), num(r.episode_seconds),
+        r.episodes_to_walk ? std::to_string(*r.episodes_to_walk) : ""};
     for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + csv_field(cells[i]);
     out += "\n";
   }
@@ -263,6 +311,10 @@ std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::st
     r.open_loop_swing = d(27);
     r.ode_distance = o(28);
     if (!f[29].empty()) r.ode_fell = f[29] == "1";
+    r.algorithm = f[30];
+    r.budget = static_cast<std::int64_t>(d(31));
+    r.episode_seconds = d(32);
+    if (!f[33].empty()) r.episodes_to_walk = static_cast<std::int64_t>(d(33));
     rows.push_back(std::move(r));
   }
   return rows;
@@ -277,6 +329,7 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::str
         " runs finished); do not edit. Values are mean ± sd [min–max] over the runs of a group that have at least "
         "one generation; an unfinished run counts with its best so far.\n\n";
   md += "## Groups\n\n" + markdown_table(groups_table(rows));
+  if (compares_optimisers(rows)) md += "\n## Optimisers\n\n" + kOptimiserNote + "\n\n" + markdown_table(optimiser_table(rows));
   md += "\n## The paper's findings\n\n" + markdown_table(claims_table(rows));
   md += "\n## Runs\n\n" + markdown_table(runs_table(rows));
   return md;
@@ -298,6 +351,8 @@ void write_study_summary(const fs::path& dir) {
   h += "<p>Made by <code>quadevo study summarize</code> from the run directories under runs/; the tables are "
        "summary.csv's (summary.md holds the same).</p>\n";
   h += "<h2>Groups</h2>\n" + html_table(groups_table(rows));
+  if (compares_optimisers(rows))
+    h += "<h2>Optimisers</h2>\n<p>" + report::html_escape(kOptimiserNote) + "</p>\n" + html_table(optimiser_table(rows));
   h += "<h2>The paper's findings</h2>\n" + html_table(claims_table(rows));
   for (const auto& s : stems) {
     if (fs::exists(dir / "figures" / (s + ".svg")))

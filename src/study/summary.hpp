@@ -37,7 +37,16 @@ struct SummaryRow {
   double open_loop_swing = 0.0;      // largest peak-to-peak Θ of P1 then
   std::optional<double> ode_distance;  // MuJoCo runs: the best genome replayed in ODE
   std::optional<bool> ode_fell;
+  std::string algorithm = "bacterial";  // bp.algorithm
+  std::int64_t budget = 0;              // bp.budget, episodes requested (0 = none)
+  double episode_seconds = 10.0;        // T of every episode
+  // Episodes requested until the best of a generation first walked: at least
+  // 0.2 m/s (2 m in 10 s) without a fall; none if it never did.
+  std::optional<std::int64_t> episodes_to_walk;
 };
+
+// The walking gait of the optimiser comparison: >= 0.2 m/s over T without a fall.
+bool is_walking_gait(double distance, bool fell, double episode_seconds);
 
 // Rows of every cell of the study in DIR (replays each best genome).
 std::vector<SummaryRow> summarize_study(const std::filesystem::path& dir);

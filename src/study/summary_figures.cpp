@@ -10,22 +10,14 @@
 #include "report/tools.hpp"
 #include "report/figures.hpp"
 #include "report/run_data.hpp"
+#include "bp/run.hpp"
+#include "sim/terrain.hpp"
 
 namespace quadevo::summary {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-double quantile(std::vector<double> v, double q) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(at));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 std::string gnuplot_string(const std::string& s) {
   std::string out = "\"";
@@ -36,68 +28,140 @@ std::string gnuplot_string(const std::string& s) {
   return out + "\"";
 }
 
+// Best fitness within e episodes of each run, at every e where some run of
+// the group finished a generation; a run counts from its first generation
+// until its last, and on to the end if it is finished (its budget is spent).
+struct FitnessCurve {
+  std::vector<std::int64_t> episodes;  // cumulative, per generation
+  std::vector<double> best;            // best so far
+  bool finished = false;
+};
+
+FitnessCurve fitness_curve(const report::RunData& run) {
+  FitnessCurve c;
+  std::int64_t sum = 0;
+  double best = INFINITY;
+  for (const report::GenerationRow& g : run.generations) {
+    sum += g.evaluations;
+    if (std::isfinite(g.best)) best = std::min(best, g.best);
+    c.episodes.push_back(sum);
+    c.best.push_back(best);
+  }
+  try {
+    c.finished = run_is_finished(run.dir);
+  } catch (const std::exception&) {
+    c.finished = false;  // a damaged checkpoint: the curve stops at its last generation
+  }
+  return c;
+}
+
+// `lowest`: lowered to the smallest first-quartile value written.
+std::string fitness_csv(const std::vector<FitnessCurve>& curves, double& lowest) {
+  std::vector<std::int64_t> at;
+  for (const auto& c : curves) at.insert(at.end(), c.episodes.begin(), c.episodes.end());
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  // Each value holds until the next point: a row with the old values at the
+  // new point first, so that the band and the median draw as steps.
+  std::string out = "episodes,fitness_median,fitness_q1,fitness_q3,runs\n", held;
+  for (std::int64_t e : at) {
+    std::vector<double> v;
+    for (const auto& c : curves) {
+      if (c.episodes.empty() || c.episodes.front() > e || (!c.finished && c.episodes.back() < e)) continue;
+      const auto k = std::upper_bound(c.episodes.begin(), c.episodes.end(), e) - c.episodes.begin() - 1;
+      v.push_back(c.best[static_cast<std::size_t>(k)]);
+    }
+    if (std::isfinite(quantile(v, 0.25))) lowest = std::min(lowest, quantile(v, 0.25));
+    const std::string values = num(quantile(v, 0.5)) + "," + num(quantile(v, 0.25)) + "," + num(quantile(v, 0.75)) + "," +
+                               std::to_string(v.size()) + "\n";
+    if (!held.empty() && held != values) out += std::to_string(e) + "," + held;
+    out += std::to_string(e) + "," + values;
+    held = values;
+  }
+  return out;
+}
+
 }  // namespace
 
 // CSVs per group and two gnuplot scripts; returns the figure stems.
 std::vector<std::string> write_figures(const fs::path& dir, const Study& study) {
   const fs::path figs = dir / "figures";
   fs::create_directories(figs);
-  std::string fit_plot, structure_plot;
+  std::string structure_plot;
+  std::vector<std::string> terrains;                 // in the study's order
+  std::map<std::string, std::string> fitness_plots;  // terrain -> plot command
+  std::map<std::string, int> in_panel;               // terrain -> groups plotted
   int index = 0;
+  double lowest = INFINITY;  // fitness
   for (const StudyGroup& g : study.groups) {
     std::vector<std::vector<report::GenerationRow>> runs;
+    std::vector<FitnessCurve> curves;
     for (std::uint64_t seed : g.seeds) {
       const fs::path run = dir / "runs" / (g.name + "-s" + std::to_string(seed));
       if (!fs::is_directory(run)) continue;
       const report::RunData data = report::load_run(run);
-      if (!data.generations.empty()) runs.push_back(data.generations);
+      if (data.generations.empty()) continue;
+      runs.push_back(data.generations);
+      curves.push_back(fitness_curve(data));
     }
     if (runs.empty()) continue;
     std::size_t longest = 0;
     for (const auto& r : runs) longest = std::max(longest, r.size());
-    std::string fit = "generation,episodes_median,fitness_median,fitness_q1,fitness_q3,runs\n";
     std::string st = "generation,joints_median,joints_min,joints_max,neurons_median,neurons_min,neurons_max\n";
     for (std::size_t k = 0; k < longest; ++k) {
-      std::vector<double> episodes, fitness, joints, neurons;
+      std::vector<double> joints, neurons;
       for (const auto& r : runs) {
         if (k >= r.size()) continue;
-        std::int64_t sum = 0;
-        for (std::size_t i = 0; i <= k; ++i) sum += r[i].evaluations;
-        episodes.push_back(static_cast<double>(sum));
-        fitness.push_back(r[k].best);
         joints.push_back(r[k].joints);
         neurons.push_back(r[k].total_neurons);
       }
-      fit += std::to_string(runs.front()[std::min(k, runs.front().size() - 1)].generation) + "," +
-             num(quantile(episodes, 0.5)) + "," + num(quantile(fitness, 0.5)) + "," + num(quantile(fitness, 0.25)) + "," +
-             num(quantile(fitness, 0.75)) + "," + std::to_string(fitness.size()) + "\n";
       st += std::to_string(k) + "," + num(quantile(joints, 0.5)) + "," + num(quantile(joints, 0.0)) + "," +
             num(quantile(joints, 1.0)) + "," + num(quantile(neurons, 0.5)) + "," + num(quantile(neurons, 0.0)) + "," +
             num(quantile(neurons, 1.0)) + "\n";
     }
     const std::string fit_csv = "fitness_" + g.name + ".csv", st_csv = "structure_" + g.name + ".csv";
-    write_file_atomic(figs / fit_csv, fit);
+    write_file_atomic(figs / fit_csv, fitness_csv(curves, lowest));
     write_file_atomic(figs / st_csv, st);
-    const int colour = index % 8 + 1;
-    const std::string sep = fit_plot.empty() ? "plot " : ", \\\n     ";
-    fit_plot += sep + gnuplot_string(fit_csv) + " using 2:4:5 with filledcurves lc " + std::to_string(colour) +
-                " fs transparent solid 0.2 notitle, " + gnuplot_string(fit_csv) + " using 2:3 with lines lw 2 lc " +
-                std::to_string(colour) + " title " + gnuplot_string(g.name);
+
+    const std::string terrain = to_string(g.cells.front().world.terrain);
+    if (std::find(terrains.begin(), terrains.end(), terrain) == terrains.end()) terrains.push_back(terrain);
+    std::string& fit_plot = fitness_plots[terrain];
+    const std::string fit_colour = std::to_string(in_panel[terrain]++ % 8 + 1);
+    fit_plot += (fit_plot.empty() ? "plot " : ", \\\n     ") + gnuplot_string(fit_csv) +
+                " using 1:3:4 with filledcurves lc " + fit_colour + " fs transparent solid 0.2 notitle, " +
+                gnuplot_string(fit_csv) + " using 1:2 with lines lw 2 lc " + fit_colour + " title " +
+                gnuplot_string(g.name);
+    const std::string colour = std::to_string(index % 8 + 1);
     const std::string sep2 = structure_plot.empty() ? "plot " : ", \\\n     ";
-    structure_plot += sep2 + gnuplot_string(st_csv) + " using 1:6:7 with filledcurves lc " + std::to_string(colour) +
+    structure_plot += sep2 + gnuplot_string(st_csv) + " using 1:6:7 with filledcurves lc " + colour +
                       " fs transparent solid 0.15 notitle, " + gnuplot_string(st_csv) + " using 1:5 with lines lw 2 lc " +
-                      std::to_string(colour) + " title " + gnuplot_string(g.name + " neurons") + ", " +
-                      gnuplot_string(st_csv) + " using 1:2 axes x1y2 with steps dt 2 lc " + std::to_string(colour) +
-                      " title " + gnuplot_string(g.name + " joints");
+                      colour + " title " + gnuplot_string(g.name + " neurons") + ", " + gnuplot_string(st_csv) +
+                      " using 1:2 axes x1y2 with steps dt 2 lc " + colour + " title " + gnuplot_string(g.name + " joints");
     ++index;
   }
   std::vector<std::string> stems;
-  if (fit_plot.empty()) return stems;
+  if (terrains.empty()) return stems;
   const std::string head = "set datafile separator ','\nset key outside right\nset grid\n";
-  write_file_atomic(figs / "fitness.gp",
-                    head + "set xlabel 'episodes requested (median over seeds)'\nset ylabel 'best fitness (lower is better)'\n"
-                           "set logscale y\nset title 'Best fitness against episodes: median and interquartile range over the seeds'\n" +
-                        fit_plot + "\n");
+  // One panel per terrain, two panels a row.
+  const int panels = static_cast<int>(terrains.size());
+  const int columns = panels > 1 ? 2 : 1, rows = (panels + columns - 1) / columns;
+  // Fitness goes below 0 when a gait beats the target speed; a log scale
+  // cannot show that, so such studies get a linear one cut at 50 (above it
+  // every gait fell: the fall penalty is far larger).
+  std::string fitness = head + "set xlabel 'episodes requested'\nset ylabel 'best fitness (lower is better)'\n" +
+                        (lowest > 0.0 ? std::string("set logscale y\n")
+                                      : "set yrange [" + format_number("%.0f", std::floor(lowest) - 1.0) +
+                                            ":50]\nset label 'falls: off the top' at graph 0.02, graph 0.96\n");
+  if (panels > 1)
+    fitness += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
+               " title 'Best fitness against episodes: median and interquartile range over the seeds'\n";
+  for (const std::string& terrain : terrains)
+    fitness += "set title " +
+               gnuplot_string(panels > 1 ? terrain
+                                         : "Best fitness against episodes: median and interquartile range over the seeds") +
+               "\n" + fitness_plots[terrain] + "\n";
+  if (panels > 1) fitness += "unset multiplot\n";
+  write_file_atomic(figs / "fitness.gp", fitness);
   write_file_atomic(figs / "structure.gp",
                     head + "set xlabel 'generation'\nset ylabel 'neurons of the best bacterium (4 legs)'\n"
                            "set y2label 'joints per leg'\nset y2range [0:4.5]\nset y2tics 1\nset ytics nomirror\n"
@@ -107,7 +171,8 @@ std::vector<std::string> write_figures(const fs::path& dir, const Study& study) 
   if (!report::find_program("gnuplot")) return stems;
   for (const auto& s : stems) {
     try {
-      report::render_gnuplot(figs, s, 1100, 600);
+      report::render_gnuplot(figs, s, s == "fitness" ? (columns == 2 ? 1600 : 1100) : 1100,
+                             s == "fitness" ? std::max(600, 450 * rows) : 600);
     } catch (const std::exception&) {
       // The CSVs and the script stay; the page says the picture is missing.
     }

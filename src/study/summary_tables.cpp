@@ -8,10 +8,22 @@
 #include "core/files.hpp"
 #include "report/replay.hpp"
 #include "report/tools.hpp"
+#include "study/rank_test.hpp"
 
 namespace quadevo::summary {
 
 std::string num(double x) { return std::isnan(x) ? "" : format_double(x); }
+
+double quantile(std::vector<double> v, double q) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
 
 namespace {
 
@@ -122,7 +134,9 @@ Table groups_table(const std::vector<SummaryRow>& rows) {
     }
     const std::string n = std::to_string(rs.size());
     t.push_back({g, first->terrain, first->coupling, first->engine,
-                 std::to_string(first->individuals) + " × " + std::to_string(first->generations),
+                 first->budget > 0 ? std::to_string(first->budget) + " episodes (" + first->algorithm + ", " +
+                                         std::to_string(first->individuals) + " a generation)"
+                                   : std::to_string(first->individuals) + " × " + std::to_string(first->generations),
                  std::to_string(finished) + " of " + std::to_string(total),
                  stat_text(stat(rs, [](const SummaryRow& r) { return r.best_fitness; }), "%.2f"),
                  stat_text(stat(rs, [](const SummaryRow& r) { return r.distance; }), "%.2f"),
@@ -169,7 +183,8 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
   };
   for (const std::string& g : group_order(rows)) {
     const auto rs = measured_rows(rows, g);
-    if (rs.empty()) continue;
+    // The paper's claims are about what Bacterial Programming finds.
+    if (rs.empty() || rs.front()->algorithm != "bacterial") continue;
     const std::string terrain = rs.front()->terrain;
     const std::size_t n = rs.size();
     if (terrain == "flat") {
@@ -220,6 +235,77 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
                      stat_text(stat(rs, [](const SummaryRow& r) { return r.cost_multiply_adds; }), "%.2f") +
                      " of the conventional multiply-adds; ≤ 67 % of the neurons in " + share(cheap, n),
                  verdict(cheap, n)});
+  }
+  return t;
+}
+
+bool compares_optimisers(const std::vector<SummaryRow>& rows) {
+  for (const auto& r : rows)
+    if (r.algorithm != rows.front().algorithm) return true;
+  return false;
+}
+
+Table optimiser_table(const std::vector<SummaryRow>& rows) {
+  Table t = {{"terrain", "group", "algorithm", "runs", "budget (episodes)", "best fitness: median [IQR]",
+              "best fitness: mean ± sd", "distance (m)", "tilt (°)", "falls", "walking gaits",
+              "episodes to a walking gait: median [min–max]", "U against bacterial", "p (two-sided)"}};
+  auto median_iqr = [](const std::vector<double>& v) {
+    if (std::isnan(quantile(v, 0.5))) return std::string("–");
+    return fmt("%.2f", quantile(v, 0.5)) + " [" + fmt("%.2f", quantile(v, 0.25)) + "–" + fmt("%.2f", quantile(v, 0.75)) + "]";
+  };
+  auto fitness_of = [](const std::vector<const SummaryRow*>& rs) {
+    std::vector<double> v;
+    for (const SummaryRow* r : rs) v.push_back(r->best_fitness);
+    return v;
+  };
+  std::vector<std::string> terrains;
+  for (const auto& r : rows)
+    if (std::find(terrains.begin(), terrains.end(), r.terrain) == terrains.end()) terrains.push_back(r.terrain);
+  for (const std::string& terrain : terrains) {
+    // The reference: the one Bacterial Programming group on this terrain.
+    std::vector<std::string> groups, reference;
+    for (const std::string& g : group_order(rows)) {
+      const SummaryRow* first = nullptr;
+      for (const auto& r : rows)
+        if (r.group == g) first = first ? first : &r;
+      if (first->terrain != terrain) continue;
+      groups.push_back(g);
+      if (first->algorithm == "bacterial") reference.push_back(g);
+    }
+    const std::vector<double> bp = reference.size() == 1 ? fitness_of(measured_rows(rows, reference[0])) : std::vector<double>{};
+    for (const std::string& g : groups) {
+      const auto rs = measured_rows(rows, g);
+      const SummaryRow* first = nullptr;
+      for (const auto& r : rows)
+        if (r.group == g) first = first ? first : &r;
+      int falls = 0, walking = 0;
+      std::vector<double> to_walk;
+      for (const SummaryRow* r : rs) {
+        falls += r->fell;
+        walking += is_walking_gait(r->distance, r->fell, r->episode_seconds);
+        if (r->episodes_to_walk) to_walk.push_back(static_cast<double>(*r->episodes_to_walk));
+      }
+      const std::string n = std::to_string(rs.size());
+      std::string to_walk_text = "never";
+      if (!to_walk.empty()) {
+        to_walk_text = fmt("%.0f", quantile(to_walk, 0.5)) + " [" + fmt("%.0f", quantile(to_walk, 0.0)) + "–" +
+                       fmt("%.0f", quantile(to_walk, 1.0)) + "], in " + std::to_string(to_walk.size()) + " of " + n;
+      }
+      std::string u_text = "–", p_text = "–";
+      if (!bp.empty() && g != reference[0] && !rs.empty()) {
+        const RankTest test = mann_whitney(bp, fitness_of(rs));
+        u_text = fmt("%.1f", test.u_a) + " of " + std::to_string(test.n_a * test.n_b);
+        p_text = fmt("%.3f", test.p) + (test.exact ? " (exact)" : " (normal)");
+      }
+      t.push_back({terrain, g, first->algorithm, std::to_string(rs.size()),
+                   first->budget > 0 ? std::to_string(first->budget) : "none", median_iqr(fitness_of(rs)),
+                   stat_text(stat(rs, [](const SummaryRow& r) { return r.best_fitness; }), "%.2f"),
+                   stat_text(stat(rs, [](const SummaryRow& r) { return r.distance; }), "%.2f"),
+                   stat_text(stat(rs, [](const SummaryRow& r) { return r.tilt; }), "%.1f"),
+                   rs.empty() ? "–" : std::to_string(falls) + " of " + n,
+                   rs.empty() ? "–" : std::to_string(walking) + " of " + n, rs.empty() ? "–" : to_walk_text, u_text,
+                   p_text});
+    }
   }
   return t;
 }

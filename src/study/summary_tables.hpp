@@ -16,7 +16,17 @@ Table groups_table(const std::vector<SummaryRow>& rows);
 Table runs_table(const std::vector<SummaryRow>& rows);
 Table claims_table(const std::vector<SummaryRow>& rows);
 
+// True when the groups use more than one bp.algorithm: the study compares optimisers.
+bool compares_optimisers(const std::vector<SummaryRow>& rows);
+// Per terrain, each group's final best fitness, distance, tilt, falls and
+// walking gaits, and the Mann–Whitney U test of the one bacterial group of that
+// terrain against each other group (docs/optimisers.md#the-comparison).
+Table optimiser_table(const std::vector<SummaryRow>& rows);
+
 // A number for CSV (shortest round trip), "" for NaN.
 std::string num(double x);
+
+// The q-quantile of the finite values, linearly interpolated; NaN without any.
+double quantile(std::vector<double> v, double q);
 
 }  // namespace quadevo::summary

@@ -13,7 +13,9 @@
 
 #include "cli/cli_util.hpp"
 #include "study/study.hpp"
+#include "study/rank_test.hpp"
 #include "study/summary.hpp"
+#include "study/summary_tables.hpp"
 
 namespace quadevo::test {
 namespace {
@@ -147,6 +149,81 @@ TEST(Study, KilledAtAKnownPointAndResumedEqualsUninterrupted) {
     ASSERT_EQ(resumed.status, 0) << resumed.err;
     expect_same_study(out, dir / "whole");
   }
+  fs::remove_all(dir);
+}
+
+// Two optimisers on one terrain: the comparison table tests the bacterial
+// group against the other, the figure's last point is the median of the runs'
+// best, and episodes to a walking gait agree with the run's history.
+TEST(Study, ComparesOptimisersOnEqualBudgetsFromTheRunFiles) {
+  const fs::path dir = scratch_dir("study_optimisers");
+  const std::string common =
+      "bp.individuals = 4\nbp.generations = 1000\nbp.budget = 40\nbp.clones = 2\nbp.infections = 2\n"
+      "genome.joints_max = 2\nepisode.seconds = 1.0\n";
+  write_text(dir / "o.toml", "name = \"o\"\nseeds = [1, 2, 3]\n"
+                             "[[group]]\nname = \"bp\"\npreset = \"quick\"\n[group.set]\nbp.algorithm = \"bacterial\"\n" +
+                                 common + "[[group]]\nname = \"rs\"\npreset = \"quick\"\n[group.set]\n"
+                                          "bp.algorithm = \"random\"\n" + common);
+  const auto r = run_quadevo("study " + (dir / "o.toml").string() + " --out " + (dir / "s").string() + " --workers 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("rs-s3 episodes "), std::string::npos) << "a budget run's progress is in episodes: " << r.err;
+  EXPECT_NE(r.err.find("/40 (gen "), std::string::npos) << r.err;
+  ASSERT_EQ(run_quadevo("study summarize " + (dir / "s").string()).status, 0);
+  const std::vector<SummaryRow> rows = parse_summary_csv(slurp(dir / "s/summary.csv"), "summary.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  std::vector<double> bp, rs;
+  for (const SummaryRow& row : rows) {
+    SCOPED_TRACE(row.run);
+    EXPECT_EQ(row.status, "finished");
+    EXPECT_EQ(row.budget, 40);
+    EXPECT_LE(row.episodes, 40);
+    EXPECT_EQ(row.algorithm, row.group == "bp" ? "bacterial" : "random");
+    (row.group == "bp" ? bp : rs).push_back(row.best_fitness);
+    // Episodes to a walking gait, recounted from generations.csv and history/.
+    std::istringstream csv(slurp(dir / "s/runs" / row.run / "generations.csv"));
+    std::string line;
+    std::getline(csv, line);
+    std::optional<std::int64_t> walked;
+    std::int64_t episodes = 0;
+    while (!walked && std::getline(csv, line)) {
+      const int generation = std::stoi(line.substr(0, line.find(',')));
+      episodes += std::stoll(line.substr(line.find(',') + 1));
+      char name[32];
+      std::snprintf(name, sizeof name, "gen_%04d.json", generation);
+      const auto result = nlohmann::json::parse(slurp(dir / "s/runs" / row.run / "history" / name))["meta"]["result"];
+      if (!result["fell"].get<bool>() && !result["diverged"].get<bool>() && result["distance"].get<double>() >= 0.2)
+        walked = episodes;
+    }
+    EXPECT_EQ(row.episodes_to_walk, walked);
+  }
+  // The figure's curve ends at the median of the best of the three runs.
+  for (const auto& [group, best] : {std::pair{std::string("bp"), bp}, std::pair{std::string("rs"), rs}}) {
+    const std::string fig = slurp(dir / "s/figures" / ("fitness_" + group + ".csv"));
+    const std::string last = fig.substr(fig.rfind('\n', fig.size() - 2) + 1);
+    std::vector<double> sorted = best;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::stod(last.substr(last.find(',') + 1)), sorted[1]) << group << ": " << last;
+    EXPECT_EQ(last.substr(last.rfind(',') + 1), "3\n") << "all three runs count at the end";
+  }
+  // U against bacterial, counted pair by pair.
+  double u = 0.0;
+  for (double a : bp)
+    for (double b : rs) u += a < b ? 1.0 : a == b ? 0.5 : 0.0;
+  const summary::Table t = summary::optimiser_table(rows);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[1][1], "bp");
+  EXPECT_EQ(t[1][12], "–") << "no test of the reference against itself";
+  EXPECT_EQ(t[2][1], "rs");
+  char u_text[32];
+  std::snprintf(u_text, sizeof u_text, "%.1f of 9", u);
+  EXPECT_EQ(t[2][12], u_text);
+  EXPECT_EQ(t[2][13].rfind(" (exact)"), t[2][13].size() - 8) << t[2][13];
+  EXPECT_DOUBLE_EQ(std::stod(t[2][13]), std::round(mann_whitney(bp, rs).p * 1000) / 1000);
+  const std::string md = slurp(dir / "s/summary.md");
+  EXPECT_NE(md.find("## Optimisers"), std::string::npos);
+  const std::string claims = md.substr(md.find("## The paper's findings"), md.find("## Runs") - md.find("## The paper's findings"));
+  EXPECT_EQ(claims.find("| rs |"), std::string::npos) << "the paper's claims are about Bacterial Programming";
+  EXPECT_NE(claims.find("| bp |"), std::string::npos);
   fs::remove_all(dir);
 }
 
