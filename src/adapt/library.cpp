@@ -8,6 +8,7 @@
 
 #include "config/run_config.hpp"
 #include "core/error.hpp"
+#include "rundir/run_directory.hpp"
 #include "core/json_text.hpp"
 #include "core/files.hpp"
 #include "genome/json.hpp"
@@ -294,8 +295,8 @@ LibraryEntry entry_from_run(const std::filesystem::path& dir, const std::string&
   if (!std::filesystem::is_directory(dir, ec)) {
     throw_input_error(dir.string(), "", "a run directory (quadevo evolve --out DIR)", "nothing (no such directory)");
   }
-  const std::filesystem::path config_path = dir / "config.toml";
-  const std::filesystem::path best_path = dir / "best.json";
+  const std::filesystem::path config_path = RunDirectory(dir).config();
+  const std::filesystem::path best_path = RunDirectory(dir).best();
   if (!std::filesystem::is_regular_file(config_path, ec)) {
     throw_input_error(config_path.string(), "", "the run's configuration", "nothing (no such file)");
   }

@@ -205,16 +205,22 @@ std::unique_ptr<Optimiser> make_cmaes(const RunConfig& config, BatchEvaluator& e
   if (config.bp.individuals < 5)
     throw_input_error("bp.individuals", "", "at least 5 with bp.algorithm = \"cmaes\" (pagmo's CMA-ES)",
                       std::to_string(config.bp.individuals));
-  Genome shape = FixedStructure::paper_shape();
-  if (config.cmaes.structure != "paper") {
-    GenomeLimits any = config.limits;
-    any.joints_min = 1;
-    any.joints_max = 4;
-    any.neurons_min = 1;
-    any.neurons_max = 8;
-    shape = load_genome_file(config.cmaes.structure, any);
+  return std::make_unique<Cmaes>(config, evaluator, stop,
+                                 FixedStructure(load_cmaes_structure(config.cmaes.structure, config.limits), config.limits));
+}
+
+Genome load_cmaes_structure(const std::string& structure, const GenomeLimits& limits) {
+  if (structure == "paper") return FixedStructure::paper_shape();
+  GenomeLimits any = limits;
+  any.joints_min = 1;
+  any.joints_max = 4;
+  any.neurons_min = 1;
+  any.neurons_max = 8;
+  try {
+    return load_genome_file(structure, any);
+  } catch (const InputError& e) {
+    throw InputError(std::string("cmaes.structure: ") + e.what());
   }
-  return std::make_unique<Cmaes>(config, evaluator, stop, FixedStructure(shape, config.limits));
 }
 
 }  // namespace quadevo

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -51,11 +52,13 @@ class SerialEvaluator final : public BatchEvaluator {
   EpisodeRunner runner_;
 };
 
-// Whole-buffer pipe I/O; false on EOF or error.
-bool write_all(int fd, const void* data, std::size_t n) {
+// Whole-buffer I/O; false on EOF or error. `socket`: fd is a socket, written
+// with MSG_NOSIGNAL, so that a dead reader is an error (EPIPE) here instead of
+// a SIGPIPE that ends the whole process.
+bool write_all(int fd, const void* data, std::size_t n, bool socket = false) {
   const char* p = static_cast<const char*>(data);
   while (n > 0) {
-    const ssize_t k = ::write(fd, p, n);
+    const ssize_t k = socket ? ::send(fd, p, n, MSG_NOSIGNAL) : ::write(fd, p, n);
     if (k < 0 && errno == EINTR) continue;
     if (k <= 0) return false;
     p += k;
@@ -109,7 +112,6 @@ void stop_if_worker_test_hook() {
 class ProcessEvaluator final : public BatchEvaluator {
  public:
   ProcessEvaluator(const World& world, int workers) : world_(world) {
-    ::signal(SIGPIPE, SIG_IGN);  // a dead worker must show up as EOF, not kill us
     workers_.resize(static_cast<std::size_t>(workers <= 0 ? default_worker_count() : workers));
     for (auto& w : workers_) spawn(w);
   }
@@ -187,9 +189,12 @@ class ProcessEvaluator final : public BatchEvaluator {
   };
 
   void spawn(Worker& w) {
+    // Jobs go down a socket (a dead worker must show up as EPIPE, not kill
+    // us with SIGPIPE, without ignoring SIGPIPE for the whole process);
+    // results come back up a pipe.
     int jobs[2], results[2];
-    if (::pipe(jobs) != 0 || ::pipe(results) != 0)
-      throw std::runtime_error(std::string("evaluator: pipe failed: ") + std::strerror(errno));
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, jobs) != 0 || ::pipe(results) != 0)
+      throw std::runtime_error(std::string("evaluator: socketpair or pipe failed: ") + std::strerror(errno));
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("evaluator: fork failed: ") + std::strerror(errno));
     if (pid == 0) {
@@ -213,7 +218,7 @@ class ProcessEvaluator final : public BatchEvaluator {
     const std::string text = genome_to_json(g).dump();
     const auto len = static_cast<std::uint32_t>(text.size());
     w.job = job;
-    if (!write_all(w.job_fd, &len, sizeof len) || !write_all(w.job_fd, text.data(), len)) {
+    if (!write_all(w.job_fd, &len, sizeof len, true) || !write_all(w.job_fd, text.data(), len, true)) {
       // The worker is gone; its result pipe reports EOF and the job is scored then.
     }
   }

@@ -63,6 +63,11 @@ const std::vector<std::string>& optimiser_names();
 std::unique_ptr<Optimiser> make_optimiser(const RunConfig& config, BatchEvaluator& evaluator,
                                           const std::atomic<bool>* stop);
 
+// The template genome of cmaes.structure: FixedStructure::paper_shape() for
+// "paper", else the genome file at `path` (any structure: 1-4 joints, 1-8
+// neurons a joint). Throws InputError "cmaes.structure: <file>: ...".
+Genome load_cmaes_structure(const std::string& structure, const GenomeLimits& limits);
+
 // Keeps the best `size` of `pool` (stable: ties keep the earlier), best first.
 std::vector<Bacterium> best_of(std::vector<Bacterium> pool, std::size_t size);
 

@@ -16,6 +16,7 @@
 #include "core/rng.hpp"
 #include "core/files.hpp"
 #include "genome/json.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace quadevo {
 
@@ -23,13 +24,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-constexpr const char* kConfigFile = "config.toml";
-constexpr const char* kCheckpointFile = "checkpoint.json";
-constexpr const char* kGenerationsFile = "generations.csv";
-constexpr const char* kBestFile = "best.json";
-constexpr const char* kHistoryDir = "history";
-constexpr const char* kPhenotypeFile = "phenotypes.bin";
 
 struct RunState {
   int next_generation = 0;  // 0 = the initial population is still to be made
@@ -117,7 +111,7 @@ json genome_meta(const RunConfig& config, const Bacterium& b, int generation) {
 // use other workers). Taken from the file, not from a re-serialized config,
 // so that a later version that adds config keys still resumes older runs.
 std::uint64_t world_fingerprint(const fs::path& dir) {
-  std::string text = read_file(dir / kConfigFile);
+  std::string text = read_file(RunDirectory(dir).config());
   const std::string key = "\nworkers = ";
   const auto at = text.find(key);
   if (at != std::string::npos) {
@@ -133,25 +127,23 @@ std::uint64_t world_fingerprint(const fs::path& dir) {
 // best.json: the best of the population as it stands, with the generation that found it.
 void write_best(const fs::path& dir, const RunConfig& config, const RunState& st) {
   const Bacterium& best = st.population[static_cast<std::size_t>(rank_population(st.population).front())];
-  write_file_atomic(dir / kBestFile, genome_to_text(best.genome, genome_meta(config, best, st.best_generation)));
+  write_file_atomic(RunDirectory(dir).best(), genome_to_text(best.genome, genome_meta(config, best, st.best_generation)));
 }
 
 void save_generation(const fs::path& dir, const RunConfig& config, RunState& st, int generation) {
   const std::vector<int> order = rank_population(st.population);
   const Bacterium& best = st.population[static_cast<std::size_t>(order.front())];
 
-  char name[32];
-  std::snprintf(name, sizeof name, "gen_%04d.json", generation);
-  fs::create_directories(dir / kHistoryDir);
-  write_file_atomic(dir / kHistoryDir / name, genome_to_text(best.genome, genome_meta(config, best, generation)));
+  fs::create_directories(RunDirectory(dir).history());
+  write_file_atomic(RunDirectory(dir).history_file(generation), genome_to_text(best.genome, genome_meta(config, best, generation)));
   write_best(dir, config, st);
 
   std::string csv = generations_csv_header() + "\n";
   for (const auto& row : st.rows) csv += row + "\n";
-  write_file_atomic(dir / kGenerationsFile, csv);
+  write_file_atomic(RunDirectory(dir).generations(), csv);
 
   // The cache's new records, flushed before the checkpoint that counts them.
-  st.cache.append_to_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(dir));
+  st.cache.append_to_file(RunDirectory(dir).phenotypes(), st.cache_saved, world_fingerprint(dir));
   st.cache_saved = st.cache.size();
 
   // Last: the checkpoint says this generation is complete.
@@ -166,16 +158,16 @@ void save_generation(const fs::path& dir, const RunConfig& config, RunState& st,
   c.population = st.population;
   c.optimiser_state = st.optimiser_state;
   c.budget_reached = st.budget_reached;
-  write_file_atomic(dir / kCheckpointFile, checkpoint_to_text(c));
+  write_file_atomic(RunDirectory(dir).checkpoint(), checkpoint_to_text(c));
 }
 
 // `resuming`: this process continues the run, so the cache file is cut back
 // to the checkpoint; otherwise (a reader such as bench) it is left as it is.
 RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resuming = true) {
   RunState st;
-  const fs::path path = dir / kCheckpointFile;
+  const fs::path path = RunDirectory(dir).checkpoint();
   if (!fs::exists(path)) {  // killed before generation 0 was saved: start over
-    if (resuming) fs::remove(dir / kPhenotypeFile);
+    if (resuming) fs::remove(RunDirectory(dir).phenotypes());
     return st;
   }
   // Every field is checked before anything in the directory changes.
@@ -191,7 +183,7 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resu
   st.optimiser_state = std::move(c.optimiser_state);
   st.budget_reached = c.budget_reached;
   st.best_fitness = st.population[static_cast<std::size_t>(rank_population(st.population).front())].result.fitness;
-  st.cache = PhenotypeCache::load_file(dir / kPhenotypeFile, st.cache_saved, world_fingerprint(dir), resuming);
+  st.cache = PhenotypeCache::load_file(RunDirectory(dir).phenotypes(), st.cache_saved, world_fingerprint(dir), resuming);
   return st;
 }
 
@@ -201,8 +193,12 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
   PhenotypeCache unused;
   CachingEvaluator evaluator(*workers, config.world.cpg.coupling, config.bp.phenotype_cache ? st.cache : unused, config.bp.phenotype_cache);
   BudgetEvaluator budgeted(evaluator, config.bp.budget, st.total_evaluations);
-  std::unique_ptr<Optimiser> opt = make_optimiser(config, budgeted, options.stop);
-  if (st.next_generation > 0) opt->load_state(st.optimiser_state, (options.dir / kCheckpointFile).string());
+  // A run's structure file is the copy in its directory (start_run).
+  RunConfig optimiser_config = config;
+  if (config.bp.algorithm == "cmaes" && config.cmaes.structure != "paper")
+    optimiser_config.cmaes.structure = (options.dir / config.cmaes.structure).string();
+  std::unique_ptr<Optimiser> opt = make_optimiser(optimiser_config, budgeted, options.stop);
+  if (st.next_generation > 0) opt->load_state(st.optimiser_state, (RunDirectory(options.dir).checkpoint()).string());
   const auto t0 = std::chrono::steady_clock::now();
   const double wall_before = st.wall_seconds;
   std::int64_t simulated_before = 0;  // evaluator.episodes() when the generation began
@@ -255,7 +251,7 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
     return RunOutcome::kInterrupted;
   } catch (const BudgetReached&) {
     // The generation in progress would pass bp.budget: the last whole one ends the run.
-    const fs::path path = options.dir / kCheckpointFile;
+    const fs::path path = RunDirectory(options.dir).checkpoint();
     Checkpoint c = checkpoint_from_text(read_file(path), path.string(), config);
     c.budget_reached = true;
     write_file_atomic(path, checkpoint_to_text(c));
@@ -266,7 +262,7 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
 // A kill during write_file_atomic leaves its temporary "<name>.tmp.<pid>"
 // behind (the real file is intact); a resumed run clears them.
 void remove_stale_temporaries(const fs::path& dir) {
-  for (const fs::path& d : {dir, dir / kHistoryDir}) {  // phenotypes.bin is cut back by its loader
+  for (const fs::path& d : {dir, RunDirectory(dir).history()}) {  // phenotypes.bin is cut back by its loader
     if (!fs::is_directory(d)) continue;
     for (const auto& e : fs::directory_iterator(d)) {
       const std::string name = e.path().filename().string();
@@ -299,7 +295,7 @@ std::string generations_csv_header() {
 }
 
 bool is_run_directory(const fs::path& dir) {
-  const fs::path cfg = dir / kConfigFile;
+  const fs::path cfg = RunDirectory(dir).config();
   if (!fs::is_regular_file(cfg)) return false;
   return read_file(cfg).rfind("# quadevo run configuration", 0) == 0;
 }
@@ -315,12 +311,24 @@ RunOutcome start_run(const RunConfig& config, const RunOptions& options) {
       throw InputError(dir.string() + ": expected an empty or new directory for the run, got a non-empty directory that holds no quadevo run");
     }
   }
+  // CMA-ES's structure file is read (and refused) before anything is written,
+  // then copied into the run: a later change of the file must not change how
+  // this run resumes, and the directory must resume from anywhere.
+  std::string structure;
+  if (config.bp.algorithm == "cmaes" && config.cmaes.structure != "paper") {
+    load_cmaes_structure(config.cmaes.structure, config.limits);
+    structure = read_file(config.cmaes.structure);
+  }
   fs::create_directories(dir);
   // The run's config embeds its robot: a later change of the robot file or
   // of the built-in robot must not change how this run replays or resumes.
   RunConfig saved = config;
   saved.embedded_robot = config.world.robot;
-  write_file_atomic(dir / kConfigFile, config_to_toml(saved));
+  if (!structure.empty()) {
+    write_file_atomic(RunDirectory(dir).cmaes_structure(), structure);
+    saved.cmaes.structure = RunDirectory(dir).cmaes_structure().filename().string();
+  }
+  write_file_atomic(RunDirectory(dir).config(), config_to_toml(saved));
   return execute(saved, options, RunState{});
 }
 
@@ -328,9 +336,9 @@ CheckpointSnapshot read_checkpoint(const fs::path& dir) {
   if (!is_run_directory(dir))
     throw InputError(dir.string() + ": expected a run directory made by `quadevo evolve` (with its config.toml), got none");
   CheckpointSnapshot snap;
-  snap.config = load_config_file((dir / kConfigFile).string());
-  if (!fs::exists(dir / kCheckpointFile))
-    throw_input_error((dir / kCheckpointFile).string(), "", "a checkpoint (the run has no finished generation yet)", "none");
+  snap.config = load_config_file((RunDirectory(dir).config()).string());
+  if (!fs::exists(RunDirectory(dir).checkpoint()))
+    throw_input_error((RunDirectory(dir).checkpoint()).string(), "", "a checkpoint (the run has no finished generation yet)", "none");
   RunState st = load_checkpoint(dir, snap.config, false);
   snap.generation = st.next_generation - 1;
   snap.population = std::move(st.population);
@@ -339,9 +347,9 @@ CheckpointSnapshot read_checkpoint(const fs::path& dir) {
 }
 
 bool run_is_finished(const fs::path& dir) {
-  if (!is_run_directory(dir) || !fs::is_regular_file(dir / kCheckpointFile)) return false;
-  const RunConfig config = load_config_file((dir / kConfigFile).string());
-  const Checkpoint c = checkpoint_from_text(read_file(dir / kCheckpointFile), (dir / kCheckpointFile).string(), config);
+  if (!is_run_directory(dir) || !fs::is_regular_file(RunDirectory(dir).checkpoint())) return false;
+  const RunConfig config = load_config_file((RunDirectory(dir).config()).string());
+  const Checkpoint c = checkpoint_from_text(read_file(RunDirectory(dir).checkpoint()), (RunDirectory(dir).checkpoint()).string(), config);
   return c.generation >= config.bp.generations || c.budget_reached;
 }
 
@@ -349,14 +357,14 @@ RunOutcome resume_run(const RunOptions& options, int workers) {
   const fs::path& dir = options.dir;
   if (!is_run_directory(dir))
     throw InputError(dir.string() + ": expected a run directory made by `quadevo evolve` (with its config.toml), got none");
-  RunConfig config = load_config_file((dir / kConfigFile).string());
+  RunConfig config = load_config_file((RunDirectory(dir).config()).string());
   if (workers > 0) config.workers = workers;
   RunState st = load_checkpoint(dir, config);  // a bad checkpoint is refused before anything changes
   remove_stale_temporaries(dir);
   // A deleted best.json is the checkpoint's best: the same bytes as before.
-  if (st.next_generation > 0 && !fs::exists(dir / kBestFile)) {
+  if (st.next_generation > 0 && !fs::exists(RunDirectory(dir).best())) {
     write_best(dir, config, st);
-    std::fprintf(stderr, "%s: was missing; written again from checkpoint.json\n", (dir / kBestFile).c_str());
+    std::fprintf(stderr, "%s: was missing; written again from checkpoint.json\n", (RunDirectory(dir).best()).c_str());
   }
   if (st.next_generation > config.bp.generations || st.budget_reached) return RunOutcome::kFinished;
   return execute(config, options, std::move(st));

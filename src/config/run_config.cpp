@@ -12,23 +12,25 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/toml_fields.hpp"
 #include "core/toml_text.hpp"
 
 namespace quadevo {
 
-std::string describe_toml_node(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::string: return "the string \"" + std::string(*n.value<std::string_view>()) + "\"";
-    case toml::node_type::integer: return std::to_string(*n.value<std::int64_t>());
-    case toml::node_type::floating_point: return format_double(*n.value<double>());
-    case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    default: return "a date/time";
-  }
-}
-
 namespace {
+
+// The enum keys: parse(text, where) throws InputError naming `where`.
+PhysicsSolver parse_solver_field(const std::string& t, const std::string& w) { return parse_solver(t, w); }
+CouplingMode parse_coupling_field(const std::string& t, const std::string& w) { return parse_coupling(t, w); }
+PhysicsEngine parse_engine_field(const std::string& t, const std::string& w) { return parse_engine(t, w); }
+TiltReading parse_tilt_reading_field(const std::string& t, const std::string& w) { return parse_tilt_reading(t, w); }
+DistanceReading parse_distance_reading_field(const std::string& t, const std::string& w) {
+  return parse_distance_reading(t, w);
+}
+template <class E>
+std::string name_of(E e) {
+  return to_string(e);
+}
 
 // Every key of the file, in one place: the reader and the writer both walk
 // this list, so they cannot disagree.
@@ -80,7 +82,7 @@ void visit_config(RunConfig& c, V& v) {
   v.real("u0", c.world.cpg.u0, 0.0, 100.0, "tonic input");
   v.real("tau_f", c.world.cpg.tau_f, 1e-3, 100.0, "frequency factor");
   v.integer("substeps", c.world.cpg.substeps, 1, 1000, "RK4 steps per control sample");
-  v.coupling("coupling", c.world.cpg.coupling,
+  v.named("coupling", c.world.cpg.coupling, parse_coupling_field, name_of<CouplingMode>,
              "J in eq. 1: paper (as written, w*J: a J=-1 source excites) or inhibitory (w alone; J only in eq. 4)");
   v.real("joint_gain", c.world.joint_map.gain, -10.0, 10.0, "joint angle per unit Theta (rad)");
   v.real("hip_y_fallback_gain", c.world.joint_map.hip_y_fallback_gain, -10.0, 10.0,
@@ -97,8 +99,8 @@ void visit_config(RunConfig& c, V& v) {
   v.real("fall_height", c.world.episode.fall_height, 0.0, 0.99, "fall below this fraction of the stance height");
   v.real("fall_tilt_deg", c.world.episode.fall_tilt_deg, 1.0, 90.0, "fall beyond this |pitch| or |roll| (deg)");
   v.u64("seed", c.world.episode.seed, "seed of the physics solver's randomness");
-  v.engine("engine", c.world.episode.engine, "physics engine: ode (the paper's) or mujoco (faster)");
-  v.solver("solver", c.world.episode.solver, "ODE's solver (ode only): quickstep (fast) or dantzig (direct LCP)");
+  v.named("engine", c.world.episode.engine, parse_engine_field, name_of<PhysicsEngine>, "physics engine: ode (the paper's) or mujoco (faster)");
+  v.named("solver", c.world.episode.solver, parse_solver_field, name_of<PhysicsSolver>, "ODE's solver (ode only): quickstep (fast) or dantzig (direct LCP)");
   v.integer("quickstep_iterations", c.world.episode.quickstep_iterations, 1, 1000, "iterations of QuickStep");
   v.real("sensor_noise_deg", c.world.episode.sensor_noise_deg, 0.0, 90.0,
          "reality gap: sigma of Gaussian noise on the pitch and roll the controller reads (deg)");
@@ -112,216 +114,12 @@ void visit_config(RunConfig& c, V& v) {
   v.real("alpha2", c.world.fitness.alpha2, 0.0, 1e6, "weight of the remaining term (cm/s)");
   v.real("upsilon", c.world.fitness.upsilon, -1e6, 1e6, "Upsilon, desired speed (cm/s)");
   v.real("fall_penalty", c.world.fitness.fall_penalty, 1e-3, 1e12, "added to a fallen gait's score");
-  v.tilt_reading("tilt", c.world.fitness.tilt,
+  v.named("tilt", c.world.fitness.tilt, parse_tilt_reading_field, name_of<TiltReading>,
                  "eq. 9's reading: angle (mean |pitch|+|roll|), oscillation (about their means) or rate (deg/s)");
-  v.distance_reading("distance", c.world.fitness.distance,
+  v.named("distance", c.world.fitness.distance, parse_distance_reading_field, name_of<DistanceReading>,
                      "eq. 10's l(t): x (forward) or resultant (of x and y, any direction)");
 }
 
-
-std::string range_text(double lo, double hi) {
-  std::string s = "[";
-  s += format_double(lo);
-  s += ", ";
-  s += format_double(hi);
-  s += "]";
-  return s;
-}
-
-class Reader {
- public:
-  Reader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
-
-  void section(const char* name, const char*) {
-    section_ = name;
-    sections_.insert(name);
-    table_ = &root_;
-    if (*name) {
-      const toml::node* n = root_.get(name);
-      table_ = nullptr;
-      if (n) {
-        if (!n->is_table()) throw_input_error(file_, name, "a table [" + std::string(name) + "]", describe_toml_node(*n));
-        table_ = n->as_table();
-      }
-    }
-  }
-
-  void integer(const char* key, int& out, int lo, int hi, const char*) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (!n->is_integer()) throw_input_error(file_, path(key), expected, describe_toml_node(*n));
-    const std::int64_t x = *n->value<std::int64_t>();
-    if (x < lo || x > hi) throw_input_error(file_, path(key), expected, std::to_string(x));
-    out = static_cast<int>(x);
-  }
-
-  void u64(const char* key, std::uint64_t& out, const char*) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    const char* expected = "a non-negative integer";
-    if (!n->is_integer()) throw_input_error(file_, path(key), expected, describe_toml_node(*n));
-    const std::int64_t x = *n->value<std::int64_t>();
-    if (x < 0) throw_input_error(file_, path(key), expected, std::to_string(x));
-    out = static_cast<std::uint64_t>(x);
-  }
-
-  void real(const char* key, double& out, double lo, double hi, const char*) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    const std::string expected = "a number in " + range_text(lo, hi);
-    double x = 0.0;
-    if (n->is_floating_point()) {
-      x = *n->value<double>();
-    } else if (n->is_integer()) {
-      x = static_cast<double>(*n->value<std::int64_t>());
-    } else {
-      throw_input_error(file_, path(key), expected, describe_toml_node(*n));
-    }
-    if (!std::isfinite(x) || x < lo || x > hi) throw_input_error(file_, path(key), expected, format_double(x));
-    out = x;
-  }
-
-  void boolean(const char* key, bool& out, const char*) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    if (!n->is_boolean()) throw_input_error(file_, path(key), "true or false", describe_toml_node(*n));
-    out = *n->value<bool>();
-  }
-
-  void string(const char* key, std::string& out, const char*) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    if (!n->is_string()) throw_input_error(file_, path(key), "a string", describe_toml_node(*n));
-    out = std::string(*n->value<std::string_view>());
-  }
-
-  // A string that must be one of `choices`.
-  void choice(const char* key, std::string& out, const std::vector<std::string>& choices, const char* doc) {
-    std::string text;
-    string(key, text, doc);
-    if (text.empty() && !find(key)) return;
-    if (std::find(choices.begin(), choices.end(), text) == choices.end()) {
-      std::string names;
-      for (const auto& c : choices) names += (names.empty() ? "" : ", ") + c;
-      throw_input_error(file_, path(key), "one of " + names, "the string \"" + text + "\"");
-    }
-    out = text;
-  }
-
-  void solver(const char* key, PhysicsSolver& out, const char* doc) {
-    std::string text;
-    string(key, text, doc);
-    if (!text.empty()) out = parse_solver(text, file_ + ": " + path(key));
-  }
-
-  void coupling(const char* key, CouplingMode& out, const char* doc) {
-    std::string text;
-    string(key, text, doc);
-    if (!text.empty()) out = parse_coupling(text, file_ + ": " + path(key));
-  }
-
-  void engine(const char* key, PhysicsEngine& out, const char* doc) {
-    std::string text;
-    string(key, text, doc);
-    if (!text.empty()) out = parse_engine(text, file_ + ": " + path(key));
-  }
-
-  void tilt_reading(const char* key, TiltReading& out, const char* doc) {
-    std::string text;
-    string(key, text, doc);
-    if (!text.empty()) out = parse_tilt_reading(text, file_ + ": " + path(key));
-  }
-
-  void distance_reading(const char* key, DistanceReading& out, const char* doc) {
-    std::string text;
-    string(key, text, doc);
-    if (!text.empty()) out = parse_distance_reading(text, file_ + ": " + path(key));
-  }
-
-  // Unknown sections and keys are errors: a typo must not be ignored.
-  void finish() {
-    for (auto&& [k, node] : root_) {
-      const std::string key(k.str());
-      if (node.is_table()) {
-        if (!sections_.count(key)) throw_input_error(file_, key, "a known section (" + section_list() + ")", "an unknown table");
-        for (auto&& [k2, unused] : *node.as_table()) {
-          (void)unused;
-          const std::string full = key + "." + std::string(k2.str());
-          if (!seen_.count(full)) throw_input_error(file_, full, "a known key of [" + key + "] (" + keys_of(key) + ")", "an unknown key");
-        }
-      } else if (!seen_.count(key)) {
-        throw_input_error(file_, key, "a known top-level key (" + keys_of("") + ") or section", "an unknown key");
-      }
-    }
-  }
-
- private:
-  const toml::node* find(const char* key) {
-    const std::string full = path(key);
-    seen_.insert(full);
-    keys_[section_].push_back(key);
-    return table_ ? table_->get(key) : nullptr;
-  }
-  std::string path(const char* key) const { return section_.empty() ? key : section_ + "." + key; }
-  std::string section_list() const {
-    std::string s;
-    for (const auto& name : sections_)
-      if (!name.empty()) s += (s.empty() ? "" : ", ") + name;
-    return s;
-  }
-  std::string keys_of(const std::string& section) const {
-    std::string s;
-    auto it = keys_.find(section);
-    if (it != keys_.end())
-      for (const auto& k : it->second) s += (s.empty() ? "" : ", ") + k;
-    return s;
-  }
-
-  const toml::table& root_;
-  std::string file_;
-  std::string section_;
-  const toml::table* table_ = nullptr;
-  std::set<std::string> sections_, seen_;
-  std::map<std::string, std::vector<std::string>> keys_;
-};
-
-std::string toml_string(const std::string& s) { return toml_basic_string(s); }
-
-class Writer {
- public:
-  void section(const char* name, const char* doc) {
-    if (*name) out_ << "\n[" << name << "]  # " << doc << "\n";
-  }
-  void integer(const char* key, int& v, int lo, int hi, const char* doc) {
-    line(key, std::to_string(v), std::string(doc) + "; [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  void u64(const char* key, std::uint64_t& v, const char* doc) { line(key, std::to_string(v), doc); }
-  void real(const char* key, double& v, double lo, double hi, const char* doc) {
-    std::string text = format_double(v);
-    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // keep it a TOML float
-    line(key, text, std::string(doc) + "; " + range_text(lo, hi));
-  }
-  void string(const char* key, std::string& v, const char* doc) { line(key, toml_string(v), doc); }
-  void boolean(const char* key, bool& v, const char* doc) { line(key, v ? "true" : "false", doc); }
-  void choice(const char* key, std::string& v, const std::vector<std::string>& choices, const char* doc) {
-    std::string names;
-    for (const auto& c : choices) names += (names.empty() ? "" : ", ") + c;
-    line(key, toml_string(v), std::string(doc) + "; one of " + names);
-  }
-  void solver(const char* key, PhysicsSolver& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
-  void coupling(const char* key, CouplingMode& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
-  void engine(const char* key, PhysicsEngine& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
-  void tilt_reading(const char* key, TiltReading& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
-  void distance_reading(const char* key, DistanceReading& v, const char* doc) { line(key, toml_string(to_string(v)), doc); }
-  std::string str() const { return out_.str(); }
-
- private:
-  void line(const char* key, const std::string& value, const std::string& doc) {
-    out_ << key << " = " << value << "  # " << doc << "\n";
-  }
-  std::ostringstream out_;
-};
 
 void check_cross_fields(const RunConfig& c, const std::string& file) {
   if (c.bp.budget > 0 && c.bp.budget < c.bp.individuals)
@@ -374,7 +172,7 @@ RunConfig parse_config(const std::string& text, const std::string& source_name) 
     c.embedded_robot = parse_robot_toml(robot_text.str(), source_name + ": robot");
     root.erase("robot");
   }
-  Reader reader(root, source_name);
+  TomlFieldReader reader(root, source_name, "docs/config.md");
   visit_config(c, reader);
   reader.finish();
   check_cross_fields(c, source_name);
@@ -388,7 +186,7 @@ RunConfig load_config_file(const std::string& path) { return parse_config(read_f
 void apply_config_overrides(RunConfig& c, const toml::table& overrides, const std::string& source_name) {
   if (overrides.contains("robot"))
     throw_input_error(source_name, "robot", "config keys to override (a robot goes in world.robot)", "a [robot] table");
-  Reader reader(overrides, source_name);
+  TomlFieldReader reader(overrides, source_name, "docs/config.md");
   visit_config(c, reader);
   reader.finish();
   check_cross_fields(c, source_name);
@@ -398,7 +196,7 @@ void apply_config_overrides(RunConfig& c, const toml::table& overrides, const st
 
 std::string config_to_toml(const RunConfig& config) {
   RunConfig copy = config;
-  Writer w;
+  TomlFieldWriter w(true);
   visit_config(copy, w);
   std::string out = "# quadevo run configuration (docs/config.md)\n" + w.str();
   if (config.embedded_robot) {

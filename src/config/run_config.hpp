@@ -61,8 +61,6 @@ struct RunConfig {
 RunConfig load_config_file(const std::string& path);
 RunConfig parse_config(const std::string& toml_text, const std::string& source_name);
 
-// A TOML value as an error message's "got ...": the string "x", 3, a table, ...
-std::string describe_toml_node(const toml::node& node);
 
 // Set the keys of `overrides` (a table of the config file's form, e.g.
 // {bp = {individuals = 20}}) on top of `c`, with the same checks as a config

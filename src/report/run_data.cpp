@@ -21,114 +21,21 @@ double number(const json& j) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::stringstream ss(s);
-  while (std::getline(ss, cur, sep)) out.push_back(cur);
-  if (!s.empty() && s.back() == sep) out.emplace_back();
-  return out;
-}
-
-bool parse_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return end && *end == '\0';
-}
-
-bool parse_int(const std::string& s, long long& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  out = std::strtoll(s.c_str(), &end, 10);
-  return end && *end == '\0';
-}
-
 // generations.csv by its header's column names; bad rows (e.g. a line cut by a kill) are skipped.
 void read_generations(RunData& run) {
-  const fs::path path = run.dir / "generations.csv";
-  if (!fs::is_regular_file(path)) {
-    run.missing.push_back("generations.csv is missing: no structure or fitness over generations (Fig. 6)");
+  GenerationsCsv csv = read_generations_csv(RunDirectory(run.dir).generations());
+  if (!csv.problem.empty()) {
+    run.missing.push_back("generations.csv " + csv.problem + ": no structure or fitness over generations (Fig. 6)");
     return;
   }
-  std::stringstream in(read_file(path));
-  std::string line;
-  if (!std::getline(in, line)) {
-    run.missing.push_back("generations.csv is empty: no structure or fitness over generations (Fig. 6)");
-    return;
-  }
-  const std::vector<std::string> header = split(line, ',');
-  auto col = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-  };
-  const int c_gen = col("generation"), c_evals = col("evaluations"), c_best = col("best_fitness"),
-            c_mean = col("mean_fitness"), c_worst = col("worst_fitness"), c_joints = col("best_joints"),
-            c_npj = col("best_neurons_per_joint"), c_total = col("best_total_neurons"), c_dist = col("best_distance"),
-            c_tilt = col("best_tilt"), c_wall = col("wall_seconds"),
-            c_simulated = col("simulated");
-  if (c_gen < 0 || c_best < 0) {
-    run.missing.push_back("generations.csv has no generation/best_fitness columns (header: " + line + ")");
-    return;
-  }
-  int bad = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> f = split(line, ',');
-    if (f.size() != header.size()) {
-      ++bad;
-      continue;
-    }
-    GenerationRow r;
-    long long iv = 0;
-    double dv = 0.0;
-    auto get_d = [&](int c, double& dst) {
-      if (c < 0) return true;
-      if (f[static_cast<std::size_t>(c)] == "nan" || f[static_cast<std::size_t>(c)] == "inf") {
-        dst = std::numeric_limits<double>::quiet_NaN();
-        return true;
-      }
-      if (!parse_double(f[static_cast<std::size_t>(c)], dv)) return false;
-      dst = dv;
-      return true;
-    };
-    auto get_i = [&](int c, long long& dst) {
-      if (c < 0) return true;
-      if (!parse_int(f[static_cast<std::size_t>(c)], iv)) return false;
-      dst = iv;
-      return true;
-    };
-    long long gen = 0, evals = 0, joints = 0, total = 0, simulated = -1;
-    bool ok = get_i(c_gen, gen) && get_i(c_evals, evals) && get_i(c_simulated, simulated) && get_d(c_best, r.best) && get_d(c_mean, r.mean) &&
-              get_d(c_worst, r.worst) && get_i(c_joints, joints) && get_i(c_total, total) &&
-              get_d(c_dist, r.distance) && get_d(c_tilt, r.tilt) && get_d(c_wall, r.wall_seconds);
-    if (ok && c_npj >= 0) {
-      for (const std::string& part : split(f[static_cast<std::size_t>(c_npj)], ';')) {
-        long long n = 0;
-        if (!parse_int(part, n)) {
-          ok = false;
-          break;
-        }
-        r.neurons_per_joint.push_back(static_cast<int>(n));
-      }
-    }
-    if (!ok) {
-      ++bad;
-      continue;
-    }
-    r.generation = static_cast<int>(gen);
-    r.evaluations = evals;
-    r.simulated = simulated;
-    r.joints = static_cast<int>(joints);
-    r.total_neurons = static_cast<int>(total);
-    run.generations.push_back(std::move(r));
-  }
-  if (bad > 0) run.notes.push_back("generations.csv: skipped " + std::to_string(bad) + " unreadable line(s)");
+  run.generations = std::move(csv.rows);
+  if (csv.unreadable_rows > 0)
+    run.notes.push_back("generations.csv: skipped " + std::to_string(csv.unreadable_rows) + " unreadable line(s)");
   if (run.generations.empty()) run.missing.push_back("generations.csv has no complete generation yet");
 }
 
 void read_config(RunData& run) {
-  const fs::path path = run.dir / "config.toml";
+  const fs::path path = RunDirectory(run.dir).config();
   if (!fs::is_regular_file(path)) {
     run.missing.push_back("config.toml is missing: the default configuration (Table II) is assumed");
     return;
@@ -145,7 +52,7 @@ void read_config(RunData& run) {
 }
 
 void read_checkpoint(RunData& run, std::optional<GenomeDocument>* best_from_population) {
-  const fs::path path = run.dir / "checkpoint.json";
+  const fs::path path = RunDirectory(run.dir).checkpoint();
   if (!fs::is_regular_file(path)) {
     run.missing.push_back("checkpoint.json is missing: the run cannot be resumed, and evaluations/wall time come from generations.csv");
     return;
@@ -208,10 +115,8 @@ EpisodeResult result_from_meta(const json& j) {
 RunData load_run(const fs::path& dir) {
   if (!fs::exists(dir)) throw_input_error(dir.string(), "", "a run directory made by `quadevo evolve`", "no such directory");
   if (!fs::is_directory(dir)) throw_input_error(dir.string(), "", "a run directory made by `quadevo evolve`", "a file");
-  const bool any = fs::is_regular_file(dir / "config.toml") || fs::is_regular_file(dir / "generations.csv") ||
-                   fs::is_regular_file(dir / "best.json") || fs::is_regular_file(dir / "checkpoint.json") ||
-                   fs::is_directory(dir / "history");
-  if (!any) {
+  const RunDirectory files(dir);
+  if (!files.holds_any_run_file()) {
     throw_input_error(dir.string(), "",
                       "a run directory made by `quadevo evolve` (config.toml, generations.csv, best.json, history/, "
                       "checkpoint.json)",
@@ -226,20 +131,15 @@ RunData load_run(const fs::path& dir) {
   read_checkpoint(run, &from_population);
 
   // The best genome: best.json, else the newest history file, else the checkpoint's population.
-  std::vector<fs::path> history;
-  if (fs::is_directory(dir / "history")) {
-    for (const auto& e : fs::directory_iterator(dir / "history")) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind("gen_", 0) == 0 && e.path().extension() == ".json") history.push_back(fs::path("history") / name);
-    }
-  }
-  std::sort(history.begin(), history.end());
+  std::vector<fs::path> history;  // relative to dir, oldest first
+  for (const auto& [generation, path] : files.history_files())
+    history.push_back(files.history().filename() / path.filename());
   run.history_files = static_cast<int>(history.size());
   if (history.empty()) run.missing.push_back("history/ has no gen_NNNN.json: the best of each generation is not kept");
 
   bool found = false;
-  if (fs::is_regular_file(dir / "best.json")) {
-    found = try_genome(run, "best.json");
+  if (fs::is_regular_file(files.best())) {
+    found = try_genome(run, files.best().filename());
   } else {
     run.missing.push_back("best.json is missing");
   }
@@ -249,7 +149,7 @@ RunData load_run(const fs::path& dir) {
   }
   if (!found && from_population) {
     run.best = std::move(from_population);
-    run.best_source = "checkpoint.json";
+    run.best_source = files.checkpoint().filename().string();
     run.notes.push_back("the best genome is taken from checkpoint.json's population");
     found = true;
   }

@@ -13,21 +13,11 @@
 #include "config/run_config.hpp"
 #include "eval/episode.hpp"
 #include "genome/json.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace quadevo::report {
 
-// One row of generations.csv.
-struct GenerationRow {
-  int generation = 0;
-  std::int64_t evaluations = 0;  // requested
-  std::int64_t simulated = -1;   // -1: a run from before the phenotype cache (all simulated)
-  double best = 0.0, mean = 0.0, worst = 0.0;  // fitness
-  int joints = 0;
-  std::vector<int> neurons_per_joint;  // of the best bacterium
-  int total_neurons = 0;
-  double distance = 0.0, tilt = 0.0;
-  double wall_seconds = 0.0;
-};
+using quadevo::GenerationRow;  // one row of generations.csv (rundir/run_directory.hpp)
 
 struct RunData {
   std::filesystem::path dir;

@@ -8,6 +8,8 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/toml_fields.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace quadevo {
 
@@ -152,19 +154,8 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
 
 // The wall seconds a finished or partial run has used (its last generations.csv row).
 double run_wall_seconds(const fs::path& dir) {
-  const fs::path csv = dir / "generations.csv";
-  if (!fs::is_regular_file(csv)) return 0.0;
-  const std::string text = read_file(csv);
-  const auto end = text.find_last_not_of('\n');
-  if (end == std::string::npos) return 0.0;
-  const auto start = text.rfind('\n', end);
-  const std::string last = text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
-  const auto comma = last.rfind(',');
-  try {
-    return comma == std::string::npos ? 0.0 : std::stod(last.substr(comma + 1));
-  } catch (const std::exception&) {
-    return 0.0;
-  }
+  const GenerationsCsv csv = read_generations_csv(RunDirectory(dir).generations());
+  return csv.rows.empty() ? 0.0 : csv.rows.back().wall_seconds;
 }
 
 RunOutcome run_cells(const Study& study, const StudyOptions& options) {

@@ -14,6 +14,7 @@
 #include "report/figures.hpp"
 #include "report/replay.hpp"
 #include "report/run_data.hpp"
+#include "rundir/run_directory.hpp"
 #include "report/tools.hpp"
 #include "sim/terrain.hpp"
 #include "study/study.hpp"
@@ -115,15 +116,7 @@ void measure_best(const report::RunData& run, SummaryRow& row) {
 // Episodes requested through the first generation whose best (history/)
 // walked; history files that are missing or unreadable count as not walking.
 std::optional<std::int64_t> episodes_to_walk(const report::RunData& run, double episode_seconds) {
-  std::map<int, fs::path> history;
-  if (fs::is_directory(run.dir / "history"))
-    for (const auto& e : fs::directory_iterator(run.dir / "history")) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind("gen_", 0) != 0 || e.path().extension() != ".json") continue;
-      const std::string digits = name.substr(4, name.size() - 9);
-      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-      history[std::stoi(digits)] = e.path();
-    }
+  const std::map<int, fs::path> history = RunDirectory(run.dir).history_files();
   std::int64_t episodes = 0;
   for (const report::GenerationRow& g : run.generations) {
     episodes += g.evaluations;
@@ -216,7 +209,7 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
     row.budget = c.bp.budget;
     row.episode_seconds = c.world.episode.seconds;
     row.status = "not started";
-    if (fs::is_regular_file(cell.dir / "config.toml")) {
+    if (RunDirectory(cell.dir).holds_run()) {
       const report::RunData run = report::load_run(cell.dir);
       if (!run.generations.empty() && run.best) {
         row.generations_done = run.generations.back().generation;
@@ -235,7 +228,10 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
 
 std::string summary_csv(const std::vector<SummaryRow>& rows) {
   std::string out;
-  for (std::size_t i = 0; i < columns().size(); ++i) out += (i ? "," : "") + columns()[i];
+  for (std::size_t i = 0; i < columns().size(); ++i) {
+    if (i) out += ',';
+    out += columns()[i];
+  }
   out += "\n";
   for (const auto& r : rows) {
     const std::vector<std::string> cells = {
@@ -247,7 +243,10 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
         opt(r.phase_p1_p2), r.open_loop_oscillates ? "1" : "0", num(r.open_loop_swing), opt(r.ode_distance),
         r.ode_fell ? (*r.ode_fell ? "1" : "0") : "", r.algorithm, std::to_string(r.budget), num(r.episode_seconds),
         r.episodes_to_walk ? std::to_string(*r.episodes_to_walk) : ""};
-    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + csv_field(cells[i]);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i) out += ',';
+      out += csv_field(cells[i]);
+    }
     out += "\n";
   }
   return out;

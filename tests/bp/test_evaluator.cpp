@@ -1,6 +1,6 @@
 // The process evaluator: the same results as the serial one, also when a
 // worker was killed from outside: the batch meets the dead worker, starts a
-// new one and runs the episode again.
+// new one and runs the episode again, without touching SIGPIPE.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -66,6 +66,11 @@ TEST(ProcessEvaluator, AKilledWorkerChangesNoResult) {
   std::vector<EpisodeResult> want;
   make_serial_evaluator(world)->evaluate(batch, want);
 
+  // SIGPIPE keeps its default (death): the jobs go down sockets written with
+  // MSG_NOSIGNAL, so the write to the dead worker below is an error, not a signal.
+  struct sigaction before {};
+  ::sigaction(SIGPIPE, nullptr, &before);
+  ASSERT_EQ(before.sa_handler, SIG_DFL);
   auto eval = make_process_evaluator(world, 2);
   const std::vector<pid_t> workers = children();
   ASSERT_EQ(workers.size(), 2u);
@@ -77,6 +82,9 @@ TEST(ProcessEvaluator, AKilledWorkerChangesNoResult) {
   ASSERT_EQ(process_state(workers[0]), 'Z');
   std::vector<EpisodeResult> got;
   eval->evaluate(batch, got);
+  struct sigaction after {};
+  ::sigaction(SIGPIPE, nullptr, &after);
+  EXPECT_EQ(after.sa_handler, SIG_DFL) << "the evaluator leaves SIGPIPE to the program";
   const std::vector<pid_t> now = children();
   EXPECT_EQ(std::count(now.begin(), now.end(), workers[0]), 0) << "the killed worker was replaced";
   EXPECT_EQ(now.size(), 2u);

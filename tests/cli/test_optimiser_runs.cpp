@@ -107,6 +107,39 @@ TEST(OptimiserRuns, EveryAlgorithmStopsWithinTheBudget) {
   fs::remove_all(dir);
 }
 
+// cmaes.structure = FILE: the file is copied into the run, so the run resumes
+// the same after the file is gone; a missing file is refused before any
+// directory is made.
+TEST(OptimiserRuns, CmaesStructureFileTravelsWithTheRun) {
+  const fs::path dir = scratch_dir("optimiser_structure");
+  const fs::path structure = dir / "structure.json";
+  fs::copy_file(fs::path(QUADEVO_SOURCE_DIR) / "tests/data/bad/fixtures/good_genome.json", structure);
+  const std::string original = slurp(structure);
+  const fs::path cfg = dir / "c.toml";
+  write_text(cfg, tiny("cmaes") + "[cmaes]\nstructure = \"" + structure.string() + "\"\n");
+  const fs::path whole = dir / "whole", killed = dir / "killed";
+  const auto a = run_quadevo("evolve --config " + cfg.string() + " --out " + whole.string() + " --workers 1");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(slurp(whole / "cmaes_structure.json"), original);
+  EXPECT_NE(slurp(whole / "config.toml").find("structure = \"cmaes_structure.json\""), std::string::npos);
+  ASSERT_EQ(run_stopped_at(cfg, killed, "history/gen_0001.json"), 0) << "the run did not reach generation 1";
+  fs::remove(structure);
+  const auto r = run_quadevo("evolve --resume " + killed.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(comparable(whole), comparable(killed));
+  // The run searched that structure: its best has the file's joints.
+  const auto shape = nlohmann::json::parse(original), best = nlohmann::json::parse(slurp(whole / "best.json"));
+  EXPECT_EQ(best["joints"].size(), shape["joints"].size());
+
+  write_text(cfg, tiny("cmaes") + "[cmaes]\nstructure = \"" + (dir / "missing.json").string() + "\"\n");
+  const auto bad = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("cmaes.structure"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("missing.json"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad")) << "refused before the run directory is made";
+  fs::remove_all(dir);
+}
+
 TEST(OptimiserRuns, BadAlgorithmAndBudgetNameTheChoices) {
   const fs::path dir = scratch_dir("optimiser_bad");
   write_text(dir / "a.toml", "[bp]\nalgorithm = \"pso\"\n");

@@ -56,15 +56,16 @@ TEST(Robot, MissingKeysKeepDefaults) {
 TEST(Robot, ErrorsNameFileAndField) {
   EXPECT_EQ(error_of("[servo]\nkp = -1.0\n"),
             "bad.toml: servo.kp: expected a positive number up to 10000 1/s (a plausible robot), got -1");
-  EXPECT_EQ(error_of("[servo]\nkp = \"fast\"\n"), "bad.toml: servo.kp: expected a number, got \"fast\"");
-  EXPECT_EQ(error_of("[servo]\nkpp = 1.0\n"), "bad.toml: servo.kpp: expected a known key (docs/robot.md), got unknown key");
-  EXPECT_EQ(error_of("[wheels]\nn = 4\n"), "bad.toml: wheels: expected a known key (docs/robot.md), got unknown key");
+  EXPECT_EQ(error_of("[servo]\nkp = \"fast\"\n"), "bad.toml: servo.kp: expected a number, got the string \"fast\"");
+  EXPECT_EQ(error_of("[servo]\nkpp = 1.0\n"), "bad.toml: servo.kpp: expected a known key of [servo] (kp, max_speed, max_torque; docs/robot.md), got an unknown key");
+  EXPECT_EQ(error_of("[wheels]\nn = 4\n"), "bad.toml: wheels: expected a known section (contact, foot, hip, limits, servo, shank, stance, thigh, torso; "
+            "docs/robot.md), got an unknown table");
   EXPECT_EQ(error_of("[torso]\nsize = [0.4, 0.2]\n"), "bad.toml: torso.size: expected an array of 3 numbers, got an array of 2");
-  EXPECT_EQ(error_of("[torso]\nsize = [0.4, 0.2, \"x\"]\n"), "bad.toml: torso.size[2]: expected a number, got \"x\"");
+  EXPECT_EQ(error_of("[torso]\nsize = [0.4, 0.2, \"x\"]\n"), "bad.toml: torso.size[2]: expected a number, got the string \"x\"");
   EXPECT_EQ(error_of("[limits]\nknee = [1.0, 0.5]\n"), "bad.toml: limits.knee: expected lo < hi, got 0.5");
   EXPECT_EQ(error_of("[stance]\nknee = 3.0\n"), "bad.toml: stance.knee: expected an angle within limits.knee, got 3");
-  EXPECT_EQ(error_of("[contact]\nmax_contacts = 2.5\n"), "bad.toml: contact.max_contacts: expected an integer, got 2.5");
-  EXPECT_EQ(error_of("servo = 3\n"), "bad.toml: servo: expected a table, got 3");
+  EXPECT_EQ(error_of("[contact]\nmax_contacts = 2.5\n"), "bad.toml: contact.max_contacts: expected an integer in [1, 16], got 2.5");
+  EXPECT_EQ(error_of("servo = 3\n"), "bad.toml: servo: expected a table [servo], got 3");
   const std::string syntax = error_of("[servo\nkp = 1\n");
   EXPECT_EQ(syntax.rfind("bad.toml:1:", 0), 0u) << syntax;
 }
