@@ -1,6 +1,6 @@
 // `quadevo simulate GENOME [--config FILE | --preset NAME] [--terrain SPEC]
 //  [--robot FILE] [--seconds T] [--seed S] [--engine ode|mujoco] [--solver NAME]
-//  [--coupling MODE] [--trace OUT.csv]`: run one episode of the genome in ODE
+//  [--coupling MODE] [--trace OUT.csv] [--diagnose]`: run one episode of the genome in ODE
 // (or MuJoCo) and print its score as one JSON object
 // (docs/model.md#episode-and-fitness). The world flags mean what they mean for
 // every command (config/world_flags.hpp).
@@ -16,6 +16,7 @@
 #include "cli/world_options.hpp"
 #include "config/world_flags.hpp"
 #include "core/files.hpp"
+#include "eval/diagnostics.hpp"
 #include "eval/episode.hpp"
 #include "eval/result_json.hpp"
 #include "eval/world.hpp"
@@ -36,6 +37,7 @@ struct SimulateOptions {
   std::string coupling = "paper";
   std::string engine = "ode";
   std::string trace_file;
+  bool diagnose = false;
   std::string config_file;  // a run's config.toml: replay in that run's world
   std::string preset;
 };
@@ -64,6 +66,9 @@ void add_simulate_command(CLI::App& app, int& status) {
                   "J in eq. 1: paper (w*J) or inhibitory (w; J only in eq. 4), as the genome was evolved with")
       ->capture_default_str();
   cmd->add_option("--trace", opts->trace_file, "Write a per-sample CSV trace to this file");
+  cmd->add_flag("--diagnose", opts->diagnose,
+                "Add \"diagnostics\": per joint the share of samples at the torque and speed limits and near the "
+                "stops, foot slip, and the tilt margin before a fall (docs/robot.md#can-it-climb)");
   cmd->callback([opts, &status, cmd] {
     const SimulateOptions& o = *opts;
     WorldFlags flags;
@@ -81,9 +86,16 @@ void add_simulate_command(CLI::App& app, int& status) {
     const Network net = expand(load_genome_file(o.genome_file, resolved.limits));
     EpisodeRunner runner(world);
     Trace trace;
-    const EpisodeResult result = runner.run(net, o.trace_file.empty() ? nullptr : &trace);
+    GaitDiagnostics diagnostics;
+    DiagnosticsRecorder recorder(world, diagnostics);
+    EpisodeObserver* observers[] = {&recorder};
+    const EpisodeResult result =
+        runner.run_observed(net, o.trace_file.empty() ? nullptr : &trace,
+                            o.diagnose ? std::span<EpisodeObserver* const>(observers) : std::span<EpisodeObserver* const>());
     if (!o.trace_file.empty()) write_file_atomic(o.trace_file, trace.to_csv());
-    std::cout << episode_result_json(result).dump() << "\n";
+    nlohmann::ordered_json out = episode_result_json(result);
+    if (o.diagnose) out["diagnostics"] = diagnostics_json(diagnostics);
+    std::cout << out.dump() << "\n";
     status = 0;
   });
 }

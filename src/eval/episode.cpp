@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "core/files.hpp"
 #include "eval/fitness.hpp"
@@ -157,14 +158,19 @@ struct EpisodeRunner::Impl {
     return result;
   }
 
-  EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
+  EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies,
+                    std::span<EpisodeObserver* const> extra = {}) {
     network.set_network(net);
     std::optional<TraceRecorder> trace_recorder;
     std::optional<BodyRecorder> body_recorder;
-    std::array<EpisodeObserver*, 2> observers{};
+    std::array<EpisodeObserver*, 8> observers{};
     std::size_t n = 0;
     if (trace) observers[n++] = &trace_recorder.emplace(*trace, nullptr, &network);
     if (bodies) observers[n++] = &body_recorder.emplace(*bodies);
+    for (EpisodeObserver* o : extra) {
+      if (n == observers.size()) throw std::logic_error("EpisodeRunner: more than 8 observers");
+      observers[n++] = o;
+    }
     return run(network, std::span<EpisodeObserver* const>(observers.data(), n));
   }
 };
@@ -176,6 +182,10 @@ EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace) { return impl
 
 EpisodeResult EpisodeRunner::run(const Network& net, Trace* trace, BodyTrajectory* bodies) {
   return impl_->run(net, trace, bodies);
+}
+
+EpisodeResult EpisodeRunner::run_observed(const Network& net, Trace* trace, std::span<EpisodeObserver* const> observers) {
+  return impl_->run(net, trace, nullptr, observers);
 }
 
 EpisodeResult EpisodeRunner::run(Controller& controller, std::span<EpisodeObserver* const> observers) {

@@ -131,6 +131,9 @@ class EpisodeRunner {
   EpisodeResult run(const Network& net, Trace* trace = nullptr);
   // The same episode, also recording every body's pose when `bodies` is set.
   EpisodeResult run(const Network& net, Trace* trace, BodyTrajectory* bodies);
+  // The network's episode (as run(net, trace)) with `observers` watching too,
+  // after the trace's recorder.
+  EpisodeResult run_observed(const Network& net, Trace* trace, std::span<EpisodeObserver* const> observers);
   // The loop itself: any controller, watched by `observers` in order.
   EpisodeResult run(Controller& controller, std::span<EpisodeObserver* const> observers = {});
 

@@ -94,6 +94,12 @@ class Engine {
   virtual void read_sensors(SensorReadings& out) const = 0;
   // Measured joint angles (rad, leg-local convention of cpg/joint_map.hpp).
   virtual void read_joint_angles(JointAngles& out) const = 0;
+  // The magnitude of the torque (N*m) the joint applied about each axis in
+  // the last physics step: what the servo spends against max_torque (0
+  // before the first step). ODE: the joint's constraint torque about its
+  // axis, the stop's included when a joint sits at its limit. MuJoCo: the
+  // servo tendon's friction force alone (its joint limits are separate).
+  virtual void read_servo_torques(JointAngles& out) const = 0;
 
   // True when the state went non-finite or absurd (|v| > 100 m/s, |w| >
   // 1000 rad/s, |x| > 1 km) or a target was non-finite. Stays true until reset.

@@ -74,6 +74,34 @@ TEST(SimulateCli, ReplaysBestOfARunExactly) {
   fs::remove_all(dir);
 }
 
+// --diagnose adds its measurements and changes nothing else: the episode is
+// the same with the observer as without.
+TEST(SimulateCli, DiagnoseAddsMeasurementsAndChangesNothing) {
+  const std::string genome = std::string(QUADEVO_SOURCE_DIR) + "/docs/results/paper/runs/flat-s1/best.json";
+  const std::string config = std::string(QUADEVO_SOURCE_DIR) + "/docs/results/paper/runs/flat-s1/config.toml";
+  for (const char* engine : {"ode", "mujoco"}) {
+    SCOPED_TRACE(engine);
+    const std::string base = "simulate " + genome + " --config " + config + " --engine " + engine + " --seconds 3";
+    const auto plain = run_quadevo(base);
+    const auto diagnosed = run_quadevo(base + " --diagnose");
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    ASSERT_EQ(diagnosed.status, 0) << diagnosed.err;
+    json with = json::parse(diagnosed.out);
+    const json d = with.at("diagnostics");
+    with.erase("diagnostics");
+    EXPECT_EQ(with, json::parse(plain.out));
+    EXPECT_EQ(d.at("samples"), with.at("samples"));
+    for (const char* joint : {"hip_y", "hip_x", "knee", "ankle"})
+      for (const char* key : {"at_max_torque", "at_max_speed", "near_limit"}) {
+        const double share = d.at("joints").at(joint).at(key).get<double>();
+        EXPECT_GE(share, 0.0) << joint << "." << key;
+        EXPECT_LE(share, 1.0) << joint << "." << key;
+      }
+    EXPECT_GT(d.at("joints").at("hip_x").at("peak_torque").get<double>(), 0.0) << "a walking gait drives its hips";
+    EXPECT_LT(d.at("tilt_margin_min").get<double>(), 60.0);
+  }
+}
+
 TEST(SimulateCli, BadInputExitsWith2) {
   const fs::path dir = scratch_dir("simbad");
   write_text(dir / "g.json", run_quadevo("genome random --seed 4").out);

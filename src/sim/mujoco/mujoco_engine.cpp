@@ -188,6 +188,11 @@ void MujocoEngine::find_ids() {
           model_->jnt_dofadr[id(mjOBJ_JOINT, joint + ".rotor")];
     }
   }
+  tendon_servo_.assign(static_cast<std::size_t>(model_->ntendon), -1);
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      tendon_servo_[static_cast<std::size_t>(id(mjOBJ_TENDON, std::string(leg_name(leg)) + "." + phys_joint_name(j)))] =
+          leg * kJointsPerLeg + j;
 }
 
 // The stance on the terrain, as ODE places it: joints at the stance angles,
@@ -315,6 +320,18 @@ void MujocoEngine::read_sensors(SensorReadings& out) const {
   out.quaternion = {q[0], q[1], q[2], q[3]};
   out.linear_velocity = {data_->qvel[vadr], data_->qvel[vadr + 1], data_->qvel[vadr + 2]};
   out.height_above_ground = p[2] - ground_height(p[0], p[1]);
+}
+
+void MujocoEngine::read_servo_torques(JointAngles& out) const {
+  // The servo is its tendon's friction loss: that row's force in the last step.
+  for (auto& leg : out) leg.fill(0.0);
+  for (int i = 0; i < data_->nefc; ++i) {
+    if (data_->efc_type[i] != mjCNSTR_FRICTION_TENDON) continue;
+    const int servo = tendon_servo_[static_cast<std::size_t>(data_->efc_id[i])];
+    if (servo < 0) continue;
+    out[static_cast<std::size_t>(servo / kJointsPerLeg)][static_cast<std::size_t>(servo % kJointsPerLeg)] =
+        std::fabs(data_->efc_force[i]);
+  }
 }
 
 void MujocoEngine::read_joint_angles(JointAngles& out) const {

@@ -34,6 +34,7 @@ class MujocoEngine final : public Engine {
   void step(const JointAngles& targets) override;
   void read_sensors(SensorReadings& out) const override;
   void read_joint_angles(JointAngles& out) const override;
+  void read_servo_torques(JointAngles& out) const override;
   bool diverged() const override { return diverged_; }
   double ground_height(double x, double y) const override;
   double stance_height() const override { return stance_height_; }
@@ -73,6 +74,7 @@ class MujocoEngine final : public Engine {
   std::array<std::array<int, kJointsPerLeg>, kLegs> qpos_adr_{};  // hinge angle in qpos
   std::array<std::array<int, kJointsPerLeg>, kLegs> dof_adr_{};   // hinge rate in qvel
   std::array<std::array<int, kJointsPerLeg>, kLegs> rotor_dof_{};  // the servo's rotor rate in qvel
+  std::vector<int> tendon_servo_;  // per tendon id: leg * kJointsPerLeg + joint of its servo, or -1
   std::array<int, kLegs> foot_geom_{};
   int torso_body_ = -1;
 

@@ -136,6 +136,7 @@ void OdeEngine::reset(std::uint64_t seed) {
     build();
   }
   restore_initial_state();
+  for (Leg& L : legs_) L.hip_feedback = L.knee_feedback = L.ankle_feedback = dJointFeedback{};
   // ODE's generator is a 32-bit LCG seeded with an unsigned long.
   rng_state_ = static_cast<unsigned long>(mix64(seed) & 0xffffffffULL);
   diverged_ = false;
@@ -265,6 +266,36 @@ void OdeEngine::read_joint_angles(JointAngles& out) const {
     a[kHipX] = hx;
     a[kKnee] = dJointGetHingeAngle(L.knee);
     a[kAnkle] = dJointGetHingeAngle(L.ankle);
+  }
+}
+
+void OdeEngine::read_servo_torques(JointAngles& out) const {
+  // feedback.t1 is the torque on body 1 about its centre of mass; without
+  // the moment of the joint's force at the anchor it is the joint's torque.
+  auto about_axis = [](dJointID joint, const dJointFeedback& fb, const dVector3 anchor, const dVector3 axis) {
+    const dReal* com = dBodyGetPosition(dJointGetBody(joint, 0));
+    const double r[3] = {anchor[0] - com[0], anchor[1] - com[1], anchor[2] - com[2]};
+    const double moment[3] = {r[1] * fb.f1[2] - r[2] * fb.f1[1], r[2] * fb.f1[0] - r[0] * fb.f1[2],
+                              r[0] * fb.f1[1] - r[1] * fb.f1[0]};
+    double t = 0.0;
+    for (int k = 0; k < 3; ++k) t += (fb.t1[k] - moment[k]) * axis[k];
+    return std::fabs(t);
+  };
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const Leg& L = legs_[static_cast<std::size_t>(leg)];
+    auto& t = out[static_cast<std::size_t>(leg)];
+    dVector3 anchor, axis;
+    dJointGetUniversalAnchor(L.hip, anchor);
+    dJointGetUniversalAxis1(L.hip, axis);
+    t[kHipY] = about_axis(L.hip, L.hip_feedback, anchor, axis);
+    dJointGetUniversalAxis2(L.hip, axis);
+    t[kHipX] = about_axis(L.hip, L.hip_feedback, anchor, axis);
+    dJointGetHingeAnchor(L.knee, anchor);
+    dJointGetHingeAxis(L.knee, axis);
+    t[kKnee] = about_axis(L.knee, L.knee_feedback, anchor, axis);
+    dJointGetHingeAnchor(L.ankle, anchor);
+    dJointGetHingeAxis(L.ankle, axis);
+    t[kAnkle] = about_axis(L.ankle, L.ankle_feedback, anchor, axis);
   }
 }
 

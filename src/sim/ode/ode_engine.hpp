@@ -38,6 +38,7 @@ class OdeEngine final : public Engine {
   void step(const JointAngles& targets) override;
   void read_sensors(SensorReadings& out) const override;
   void read_joint_angles(JointAngles& out) const override;
+  void read_servo_torques(JointAngles& out) const override;
   bool diverged() const override { return diverged_; }
   double ground_height(double x, double y) const override;
   double stance_height() const override { return stance_height_; }
@@ -58,6 +59,8 @@ class OdeEngine final : public Engine {
     dGeomID thigh_geom = nullptr, shank_geom = nullptr, foot_geom = nullptr;
     dJointID hip = nullptr;  // universal: axis 1 = hip_y, axis 2 = hip_x
     dJointID knee = nullptr, ankle = nullptr;
+    // What ODE's solver writes for each joint every step (read_servo_torques).
+    dJointFeedback hip_feedback{}, knee_feedback{}, ankle_feedback{};
   };
   struct BodyState {
     dVector3 position;
