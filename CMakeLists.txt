@@ -57,8 +57,8 @@ set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 
 # One static library per folder: each is one idea, and a module only sees
 # the modules it links (body, core <- cpg <- genome <- sim/eval <- config <- bp,
-# report, adapt, deploy <- cli; rundir, the run directory's file names, sits
-# on core and under bp, report and adapt).
+# report, adapt, deploy <- cli; rundir, the run directory's files and their
+# formats, sits on config and under bp, report and adapt).
 function(quadevo_module name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   if(NOT srcs)  # a module that is all headers so far
@@ -83,7 +83,7 @@ quadevo_module(quadevo_genome genome quadevo_cpg)
 quadevo_module(quadevo_sim sim quadevo_core quadevo_body PkgConfig::ODE mujoco::mujoco)
 quadevo_module(quadevo_eval eval quadevo_body quadevo_genome quadevo_sim)
 quadevo_module(quadevo_config config quadevo_eval)
-quadevo_module(quadevo_rundir rundir quadevo_core)
+quadevo_module(quadevo_rundir rundir quadevo_config)
 quadevo_module(quadevo_bp bp quadevo_config quadevo_rundir Threads::Threads Pagmo::pagmo)
 quadevo_module(quadevo_report report quadevo_config quadevo_rundir)
 quadevo_module(quadevo_adapt adapt quadevo_config quadevo_rundir)

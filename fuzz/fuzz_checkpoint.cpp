@@ -1,6 +1,6 @@
 // checkpoint.json, as `quadevo evolve --resume` reads it, for a run of 2
 // bacteria and 2 generations (tests/data/bad/fixtures/tiny_run.toml).
-#include "bp/checkpoint.hpp"
+#include "rundir/checkpoint.hpp"
 #include "fuzz/fuzz_target.hpp"
 
 void quadevo::fuzz::parse(const std::string& bytes) {

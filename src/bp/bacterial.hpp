@@ -12,13 +12,9 @@
 #include "bp/evaluator.hpp"
 #include "eval/episode.hpp"
 #include "genome/genome.hpp"
+#include "rundir/population.hpp"
 
 namespace quadevo {
-
-struct Bacterium {
-  Genome genome;
-  EpisodeResult result;
-};
 
 // One gene transfer, for logs and tests.
 struct Infection {

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bp/bacterial.hpp"
-#include "bp/checkpoint.hpp"
+#include "rundir/checkpoint.hpp"
 #include "bp/optimiser.hpp"
 #include "bp/phenotype_cache.hpp"
 #include "core/error.hpp"

@@ -8,6 +8,7 @@
 #include "config/run_config.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "rundir/checkpoint.hpp"
 
 namespace quadevo::report {
 
@@ -57,29 +58,23 @@ void read_checkpoint(RunData& run, std::optional<GenomeDocument>* best_from_popu
     run.missing.push_back("checkpoint.json is missing: the run cannot be resumed, and evaluations/wall time come from generations.csv");
     return;
   }
+  // The one checkpoint reader, the one a resume uses: what it refuses, the
+  // report does not trust either, and takes from generations.csv instead.
   try {
-    const json j = json::parse(read_file(path));
-    if (j.value("format", "") != "quadevo-checkpoint") throw std::runtime_error("not a quadevo checkpoint");
+    const Checkpoint c = checkpoint_from_text(read_file(path), path.string(), run.config);
     run.has_checkpoint = true;
-    run.checkpoint_generation = j.value("generation", -1);
-    run.total_evaluations = j.value("total_evaluations", std::int64_t{0});
-    run.total_simulated = j.value("total_simulated", run.total_evaluations);
-    run.wall_seconds = number(j.value("wall_seconds", json()));
-    if (best_from_population && j.contains("population")) {
-      double best = std::numeric_limits<double>::infinity();
-      for (const json& b : j.at("population")) {
-        const double f = number(b.at("result").at("fitness"));
-        if (!(f < best)) continue;
-        try {
-          GenomeDocument d = genome_document_from_json(b.at("genome"), path.string(), run.config.limits);
-          d.meta = json{{"result", b.at("result")}, {"generation", run.checkpoint_generation}};
-          *best_from_population = std::move(d);
-          best = f;
-        } catch (const InputError&) {
-        }
-      }
+    run.checkpoint_generation = c.generation;
+    run.total_evaluations = c.total_evaluations;
+    run.total_simulated = c.total_simulated;
+    run.wall_seconds = c.wall_seconds;
+    if (best_from_population && !c.population.empty()) {
+      const Bacterium* best = &c.population.front();
+      for (const Bacterium& b : c.population)
+        if (b.result.fitness < best->result.fitness) best = &b;
+      *best_from_population =
+          GenomeDocument{best->genome, json{{"result", result_to_json(best->result)}, {"generation", c.generation}}};
     }
-  } catch (const std::exception& e) {
+  } catch (const InputError& e) {
     run.has_checkpoint = false;
     run.missing.push_back(std::string("checkpoint.json is unreadable (") + e.what() + ")");
   }

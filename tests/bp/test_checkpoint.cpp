@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "bp/checkpoint.hpp"
+#include "rundir/checkpoint.hpp"
 #include "bp/run.hpp"
 #include "core/error.hpp"
 #include "genome/examples.hpp"

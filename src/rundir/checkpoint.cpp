@@ -1,4 +1,4 @@
-#include "bp/checkpoint.hpp"
+#include "rundir/checkpoint.hpp"
 
 #include <climits>
 #include <cmath>

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bp/bacterial.hpp"
 #include "config/run_config.hpp"
+#include "rundir/population.hpp"
 
 namespace quadevo {
 
