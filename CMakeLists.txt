@@ -109,7 +109,7 @@ target_compile_definitions(quadevo PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_S
 # Measuring tools that are not part of the CLI (docs/robot.md#slopes).
 add_executable(quadevo_climb_probe tools/climb_probe.cpp)
 target_compile_options(quadevo_climb_probe PRIVATE ${QUADEVO_WARNINGS})
-target_link_libraries(quadevo_climb_probe PRIVATE quadevo_sim)
+target_link_libraries(quadevo_climb_probe PRIVATE quadevo_eval)
 
 if(QUADEVO_BUILD_TESTS)
   enable_testing()

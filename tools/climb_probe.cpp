@@ -1,20 +1,25 @@
 // Issue 13, step 1: can this robot climb at all? An open-loop parametric gait
 // (no CPG, no evolution) searched directly on a slope, in both engines and
 // with stronger servos, and the diagnosis of where it fails: the share of time
-// each joint is torque-limited or speed-limited, foot slip, the pitch margin
-// and the joint angles against their limits. Prints one JSON object per case;
-// docs/robot.md#slopes quotes docs/results/climb/probe.json, which is this
-// program's output:  build/quadevo_climb_probe > docs/results/climb/probe.json
+// each joint is at its torque or speed limit, foot slip, the tilt margin
+// and the joint angles against their limits, as `simulate --diagnose` measures
+// them (eval/diagnostics.hpp). The gait is a Controller run by the one control
+// loop. Writes one JSON object per case and the table docs/robot.md shows:
+//   build/quadevo_climb_probe 200 docs/results/climb
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/files.hpp"
 #include "core/rng.hpp"
-#include "sim/engine.hpp"
+#include "eval/diagnostics.hpp"
+#include "eval/episode.hpp"
+#include "eval/world.hpp"
 #include "sim/robot.hpp"
 #include "sim/terrain.hpp"
 
@@ -56,90 +61,42 @@ void gait_targets(const GaitParams& p, const JointAngles& stance, double t, Join
   }
 }
 
-struct Diagnosis {
-  double distance = 0.0;  // m along x
-  bool fell = false;
-  double seconds = 0.0;
-  double max_abs_pitch_deg = 0.0, fall_tilt_deg = 60.0;
-  std::array<double, kJointsPerLeg> torque_limited{};  // share of samples per joint type
-  std::array<double, kJointsPerLeg> speed_limited{};
-  std::array<double, kJointsPerLeg> at_limit{};        // within 0.05 rad of a joint limit
-  double slip_speed = 0.0;  // m/s, mean foot speed while in contact
-  double contact_share = 0.0;
+// The gait as a Controller of the one control loop (eval/episode.hpp): the
+// episode, its fall rule and the diagnosis are the same as for any genome.
+class GaitController final : public Controller {
+ public:
+  GaitController(const GaitParams& p, const JointAngles& stance, double dt) : p_(p), stance_(stance), dt_(dt) {}
+  void reset() override { k_ = 0; }
+  void step(const SensorInputs&, const JointAngles&, JointAngles& targets) override {
+    gait_targets(p_, stance_, dt_ * static_cast<double>(k_++), targets);
+  }
+
+ private:
+  GaitParams p_;
+  JointAngles stance_;
+  double dt_;
+  long k_ = 0;
 };
 
-// One 10 s episode of the gait; the servo model says whether a joint was
-// limited: commanded speed kp*(target-angle) above max_speed is speed-limited;
-// a joint that moves at under half its (unsaturated) command while the
-// command is large is torque-limited.
-Diagnosis run(Engine& engine, const Robot& robot, const GaitParams& p, double seconds) {
-  const double dt = engine.settings().step_seconds;
-  const int steps = static_cast<int>(std::lround(seconds / dt));
-  const JointAngles stance = stance_angles(robot);
-  engine.reset(0);
-  SensorReadings s;
-  engine.read_sensors(s);
-  const double x0 = s.position[0];
-  const double fall_height = 0.5 * engine.stance_height();
-  JointAngles targets{}, before{}, after{};
-  std::vector<BodyPose> poses, last;
-  engine.read_body_poses(last);
-  Diagnosis d;
-  int samples = 0, contact_samples = 0;
-  double slip_sum = 0.0;
-  const std::array<JointLimit, kJointsPerLeg> limits = {robot.limits[kHipY], robot.limits[kHipX], robot.limits[kKnee], robot.limits[kAnkle]};
-  for (int k = 0; k < steps; ++k) {
-    const double t = k * dt;
-    gait_targets(p, stance, t, targets);
-    engine.read_joint_angles(before);
-    engine.step(targets);
-    if (engine.diverged()) break;
-    engine.read_joint_angles(after);
-    engine.read_sensors(s);
-    engine.read_body_poses(poses);
-    ++samples;
-    for (int leg = 0; leg < kLegs; ++leg) {
-      for (int j = 0; j < kJointsPerLeg; ++j) {
-        const auto L = static_cast<std::size_t>(leg), J = static_cast<std::size_t>(j);
-        const double target = std::clamp(targets[L][J], limits[J].lo, limits[J].hi);
-        const double command = robot.servo.kp * (target - before[L][J]);
-        const double moved = (after[L][J] - before[L][J]) / dt;
-        if (std::fabs(command) > robot.servo.max_speed) d.speed_limited[J] += 0.25;
-        const double want = std::clamp(command, -robot.servo.max_speed, robot.servo.max_speed);
-        if (std::fabs(want) > 0.5 && moved * want < 0.5 * want * want) d.torque_limited[J] += 0.25;
-        if (after[L][J] < limits[J].lo + 0.05 || after[L][J] > limits[J].hi - 0.05) d.at_limit[J] += 0.25;
-      }
-      if (s.contact[static_cast<std::size_t>(leg)]) {
-        // Feet are bodies 3, 6, 9, 12 (torso, then thigh, shank, foot per leg).
-        const auto f = static_cast<std::size_t>(3 + 3 * leg);
-        const double vx = (poses[f].position[0] - last[f].position[0]) / dt;
-        const double vy = (poses[f].position[1] - last[f].position[1]) / dt;
-        slip_sum += std::hypot(vx, vy);
-        ++contact_samples;
-      }
-    }
-    last = poses;
-    d.max_abs_pitch_deg = std::max(d.max_abs_pitch_deg, std::fabs(s.pitch) * 180.0 / kPi);
-    d.distance = s.position[0] - x0;
-    d.seconds = (k + 1) * dt;
-    if (s.height_above_ground < fall_height || std::fabs(s.pitch) > kPi / 3 || std::fabs(s.roll) > kPi / 3) {
-      d.fell = true;
-      break;
-    }
-  }
-  for (int j = 0; j < kJointsPerLeg; ++j) {
-    const auto J = static_cast<std::size_t>(j);
-    d.torque_limited[J] /= std::max(samples, 1);
-    d.speed_limited[J] /= std::max(samples, 1);
-    d.at_limit[J] /= std::max(samples, 1);
-  }
-  d.slip_speed = contact_samples ? slip_sum / contact_samples : 0.0;
-  d.contact_share = samples ? contact_samples / (4.0 * samples) : 0.0;
-  return d;
+struct Outcome {
+  EpisodeResult result;
+  GaitDiagnostics diagnostics;
+};
+
+Outcome run(EpisodeRunner& runner, const World& world, const GaitParams& p) {
+  GaitController gait(p, stance_angles(world.robot), world.episode.control_dt);
+  Outcome o;
+  DiagnosticsRecorder recorder(world, o.diagnostics);
+  EpisodeObserver* observers[] = {&recorder};
+  o.result = runner.run(gait, observers);
+  return o;
 }
 
 // Up the slope without falling, in m per 10 s.
-double score(const Diagnosis& d) { return d.fell ? d.distance - 10.0 + d.seconds : d.distance; }
+double score(const Outcome& o) {
+  const EpisodeResult& r = o.result;
+  return r.fell || r.diverged ? r.distance - 10.0 + r.sim_seconds : r.distance;
+}
 
 GaitParams random_params(Rng& rng) {
   GaitParams p;
@@ -168,47 +125,67 @@ nlohmann::json to_json(const GaitParams& p) {
           {"lean", p.lean}, {"knee_bias", p.knee_bias}, {"pattern", p.pattern == 0 ? "trot" : p.pattern == 1 ? "walk" : "pace"}};
 }
 
-nlohmann::json to_json(const Diagnosis& d) {
-  const char* names[] = {"hip_y", "hip_x", "knee", "ankle"};
-  nlohmann::json torque, speed, limit;
-  for (int j = 0; j < kJointsPerLeg; ++j) {
-    torque[names[j]] = d.torque_limited[static_cast<std::size_t>(j)];
-    speed[names[j]] = d.speed_limited[static_cast<std::size_t>(j)];
-    limit[names[j]] = d.at_limit[static_cast<std::size_t>(j)];
-  }
-  return {{"distance_m", d.distance}, {"fell", d.fell}, {"seconds", d.seconds}, {"max_abs_pitch_deg", d.max_abs_pitch_deg},
-          {"pitch_margin_deg", d.fall_tilt_deg - d.max_abs_pitch_deg}, {"torque_limited_share", torque},
-          {"speed_limited_share", speed}, {"near_joint_limit_share", limit}, {"foot_slip_m_per_s", d.slip_speed},
-          {"foot_contact_share", d.contact_share}};
+nlohmann::ordered_json to_json(const Outcome& o) {
+  return {{"distance_m", o.result.distance}, {"fell", o.result.fell || o.result.diverged},
+          {"seconds", o.result.sim_seconds}, {"diagnostics", diagnostics_json(o.diagnostics)}};
 }
 
 // Random search then a (1+1) hill climb, seeded: the same output every run.
-nlohmann::json search(const std::string& terrain_text, PhysicsEngine engine_kind, double torque, int budget) {
-  Robot robot;
-  robot.servo.max_torque = torque;
-  EngineSettings es;
-  es.engine = engine_kind;
-  es.step_seconds = 0.01;
-  es.solver = PhysicsSolver::kDantzig;
-  const TerrainSpec terrain = parse_terrain(terrain_text, "probe");
-  auto engine = make_engine(robot, terrain, es);
-  Rng rng = Rng::stream(13, {static_cast<std::uint64_t>(torque * 10), static_cast<std::uint64_t>(engine_kind),
-                             static_cast<std::uint64_t>(terrain_text.size())});
+nlohmann::ordered_json search(const std::string& terrain_text, PhysicsEngine engine_kind, double torque, int budget) {
+  World world = default_world(parse_terrain(terrain_text, "probe"));
+  world.robot.servo.max_torque = torque;
+  world.episode.engine = engine_kind;
+  world.episode.seconds = 10.0;
+  EpisodeRunner runner(world);
+  // The case's own stream: keyed by the torque, the engine and every character of the terrain.
+  std::uint64_t terrain_key = 0xcbf29ce484222325ULL;  // FNV-1a
+  for (unsigned char ch : terrain_text) terrain_key = (terrain_key ^ ch) * 0x100000001b3ULL;
+  Rng rng = Rng::stream(13, {static_cast<std::uint64_t>(torque * 10), static_cast<std::uint64_t>(engine_kind), terrain_key});
   GaitParams best = random_params(rng);
-  double best_score = score(run(*engine, robot, best, 10.0));
+  double best_score = score(run(runner, world, best));
   for (int i = 0; i < budget / 2; ++i) {
     const GaitParams p = random_params(rng);
-    const double s = score(run(*engine, robot, p, 10.0));
+    const double s = score(run(runner, world, p));
     if (s > best_score) best = p, best_score = s;
   }
   for (int i = 0; i < budget / 2; ++i) {
     const GaitParams p = perturb(rng, best, 1.0 - 0.8 * i / (budget / 2.0));
-    const double s = score(run(*engine, robot, p, 10.0));
+    const double s = score(run(runner, world, p));
     if (s > best_score) best = p, best_score = s;
   }
-  const Diagnosis d = run(*engine, robot, best, 10.0);
   return {{"terrain", terrain_text}, {"engine", to_string(engine_kind)}, {"max_torque", torque}, {"episodes", budget + 2},
-          {"gait", to_json(best)}, {"result", to_json(d)}};
+          {"gait", to_json(best)}, {"result", to_json(run(runner, world, best))}};
+}
+
+// The table of docs/robot.md: the best gait's distance per terrain, engine and torque.
+std::string markdown_table(const nlohmann::ordered_json& cases) {
+  std::vector<std::string> terrains, columns;
+  for (const auto& c : cases) {
+    const std::string t = c["terrain"], col = std::string(c["engine"]) + " " + format_double(c["max_torque"].get<double>()) + " N·m";
+    if (std::find(terrains.begin(), terrains.end(), t) == terrains.end()) terrains.push_back(t);
+    if (std::find(columns.begin(), columns.end(), col) == columns.end()) columns.push_back(col);
+  }
+  std::string md = "| terrain |";
+  for (const auto& c : columns) {
+    md += ' ';
+    md += c;
+    md += " |";
+  }
+  md += "\n| --- |";
+  for (std::size_t i = 0; i < columns.size(); ++i) md += " --- |";
+  md += "\n";
+  for (const auto& t : terrains) {
+    md += "| ";
+    md += t;
+    md += " |";
+    for (const auto& col : columns)
+      for (const auto& c : cases)
+        if (c["terrain"] == t && std::string(c["engine"]) + " " + format_double(c["max_torque"].get<double>()) + " N·m" == col)
+          md += " " + format_number("%.2f", c["result"]["distance_m"].get<double>()) +
+                (c["result"]["fell"].get<bool>() ? " (fell)" : "") + " |";
+    md += "\n";
+  }
+  return md;
 }
 
 }  // namespace
@@ -216,8 +193,13 @@ nlohmann::json search(const std::string& terrain_text, PhysicsEngine engine_kind
 
 int main(int argc, char** argv) {
   using namespace quadevo;
-  const int budget = argc > 1 ? std::atoi(argv[1]) : 300;
-  nlohmann::json out = nlohmann::json::array();
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: quadevo_climb_probe EPISODES_PER_CASE OUT_DIR (writes OUT_DIR/probe.json and probe.md)\n");
+    return 2;
+  }
+  const int budget = std::atoi(argv[1]);
+  const std::filesystem::path out_dir = argv[2];
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const char* terrain : {"flat", "rough+slope:14", "rough+slope:20", "course:flat(1m),rough+slope:14(9m)",
                               "course:flat(1m),rough+slope:20(9m)"}) {
     for (PhysicsEngine e : {PhysicsEngine::kOde, PhysicsEngine::kMuJoCo}) {
@@ -228,6 +210,12 @@ int main(int argc, char** argv) {
       }
     }
   }
-  std::printf("%s\n", out.dump(1).c_str());
+  std::filesystem::create_directories(out_dir);
+  write_file_atomic(out_dir / "probe.json", out.dump(1) + "\n");
+  write_file_atomic(out_dir / "probe.md",
+                    "Made by `build/quadevo_climb_probe " + std::to_string(budget) + " " + out_dir.string() +
+                        "` (tools/climb_probe.cpp) from probe.json; do not edit.\n\n"
+                        "Distance (m) up the slope in 10 s of the best open-loop gait per case:\n\n" +
+                        markdown_table(out));
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -167,6 +168,62 @@ class RecordingEvaluator final : public BatchEvaluator {
   BatchEvaluator& inner_;
 };
 
+using MakeEvaluator = std::function<std::unique_ptr<BatchEvaluator>(const RunConfig&)>;
+
+// One generation of the run in `dir` from its checkpoint: what the next generation costs.
+void measure_checkpoint_generation(const std::string& dir, const MakeEvaluator& make, BenchReport& r) {
+  CheckpointSnapshot snap = read_checkpoint(dir);
+  const RunConfig& c = snap.config;
+  r.generation_individuals = c.bp.individuals;
+  r.generation_measured = snap.generation + 1;
+  r.generation_source = dir;
+  auto workers = make(c);
+  RecordingEvaluator recorder(*workers);
+  CachingEvaluator evaluator(recorder, c.world.cpg.coupling, snap.cache, c.bp.phenotype_cache);
+  BacterialProgramming bp(c, evaluator);
+  const auto t1 = Clock::now();
+  bp.bacterial_mutation(snap.population, r.generation_measured);
+  bp.gene_transfer(snap.population, r.generation_measured);
+  r.generation_seconds = since(t1);
+  r.generation_batch_samples = std::move(recorder.batches);
+  r.generation_master_seconds = r.generation_seconds - recorder.inside_seconds;
+  r.generation_evaluations = static_cast<long>(bp.evaluations());
+  r.generation_simulated = static_cast<long>(evaluator.episodes());
+  r.generation_idle_worker_seconds = evaluator.idle_worker_seconds();
+  // The initial population is one batch of N_ind short episodes: as long as a
+  // generation's N_ind / (N_ind * nodes * clones) share, negligible here.
+  r.projected_run_seconds = (c.bp.generations + 1) * r.generation_seconds;
+}
+
+// Generation 1 after a random initial population of c.bp.individuals.
+void measure_random_generation(const RunConfig& c, const MakeEvaluator& make, BenchReport& r) {
+  r.generation_individuals = c.bp.individuals;
+  r.generation_source = "random population";
+  auto workers = make(c);
+  RecordingEvaluator recorder(*workers);
+  PhenotypeCache cache;
+  CachingEvaluator evaluator(recorder, c.world.cpg.coupling, cache, c.bp.phenotype_cache);
+  BacterialProgramming bp(c, evaluator);
+  const auto t0 = Clock::now();
+  auto pop = bp.initial_population();
+  const double init_s = since(t0);
+  const double init_inside = recorder.inside_seconds;
+  const std::size_t initial_batches = recorder.batches.size();
+  const auto before = bp.evaluations();
+  const auto simulated_before = evaluator.episodes();
+  const double idle_before = evaluator.idle_worker_seconds();
+  const auto t1 = Clock::now();
+  bp.bacterial_mutation(pop, 1);
+  bp.gene_transfer(pop, 1);
+  r.generation_seconds = since(t1);
+  r.generation_batch_samples.assign(recorder.batches.begin() + static_cast<long>(initial_batches), recorder.batches.end());
+  r.generation_master_seconds = r.generation_seconds - (recorder.inside_seconds - init_inside);
+  r.generation_evaluations = static_cast<long>(bp.evaluations() - before);
+  r.generation_simulated = static_cast<long>(evaluator.episodes() - simulated_before);
+  r.generation_idle_worker_seconds = evaluator.idle_worker_seconds() - idle_before;
+  r.projected_run_seconds = init_s + c.bp.generations * r.generation_seconds;
+}
+
 }  // namespace
 
 BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
@@ -176,7 +233,7 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
                  ? std::string("ode/") + to_string(config.world.episode.solver)
                  : std::string(to_string(config.world.episode.engine));
   const World& world = config.world;
-  auto make = [&](const RunConfig& c) {
+  const MakeEvaluator make = [&](const RunConfig& c) {
     return o.make_evaluator ? o.make_evaluator(c) : make_process_evaluator(c.world, r.workers);
   };
   r.evaluator = o.evaluator;
@@ -214,55 +271,11 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
   r.sim_seconds_per_core_s = r.evals_per_s_n * world.episode.seconds / r.workers;
 
   if (!o.from_run.empty()) {
-    CheckpointSnapshot snap = read_checkpoint(o.from_run);
-    const RunConfig& c = snap.config;
-    r.generation_individuals = c.bp.individuals;
-    r.generation_measured = snap.generation + 1;
-    r.generation_source = o.from_run;
-    auto workers = make(c);
-    RecordingEvaluator recorder(*workers);
-    CachingEvaluator evaluator(recorder, c.world.cpg.coupling, snap.cache, c.bp.phenotype_cache);
-    BacterialProgramming bp(c, evaluator);
-    const auto t1 = Clock::now();
-    bp.bacterial_mutation(snap.population, r.generation_measured);
-    bp.gene_transfer(snap.population, r.generation_measured);
-    r.generation_seconds = since(t1);
-    r.generation_batch_samples = std::move(recorder.batches);
-    r.generation_master_seconds = r.generation_seconds - recorder.inside_seconds;
-    r.generation_evaluations = static_cast<long>(bp.evaluations());
-    r.generation_simulated = static_cast<long>(evaluator.episodes());
-    r.generation_idle_worker_seconds = evaluator.idle_worker_seconds();
-    // The initial population is one batch of N_ind short episodes: as long as a
-    // generation's N_ind / (N_ind * nodes * clones) share, negligible here.
-    r.projected_run_seconds = (c.bp.generations + 1) * r.generation_seconds;
+    measure_checkpoint_generation(o.from_run, make, r);
   } else if (o.generation_individuals > 0) {
     RunConfig c = config;
     c.bp.individuals = o.generation_individuals;
-    r.generation_individuals = c.bp.individuals;
-    r.generation_source = "random population";
-    auto workers = make(c);
-    RecordingEvaluator recorder(*workers);
-    PhenotypeCache cache;
-    CachingEvaluator evaluator(recorder, c.world.cpg.coupling, cache, c.bp.phenotype_cache);
-    BacterialProgramming bp(c, evaluator);
-    const auto t0 = Clock::now();
-    auto pop = bp.initial_population();
-    const double init_s = since(t0);
-    const double init_inside = recorder.inside_seconds;
-    const std::size_t initial_batches = recorder.batches.size();
-    const auto before = bp.evaluations();
-    const auto simulated_before = evaluator.episodes();
-    const double idle_before = evaluator.idle_worker_seconds();
-    const auto t1 = Clock::now();
-    bp.bacterial_mutation(pop, 1);
-    bp.gene_transfer(pop, 1);
-    r.generation_seconds = since(t1);
-    r.generation_batch_samples.assign(recorder.batches.begin() + static_cast<long>(initial_batches), recorder.batches.end());
-    r.generation_master_seconds = r.generation_seconds - (recorder.inside_seconds - init_inside);
-    r.generation_evaluations = static_cast<long>(bp.evaluations() - before);
-    r.generation_simulated = static_cast<long>(evaluator.episodes() - simulated_before);
-    r.generation_idle_worker_seconds = evaluator.idle_worker_seconds() - idle_before;
-    r.projected_run_seconds = init_s + c.bp.generations * r.generation_seconds;
+    measure_random_generation(c, make, r);
   }
   return r;
 }

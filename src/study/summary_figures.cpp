@@ -81,6 +81,45 @@ std::string fitness_csv(const std::vector<FitnessCurve>& curves, double& lowest)
   return out;
 }
 
+// Fig. 6 over the seeds: joints and neurons of the best per generation, median and range.
+std::string structure_csv(const std::vector<std::vector<report::GenerationRow>>& runs) {
+  std::size_t longest = 0;
+  for (const auto& r : runs) longest = std::max(longest, r.size());
+  std::string st = "generation,joints_median,joints_min,joints_max,neurons_median,neurons_min,neurons_max\n";
+  for (std::size_t k = 0; k < longest; ++k) {
+    std::vector<double> joints, neurons;
+    for (const auto& r : runs) {
+      if (k >= r.size()) continue;
+      joints.push_back(r[k].joints);
+      neurons.push_back(r[k].total_neurons);
+    }
+    st += std::to_string(k) + "," + num(quantile(joints, 0.5)) + "," + num(quantile(joints, 0.0)) + "," +
+          num(quantile(joints, 1.0)) + "," + num(quantile(neurons, 0.5)) + "," + num(quantile(neurons, 0.0)) + "," +
+          num(quantile(neurons, 1.0)) + "\n";
+  }
+  return st;
+}
+
+// The fitness figure's script: one panel per terrain (in `terrains`' order),
+// two panels a row. Fitness goes below 0 when a gait beats the target speed;
+// a log scale cannot show that, so such studies get a linear one cut at 50
+// (above it every gait fell: the fall penalty is far larger).
+std::string fitness_script(const std::string& head, const std::vector<std::string>& terrains,
+                           const std::map<std::string, std::string>& plots, double lowest, int columns, int rows) {
+  const std::string title = "Best fitness against episodes: median and interquartile range over the seeds";
+  const bool panels = terrains.size() > 1;
+  std::string gp = head + "set xlabel 'episodes requested'\nset ylabel 'best fitness (lower is better)'\n" +
+                   (lowest > 0.0 ? std::string("set logscale y\n")
+                                 : "set yrange [" + format_number("%.0f", std::floor(lowest) - 1.0) +
+                                       ":50]\nset label 'falls: off the top' at graph 0.02, graph 0.96\n");
+  if (panels)
+    gp += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) + " title '" + title + "'\n";
+  for (const std::string& terrain : terrains)
+    gp += "set title " + gnuplot_string(panels ? terrain : title) + "\n" + plots.at(terrain) + "\n";
+  if (panels) gp += "unset multiplot\n";
+  return gp;
+}
+
 }  // namespace
 
 // CSVs per group and two gnuplot scripts; returns the figure stems.
@@ -105,23 +144,9 @@ std::vector<std::string> write_figures(const fs::path& dir, const Study& study) 
       curves.push_back(fitness_curve(data));
     }
     if (runs.empty()) continue;
-    std::size_t longest = 0;
-    for (const auto& r : runs) longest = std::max(longest, r.size());
-    std::string st = "generation,joints_median,joints_min,joints_max,neurons_median,neurons_min,neurons_max\n";
-    for (std::size_t k = 0; k < longest; ++k) {
-      std::vector<double> joints, neurons;
-      for (const auto& r : runs) {
-        if (k >= r.size()) continue;
-        joints.push_back(r[k].joints);
-        neurons.push_back(r[k].total_neurons);
-      }
-      st += std::to_string(k) + "," + num(quantile(joints, 0.5)) + "," + num(quantile(joints, 0.0)) + "," +
-            num(quantile(joints, 1.0)) + "," + num(quantile(neurons, 0.5)) + "," + num(quantile(neurons, 0.0)) + "," +
-            num(quantile(neurons, 1.0)) + "\n";
-    }
     const std::string fit_csv = "fitness_" + g.name + ".csv", st_csv = "structure_" + g.name + ".csv";
     write_file_atomic(figs / fit_csv, fitness_csv(curves, lowest));
-    write_file_atomic(figs / st_csv, st);
+    write_file_atomic(figs / st_csv, structure_csv(runs));
 
     const std::string terrain = to_string(g.cells.front().world.terrain);
     if (std::find(terrains.begin(), terrains.end(), terrain) == terrains.end()) terrains.push_back(terrain);
@@ -131,37 +156,18 @@ std::vector<std::string> write_figures(const fs::path& dir, const Study& study) 
                 " using 1:3:4 with filledcurves lc " + fit_colour + " fs transparent solid 0.2 notitle, " +
                 gnuplot_string(fit_csv) + " using 1:2 with lines lw 2 lc " + fit_colour + " title " +
                 gnuplot_string(g.name);
-    const std::string colour = std::to_string(index % 8 + 1);
-    const std::string sep2 = structure_plot.empty() ? "plot " : ", \\\n     ";
-    structure_plot += sep2 + gnuplot_string(st_csv) + " using 1:6:7 with filledcurves lc " + colour +
-                      " fs transparent solid 0.15 notitle, " + gnuplot_string(st_csv) + " using 1:5 with lines lw 2 lc " +
-                      colour + " title " + gnuplot_string(g.name + " neurons") + ", " + gnuplot_string(st_csv) +
+    const std::string colour = std::to_string(index++ % 8 + 1);
+    structure_plot += (structure_plot.empty() ? "plot " : ", \\\n     ") + gnuplot_string(st_csv) +
+                      " using 1:6:7 with filledcurves lc " + colour + " fs transparent solid 0.15 notitle, " +
+                      gnuplot_string(st_csv) + " using 1:5 with lines lw 2 lc " + colour + " title " +
+                      gnuplot_string(g.name + " neurons") + ", " + gnuplot_string(st_csv) +
                       " using 1:2 axes x1y2 with steps dt 2 lc " + colour + " title " + gnuplot_string(g.name + " joints");
-    ++index;
   }
   std::vector<std::string> stems;
   if (terrains.empty()) return stems;
   const std::string head = "set datafile separator ','\nset key outside right\nset grid\n";
-  // One panel per terrain, two panels a row.
-  const int panels = static_cast<int>(terrains.size());
-  const int columns = panels > 1 ? 2 : 1, rows = (panels + columns - 1) / columns;
-  // Fitness goes below 0 when a gait beats the target speed; a log scale
-  // cannot show that, so such studies get a linear one cut at 50 (above it
-  // every gait fell: the fall penalty is far larger).
-  std::string fitness = head + "set xlabel 'episodes requested'\nset ylabel 'best fitness (lower is better)'\n" +
-                        (lowest > 0.0 ? std::string("set logscale y\n")
-                                      : "set yrange [" + format_number("%.0f", std::floor(lowest) - 1.0) +
-                                            ":50]\nset label 'falls: off the top' at graph 0.02, graph 0.96\n");
-  if (panels > 1)
-    fitness += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
-               " title 'Best fitness against episodes: median and interquartile range over the seeds'\n";
-  for (const std::string& terrain : terrains)
-    fitness += "set title " +
-               gnuplot_string(panels > 1 ? terrain
-                                         : "Best fitness against episodes: median and interquartile range over the seeds") +
-               "\n" + fitness_plots[terrain] + "\n";
-  if (panels > 1) fitness += "unset multiplot\n";
-  write_file_atomic(figs / "fitness.gp", fitness);
+  const int columns = terrains.size() > 1 ? 2 : 1, rows = (static_cast<int>(terrains.size()) + columns - 1) / columns;
+  write_file_atomic(figs / "fitness.gp", fitness_script(head, terrains, fitness_plots, lowest, columns, rows));
   write_file_atomic(figs / "structure.gp",
                     head + "set xlabel 'generation'\nset ylabel 'neurons of the best bacterium (4 legs)'\n"
                            "set y2label 'joints per leg'\nset y2range [0:4.5]\nset y2tics 1\nset ytics nomirror\n"
@@ -179,6 +185,5 @@ std::vector<std::string> write_figures(const fs::path& dir, const Study& study) 
   }
   return stems;
 }
-
 
 }  // namespace quadevo::summary
