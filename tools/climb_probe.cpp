@@ -153,8 +153,20 @@ nlohmann::ordered_json search(const std::string& terrain_text, PhysicsEngine eng
     const double s = score(run(runner, world, p));
     if (s > best_score) best = p, best_score = s;
   }
-  return {{"terrain", terrain_text}, {"engine", to_string(engine_kind)}, {"max_torque", torque}, {"episodes", budget + 2},
-          {"gait", to_json(best)}, {"result", to_json(run(runner, world, best))}};
+  // The best gait in the other engine: is what it found a property of the engine?
+  World other = world;
+  other.episode.engine = engine_kind == PhysicsEngine::kOde ? PhysicsEngine::kMuJoCo : PhysicsEngine::kOde;
+  EpisodeRunner other_runner(other);
+  const Outcome elsewhere = run(other_runner, other, best);
+  return {{"terrain", terrain_text},
+          {"engine", to_string(engine_kind)},
+          {"max_torque", torque},
+          {"episodes", budget + 3},
+          {"gait", to_json(best)},
+          {"result", to_json(run(runner, world, best))},
+          {"in_other_engine", {{"engine", to_string(other.episode.engine)},
+                               {"distance_m", elsewhere.result.distance},
+                               {"fell", elsewhere.result.fell || elsewhere.result.diverged}}}};
 }
 
 // The table of docs/robot.md: the best gait's distance per terrain, engine and torque.
@@ -182,7 +194,10 @@ std::string markdown_table(const nlohmann::ordered_json& cases) {
       for (const auto& c : cases)
         if (c["terrain"] == t && std::string(c["engine"]) + " " + format_double(c["max_torque"].get<double>()) + " N·m" == col)
           md += " " + format_number("%.2f", c["result"]["distance_m"].get<double>()) +
-                (c["result"]["fell"].get<bool>() ? " (fell)" : "") + " |";
+                (c["result"]["fell"].get<bool>() ? " (fell)" : "") + "; in " +
+                std::string(c["in_other_engine"]["engine"]) + " " +
+                format_number("%.2f", c["in_other_engine"]["distance_m"].get<double>()) +
+                (c["in_other_engine"]["fell"].get<bool>() ? " (fell)" : "") + " |";
     md += "\n";
   }
   return md;
@@ -215,7 +230,8 @@ int main(int argc, char** argv) {
   write_file_atomic(out_dir / "probe.md",
                     "Made by `build/quadevo_climb_probe " + std::to_string(budget) + " " + out_dir.string() +
                         "` (tools/climb_probe.cpp) from probe.json; do not edit.\n\n"
-                        "Distance (m) up the slope in 10 s of the best open-loop gait per case:\n\n" +
+                        "Distance (m) up the slope in 10 s of the best open-loop gait per case, found in the column's "
+                        "engine; after the semicolon, the same gait in the other engine:\n\n" +
                         markdown_table(out));
   return 0;
 }

@@ -344,40 +344,35 @@
     window.addEventListener('resize', changed);
   }
 
-  function start(THREE, root, data) {
-    const canvas = root.querySelector('.qe-canvas');
-    const playBtn = root.querySelector('.qe-play');
-    const slider = root.querySelector('.qe-time');
-    const clock = root.querySelector('.qe-clock');
-    const speedSel = root.querySelector('.qe-speed');
-    const followBox = root.querySelector('.qe-follow');
-    const loopBox = root.querySelector('.qe-loop');
-    const status = root.querySelector('.qe-status');
+  // The replay's controls in its root element.
+  function findControls(root) {
+    const q = (c) => root.querySelector(c);
+    return {
+      canvas: q('.qe-canvas'), playBtn: q('.qe-play'), slider: q('.qe-time'), clock: q('.qe-clock'),
+      speedSel: q('.qe-speed'), followBox: q('.qe-follow'), loopBox: q('.qe-loop'), status: q('.qe-status'),
+    };
+  }
 
-    const bodies = data.bodies, times = data.times, frames = data.frames;
-    const nb = bodies.length, nf = times.length;
-    if (!nb || !nf) throw new Error('the replay has no recorded frames');
-    const duration = times[nf - 1];
-    const torsoIndex = Math.max(0, bodies.findIndex((b) => b.name === 'torso'));
-
-    const { renderer, scene, camera, sun } = buildStage(THREE, canvas);
-    scene.add(buildTerrain(THREE, data.terrain));
-    const meshes = bodies.map((b) => buildBody(THREE, b));
-    meshes.forEach((m) => scene.add(m));
-    addGroundLines(THREE, scene, data, torsoIndex);
+  // Stage, terrain, bodies, ground lines and switch posts; applyPose(t) moves the bodies.
+  function buildScene(THREE, canvas, data) {
+    const torsoIndex = Math.max(0, data.bodies.findIndex((b) => b.name === 'torso'));
+    const stage = buildStage(THREE, canvas);
+    stage.scene.add(buildTerrain(THREE, data.terrain));
+    const meshes = data.bodies.map((b) => buildBody(THREE, b));
+    meshes.forEach((m) => stage.scene.add(m));
+    addGroundLines(THREE, stage.scene, data, torsoIndex);
     const timeline = data.timeline || null;
-    if (timeline) addSwitchPosts(THREE, scene, data, timeline, torsoIndex);
-    const applyPose = makePoser(THREE, data, meshes);
+    if (timeline) addSwitchPosts(THREE, stage.scene, data, timeline, torsoIndex);
+    return { ...stage, meshes, torsoIndex, timeline, applyPose: makePoser(THREE, data, meshes) };
+  }
 
-    // The view: orbit around the target (the torso when following).
-    const view = { azimuth: -1.05, elevation: 0.38, distance: 2.3 };
-    const target = new THREE.Vector3(frames[torsoIndex * 7], frames[torsoIndex * 7 + 1], frames[torsoIndex * 7 + 2]);
-
-    let t = 0, playing = false, last = null, renders = 0, dirty = true;
-
-    function placeCamera() {
-      const torso = meshes[torsoIndex].position;
-      if (followBox.checked) target.copy(torso);
+  // The camera orbits `target` (the torso when following) at `view`'s angles and distance.
+  function makeCameraPlacer(THREE, world, view, followBox, frames) {
+    const { camera, scene, sun, meshes, torsoIndex } = world;
+    const i = torsoIndex * 7;
+    const target = new THREE.Vector3(frames[i], frames[i + 1], frames[i + 2]);
+    return function placeCamera() {
+      if (followBox.checked) target.copy(meshes[torsoIndex].position);
       const ce = Math.cos(view.elevation);
       camera.position.set(target.x + view.distance * ce * Math.cos(view.azimuth),
                           target.y + view.distance * ce * Math.sin(view.azimuth),
@@ -387,7 +382,20 @@
       scene.fog.far = view.distance + 10.5;
       sun.position.set(target.x + 2.0, target.y - 2.5, target.z + 5.0);
       sun.target.position.copy(target);
-    }
+    };
+  }
+
+  function start(THREE, root, data) {
+    const { canvas, playBtn, slider, clock, speedSel, followBox, loopBox, status } = findControls(root);
+    const nb = data.bodies.length, nf = data.times.length;
+    if (!nb || !nf) throw new Error('the replay has no recorded frames');
+    const duration = data.times[nf - 1];
+    const world = buildScene(THREE, canvas, data);
+    const { renderer, scene, camera, meshes, torsoIndex, timeline, applyPose } = world;
+    const view = { azimuth: -1.05, elevation: 0.38, distance: 2.3 };
+    const placeCamera = makeCameraPlacer(THREE, world, view, followBox, data.frames);
+
+    let t = 0, playing = false, last = null, renders = 0, dirty = true;
 
     function resize() {
       const w = canvas.clientWidth || canvas.width, h = canvas.clientHeight || canvas.height;

@@ -284,5 +284,36 @@ TEST(Study, CommittedSummariesAreRegeneratedFromTheirCsv) {
   if (checked == 0) GTEST_SKIP() << "no committed study summary yet";
 }
 
+// A page under docs/ may show a generated table inline, between
+//   <!-- generated: PATH -->  and  <!-- end generated -->
+// (PATH relative to the repository): the text between must be that file's
+// table, its lines from the first one that starts with '|' to the last, as
+// the program wrote them. So no such table is typed.
+TEST(Docs, InlineGeneratedTablesEqualTheirFiles) {
+  int checked = 0;
+  const fs::path root(QUADEVO_SOURCE_DIR);
+  for (const auto& e : fs::recursive_directory_iterator(root / "docs")) {
+    if (e.path().extension() != ".md") continue;
+    const std::string page = slurp(e.path());
+    const std::string open = "<!-- generated: ", close = "<!-- end generated -->";
+    for (auto at = page.find(open); at != std::string::npos; at = page.find(open, at + 1)) {
+      const auto path_end = page.find(" -->", at);
+      ASSERT_NE(path_end, std::string::npos) << e.path();
+      const std::string path = page.substr(at + open.size(), path_end - at - open.size());
+      const auto end = page.find(close, path_end);
+      ASSERT_NE(end, std::string::npos) << e.path() << ": " << path << " has no end marker";
+      SCOPED_TRACE(e.path().string() + " shows " + path);
+      std::string shown = page.substr(path_end + 4, end - path_end - 4);
+      shown = shown.substr(shown.find('|'), shown.rfind('|') - shown.find('|') + 1);
+      const std::string file = slurp(root / path);
+      ASSERT_NE(file.find('|'), std::string::npos) << "no table in " << path;
+      const std::string table = file.substr(file.find("\n|") + 1, file.rfind('|') - file.find("\n|"));
+      EXPECT_EQ(shown, table);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 2) << "docs/robot.md shows the climbing probe's table, docs/reliability.md the fuzz runs'";
+}
+
 }  // namespace
 }  // namespace quadevo::test
