@@ -161,7 +161,10 @@ Table runs_table(const std::vector<SummaryRow>& rows) {
       t.push_back({r.run, r.status, "–", "–", "–", "–", "–", "–", "–", "–", "–", "–"});
       continue;
     }
-    t.push_back({r.run, r.status, std::to_string(r.generations_done) + " of " + std::to_string(r.generations),
+    const std::string generations = r.budget > 0 ? std::to_string(r.generations_done) + " (budget " +
+                                                       std::to_string(r.budget) + " episodes)"
+                                                 : std::to_string(r.generations_done) + " of " + std::to_string(r.generations);
+    t.push_back({r.run, r.status, generations,
                  std::to_string(r.episodes) + " (" + std::to_string(r.simulated) + ")",
                  fmt("%.0f s", r.wall_seconds), fmt("%.3f", r.best_fitness),
                  std::to_string(r.joints) + " joints, " + r.neurons_per_joint + " (" + std::to_string(r.total_neurons) + ")",
