@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/error.hpp"
+#include "genome/json.hpp"
 #include "genome/ops.hpp"
 
 namespace quadevo {
@@ -55,13 +57,33 @@ void BacterialProgramming::evaluate(const std::vector<const Genome*>& genomes, s
   if (on_batch_) on_batch_(evaluations_);
 }
 
+std::optional<Genome> load_seed_genome(const RunConfig& config) {
+  if (config.bp.seed_genome.empty()) return std::nullopt;
+  try {
+    return load_genome_file(config.bp.seed_genome, config.limits);
+  } catch (const InputError& e) {
+    throw InputError(std::string("bp.seed_genome: ") + e.what());
+  }
+}
+
+Genome initial_genome(const RunConfig& config, const std::optional<Genome>& seed, int i) {
+  Rng rng = Rng::stream(config.seed, {kInit, 0, static_cast<std::uint64_t>(i)});
+  if (!seed) return random_genome(rng, config.limits);
+  Genome g = *seed;
+  if (i > 0) {
+    const std::vector<NodeRef> nodes = enumerate_nodes(g);
+    mutate_node(rng, g, nodes[rng.below(nodes.size())], config.limits);
+  }
+  return g;
+}
+
 std::vector<Bacterium> BacterialProgramming::initial_population() {
   const int n = config_.bp.individuals;
+  const std::optional<Genome> seed = load_seed_genome(config_);
   std::vector<Bacterium> pop(static_cast<std::size_t>(n));
   std::vector<const Genome*> batch;
   for (int i = 0; i < n; ++i) {
-    Rng rng = Rng::stream(config_.seed, {kInit, 0, static_cast<std::uint64_t>(i)});
-    pop[static_cast<std::size_t>(i)].genome = random_genome(rng, config_.limits);
+    pop[static_cast<std::size_t>(i)].genome = initial_genome(config_, seed, i);
     batch.push_back(&pop[static_cast<std::size_t>(i)].genome);
   }
   std::vector<EpisodeResult> results;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "config/run_config.hpp"
@@ -32,12 +33,21 @@ bool better(const EpisodeResult& a, const EpisodeResult& b);
 // Population indices, best first.
 std::vector<int> rank_population(const std::vector<Bacterium>& pop);
 
+// The genome of bp.seed_genome, checked against the run's limits; none when
+// the key is empty. Throws InputError "bp.seed_genome: <file>: ...".
+std::optional<Genome> load_seed_genome(const RunConfig& config);
+
+// Bacterium i of generation 0, from the stream (seed, generation 0's phase, 0, i):
+// a random genome, or with a seed genome the seed itself (i = 0) and the seed
+// with one node, drawn at random, mutated (i > 0).
+Genome initial_genome(const RunConfig& config, const std::optional<Genome>& seed, int i);
+
 class BacterialProgramming {
  public:
   BacterialProgramming(const RunConfig& config, BatchEvaluator& evaluator,
                        const std::atomic<bool>* stop = nullptr);
 
-  // Generation 0: N_ind random bacteria, evaluated.
+  // Generation 0: N_ind bacteria (initial_genome), evaluated.
   std::vector<Bacterium> initial_population();
 
   // Bacterial mutation of every bacterium (they advance in lockstep, one node

@@ -68,13 +68,20 @@ class RandomSearch final : public Optimiser {
   }
 
  private:
+  // Generation 0 is BP's (initial_genome: random, or the seed genome and its
+  // mutants); later generations are random genomes of their own streams.
   std::vector<Bacterium> draw(std::uint64_t phase, int generation) {
     const auto n = static_cast<std::size_t>(config_.bp.individuals);
+    const std::optional<Genome> seed = phase == kInitPhase ? load_seed_genome(config_) : std::nullopt;
     std::vector<Bacterium> out(n);
     std::vector<const Genome*> batch;
     for (std::size_t i = 0; i < n; ++i) {
-      Rng rng = Rng::stream(config_.seed, {phase, static_cast<std::uint64_t>(generation), i});
-      out[i].genome = random_genome(rng, config_.limits);
+      if (phase == kInitPhase) {
+        out[i].genome = initial_genome(config_, seed, static_cast<int>(i));
+      } else {
+        Rng rng = Rng::stream(config_.seed, {phase, static_cast<std::uint64_t>(generation), i});
+        out[i].genome = random_genome(rng, config_.limits);
+      }
       batch.push_back(&out[i].genome);
     }
     std::vector<EpisodeResult> results;

@@ -40,6 +40,21 @@ struct RunState {
   bool budget_reached = false;
 };
 
+// A config key that names an input file, copied into the run directory at its start.
+struct EmbeddedFile {
+  std::string* value;                          // the key's path, in `c` of embedded_files
+  fs::path (RunDirectory::*copy_of)() const;  // where the copy goes
+  fs::path copy(const RunDirectory& dir) const { return (dir.*copy_of)(); }
+};
+// The input files `c` names: CMA-ES's structure file, the seed genome.
+std::vector<EmbeddedFile> embedded_files(RunConfig& c) {
+  std::vector<EmbeddedFile> out;
+  if (c.bp.algorithm == "cmaes" && c.cmaes.structure != "paper")
+    out.push_back({&c.cmaes.structure, &RunDirectory::cmaes_structure});
+  if (!c.bp.seed_genome.empty()) out.push_back({&c.bp.seed_genome, &RunDirectory::seed_genome});
+  return out;
+}
+
 // Thrown before a batch that would take the run past bp.budget.
 struct BudgetReached {};
 
@@ -193,10 +208,9 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
   PhenotypeCache unused;
   CachingEvaluator evaluator(*workers, config.world.cpg.coupling, config.bp.phenotype_cache ? st.cache : unused, config.bp.phenotype_cache);
   BudgetEvaluator budgeted(evaluator, config.bp.budget, st.total_evaluations);
-  // A run's structure file is the copy in its directory (start_run).
+  // A run's input files are the copies in its directory (start_run).
   RunConfig optimiser_config = config;
-  if (config.bp.algorithm == "cmaes" && config.cmaes.structure != "paper")
-    optimiser_config.cmaes.structure = (options.dir / config.cmaes.structure).string();
+  for (const EmbeddedFile& f : embedded_files(optimiser_config)) *f.value = (options.dir / *f.value).string();
   std::unique_ptr<Optimiser> opt = make_optimiser(optimiser_config, budgeted, options.stop);
   if (st.next_generation > 0) opt->load_state(st.optimiser_state, (RunDirectory(options.dir).checkpoint()).string());
   const auto t0 = std::chrono::steady_clock::now();
@@ -311,23 +325,23 @@ RunOutcome start_run(const RunConfig& config, const RunOptions& options) {
       throw InputError(dir.string() + ": expected an empty or new directory for the run, got a non-empty directory that holds no quadevo run");
     }
   }
-  // CMA-ES's structure file is read (and refused) before anything is written,
-  // then copied into the run: a later change of the file must not change how
-  // this run resumes, and the directory must resume from anywhere.
-  std::string structure;
-  if (config.bp.algorithm == "cmaes" && config.cmaes.structure != "paper") {
-    load_cmaes_structure(config.cmaes.structure, config.limits);
-    structure = read_file(config.cmaes.structure);
+  // The input files (CMA-ES's structure, the seed genome) are read and
+  // checked before anything is written, then copied into the run: a later
+  // change of a file must not change how this run resumes, and the directory
+  // must resume from anywhere.
+  RunConfig saved = config;
+  load_seed_genome(config);
+  if (config.bp.algorithm == "cmaes") load_cmaes_structure(config.cmaes.structure, config.limits);
+  std::vector<std::pair<fs::path, std::string>> copies;
+  for (const EmbeddedFile& f : embedded_files(saved)) {
+    copies.emplace_back(f.copy(RunDirectory(dir)), read_file(*f.value));
+    *f.value = copies.back().first.filename().string();
   }
   fs::create_directories(dir);
+  for (const auto& [path, text] : copies) write_file_atomic(path, text);
   // The run's config embeds its robot: a later change of the robot file or
   // of the built-in robot must not change how this run replays or resumes.
-  RunConfig saved = config;
   saved.embedded_robot = config.world.robot;
-  if (!structure.empty()) {
-    write_file_atomic(RunDirectory(dir).cmaes_structure(), structure);
-    saved.cmaes.structure = RunDirectory(dir).cmaes_structure().filename().string();
-  }
   write_file_atomic(RunDirectory(dir).config(), config_to_toml(saved));
   return execute(saved, options, RunState{});
 }

@@ -51,6 +51,8 @@ void visit_config(RunConfig& c, V& v) {
            "the optimiser (docs/optimisers.md), bacterial being the paper's");
   v.integer("budget", c.bp.budget, 0, 1000000000,
             "stop after the last whole generation within this many episodes requested; 0 = no budget");
+  v.string("seed_genome", c.bp.seed_genome,
+           "genome file generation 0 starts from (itself, and mutants of it); empty = random genomes");
 
   v.section("ga", "the genetic algorithm, bp.algorithm = \"ga\"");
   v.integer("tournament", c.ga.tournament, 1, 1000, "tournament size of parent selection");
@@ -122,6 +124,9 @@ void visit_config(RunConfig& c, V& v) {
 
 
 void check_cross_fields(const RunConfig& c, const std::string& file) {
+  if (!c.bp.seed_genome.empty() && c.bp.algorithm == "cmaes")
+    throw_input_error(file, "bp.seed_genome", "empty with bp.algorithm = \"cmaes\" (CMA-ES starts from cmaes.structure)",
+                      "\"" + c.bp.seed_genome + "\"");
   if (c.bp.budget > 0 && c.bp.budget < c.bp.individuals)
     throw_input_error(file, "bp.budget", "0 (none) or at least bp.individuals (" + std::to_string(c.bp.individuals) +
                       "), the episodes of generation 0", std::to_string(c.bp.budget));

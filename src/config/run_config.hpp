@@ -22,6 +22,8 @@ struct BpParams {
   bool phenotype_cache = true;  // docs/performance.md#phenotype-cache
   std::string algorithm = "bacterial";  // the optimiser: bacterial, cmaes, ga or random (docs/optimisers.md)
   int budget = 0;  // episodes requested; the run ends at the last whole generation within it (0 = none)
+  // A genome file generation 0 starts from ("" = random; docs/optimisers.md#seed-genome).
+  std::string seed_genome;
 };
 
 // The genetic algorithm (bp.algorithm = "ga"; docs/optimisers.md#ga).

@@ -23,6 +23,8 @@ class RunDirectory {
   std::filesystem::path history() const { return dir_ / "history"; }             // the best of each generation
   // CMA-ES's structure file, copied in when the run starts (cmaes.structure of its config.toml names it).
   std::filesystem::path cmaes_structure() const { return dir_ / "cmaes_structure.json"; }
+  // bp.seed_genome's file, copied in when the run starts.
+  std::filesystem::path seed_genome() const { return dir_ / "seed_genome.json"; }
   std::filesystem::path history_file(int generation) const;                      // history/gen_NNNN.json
 
   // The history files on disk, by generation; other names in history/ are not history.

@@ -128,6 +128,16 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
     if (!s->is_table()) throw_input_error(file, where + "set", "a table of config keys", describe_toml_node(*s));
     flatten(*s->as_table(), "", overrides, file, where + "set");
   }
+  // The file paths among the keys are relative to the study file's folder, as
+  // `config` is, so that a study reads the same from any working directory.
+  for (const auto& [section, key] : {std::pair{"world", "robot"}, {"bp", "seed_genome"}, {"cmaes", "structure"}}) {
+    toml::table* t = overrides[section].as_table();
+    toml::node* n = t ? t->get(key) : nullptr;
+    if (!n || !n->is_string()) continue;  // absent, or a type apply_config_overrides names
+    const std::string value(*n->value<std::string_view>());
+    if (value.empty() || (std::string(section) == "cmaes" && value == "paper") || fs::path(value).is_absolute()) continue;
+    t->insert_or_assign(key, (base_dir / value).lexically_normal().string());
+  }
   RunConfig base;
   if (!out.preset.empty()) {
     try {

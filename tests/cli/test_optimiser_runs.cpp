@@ -140,6 +140,57 @@ TEST(OptimiserRuns, CmaesStructureFileTravelsWithTheRun) {
   fs::remove_all(dir);
 }
 
+// bp.seed_genome: generation 0 is the seed and its mutants for BP, the GA
+// and random search; the file is copied into the run, so a kill and resume
+// after the original is gone ends with the same files; a bad seed is refused
+// before the run directory is made.
+TEST(OptimiserRuns, SeedGenomeStartsGenerationZeroAndTravelsWithTheRun) {
+  const fs::path dir = scratch_dir("optimiser_seed");
+  const fs::path seed = dir / "seed.json";
+  fs::copy_file(fs::path(QUADEVO_SOURCE_DIR) / "tests/data/bad/fixtures/good_genome.json", seed);
+  const auto seed_joints = nlohmann::json::parse(slurp(seed))["joints"];
+  auto seeded = [&](const std::string& algorithm, int generations, const fs::path& file) {
+    std::string text = tiny(algorithm);
+    text.replace(text.find("[bp]\n"), 5, "[bp]\nseed_genome = \"" + file.string() + "\"\n");
+    text.replace(text.find("generations = 3"), 15, "generations = " + std::to_string(generations));
+    return text;
+  };
+  for (const char* algorithm : {"bacterial", "ga", "random"}) {
+    SCOPED_TRACE(algorithm);
+    const fs::path cfg = dir / (std::string(algorithm) + ".toml"), run = dir / (std::string(algorithm) + "-g0");
+    write_text(cfg, seeded(algorithm, 0, seed));
+    const auto a = run_quadevo("evolve --config " + cfg.string() + " --out " + run.string() + " --workers 2");
+    ASSERT_EQ(a.status, 0) << a.err;
+    EXPECT_EQ(slurp(run / "seed_genome.json"), slurp(seed));
+    const auto population = nlohmann::json::parse(slurp(run / "checkpoint.json"))["population"];
+    int copies = 0;
+    for (const auto& b : population) copies += b["genome"]["joints"] == seed_joints;
+    EXPECT_GE(copies, 1) << "the seed itself is in generation 0";
+    EXPECT_LT(copies, static_cast<int>(population.size())) << "the others are mutants";
+  }
+  // Killed in generation 2 and resumed without the original file: the same run.
+  const fs::path cfg = dir / "bp3.toml", whole = dir / "whole", killed = dir / "killed";
+  write_text(cfg, seeded("bacterial", 3, seed));
+  ASSERT_EQ(run_quadevo("evolve --config " + cfg.string() + " --out " + whole.string() + " --workers 1").status, 0);
+  ASSERT_EQ(run_stopped_at(cfg, killed, "history/gen_0001.json"), 0) << "the run did not reach generation 1";
+  fs::remove(seed);
+  const auto r = run_quadevo("evolve --resume " + killed.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(comparable(whole), comparable(killed));
+
+  write_text(cfg, seeded("bacterial", 3, dir / "missing.json"));
+  const auto missing = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("bp.seed_genome"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("missing.json"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  write_text(cfg, seeded("cmaes", 3, whole / "best.json"));
+  const auto cmaes = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(cmaes.status, 2);
+  EXPECT_NE(cmaes.err.find("bp.seed_genome: expected empty with bp.algorithm = \"cmaes\""), std::string::npos) << cmaes.err;
+  fs::remove_all(dir);
+}
+
 TEST(OptimiserRuns, BadAlgorithmAndBudgetNameTheChoices) {
   const fs::path dir = scratch_dir("optimiser_bad");
   write_text(dir / "a.toml", "[bp]\nalgorithm = \"pso\"\n");

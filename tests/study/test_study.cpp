@@ -227,6 +227,26 @@ TEST(Study, ComparesOptimisersOnEqualBudgetsFromTheRunFiles) {
   fs::remove_all(dir);
 }
 
+// world.robot in a group's set is relative to the study file's folder, so the
+// study reads the same from any working directory (and so does its summary).
+TEST(Study, FilePathsInSetAreRelativeToTheStudyFile) {
+  const fs::path dir = scratch_dir("study_paths");
+  std::string robot = slurp(fs::path(QUADEVO_SOURCE_DIR) / "robots/paper-quadruped.toml");
+  const std::string name = "name = \"paper-quadruped\"";
+  robot.replace(robot.find(name), name.size(), "name = \"next-to-the-study\"");
+  fs::create_directories(dir / "files");
+  write_text(dir / "files/r.toml", robot);
+  write_text(dir / "files/s.toml",
+             "seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[group.set]\nbp.individuals = 2\n"
+             "bp.generations = 0\nepisode.seconds = 0.5\nworld.robot = \"r.toml\"\n");
+  const auto r = run_quadevo("study " + (dir / "files/s.toml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(slurp(dir / "out/runs/a-s1/config.toml").find("name = \"next-to-the-study\""), std::string::npos)
+      << "the run embeds the robot next to the study file";
+  ASSERT_EQ(run_quadevo("study summarize " + (dir / "out").string()).status, 0);
+  fs::remove_all(dir);
+}
+
 struct BadStudy {
   const char* text;
   const char* must_say;
