@@ -7,6 +7,8 @@
 # changed. Each target's corpus grows in build-fuzz/corpus/TARGET; crashing
 # inputs land in build-fuzz/crashes/TARGET: copy them to tests/data/fuzz/TARGET,
 # fix the parser, and the ctest fuzz_regressions_TARGET keeps them fixed.
+# Each run's final statistics are appended to docs/results/fuzz/runs.tsv and
+# docs/results/fuzz/table.md is rewritten (scripts/fuzz_record.py).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
@@ -18,6 +20,8 @@ command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (apt-get install
 CXX=clang++ CC=clang cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUADEVO_FUZZ=ON \
   -DQUADEVO_SANITIZE=address,undefined -DQUADEVO_BUILD_TESTS=OFF -DQUADEVO_BUILD_BENCH=OFF >/dev/null
 nice -n 5 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+# The code the targets were built from, as each run's record names it.
+built_from="$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src fuzz || echo +changes)"
 
 seed() {  # seed TARGET FILES...: copy committed files into the target's seed folder
   local dir=build-fuzz/seeds/$1
@@ -51,13 +55,18 @@ for t in "${targets[@]}"; do
   # -rss_limit_mb: a parser may hold what it reads, not 2 GB of it; -timeout: a hang is a finding.
   # New inputs go to the first folder only; the others (committed) are read.
   mkdir -p "tests/data/fuzz/$t"
+  findings=none
   if ! build-fuzz/fuzz_"$t" "build-fuzz/corpus/$t" "build-fuzz/seeds/$t" tests/data/bad/"$t" tests/data/fuzz/"$t" \
        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
        -artifact_prefix="build-fuzz/crashes/$t/" -print_final_stats=1 2> "build-fuzz/$t.log"; then
     echo "fuzz.sh: $t FOUND A PROBLEM: see build-fuzz/$t.log and build-fuzz/crashes/$t/" >&2
     status=1
+    findings=found
   fi
+  # The run's statistics go to docs/results/fuzz/runs.tsv (docs/reliability.md#fuzzing).
+  scripts/fuzz_record.py add "$t" "$seconds" "$findings" "$built_from"
   # Executions, edges covered (cov) and corpus size, as docs/reliability.md#fuzzing gives them.
   grep -E "cov: [0-9]+" "build-fuzz/$t.log" | tail -1 | sed "s/^/  $t: /" || true
 done
+scripts/fuzz_record.py table
 exit $status
