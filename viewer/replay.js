@@ -385,6 +385,27 @@
     };
   }
 
+  // Size the drawing buffer to the canvas on screen; true when it changed.
+  function fitCanvas(canvas, renderer, camera) {
+    const w = canvas.clientWidth || canvas.width, h = canvas.clientHeight || canvas.height;
+    const pr = renderer.getPixelRatio();
+    if (canvas.width === Math.round(w * pr) && canvas.height === Math.round(h * pr)) return false;
+    renderer.setSize(w, h, false);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    return true;
+  }
+
+  // Play button, time slider, follow box and the space key.
+  function bindPlayback(root, controls, toggle, setTime, changed) {
+    controls.playBtn.addEventListener('click', toggle);
+    controls.slider.addEventListener('input', () => setTime(controls.slider.value));
+    controls.followBox.addEventListener('change', changed);
+    root.addEventListener('keydown', (e) => {
+      if (e.key === ' ' && e.target.tagName !== 'BUTTON') { e.preventDefault(); toggle(); }
+    });
+  }
+
   function start(THREE, root, data) {
     const { canvas, playBtn, slider, clock, speedSel, followBox, loopBox, status } = findControls(root);
     const nb = data.bodies.length, nf = data.times.length;
@@ -397,16 +418,6 @@
 
     let t = 0, playing = false, last = null, renders = 0, dirty = true;
 
-    function resize() {
-      const w = canvas.clientWidth || canvas.width, h = canvas.clientHeight || canvas.height;
-      const pr = renderer.getPixelRatio();
-      if (canvas.width !== Math.round(w * pr) || canvas.height !== Math.round(h * pr)) {
-        renderer.setSize(w, h, false);
-        camera.aspect = w / h;
-        camera.updateProjectionMatrix();
-        dirty = true;
-      }
-    }
 
     function showTime() {
       clock.textContent = t.toFixed(2) + ' s / ' + duration.toFixed(2) + ' s';
@@ -421,7 +432,7 @@
     }
 
     function draw() {
-      resize();
+      if (fitCanvas(canvas, renderer, camera)) dirty = true;
       applyPose(t);
       placeCamera();
       renderer.render(scene, camera);
@@ -449,12 +460,8 @@
     function play() { if (t >= duration) t = 0; playing = true; last = null; dirty = true; }
     function pause() { playing = false; dirty = true; }
 
-    playBtn.addEventListener('click', () => (playing ? pause() : play()));
-    slider.addEventListener('input', () => setTime(slider.value));
-    followBox.addEventListener('change', () => { dirty = true; });
-    root.addEventListener('keydown', (e) => {
-      if (e.key === ' ' && e.target.tagName !== 'BUTTON') { e.preventDefault(); playing ? pause() : play(); }
-    });
+    const toggle = () => (playing ? pause() : play());
+    bindPlayback(root, { playBtn, slider, followBox }, toggle, (x) => setTime(x), () => { dirty = true; });
     bindViewControls(canvas, view, () => { dirty = true; });
 
     const bar = timeline ? buildTimeline(root, timeline, duration, (x) => { setTime(x); draw(); }) : null;
