@@ -192,12 +192,14 @@ std::string markdown_table(const nlohmann::ordered_json& cases) {
     md += " |";
     for (const auto& col : columns)
       for (const auto& c : cases)
-        if (c["terrain"] == t && std::string(c["engine"]) + " " + format_double(c["max_torque"].get<double>()) + " N·m" == col)
-          md += " " + format_number("%.2f", c["result"]["distance_m"].get<double>()) +
-                (c["result"]["fell"].get<bool>() ? " (fell)" : "") + "; in " +
-                std::string(c["in_other_engine"]["engine"]) + " " +
-                format_number("%.2f", c["in_other_engine"]["distance_m"].get<double>()) +
-                (c["in_other_engine"]["fell"].get<bool>() ? " (fell)" : "") + " |";
+        if (c["terrain"] == t && std::string(c["engine"]) + " " + format_double(c["max_torque"].get<double>()) + " N·m" == col) {
+          const std::string here = format_number("%.2f", c["result"]["distance_m"].get<double>());
+          const std::string there = format_number("%.2f", c["in_other_engine"]["distance_m"].get<double>());
+          const std::string other = c["in_other_engine"]["engine"];
+          md.append(" ").append(here).append(c["result"]["fell"].get<bool>() ? " (fell)" : "");
+          md.append("; in ").append(other).append(" ").append(there);
+          md.append(c["in_other_engine"]["fell"].get<bool>() ? " (fell)" : "").append(" |");
+        }
     md += "\n";
   }
   return md;

@@ -99,6 +99,8 @@ class Engine {
   // before the first step). ODE: the joint's constraint torque about its
   // axis, the stop's included when a joint sits at its limit. MuJoCo: the
   // servo tendon's friction force alone (its joint limits are separate).
+  // ODE measures only once asked: its first call reads 0 and switches the
+  // measurement on from the next step (an observer asks at sample 0).
   virtual void read_servo_torques(JointAngles& out) const = 0;
 
   // True when the state went non-finite or absurd (|v| > 100 m/s, |w| >

@@ -135,11 +135,7 @@ void OdeEngine::build_leg_joints(Leg& L, int leg, const Vec3& hip, const Vec3& k
   dJointSetHingeParam(L.ankle, dParamLoStop, lim[kAnkle].lo);
   dJointSetHingeParam(L.ankle, dParamHiStop, lim[kAnkle].hi);
   dJointSetHingeParam(L.ankle, dParamFMax, r.servo.max_torque);
-  // The solver writes each joint's constraint forces here (read only:
-  // read_servo_torques; the simulation is the same with or without).
-  dJointSetFeedback(L.hip, &L.hip_feedback);
-  dJointSetFeedback(L.knee, &L.knee_feedback);
-  dJointSetFeedback(L.ankle, &L.ankle_feedback);
+  if (torque_feedback_) enable_feedback(L);
 }
 
 void OdeEngine::build_robot() {

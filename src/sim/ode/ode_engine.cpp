@@ -269,7 +269,20 @@ void OdeEngine::read_joint_angles(JointAngles& out) const {
   }
 }
 
+void OdeEngine::enable_feedback(Leg& L) {
+  dJointSetFeedback(L.hip, &L.hip_feedback);
+  dJointSetFeedback(L.knee, &L.knee_feedback);
+  dJointSetFeedback(L.ankle, &L.ankle_feedback);
+}
+
 void OdeEngine::read_servo_torques(JointAngles& out) const {
+  if (!torque_feedback_) {
+    // Logically const: the feedback is an output of the solver, not state.
+    torque_feedback_ = true;
+    for (const Leg& L : legs_) enable_feedback(const_cast<Leg&>(L));
+    for (auto& leg : out) leg.fill(0.0);
+    return;
+  }
   // feedback.t1 is the torque on body 1 about its centre of mass; without
   // the moment of the joint's force at the anchor it is the joint's torque.
   auto about_axis = [](dJointID joint, const dJointFeedback& fb, const dVector3 anchor, const dVector3 axis) {

@@ -59,9 +59,14 @@ class OdeEngine final : public Engine {
     dGeomID thigh_geom = nullptr, shank_geom = nullptr, foot_geom = nullptr;
     dJointID hip = nullptr;  // universal: axis 1 = hip_y, axis 2 = hip_x
     dJointID knee = nullptr, ankle = nullptr;
-    // What ODE's solver writes for each joint every step (read_servo_torques).
+    // What ODE's solver writes for each joint every step once read_servo_torques
+    // asked for it (the simulation is the same with or without).
     dJointFeedback hip_feedback{}, knee_feedback{}, ankle_feedback{};
   };
+  static void enable_feedback(Leg& L);
+  // Set by the first read_servo_torques(): from then on the solver fills the
+  // joints' feedback (a rebuilt world keeps it). Episodes that never ask pay nothing.
+  mutable bool torque_feedback_ = false;
   struct BodyState {
     dVector3 position;
     dQuaternion orientation;
