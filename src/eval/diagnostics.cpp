@@ -27,6 +27,7 @@ void DiagnosticsRecorder::begin(const Engine& engine, int) {
   out_.pitch_min = std::numeric_limits<double>::infinity();
   out_.pitch_max = -std::numeric_limits<double>::infinity();
   counts_ = {};
+  torque_sums_ = {};
   contacts_ = slipping_ = slip_samples_ = 0;
   slip_sum_ = pitch_sum_ = 0.0;
   const std::vector<BodyShape> bodies = engine.describe_bodies();
@@ -54,6 +55,7 @@ void DiagnosticsRecorder::sample(const Engine& engine, const SampleView& s) {
       counts_[J][1] += std::fabs(servo_velocity(robot.servo, lim, s.targets[L][J], angle)) >= robot.servo.max_speed;
       counts_[J][2] += angle - lim.lo < kNearStop || lim.hi - angle < kNearStop;
       d.peak_torque = std::max(d.peak_torque, torque);
+      torque_sums_[J] += torque;
       d.min_angle = std::min(d.min_angle, angle);
       d.max_angle = std::max(d.max_angle, angle);
     }
@@ -94,6 +96,7 @@ void DiagnosticsRecorder::end(const Engine&, const EpisodeEnd&) {
     d.at_max_torque = static_cast<double>(counts_[static_cast<std::size_t>(j)][0]) / leg_samples;
     d.at_max_speed = static_cast<double>(counts_[static_cast<std::size_t>(j)][1]) / leg_samples;
     d.near_limit = static_cast<double>(counts_[static_cast<std::size_t>(j)][2]) / leg_samples;
+    d.mean_torque = torque_sums_[static_cast<std::size_t>(j)] / leg_samples;
   }
   out_.contact_share = static_cast<double>(contacts_) / leg_samples;
   // Slip is measured from the second sample on: the first has no earlier pose.
@@ -108,6 +111,7 @@ nlohmann::ordered_json diagnostics_json(const GaitDiagnostics& d) {
     const JointDiagnostics& x = d.joints[static_cast<std::size_t>(j)];
     joints[phys_joint_name(j)] = {{"at_max_torque", x.at_max_torque}, {"at_max_speed", x.at_max_speed},
                                   {"near_limit", x.near_limit},       {"peak_torque", x.peak_torque},
+                                  {"mean_torque", x.mean_torque},
                                   {"min_angle", x.min_angle},         {"max_angle", x.max_angle}};
   }
   return {{"samples", d.samples},

@@ -20,6 +20,7 @@ struct JointDiagnostics {
   double at_max_speed = 0.0;   // share with the servo's commanded rate at servo.max_speed
   double near_limit = 0.0;     // share within 0.02 rad of either stop
   double peak_torque = 0.0;    // N*m, over legs and samples
+  double mean_torque = 0.0;    // N*m, the mean |torque| over legs and samples
   double min_angle = 0.0, max_angle = 0.0;  // rad, measured, over legs and samples
 };
 
@@ -47,6 +48,7 @@ class DiagnosticsRecorder final : public EpisodeObserver {
   GaitDiagnostics& out_;
   // Counters, sized in begin(): nothing is allocated per sample.
   std::array<std::array<long, 3>, kJointsPerLeg> counts_{};  // torque, speed, near limit
+  std::array<double, kJointsPerLeg> torque_sums_{};          // N*m
   long contacts_ = 0, slip_samples_ = 0, slipping_ = 0;
   std::array<std::size_t, kLegs> feet_{};  // body index of each foot
   double slip_sum_ = 0.0, pitch_sum_ = 0.0;

@@ -85,6 +85,31 @@ TEST_P(Diagnostics, AKneeDrivenBetweenFarTargetsRunsAtTheSpeedLimit) {
   EXPECT_GT(d.joints[kKnee].max_angle - d.joints[kKnee].min_angle, 1.0) << "the knees swing";
 }
 
+// The two engines measure torque in different ways (ODE: the joint's
+// constraint torque about its axis; MuJoCo: the servo tendon's force).
+// Holding the same stance, the knees, which carry the body, must agree. The
+// hip-x joints need not: with four feet down, statics leaves open how the
+// legs share the load, and the engines settle it differently; both stay far
+// below the servo's limit.
+TEST(DiagnosticsEngines, StandingKneeTorquesAgree) {
+  std::array<GaitDiagnostics, 2> d;
+  int i = 0;
+  for (PhysicsEngine e : {PhysicsEngine::kOde, PhysicsEngine::kMuJoCo}) {
+    World world = default_world();
+    world.episode.engine = e;
+    world.episode.seconds = 2.0;
+    EpisodeRunner runner(world);
+    StanceController controller(world.robot, world.episode.control_dt, false);
+    DiagnosticsRecorder recorder(world, d[static_cast<std::size_t>(i++)]);
+    EpisodeObserver* observers[] = {&recorder};
+    runner.run(controller, observers);
+  }
+  const double ode = d[0].joints[kKnee].mean_torque, mujoco = d[1].joints[kKnee].mean_torque;
+  EXPECT_GT(mujoco, 0.1);
+  EXPECT_NEAR(ode, mujoco, 0.35 * mujoco) << "ODE " << ode << " N*m, MuJoCo " << mujoco << " N*m";
+  for (const auto& engine : d) EXPECT_LT(engine.joints[kHipX].mean_torque, 0.2 * default_world().robot.servo.max_torque);
+}
+
 INSTANTIATE_TEST_SUITE_P(Engines, Diagnostics, ::testing::Values(PhysicsEngine::kOde, PhysicsEngine::kMuJoCo),
                          [](const ::testing::TestParamInfo<PhysicsEngine>& info) {
                            return std::string(to_string(info.param));
