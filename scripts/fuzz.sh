@@ -19,9 +19,9 @@ targets=("$@")
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (apt-get install clang libclang-rt-dev)" >&2; exit 2; }
 CXX=clang++ CC=clang cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUADEVO_FUZZ=ON \
   -DQUADEVO_SANITIZE=address,undefined -DQUADEVO_BUILD_TESTS=OFF -DQUADEVO_BUILD_BENCH=OFF >/dev/null
-nice -n 5 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
-# The code the targets were built from, as each run's record names it.
+# The code the targets are built from, as each run's record names it.
 built_from="$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src fuzz || echo +changes)"
+nice -n 5 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 seed() {  # seed TARGET FILES...: copy committed files into the target's seed folder
   local dir=build-fuzz/seeds/$1
