@@ -68,7 +68,7 @@ void add_simulate_command(CLI::App& app, int& status) {
   cmd->add_option("--trace", opts->trace_file, "Write a per-sample CSV trace to this file");
   cmd->add_flag("--diagnose", opts->diagnose,
                 "Add \"diagnostics\": per joint the share of samples at the torque and speed limits and near the "
-                "stops, foot slip, and the tilt margin before a fall (docs/robot.md#can-it-climb)");
+                "stops, foot slip, and the tilt margin before a fall (docs/robot.md#slopes-can-this-robot-climb)");
   cmd->callback([opts, &status, cmd] {
     const SimulateOptions& o = *opts;
     WorldFlags flags;

@@ -1,6 +1,6 @@
 #pragma once
 // Why a gait fails where it fails (`quadevo simulate --diagnose`,
-// docs/robot.md#can-it-climb): per physical joint the share of samples spent
+// docs/robot.md#slopes-can-this-robot-climb): per physical joint the share of samples spent
 // at the servo's torque and speed limits and near the joint's stops, foot
 // slip while in contact, and the margin of pitch and roll before the fall
 // rule ends the episode. An EpisodeObserver: it changes nothing it watches.
