@@ -60,7 +60,7 @@ void DiagnosticsRecorder::sample(const Engine& engine, const SampleView& s) {
       d.max_angle = std::max(d.max_angle, angle);
     }
   }
-  // Foot slip: each foot's horizontal speed between two samples, when in contact at both.
+  // Foot slip: the horizontal speed of each foot in contact now, since the sample before.
   engine.read_body_poses(poses_);
   const double dt = world_.episode.control_dt;
   for (int leg = 0; leg < kLegs; ++leg) {

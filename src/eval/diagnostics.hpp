@@ -28,7 +28,7 @@ struct GaitDiagnostics {
   int samples = 0;
   std::array<JointDiagnostics, kJointsPerLeg> joints{};  // PhysJoint order: hip_y, hip_x, knee, ankle
   double contact_share = 0.0;     // of foot-samples in contact with the ground
-  double foot_slip_mean = 0.0;    // m/s, horizontal speed of a foot in contact, mean over those samples
+  double foot_slip_mean = 0.0;    // m/s, horizontal speed of a foot in contact (since the sample before), mean
   double foot_slip_max = 0.0;     // m/s
   double slipping_share = 0.0;    // of foot-samples in contact, those sliding faster than 5 cm/s
   double tilt_margin_min = 0.0;   // deg: fall_tilt_deg - max(|pitch|, |roll|), the smallest
