@@ -1,5 +1,6 @@
 #include "study/study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -105,7 +106,7 @@ bool valid_name(const std::string& s) {
 StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::uint64_t>& default_seeds,
                        const std::string& file, const fs::path& base_dir) {
   const std::string where = "group[" + std::to_string(index) + "].";
-  check_keys(g, {"name", "description", "preset", "config", "seeds", "set"}, file, where);
+  check_keys(g, {"name", "description", "preset", "config", "seeds", "seed_from", "set"}, file, where);
   StudyGroup out;
   out.name = string_of(g, "name", file, where);
   if (!valid_name(out.name))
@@ -113,6 +114,7 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
                       out.name.empty() ? "none" : "\"" + out.name + "\"");
   out.description = string_of(g, "description", file, where);
   out.preset = string_of(g, "preset", file, where);
+  out.seed_from = string_of(g, "seed_from", file, where);
   out.config_file = string_of(g, "config", file, where);
   if (out.preset.empty() == out.config_file.empty())
     throw_input_error(file, where + "preset", "either preset = NAME or config = FILE",
@@ -154,6 +156,12 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
   // (set.world = 3 is no table: apply_config_overrides names it)
   if (const toml::table* world = overrides["world"].as_table(); world && world->contains("robot")) base.embedded_robot.reset();
   apply_config_overrides(base, overrides, file + ": " + where + "set");
+  if (!out.seed_from.empty() && !base.bp.seed_genome.empty())
+    throw_input_error(file, where + "seed_from", "no set.bp.seed_genome beside it (seed_from chooses the seed genome)",
+                      "both");
+  if (!out.seed_from.empty() && base.bp.algorithm == "cmaes")
+    throw_input_error(file, where + "seed_from", "a group whose bp.algorithm takes a seed genome (bacterial, ga, random)",
+                      "bp.algorithm = \"cmaes\"");
   for (std::uint64_t seed : out.seeds) {
     RunConfig c = base;
     c.seed = seed;
@@ -202,6 +210,13 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
       outcome = resume_run(run, options.workers);
     } else {
       RunConfig c = config;
+      if (const std::string& from = study.groups[static_cast<std::size_t>(cell.group)].seed_from; !from.empty()) {
+        const fs::path source = options.dir / kRunsDir / (from + "-s" + std::to_string(c.seed));
+        if (!run_is_finished(source))  // parse_study orders the cells so that it ran before
+          throw InputError(source.string() + ": expected the finished run that " + cell.name + " starts from (seed_from = \"" +
+                           from + "\"), got " + (is_run_directory(source) ? "an unfinished run" : "none"));
+        c.bp.seed_genome = RunDirectory(source).best().string();
+      }
       if (options.workers > 0) c.workers = options.workers;
       else if (study.workers > 0) c.workers = study.workers;
       if (fs::exists(cell.dir)) fs::remove_all(cell.dir);  // killed before its config.toml was in place
@@ -250,6 +265,25 @@ Study parse_study(const std::string& text, const std::string& file, const fs::pa
       throw_input_error(file, "group[" + std::to_string(index) + "].name", "a name no other group has", "\"" + group.name + "\" again");
     study.groups.push_back(std::move(group));
     ++index;
+  }
+  // A seed_from group names an earlier group that has each of its seeds no
+  // later in its list, so that the run it starts from runs first (study_cells).
+  for (std::size_t g = 0; g < study.groups.size(); ++g) {
+    const StudyGroup& group = study.groups[g];
+    if (group.seed_from.empty()) continue;
+    const std::string field = "group[" + std::to_string(g) + "].seed_from";
+    std::size_t source = 0;
+    while (source < g && study.groups[source].name != group.seed_from) ++source;
+    if (source == g)
+      throw_input_error(file, field, "the name of an earlier group", "\"" + group.seed_from + "\"");
+    const auto& from = study.groups[source].seeds;
+    for (std::size_t i = 0; i < group.seeds.size(); ++i) {
+      const auto at = std::find(from.begin(), from.end(), group.seeds[i]);
+      if (at == from.end() || static_cast<std::size_t>(at - from.begin()) > i)
+        throw_input_error(file, field, "a group that runs seed " + std::to_string(group.seeds[i]) + " at or before position " +
+                                           std::to_string(i + 1) + " of its seeds",
+                          "\"" + group.seed_from + "\" " + (at == from.end() ? "without it" : "later"));
+    }
   }
   return study;
 }

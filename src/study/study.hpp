@@ -23,6 +23,9 @@ struct StudyGroup {
   std::string preset;              // a preset name, or
   std::string config_file;         // a config file (resolved against the study file's folder)
   std::vector<std::uint64_t> seeds;
+  // A curriculum step: each run starts from the best.json of this group's
+  // run with the same seed (bp.seed_genome), an earlier group of the study.
+  std::string seed_from;
   std::vector<RunConfig> cells;    // one validated config per seed, built when the study is read
 };
 

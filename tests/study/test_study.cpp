@@ -247,6 +247,48 @@ TEST(Study, FilePathsInSetAreRelativeToTheStudyFile) {
   fs::remove_all(dir);
 }
 
+// seed_from: a curriculum. Each run of the later group starts from the best
+// genome of the earlier group's run with the same seed, copied into the run.
+TEST(Study, SeedFromStartsEachRunFromTheEarlierGroupsBestOfTheSameSeed) {
+  const fs::path dir = scratch_dir("study_seed_from");
+  write_text(dir / "c.toml",
+             "seeds = [1, 2]\n"
+             "[[group]]\nname = \"first\"\npreset = \"quick\"\n[group.set]\nbp.individuals = 3\nbp.generations = 1\n"
+             "bp.clones = 2\nepisode.seconds = 0.5\n"
+             "[[group]]\nname = \"next\"\npreset = \"quick\"\nseed_from = \"first\"\n[group.set]\nbp.individuals = 3\n"
+             "bp.generations = 1\nbp.clones = 2\nepisode.seconds = 0.5\nepisode.terrain = \"slope:5\"\n");
+  const auto r = run_quadevo("study " + (dir / "c.toml").string() + " --out " + (dir / "s").string() + " --workers 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* seed : {"1", "2"}) {
+    SCOPED_TRACE(seed);
+    const fs::path next = dir / "s/runs" / (std::string("next-s") + seed);
+    EXPECT_EQ(slurp(next / "seed_genome.json"), slurp(dir / "s/runs" / (std::string("first-s") + seed) / "best.json"));
+    EXPECT_NE(slurp(next / "config.toml").find("seed_genome = \"seed_genome.json\""), std::string::npos);
+  }
+  EXPECT_NE(slurp(dir / "s/runs/next-s1/seed_genome.json"), slurp(dir / "s/runs/next-s2/seed_genome.json"))
+      << "each seed starts from its own seed's best";
+  fs::remove_all(dir);
+}
+
+// Every study file shipped in studies/ reads, and the files it names exist.
+TEST(Study, ShippedStudyFilesReadAndNameExistingFiles) {
+  int read = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(QUADEVO_SOURCE_DIR) / "studies")) {
+    if (e.path().extension() != ".toml") continue;
+    SCOPED_TRACE(e.path().string());
+    Study study;
+    ASSERT_NO_THROW(study = load_study_file(e.path()));
+    for (const StudyGroup& g : study.groups)
+      for (const RunConfig& c : g.cells) {
+        if (!c.bp.seed_genome.empty()) EXPECT_TRUE(fs::is_regular_file(c.bp.seed_genome)) << g.name << ": " << c.bp.seed_genome;
+        if (c.bp.algorithm == "cmaes" && c.cmaes.structure != "paper")
+          EXPECT_TRUE(fs::is_regular_file(c.cmaes.structure)) << g.name << ": " << c.cmaes.structure;
+      }
+    ++read;
+  }
+  EXPECT_GE(read, 5);
+}
+
 struct BadStudy {
   const char* text;
   const char* must_say;
@@ -270,6 +312,14 @@ TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
       {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[group.set]\nseed = 4\n", "set.seed"},
       {"seeds = [1]\n[[group]]\nname = \"a\"\nconfig = \"missing.toml\"\n", "group[0].config: expected a config file"},
       {"seeds = [1\n", "expected valid TOML"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\nseed_from = \"b\"\n[[group]]\nname = \"b\"\npreset = \"quick\"\n",
+       "group[0].seed_from: expected the name of an earlier group"},
+      {"[[group]]\nname = \"a\"\npreset = \"quick\"\nseeds = [1]\n[[group]]\nname = \"b\"\npreset = \"quick\"\nseeds = [1, 2]\n"
+       "seed_from = \"a\"\n",
+       "group[1].seed_from: expected a group that runs seed 2"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[[group]]\nname = \"b\"\npreset = \"quick\"\nseed_from = \"a\"\n"
+       "[group.set]\nbp.algorithm = \"cmaes\"\n",
+       "group[1].seed_from: expected a group whose bp.algorithm takes a seed genome"},
   };
   int i = 0;
   for (const BadStudy& c : cases) {
