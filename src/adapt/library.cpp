@@ -31,71 +31,33 @@ std::string cat(std::initializer_list<std::string_view> parts) {
   return s;
 }
 
-std::string describe(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    default: break;
-  }
-  std::string text = v.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
-  return (v.is_string() ? "string " : v.is_boolean() ? "boolean " : "number ") + text;
-}
-
 // Duplicate keys and absurd nesting are errors, as in genome files.
 json parse_json(const std::string& text, const std::string& file) { return parse_json_text(text, file); }
 
-class Reader {
+class Reader : public JsonFieldReader {
  public:
-  Reader(std::string file, std::filesystem::path base) : file_(std::move(file)), base_(std::move(base)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& got) const {
-    throw_input_error(file_, path.empty() ? "(root)" : path, expected, got);
-  }
-
-  const json& require(const json& obj, const std::string& path, const char* key, const std::string& expected) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(child(path, key), expected, "nothing (the key is missing)");
-    return *it;
-  }
-
-  void only_keys(const json& obj, const std::string& path, std::initializer_list<const char*> known) const {
-    for (const auto& item : obj.items()) {
-      bool found = false;
-      for (const char* k : known) found = found || item.key() == k;
-      if (found) continue;
-      std::string list;
-      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(child(path, item.key()), "one of the keys " + list, "an unknown key");
-    }
-  }
-
-  static std::string child(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
+  Reader(std::string file, std::filesystem::path base) : JsonFieldReader(std::move(file)), base_(std::move(base)) {}
 
   double real(const json& obj, const std::string& path, const char* key, double lo, double hi) const {
     const json& v = require(obj, path, key, "a number");
     const std::string range = "a number in [" + format_double(lo) + ", " + format_double(hi) + "]";
-    if (!v.is_number()) fail(child(path, key), range, describe(v));
+    if (!v.is_number()) fail(child(path, key), range, describe_json_value(v));
     const double x = v.get<double>();
-    if (!(std::isfinite(x) && x >= lo && x <= hi)) fail(child(path, key), range, describe(v));
+    if (!(std::isfinite(x) && x >= lo && x <= hi)) fail(child(path, key), range, describe_json_value(v));
     return x;
   }
 
   int integer(const json& obj, const std::string& path, const char* key, int lo, int hi) const {
     const json& v = require(obj, path, key, "an integer");
     const std::string range = "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
-    if (!v.is_number_integer()) fail(child(path, key), range, describe(v));
+    if (!v.is_number_integer()) fail(child(path, key), range, describe_json_value(v));
     const auto x = v.get<long long>();
-    if (x < lo || x > hi) fail(child(path, key), range, describe(v));
+    if (x < lo || x > hi) fail(child(path, key), range, describe_json_value(v));
     return static_cast<int>(x);
   }
 
   void cpg(const json& j, const std::string& path, LibraryEntry& e) const {
-    if (!j.is_object()) fail(path, "an object", describe(j));
-    only_keys(j, path, {"tau", "tau_adapt", "b", "u0", "tau_f", "substeps", "coupling", "joint_gain", "hip_y_fallback_gain"});
+    object(j, path, {"tau", "tau_adapt", "b", "u0", "tau_f", "substeps", "coupling", "joint_gain", "hip_y_fallback_gain"});
     // The ranges of the run configuration (docs/config.md).
     e.cpg.tau = real(j, path, "tau", 1e-4, 100.0);
     e.cpg.tau_adapt = real(j, path, "tau_adapt", 1e-4, 100.0);
@@ -106,35 +68,34 @@ class Reader {
     // Optional: libraries written before the option have the paper's coupling.
     if (j.contains("coupling")) {
       const json& c = j.at("coupling");
-      if (!c.is_string()) fail(child(path, "coupling"), "\"paper\" or \"inhibitory\"", describe(c));
-      e.cpg.coupling = parse_coupling(c.get<std::string>(), file_ + ": " + child(path, "coupling"));
+      if (!c.is_string()) fail(child(path, "coupling"), "\"paper\" or \"inhibitory\"", describe_json_value(c));
+      e.cpg.coupling = parse_coupling(c.get<std::string>(), file() + ": " + child(path, "coupling"));
     }
     e.joint_map.gain = real(j, path, "joint_gain", -10.0, 10.0);
     e.joint_map.hip_y_fallback_gain = real(j, path, "hip_y_fallback_gain", -10.0, 10.0);
   }
 
   LibraryEntry entry(const json& j, const std::string& path) const {
-    if (!j.is_object()) fail(path, "an object", describe(j));
-    only_keys(j, path, {"label", "genome", "genome_file", "cpg", "source"});
+    object(j, path, {"label", "genome", "genome_file", "cpg", "source"});
     LibraryEntry e;
     const json& label = require(j, path, "label", "a string");
-    if (!label.is_string()) fail(child(path, "label"), "a string", describe(label));
+    if (!label.is_string()) fail(child(path, "label"), "a string", describe_json_value(label));
     e.label = label.get<std::string>();
-    e.condition = parse_label(e.label, file_ + ": " + child(path, "label"));
+    e.condition = parse_label(e.label, file() + ": " + child(path, "label"));
     const bool embedded = j.contains("genome"), named = j.contains("genome_file");
     if (embedded == named) {
       fail(path, "exactly one of the keys genome (embedded) or genome_file (a path)",
            embedded ? "both" : "neither");
     }
     if (embedded) {
-      const GenomeDocument doc = genome_document_from_json(j.at("genome"), file_ + ": " + child(path, "genome"),
+      const GenomeDocument doc = genome_document_from_json(j.at("genome"), file() + ": " + child(path, "genome"),
                                                            library_limits());
       e.genome = doc.genome;
       e.genome_meta = doc.meta;
     } else {
       const json& f = j.at("genome_file");
       if (!f.is_string() || f.get<std::string>().empty()) {
-        fail(child(path, "genome_file"), "a non-empty path string", describe(f));
+        fail(child(path, "genome_file"), "a non-empty path string", describe_json_value(f));
       }
       e.genome_file = f.get<std::string>();
       std::filesystem::path p = e.genome_file;
@@ -144,28 +105,28 @@ class Reader {
         fail(child(path, "genome_file"), "an existing genome file", cat({"'", p.string(), "' (missing)"}));
       }
       const GenomeDocument doc = genome_document_from_text(
-          read_file(p), file_ + ": " + child(path, "genome_file") + ": " + p.string(), library_limits());
+          read_file(p), file() + ": " + child(path, "genome_file") + ": " + p.string(), library_limits());
       e.genome = doc.genome;
       e.genome_meta = doc.meta;
     }
     if (j.contains("cpg")) cpg(j.at("cpg"), child(path, "cpg"), e);
     if (j.contains("source")) {
-      if (!j.at("source").is_object()) fail(child(path, "source"), "an object", describe(j.at("source")));
+      if (!j.at("source").is_object()) fail(child(path, "source"), "an object", describe_json_value(j.at("source")));
       e.source = j.at("source");
     }
     return e;
   }
 
   ControllerLibrary library(const json& j) const {
-    if (!j.is_object()) fail("", "an object", describe(j));
+    if (!j.is_object()) fail("", "an object", describe_json_value(j));
     only_keys(j, "", {"format", "version", "entries"});
     const std::string quoted_format = json(kFormat).dump();
     const json& format = require(j, "", "format", quoted_format);
-    if (format != kFormat) fail("format", quoted_format, describe(format));
+    if (format != kFormat) fail("format", quoted_format, describe_json_value(format));
     const json& version = require(j, "", "version", "1");
-    if (!version.is_number_integer() || version.get<long long>() != kVersion) fail("version", "1", describe(version));
+    if (!version.is_number_integer() || version.get<long long>() != kVersion) fail("version", "1", describe_json_value(version));
     const json& entries = require(j, "", "entries", "an array of entries");
-    if (!entries.is_array()) fail("entries", "an array of entries", describe(entries));
+    if (!entries.is_array()) fail("entries", "an array of entries", describe_json_value(entries));
     ControllerLibrary lib;
     for (std::size_t i = 0; i < entries.size(); ++i) {
       std::string path = "entries[";
@@ -184,7 +145,6 @@ class Reader {
   }
 
  private:
-  std::string file_;
   std::filesystem::path base_;
 };
 

@@ -101,4 +101,48 @@ json parse_json_text(const std::string& text, const std::string& file) {
   }
 }
 
+std::string describe_json_value(const json& v) {
+  std::string kind;
+  switch (v.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: kind = "string "; break;
+    case json::value_t::boolean: kind = "boolean "; break;
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: kind = "integer "; break;
+    case json::value_t::number_float: kind = "number "; break;
+    default: return "an unsupported value";
+  }
+  std::string text = v.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return kind + text;
+}
+
+void JsonFieldReader::fail(const std::string& path, const std::string& expected, const std::string& got) const {
+  throw_input_error(file_, path.empty() ? "(root)" : path, expected, got);
+}
+
+const json& JsonFieldReader::require(const json& obj, const std::string& path, const char* key,
+                                     const std::string& expected) const {
+  const auto it = obj.find(key);
+  if (it == obj.end()) fail(child(path, key), expected, "nothing (the key is missing)");
+  return *it;
+}
+
+void JsonFieldReader::require_object(const json& v, const std::string& path) const {
+  if (!v.is_object()) fail(path, "an object", describe_json_value(v));
+}
+
+void JsonFieldReader::only_keys(const json& obj, const std::string& path, std::initializer_list<const char*> known) const {
+  for (const auto& item : obj.items()) {
+    bool found = false;
+    for (const char* k : known) found = found || item.key() == k;
+    if (found) continue;
+    std::string list;
+    for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+    fail(child(path, item.key()), "one of the keys " + list, "an unknown key");
+  }
+}
+
 }  // namespace quadevo

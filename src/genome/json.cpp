@@ -25,58 +25,12 @@ using nlohmann::json;
 
 std::string file_label(const std::string& file) { return file.empty() ? std::string("input") : file; }
 
-std::string child(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-
 std::string element(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-// A value as it appears in messages: its JSON type and, when short, its text.
-std::string describe(const json& v) {
-  std::string kind;
-  switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: kind = "string "; break;
-    case json::value_t::boolean: kind = "boolean "; break;
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned: kind = "integer "; break;
-    case json::value_t::number_float: kind = "number "; break;
-    default: return "an unsupported value";
-  }
-  std::string text = v.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
-  return kind + text;
-}
-
 // Turns the JSON tree into a Genome, naming the path of the first defect.
-class Reader {
+class Reader : public JsonFieldReader {
  public:
-  explicit Reader(const std::string& file) : file_(file_label(file)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& got) const {
-    throw_input_error(file_, path.empty() ? "(root)" : path, expected, got);
-  }
-
-  const json& require(const json& obj, const std::string& path, const char* key, const std::string& expected) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(child(path, key), expected, "nothing (the key is missing)");
-    return *it;
-  }
-
-  void require_object(const json& v, const std::string& path) const {
-    if (!v.is_object()) fail(path, "an object", describe(v));
-  }
-
-  void only_keys(const json& obj, const std::string& path, std::initializer_list<const char*> known) const {
-    for (const auto& item : obj.items()) {
-      bool found = false;
-      for (const char* k : known) found = found || item.key() == k;
-      if (found) continue;
-      std::string list;
-      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(child(path, item.key()), "one of the keys " + list, "an unknown key");
-    }
-  }
+  explicit Reader(const std::string& file) : JsonFieldReader(file_label(file)) {}
 
   const json& array_at(const json& obj, const std::string& path, const char* key, bool required) const {
     static const json kEmpty = json::array();
@@ -85,32 +39,32 @@ class Reader {
       if (required) fail(child(path, key), "an array", "nothing (the key is missing)");
       return kEmpty;
     }
-    if (!it->is_array()) fail(child(path, key), "an array", describe(*it));
+    if (!it->is_array()) fail(child(path, key), "an array", describe_json_value(*it));
     return *it;
   }
 
   std::string string_at(const json& obj, const std::string& path, const char* key, const std::string& expected) const {
     const json& v = require(obj, path, key, expected);
-    if (!v.is_string()) fail(child(path, key), expected, describe(v));
+    if (!v.is_string()) fail(child(path, key), expected, describe_json_value(v));
     return v.get<std::string>();
   }
 
   int int_at(const json& obj, const std::string& path, const char* key) const {
     const json& v = require(obj, path, key, "an integer index");
-    if (!v.is_number_integer()) fail(child(path, key), "an integer index", describe(v));
+    if (!v.is_number_integer()) fail(child(path, key), "an integer index", describe_json_value(v));
     if (v.is_number_unsigned()) {
       if (v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT_MAX))
-        fail(child(path, key), "an integer index", describe(v));
+        fail(child(path, key), "an integer index", describe_json_value(v));
     } else {
       const auto i = v.get<std::int64_t>();
-      if (i < INT_MIN || i > INT_MAX) fail(child(path, key), "an integer index", describe(v));
+      if (i < INT_MIN || i > INT_MAX) fail(child(path, key), "an integer index", describe_json_value(v));
     }
     return v.get<int>();
   }
 
   double double_at(const json& obj, const std::string& path, const char* key) const {
     const json& v = require(obj, path, key, "a number");
-    if (!v.is_number()) fail(child(path, key), "a number", describe(v));
+    if (!v.is_number()) fail(child(path, key), "a number", describe_json_value(v));
     return v.get<double>();
   }
 
@@ -118,27 +72,26 @@ class Reader {
     require_object(j, "");
     const std::string quoted = std::string("\"") + kFormat + "\"";
     const json& format = require(j, "", "format", quoted);
-    if (!format.is_string() || format.get<std::string>() != kFormat) fail("format", quoted, describe(format));
+    if (!format.is_string() || format.get<std::string>() != kFormat) fail("format", quoted, describe_json_value(format));
     const json& version = require(j, "", "version", std::to_string(kVersion));
     if (!version.is_number_integer() || version.get<std::int64_t>() != kVersion)
-      fail("version", std::to_string(kVersion) + " (the version this program reads)", describe(version));
+      fail("version", std::to_string(kVersion) + " (the version this program reads)", describe_json_value(version));
   }
 
   json meta(const json& j) const {
     const auto it = j.find("meta");
     if (it == j.end()) return json();
-    if (!it->is_object()) fail("meta", "an object", describe(*it));
+    if (!it->is_object()) fail("meta", "an object", describe_json_value(*it));
     return *it;
   }
 
   MotorSynapse motor(const json& v, const std::string& path) const {
-    require_object(v, path);
-    only_keys(v, path, {"leg", "joint", "neuron", "weight"});
+    object(v, path, {"leg", "joint", "neuron", "weight"});
     MotorSynapse s;
     const std::string leg_expected = "one of \"same\", \"lateral\", \"front_back\", \"diagonal\"";
     const std::string leg = string_at(v, path, "leg", leg_expected);
     const auto relation = parse_leg_relation(leg);
-    if (!relation) fail(child(path, "leg"), leg_expected, describe(v["leg"]));
+    if (!relation) fail(child(path, "leg"), leg_expected, describe_json_value(v["leg"]));
     s.leg = *relation;
     s.joint = int_at(v, path, "joint");
     s.neuron = int_at(v, path, "neuron");
@@ -147,25 +100,23 @@ class Reader {
   }
 
   SensorSynapse sensor(const json& v, const std::string& path) const {
-    require_object(v, path);
-    only_keys(v, path, {"source", "weight"});
+    object(v, path, {"source", "weight"});
     SensorSynapse s;
     const std::string expected =
         "one of \"pitch\", \"roll\", \"own_foot\", \"lateral_foot\", \"front_back_foot\", \"diagonal_foot\"";
     const auto source = parse_sensor_source(string_at(v, path, "source", expected));
-    if (!source) fail(child(path, "source"), expected, describe(v["source"]));
+    if (!source) fail(child(path, "source"), expected, describe_json_value(v["source"]));
     s.source = *source;
     s.weight = double_at(v, path, "weight");
     return s;
   }
 
   NeuronNode neuron(const json& v, const std::string& path) const {
-    require_object(v, path);
-    only_keys(v, path, {"op", "motor", "sensory"});
+    object(v, path, {"op", "motor", "sensory"});
     NeuronNode n;
     const std::string op_expected = "one of \"+\", \"-\", \"0\"";
     const auto op = parse_op(string_at(v, path, "op", op_expected));
-    if (!op) fail(child(path, "op"), op_expected, describe(v["op"]));
+    if (!op) fail(child(path, "op"), op_expected, describe_json_value(v["op"]));
     n.op = *op;
     const json& motor = array_at(v, path, "motor", false);
     for (std::size_t i = 0; i < motor.size(); ++i) n.motor.push_back(this->motor(motor[i], element(child(path, "motor"), i)));
@@ -194,11 +145,8 @@ class Reader {
   }
 
   void check_limits(const Genome& g, const GenomeLimits& limits) const {
-    if (const auto problem = validate(g, limits)) throw InputError(file_ + ": " + *problem);
+    if (const auto problem = validate(g, limits)) throw InputError(file() + ": " + *problem);
   }
-
- private:
-  std::string file_;
 };
 
 // The exact text nlohmann writes for `v` (shortest round-trip for doubles).

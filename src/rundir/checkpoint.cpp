@@ -19,63 +19,33 @@ constexpr const char* kFormat = "quadevo-checkpoint";
 
 json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
-std::string describe(const json& v) {
-  if (v.is_object()) return "an object";
-  if (v.is_array()) return "an array";
-  std::string text = v.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
-  return text;
-}
-
 // Reads one checkpoint, naming the path of the first defect.
-class Reader {
+class Reader : public JsonFieldReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& expected, const std::string& got) const {
-    throw_input_error(file_, field.empty() ? "(root)" : field, expected, got);
-  }
-
-  const json& at(const json& obj, const std::string& path, const char* key, const std::string& expected) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(child(path, key), expected, "nothing (the key is missing)");
-    return *it;
-  }
-
-  void object(const json& v, const std::string& path, std::initializer_list<const char*> keys) const {
-    if (!v.is_object()) fail(path, "an object", describe(v));
-    for (const auto& item : v.items()) {
-      bool known = false;
-      for (const char* k : keys) known = known || item.key() == k;
-      if (known) continue;
-      std::string list;
-      for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(child(path, item.key()), "one of the keys " + list, "an unknown key");
-    }
-  }
+  using JsonFieldReader::JsonFieldReader;
 
   std::int64_t integer(const json& v, const std::string& field, std::int64_t lo, std::int64_t hi,
                        const std::string& what = "") const {
     const std::string expected =
         "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" + (what.empty() ? "" : " (" + what + ")");
-    if (!v.is_number_integer()) fail(field, expected, describe(v));
-    if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) fail(field, expected, describe(v));
+    if (!v.is_number_integer()) fail(field, expected, describe_json_value(v));
+    if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) fail(field, expected, describe_json_value(v));
     const auto x = v.get<std::int64_t>();
-    if (x < lo || x > hi) fail(field, expected, describe(v));
+    if (x < lo || x > hi) fail(field, expected, describe_json_value(v));
     return x;
   }
 
   // A recorded double: a number, or null for NaN.
   double real(const json& obj, const std::string& path, const char* key) const {
-    const json& v = at(obj, path, key, "a number or null");
+    const json& v = require(obj, path, key, "a number or null");
     if (v.is_null()) return NAN;
-    if (!v.is_number()) fail(child(path, key), "a number or null", describe(v));
+    if (!v.is_number()) fail(child(path, key), "a number or null", describe_json_value(v));
     return v.get<double>();
   }
 
   bool boolean(const json& obj, const std::string& path, const char* key) const {
-    const json& v = at(obj, path, key, "true or false");
-    if (!v.is_boolean()) fail(child(path, key), "true or false", describe(v));
+    const json& v = require(obj, path, key, "true or false");
+    if (!v.is_boolean()) fail(child(path, key), "true or false", describe_json_value(v));
     return v.get<bool>();
   }
 
@@ -88,16 +58,11 @@ class Reader {
     r.distance = real(j, path, "distance");
     r.fell = boolean(j, path, "fell");
     r.diverged = boolean(j, path, "diverged");
-    r.samples = static_cast<int>(integer(at(j, path, "samples", "an integer"), child(path, "samples"), 0, INT_MAX));
+    r.samples = static_cast<int>(integer(require(j, path, "samples", "an integer"), child(path, "samples"), 0, INT_MAX));
     r.sim_seconds = real(j, path, "sim_seconds");
     return r;
   }
 
-  static std::string child(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
 };
 
 std::uint64_t fnv1a64(const std::string& text) {
@@ -109,7 +74,7 @@ std::uint64_t fnv1a64(const std::string& text) {
 void check_checksum(json& j, const Reader& rd) {
   const auto it = j.find("checksum");
   if (it == j.end()) return;  // a checkpoint from before the checksum
-  if (!it->is_string()) rd.fail("checksum", "a string \"fnv1a64:<16 hex digits>\"", describe(*it));
+  if (!it->is_string()) rd.fail("checksum", "a string \"fnv1a64:<16 hex digits>\"", describe_json_value(*it));
   const std::string recorded = it->get<std::string>();
   j.erase(it);
   const std::string actual = checkpoint_checksum(j);
@@ -119,17 +84,17 @@ void check_checksum(json& j, const Reader& rd) {
 }
 
 void read_population(const json& j, const Reader& rd, const RunConfig& config, Checkpoint& c) {
-  const json& pop = rd.at(j, "", "population", "an array of bacteria");
+  const json& pop = rd.require(j, "", "population", "an array of bacteria");
   const std::string expected = std::to_string(config.bp.individuals) + " bacteria (bp.individuals)";
-  if (!pop.is_array()) rd.fail("population", expected, describe(pop));
+  if (!pop.is_array()) rd.fail("population", expected, describe_json_value(pop));
   if (pop.size() != static_cast<std::size_t>(config.bp.individuals))
     rd.fail("population", expected, std::to_string(pop.size()));
   for (std::size_t i = 0; i < pop.size(); ++i) {
     const std::string path = "population[" + std::to_string(i) + "]";
     rd.object(pop[i], path, {"genome", "result"});
     Bacterium b;
-    b.genome = genome_from_json(rd.at(pop[i], path, "genome", "a genome"), rd.file() + ": " + path + ".genome", config.limits);
-    b.result = rd.result(rd.at(pop[i], path, "result", "an episode result"), path + ".result");
+    b.genome = genome_from_json(rd.require(pop[i], path, "genome", "a genome"), rd.file() + ": " + path + ".genome", config.limits);
+    b.result = rd.result(rd.require(pop[i], path, "result", "an episode result"), path + ".result");
     c.population.push_back(std::move(b));
   }
 }
@@ -174,14 +139,14 @@ Checkpoint checkpoint_from_text(const std::string& text, const std::string& file
   rd.object(j, "", {"format", "version", "generation", "total_evaluations", "total_simulated", "phenotype_cache_records",
                     "wall_seconds", "best_generation", "rows", "population", "optimiser_state", "budget_reached",
                     "checksum"});
-  const json& format = rd.at(j, "", "format", "\"quadevo-checkpoint\"");
-  if (format != kFormat) rd.fail("format", "\"quadevo-checkpoint\"", describe(format));
-  rd.integer(rd.at(j, "", "version", "1"), "version", 1, 1, "the version this program reads");
+  const json& format = rd.require(j, "", "format", "\"quadevo-checkpoint\"");
+  if (format != kFormat) rd.fail("format", "\"quadevo-checkpoint\"", describe_json_value(format));
+  rd.integer(rd.require(j, "", "version", "1"), "version", 1, 1, "the version this program reads");
   check_checksum(j, rd);
   Checkpoint c;
-  c.generation = static_cast<int>(rd.integer(rd.at(j, "", "generation", "an integer"), "generation", 0,
+  c.generation = static_cast<int>(rd.integer(rd.require(j, "", "generation", "an integer"), "generation", 0,
                                              config.bp.generations, "bp.generations of the run"));
-  c.total_evaluations = rd.integer(rd.at(j, "", "total_evaluations", "an integer"), "total_evaluations", 0, INT64_MAX);
+  c.total_evaluations = rd.integer(rd.require(j, "", "total_evaluations", "an integer"), "total_evaluations", 0, INT64_MAX);
   // Checkpoints from before the phenotype cache: every episode was simulated, no records.
   c.total_simulated = j.contains("total_simulated")
                           ? rd.integer(j["total_simulated"], "total_simulated", 0, c.total_evaluations, "total_evaluations")
@@ -189,27 +154,27 @@ Checkpoint checkpoint_from_text(const std::string& text, const std::string& file
   if (j.contains("phenotype_cache_records"))
     c.phenotype_cache_records = static_cast<std::size_t>(
         rd.integer(j["phenotype_cache_records"], "phenotype_cache_records", 0, c.total_evaluations, "total_evaluations"));
-  const json& wall = rd.at(j, "", "wall_seconds", "a number");
+  const json& wall = rd.require(j, "", "wall_seconds", "a number");
   if (!wall.is_number() || !(wall.get<double>() >= 0.0) || !std::isfinite(wall.get<double>()))
-    rd.fail("wall_seconds", "a finite number of seconds >= 0", describe(wall));
+    rd.fail("wall_seconds", "a finite number of seconds >= 0", describe_json_value(wall));
   c.wall_seconds = wall.get<double>();
   c.best_generation = static_cast<int>(
-      rd.integer(rd.at(j, "", "best_generation", "an integer"), "best_generation", 0, c.generation, "generation"));
-  const json& rows = rd.at(j, "", "rows", "an array of generations.csv rows");
+      rd.integer(rd.require(j, "", "best_generation", "an integer"), "best_generation", 0, c.generation, "generation"));
+  const json& rows = rd.require(j, "", "rows", "an array of generations.csv rows");
   const std::string rows_expected = std::to_string(c.generation + 1) + " strings (generations 0.." + std::to_string(c.generation) + ")";
-  if (!rows.is_array()) rd.fail("rows", rows_expected, describe(rows));
+  if (!rows.is_array()) rd.fail("rows", rows_expected, describe_json_value(rows));
   if (rows.size() != static_cast<std::size_t>(c.generation) + 1) rd.fail("rows", rows_expected, std::to_string(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (!rows[i].is_string()) rd.fail("rows[" + std::to_string(i) + "]", "a string", describe(rows[i]));
+    if (!rows[i].is_string()) rd.fail("rows[" + std::to_string(i) + "]", "a string", describe_json_value(rows[i]));
     c.rows.push_back(rows[i].get<std::string>());
   }
   read_population(j, rd, config, c);
   if (j.contains("optimiser_state")) {
-    if (!j["optimiser_state"].is_string()) rd.fail("optimiser_state", "a string", describe(j["optimiser_state"]));
+    if (!j["optimiser_state"].is_string()) rd.fail("optimiser_state", "a string", describe_json_value(j["optimiser_state"]));
     c.optimiser_state = j["optimiser_state"].get<std::string>();
   }
   if (j.contains("budget_reached")) {
-    if (!j["budget_reached"].is_boolean()) rd.fail("budget_reached", "true or false", describe(j["budget_reached"]));
+    if (!j["budget_reached"].is_boolean()) rd.fail("budget_reached", "true or false", describe_json_value(j["budget_reached"]));
     c.budget_reached = j["budget_reached"].get<bool>();
   }
   return c;

@@ -116,7 +116,7 @@ TEST(Library, MalformedFilesNameTheFileAndField) {
   EXPECT_EQ(error_of(R"({"format": "quadevo-genome", "version": 1, "entries": []})"),
             "lib.json: format: expected \"quadevo-controller-library\", got string \"quadevo-genome\"");
   EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 2, "entries": []})"),
-            "lib.json: version: expected 1, got number 2");
+            "lib.json: version: expected 1, got integer 2");
   EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 1})"),
             "lib.json: entries: expected an array of entries, got nothing (the key is missing)");
   EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 1, "entries": [], "x": 1})"),
@@ -133,7 +133,7 @@ TEST(Library, MalformedFilesNameTheFileAndField) {
   EXPECT_EQ(error_of(with_entries(R"({"label": "flat", "genome": )" + g + "}," + R"({"label": "flat", "genome": )" + g + "}")),
             "lib.json: entries[1].label: expected a label not used by an earlier entry, got 'flat' again");
   EXPECT_EQ(error_of(with_entries(R"({"label": "flat", "genome": )" + g + R"(, "cpg": {"tau": -1}})")),
-            "lib.json: entries[0].cpg.tau: expected a number in [1e-04, 100], got number -1");
+            "lib.json: entries[0].cpg.tau: expected a number in [1e-04, 100], got integer -1");
 }
 
 TEST(Library, MissingOrInvalidGenomeIsAnInputErrorNamingIt) {

@@ -90,7 +90,7 @@ TEST(Checkpoint, FieldsAreCheckedAgainstTheRun) {
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "ck.json: generation: expected an integer in [0, 0] (bp.generations of the run), got 1");
+              "ck.json: generation: expected an integer in [0, 0] (bp.generations of the run), got integer 1");
   }
 }
 
