@@ -171,9 +171,13 @@ class RecordingEvaluator final : public BatchEvaluator {
 using MakeEvaluator = std::function<std::unique_ptr<BatchEvaluator>(const RunConfig&)>;
 
 // One generation of the run in `dir` from its checkpoint: what the next generation costs.
-void measure_checkpoint_generation(const std::string& dir, const MakeEvaluator& make, BenchReport& r) {
+void measure_checkpoint_generation(const std::string& dir, const BenchOptions& o, const MakeEvaluator& make,
+                                   BenchReport& r) {
   CheckpointSnapshot snap = read_checkpoint(dir);
-  const RunConfig& c = snap.config;
+  RunConfig& c = snap.config;
+  c.bp.phenotype_cache = o.phenotype_cache.value_or(c.bp.phenotype_cache);
+  r.generation_phenotype_cache = c.bp.phenotype_cache;
+  r.generation_longest_first = o.longest_first;
   r.generation_individuals = c.bp.individuals;
   r.generation_measured = snap.generation + 1;
   r.generation_source = dir;
@@ -181,6 +185,7 @@ void measure_checkpoint_generation(const std::string& dir, const MakeEvaluator& 
   RecordingEvaluator recorder(*workers);
   CachingEvaluator evaluator(recorder, c.world.cpg.coupling, snap.cache, c.bp.phenotype_cache);
   BacterialProgramming bp(c, evaluator);
+  bp.set_longest_first(o.longest_first);
   const auto t1 = Clock::now();
   bp.bacterial_mutation(snap.population, r.generation_measured);
   bp.gene_transfer(snap.population, r.generation_measured);
@@ -196,7 +201,10 @@ void measure_checkpoint_generation(const std::string& dir, const MakeEvaluator& 
 }
 
 // Generation 1 after a random initial population of c.bp.individuals.
-void measure_random_generation(const RunConfig& c, const MakeEvaluator& make, BenchReport& r) {
+void measure_random_generation(RunConfig c, const BenchOptions& o, const MakeEvaluator& make, BenchReport& r) {
+  c.bp.phenotype_cache = o.phenotype_cache.value_or(c.bp.phenotype_cache);
+  r.generation_phenotype_cache = c.bp.phenotype_cache;
+  r.generation_longest_first = o.longest_first;
   r.generation_individuals = c.bp.individuals;
   r.generation_source = "random population";
   auto workers = make(c);
@@ -204,6 +212,7 @@ void measure_random_generation(const RunConfig& c, const MakeEvaluator& make, Be
   PhenotypeCache cache;
   CachingEvaluator evaluator(recorder, c.world.cpg.coupling, cache, c.bp.phenotype_cache);
   BacterialProgramming bp(c, evaluator);
+  bp.set_longest_first(o.longest_first);
   const auto t0 = Clock::now();
   auto pop = bp.initial_population();
   const double init_s = since(t0);
@@ -271,11 +280,11 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
   r.sim_seconds_per_core_s = r.evals_per_s_n * world.episode.seconds / r.workers;
 
   if (!o.from_run.empty()) {
-    measure_checkpoint_generation(o.from_run, make, r);
+    measure_checkpoint_generation(o.from_run, o, make, r);
   } else if (o.generation_individuals > 0) {
     RunConfig c = config;
     c.bp.individuals = o.generation_individuals;
-    measure_random_generation(c, make, r);
+    measure_random_generation(c, o, make, r);
   }
   return r;
 }
@@ -305,6 +314,8 @@ std::string bench_report_json(const BenchReport& r) {
   j["generation_individuals"] = r.generation_individuals;
   j["generation_measured"] = r.generation_measured;
   j["generation_source"] = r.generation_source;
+  j["generation_phenotype_cache"] = r.generation_phenotype_cache;
+  j["generation_longest_first"] = r.generation_longest_first;
   j["machine"] = r.machine;
   j["engine"] = r.engine;
   return j.dump(2) + "\n";
@@ -341,7 +352,9 @@ std::string bench_report_table(const BenchReport& r) {
     row("generation", num(static_cast<double>(r.generation_evaluations), "%.0f evals"),
         ("generation " + std::to_string(r.generation_measured) + " with " + std::to_string(r.generation_individuals) +
          " bacteria, from " + r.generation_source).c_str());
-    row("  of them simulated", num(static_cast<double>(r.generation_simulated), "%.0f evals"), "the rest from the phenotype cache");
+    row("  of them simulated", num(static_cast<double>(r.generation_simulated), "%.0f evals"),
+        r.generation_phenotype_cache ? "the rest from the phenotype cache" : "phenotype cache off");
+    row("  dispatch", r.generation_longest_first ? "longest first" : "given order", "of each batch's episodes");
     row("generation time", num(r.generation_seconds, "%.1f s"), "");
     row("  workers idle", num(r.generation_idle_worker_seconds, "%.1f s"), "summed over the workers, at the ends of batches");
     row("projected run", num(r.projected_run_seconds / 60.0, "%.1f min"), "initial population + all generations");

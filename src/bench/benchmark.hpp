@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,11 @@ struct BenchOptions {
   // random population. A late checkpoint, where walkers dominate, gives the
   // projection that holds for a whole run; generation 1 is a lower bound.
   std::string from_run;
+  // The two exact levers of the generation measurement, switchable to time
+  // each side by side (docs/performance.md): the phenotype cache (unset: the
+  // configuration's bp.phenotype_cache) and longest-first dispatch.
+  std::optional<bool> phenotype_cache;
+  bool longest_first = true;
   // Makes the evaluator of the scaling and generation measurements (the MPI
   // one: docs/distributed.md); empty: `workers` local processes. With it the
   // one-worker baseline runs in this process, which must not fork.
@@ -49,6 +55,8 @@ struct BenchReport {
   int generation_individuals = 0;
   int generation_measured = 1;       // which generation was timed (1, or the checkpoint's + 1)
   std::string generation_source;     // "random population" or the run directory
+  bool generation_phenotype_cache = true;  // the levers it ran with
+  bool generation_longest_first = true;
   double generation_idle_worker_seconds = 0;  // workers idle at the ends of its batches, summed
   // The measured generation's batches as they reached the evaluator (after
   // the phenotype cache), in dispatch order: each episode's control samples.

@@ -1,4 +1,5 @@
 // `quadevo bench [--json] [--workers N] [--seconds S] [--individuals N]
+//  [--from DIR] [--phenotype-cache on|off] [--dispatch longest-first|given]
 //  [--preset NAME | --config FILE] [--engine ode|mujoco]`: measure the evaluation pipeline.
 #include <iostream>
 #include <memory>
@@ -17,6 +18,8 @@ void add_bench_command(CLI::App& app, int& status) {
     bool json = false;
     std::string preset = "paper-flat", config_file;
     std::string engine;  // empty: the configuration's
+    std::string phenotype_cache;  // "on", "off", or empty: the configuration's
+    std::string dispatch = "longest-first";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -34,6 +37,12 @@ void add_bench_command(CLI::App& app, int& status) {
   cmd->add_option("--from", o->bench.from_run,
                   "Run directory: time the generation after its last checkpoint (its population, cache and world) "
                   "instead of generation 1 of a random population");
+  cmd->add_option("--phenotype-cache", o->phenotype_cache,
+                  "Phenotype cache in the measured generation: on or off (default: the configuration's bp.phenotype_cache)")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--dispatch", o->dispatch, "Order of each batch of the measured generation: longest-first or given")
+      ->check(CLI::IsMember({"longest-first", "given"}))
+      ->capture_default_str();
   auto* p = cmd->add_option("--preset", o->preset, "World and algorithm to measure")->capture_default_str();
   cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
   add_evaluator_option(cmd, o->bench.evaluator);
@@ -51,6 +60,8 @@ void add_bench_command(CLI::App& app, int& status) {
     flags.config_file = o->config_file;
     if (!o->engine.empty()) flags.engine = o->engine;
     const RunConfig config = resolve_world(flags, "bench").config;
+    if (!o->phenotype_cache.empty()) o->bench.phenotype_cache = o->phenotype_cache == "on";
+    o->bench.longest_first = o->dispatch == "longest-first";
     const BenchReport r = run_benchmarks(config, o->bench);
     std::cout << (o->json ? bench_report_json(r) : bench_report_table(r));
     status = 0;

@@ -163,6 +163,19 @@ TEST(BenchCli, FromARunTimesTheGenerationAfterItsCheckpoint) {
       << "the run's own cache answers the clones it has seen";
   EXPECT_EQ(slurp(dir / "run/phenotypes.bin"), cache);
   EXPECT_EQ(slurp(dir / "run/checkpoint.json"), ckpt);
+  EXPECT_EQ(j.at("generation_phenotype_cache"), true);
+  EXPECT_EQ(j.at("generation_longest_first"), true);
+  // The same generation with both exact levers off requests the same episodes
+  // (the same clones: the levers change no selection) and simulates them all.
+  const auto off = run_quadevo("bench --json --seconds 0.2 --workers 2 --phenotype-cache off --dispatch given --from " +
+                               (dir / "run").string());
+  ASSERT_EQ(off.status, 0) << off.err;
+  const nlohmann::json k = nlohmann::json::parse(off.out);
+  EXPECT_EQ(k.at("generation_phenotype_cache"), false);
+  EXPECT_EQ(k.at("generation_longest_first"), false);
+  EXPECT_EQ(k.at("generation_evaluations"), j.at("generation_evaluations"));
+  EXPECT_GT(k.at("generation_simulated").get<long>(), j.at("generation_simulated").get<long>());
+  EXPECT_EQ(run_quadevo("bench --dispatch sideways --from " + (dir / "run").string()).status, 2);
   const auto bad = run_quadevo("bench --from " + (dir / "nothing").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("expected a run directory"), std::string::npos) << bad.err;
