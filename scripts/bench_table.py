@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """A markdown table of `quadevo bench --json` files, one row per file.
-usage: bench_table.py OUT.md TITLE BENCH.json ..."""
+usage: bench_table.py [--levers] OUT.md TITLE BENCH.json ...
+--levers adds the exact levers the measured generation ran with (bench's
+--phenotype-cache and --dispatch) and the episodes it requested and simulated."""
 import json
 import sys
 from pathlib import Path
@@ -14,12 +16,25 @@ COLUMNS = [("evaluator", "evaluator", "%s"), ("workers", "workers", "%d"),
            ("generation_idle_worker_seconds", "idle at batch ends (worker-s)", "%.2f"),
            ("generation_master_seconds", "master's own (s)", "%.3f")]
 
-out, title, files = Path(sys.argv[1]), sys.argv[2], sys.argv[3:]
+LEVERS = [("generation_phenotype_cache", "phenotype cache", "%s"), ("generation_longest_first", "longest first", "%s"),
+          ("generation_evaluations", "episodes requested", "%d"), ("generation_simulated", "episodes simulated", "%d")]
+
+args = sys.argv[1:]
+if args and args[0] == "--levers":
+    COLUMNS = COLUMNS[:1] + COLUMNS[1:2] + LEVERS + [c for c in COLUMNS if c[0].startswith("generation_")]
+    args = args[1:]
+out, title, files = Path(args[0]), args[1], args[2:]
+def cell(fmt, value):
+    if isinstance(value, bool):
+        return "on" if value else "off"
+    return fmt % value
+
+
 lines = ["# " + title, "", "Written by `scripts/bench_table.py` from the bench files named in the first column.", "",
          "| file | " + " | ".join(c[1] for c in COLUMNS) + " |", "|---|" + "---:|" * len(COLUMNS)]
 for f in files:
     j = json.loads(Path(f).read_text())
-    lines.append("| `%s` | " % Path(f).name + " | ".join(fmt % j[k] for k, _, fmt in COLUMNS) + " |")
+    lines.append("| `%s` | " % Path(f).name + " | ".join(cell(fmt, j[k]) for k, _, fmt in COLUMNS) + " |")
 j = json.loads(Path(files[0]).read_text())
 lines += ["", "Machine: %s; engine: %s; measured generation %d of `%s`." % (j["machine"], j["engine"], j["generation_measured"], j["generation_source"]), ""]
 tmp = out.with_suffix(".tmp")
