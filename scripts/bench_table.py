@@ -35,6 +35,21 @@ lines = ["# " + title, "", "Written by `scripts/bench_table.py` from the bench f
 for f in files:
     j = json.loads(Path(f).read_text())
     lines.append("| `%s` | " % Path(f).name + " | ".join(cell(fmt, j[k]) for k, _, fmt in COLUMNS) + " |")
+if COLUMNS[2] == LEVERS[0]:
+    # The medians per setting: the VM's speed drifts between runs, so each
+    # setting was measured several times, alternating.
+    import statistics
+    settings = {}
+    for f in files:
+        j = json.loads(Path(f).read_text())
+        settings.setdefault((j["generation_phenotype_cache"], j["generation_longest_first"]), []).append(j)
+    lines += ["", "| phenotype cache | longest first | runs | episodes simulated | generation (s): median [min–max] | idle at batch ends (worker-s): median |",
+              "|---|---|---:|---:|---:|---:|"]
+    for (cache, longest), js in sorted(settings.items(), reverse=True):
+        t = [j["generation_seconds"] for j in js]
+        lines.append("| %s | %s | %d | %d | %.1f [%.1f–%.1f] | %.2f |" % (
+            cell("", cache), cell("", longest), len(js), js[0]["generation_simulated"], statistics.median(t), min(t), max(t),
+            statistics.median(j["generation_idle_worker_seconds"] for j in js)))
 j = json.loads(Path(files[0]).read_text())
 lines += ["", "Machine: %s; engine: %s; measured generation %d of `%s`." % (j["machine"], j["engine"], j["generation_measured"], j["generation_source"]), ""]
 tmp = out.with_suffix(".tmp")

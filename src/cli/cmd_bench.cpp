@@ -6,9 +6,12 @@
 #include <string>
 
 #include "bench/benchmark.hpp"
+#include "core/error.hpp"
 #include "cli/commands.hpp"
 #include "cli/evaluator_option.hpp"
 #include "config/world_flags.hpp"
+#include "bp/run.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace quadevo::cli {
 
@@ -34,9 +37,7 @@ void add_bench_command(CLI::App& app, int& status) {
                   "Bacteria in the measured generation (Table II: 100; 0 skips it)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
-  cmd->add_option("--from", o->bench.from_run,
-                  "Run directory: time the generation after its last checkpoint (its population, cache and world) "
-                  "instead of generation 1 of a random population");
+
   cmd->add_option("--phenotype-cache", o->phenotype_cache,
                   "Phenotype cache in the measured generation: on or off (default: the configuration's bp.phenotype_cache)")
       ->check(CLI::IsMember({"on", "off"}));
@@ -44,9 +45,16 @@ void add_bench_command(CLI::App& app, int& status) {
       ->check(CLI::IsMember({"longest-first", "given"}))
       ->capture_default_str();
   auto* p = cmd->add_option("--preset", o->preset, "World and algorithm to measure")->capture_default_str();
-  cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
+  auto* c = cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
   add_evaluator_option(cmd, o->bench.evaluator);
-  cmd->add_option("--engine", o->engine, "Physics engine to measure: ode or mujoco (default: the configuration's)");
+  auto* e = cmd->add_option("--engine", o->engine, "Physics engine to measure: ode or mujoco (default: the configuration's)");
+  // Every measurement of a --from bench is of the run's own world and engine.
+  cmd->add_option("--from", o->bench.from_run,
+                  "Run directory: time the generation after its last checkpoint (its population, cache and world) "
+                  "instead of generation 1 of a random population, and the throughput in the run's world")
+      ->excludes(p)
+      ->excludes(c)
+      ->excludes(e);
   cmd->callback([o, &status] {
     const std::unique_ptr<MpiSession> mpi = join_evaluator(o->bench.evaluator, o->bench.workers);
     if (mpi && !mpi->is_master()) {
@@ -56,6 +64,11 @@ void add_bench_command(CLI::App& app, int& status) {
     o->bench.make_evaluator = evaluator_factory(mpi.get());
     // bench's --seconds is wall time per measurement, not the episode length: not a world flag.
     WorldFlags flags;
+    if (!o->bench.from_run.empty()) {
+      if (!is_run_directory(o->bench.from_run))
+        throw InputError(o->bench.from_run + ": expected a run directory made by `quadevo evolve` (with its config.toml), got none");
+      o->config_file = RunDirectory(o->bench.from_run).config().string();
+    }
     if (o->config_file.empty()) flags.preset = o->preset;
     flags.config_file = o->config_file;
     if (!o->engine.empty()) flags.engine = o->engine;

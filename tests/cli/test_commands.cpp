@@ -149,7 +149,8 @@ TEST(BenchCli, JsonHasTheDocumentedKeys) {
 TEST(BenchCli, FromARunTimesTheGenerationAfterItsCheckpoint) {
   const auto dir = scratch_dir("bench_from");
   write_text(dir / "tiny.toml",
-             "seed = 4\n[bp]\nindividuals = 4\ngenerations = 3\nclones = 2\ninfections = 2\n[episode]\nseconds = 1.0\n");
+             "seed = 4\n[bp]\nindividuals = 4\ngenerations = 3\nclones = 2\ninfections = 2\n[episode]\nseconds = 1.0\n"
+             "engine = \"mujoco\"\n");
   ASSERT_EQ(run_quadevo("evolve --config " + (dir / "tiny.toml").string() + " --out " + (dir / "run").string()).status, 0);
   const std::string cache = slurp(dir / "run/phenotypes.bin"), ckpt = slurp(dir / "run/checkpoint.json");
   const auto r = run_quadevo("bench --json --seconds 0.2 --workers 2 --from " + (dir / "run").string());
@@ -163,6 +164,9 @@ TEST(BenchCli, FromARunTimesTheGenerationAfterItsCheckpoint) {
       << "the run's own cache answers the clones it has seen";
   EXPECT_EQ(slurp(dir / "run/phenotypes.bin"), cache);
   EXPECT_EQ(slurp(dir / "run/checkpoint.json"), ckpt);
+  EXPECT_EQ(j.at("engine"), "mujoco") << "the throughput is measured in the run's world";
+  EXPECT_EQ(run_quadevo("bench --engine mujoco --from " + (dir / "run").string()).status, 2)
+      << "a --from bench measures the run's own engine";
   EXPECT_EQ(j.at("generation_phenotype_cache"), true);
   EXPECT_EQ(j.at("generation_longest_first"), true);
   // The same generation with both exact levers off requests the same episodes
