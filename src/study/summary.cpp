@@ -37,7 +37,9 @@ using summary::write_figures;
 namespace {
 
 const std::string kOptimiserNote =
-    "Best fitness is each run's best within its budget (lower is better). A walking gait goes at least 0.2 m/s "
+    "Best fitness is each run's best within its budget (lower is better). A search run in MuJoCo has its best also "
+    "replayed in ODE, the paper's engine: a gait that only one engine carries is not a gait to trust. "
+    "A walking gait goes at least 0.2 m/s "
     "(2 m in 10 s) without a fall; its episodes are those requested until the best of a generation first walked. "
     "U counts the pairs of runs in which the bacterial run has the lower fitness (ties 1/2); p is the two-sided "
     "Mann–Whitney p: exact (every split of the pooled values) or normal, as its cell says.";

@@ -134,8 +134,8 @@ Table groups_table(const std::vector<SummaryRow>& rows) {
     }
     const std::string n = std::to_string(rs.size());
     t.push_back({g, first->terrain, first->coupling, first->engine,
-                 first->budget > 0 ? std::to_string(first->budget) + " episodes (" + first->algorithm + ", " +
-                                         std::to_string(first->individuals) + " a generation)"
+                 first->budget > 0 ? std::to_string(first->budget) + " episodes (" + first->algorithm + ", population " +
+                                         std::to_string(first->individuals) + ")"
                                    : std::to_string(first->individuals) + " × " + std::to_string(first->generations),
                  std::to_string(finished) + " of " + std::to_string(total),
                  stat_text(stat(rs, [](const SummaryRow& r) { return r.best_fitness; }), "%.2f"),
@@ -250,8 +250,8 @@ bool compares_optimisers(const std::vector<SummaryRow>& rows) {
 
 Table optimiser_table(const std::vector<SummaryRow>& rows) {
   Table t = {{"terrain", "group", "algorithm", "runs", "budget (episodes)", "best fitness: median [IQR]",
-              "best fitness: mean ± sd", "distance (m)", "tilt (°)", "falls", "walking gaits",
-              "episodes to a walking gait: median [min–max]", "U against bacterial", "p (two-sided)"}};
+              "best fitness: mean ± sd", "distance (m)", "tilt (°)", "falls", "replayed in ODE: distance (m), falls",
+              "walking gaits", "episodes to a walking gait: median [min–max]", "U against bacterial", "p (two-sided)"}};
   auto median_iqr = [](const std::vector<double>& v) {
     if (std::isnan(quantile(v, 0.5))) return std::string("–");
     return fmt("%.2f", quantile(v, 0.5)) + " [" + fmt("%.2f", quantile(v, 0.25)) + "–" + fmt("%.2f", quantile(v, 0.75)) + "]";
@@ -281,9 +281,14 @@ Table optimiser_table(const std::vector<SummaryRow>& rows) {
       const SummaryRow* first = nullptr;
       for (const auto& r : rows)
         if (r.group == g) first = first ? first : &r;
-      int falls = 0, walking = 0;
+      int falls = 0, walking = 0, ode_falls = 0;
       std::vector<double> to_walk;
+      std::vector<const SummaryRow*> in_ode;  // the runs whose best was replayed in ODE (MuJoCo searches)
       for (const SummaryRow* r : rs) {
+        if (r->ode_distance) {
+          in_ode.push_back(r);
+          ode_falls += r->ode_fell && *r->ode_fell;
+        }
         falls += r->fell;
         walking += is_walking_gait(r->distance, r->fell, r->episode_seconds);
         if (r->episodes_to_walk) to_walk.push_back(static_cast<double>(*r->episodes_to_walk));
@@ -306,6 +311,9 @@ Table optimiser_table(const std::vector<SummaryRow>& rows) {
                    stat_text(stat(rs, [](const SummaryRow& r) { return r.distance; }), "%.2f"),
                    stat_text(stat(rs, [](const SummaryRow& r) { return r.tilt; }), "%.1f"),
                    rs.empty() ? "–" : std::to_string(falls) + " of " + n,
+                   in_ode.empty() ? "–"
+                                  : stat_text(stat(in_ode, [](const SummaryRow& r) { return *r.ode_distance; }), "%.2f") +
+                                        "; " + std::to_string(ode_falls) + " of " + std::to_string(in_ode.size()) + " fell",
                    rs.empty() ? "–" : std::to_string(walking) + " of " + n, rs.empty() ? "–" : to_walk_text, u_text,
                    p_text});
     }
