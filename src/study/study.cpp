@@ -183,13 +183,18 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
   progress.runs = static_cast<int>(cells.size());
   double finished_wall = 0.0;  // of the runs finished so far
   int finished = 0;
-  for (const StudyCell& cell : cells) {
-    const RunConfig& config = study.groups[static_cast<std::size_t>(cell.group)].cells[static_cast<std::size_t>(cell.seed_index)];
-    if (run_is_finished(cell.dir)) {
+  // Counted before the first run: a study grown by groups after a resume can
+  // have finished runs after unfinished ones.
+  std::vector<bool> done(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if ((done[i] = run_is_finished(cells[i].dir))) {
       ++finished;
-      finished_wall += run_wall_seconds(cell.dir);
-      continue;
+      finished_wall += run_wall_seconds(cells[i].dir);
     }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (done[i]) continue;
+    const StudyCell& cell = cells[i];
+    const RunConfig& config = study.groups[static_cast<std::size_t>(cell.group)].cells[static_cast<std::size_t>(cell.seed_index)];
     progress.runs_done = finished;
     progress.current = cell.name;
     RunOptions run;

@@ -211,14 +211,21 @@ TEST(Study, ComparesOptimisersOnEqualBudgetsFromTheRunFiles) {
     for (double b : rs) u += a < b ? 1.0 : a == b ? 0.5 : 0.0;
   const summary::Table t = summary::optimiser_table(rows);
   ASSERT_EQ(t.size(), 3u);
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(t[0].begin(), t[0].end(), name);
+    EXPECT_NE(at, t[0].end()) << name;
+    return static_cast<std::size_t>(at - t[0].begin());
+  };
+  const std::size_t u_col = column("U against bacterial"), p_col = column("p (two-sided)");
   EXPECT_EQ(t[1][1], "bp");
-  EXPECT_EQ(t[1][12], "–") << "no test of the reference against itself";
+  EXPECT_EQ(t[1][u_col], "–") << "no test of the reference against itself";
   EXPECT_EQ(t[2][1], "rs");
+  EXPECT_EQ(t[2][column("replayed in ODE: distance (m), falls")], "–") << "an ODE search is not replayed in ODE";
   char u_text[32];
   std::snprintf(u_text, sizeof u_text, "%.1f of 9", u);
-  EXPECT_EQ(t[2][12], u_text);
-  EXPECT_EQ(t[2][13].rfind(" (exact)"), t[2][13].size() - 8) << t[2][13];
-  EXPECT_DOUBLE_EQ(std::stod(t[2][13]), std::round(mann_whitney(bp, rs).p * 1000) / 1000);
+  EXPECT_EQ(t[2][u_col], u_text);
+  EXPECT_EQ(t[2][p_col].rfind(" (exact)"), t[2][p_col].size() - 8) << t[2][p_col];
+  EXPECT_DOUBLE_EQ(std::stod(t[2][p_col]), std::round(mann_whitney(bp, rs).p * 1000) / 1000);
   const std::string md = slurp(dir / "s/summary.md");
   EXPECT_NE(md.find("## Optimisers"), std::string::npos);
   const std::string claims = md.substr(md.find("## The paper's findings"), md.find("## Runs") - md.find("## The paper's findings"));
