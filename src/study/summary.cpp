@@ -144,8 +144,15 @@ const std::vector<std::string>& columns() {
       "generations", "episodes", "simulated", "wall_seconds", "best_fitness", "joints", "neurons_per_joint",
       "total_neurons", "distance", "tilt", "fell", "cost_multiply_adds", "cost_neurons", "period", "phase_p1_p3",
       "phase_p2_p4", "phase_p1_p2", "open_loop_oscillates", "open_loop_swing", "ode_distance", "ode_fell",
-      "algorithm", "budget", "episode_seconds", "episodes_to_walk"};
+      "algorithm", "budget", "episode_seconds", "episodes_to_walk", "description", "seed_from"};
   return c;
+}
+
+// A CSV row is one line: a multi-line description is joined.
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
 }
 
 std::string opt(const std::optional<double>& x) { return x ? format_double(*x) : ""; }
@@ -210,6 +217,8 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
     row.algorithm = c.bp.algorithm;
     row.budget = c.bp.budget;
     row.episode_seconds = c.world.episode.seconds;
+    row.description = g.description;
+    row.seed_from = g.seed_from;
     row.status = "not started";
     if (RunDirectory(cell.dir).holds_run()) {
       const report::RunData run = report::load_run(cell.dir);
@@ -244,7 +253,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
         num(r.cost_multiply_adds), num(r.cost_neurons), opt(r.period), opt(r.phase_p1_p3), opt(r.phase_p2_p4),
         opt(r.phase_p1_p2), r.open_loop_oscillates ? "1" : "0", num(r.open_loop_swing), opt(r.ode_distance),
         r.ode_fell ? (*r.ode_fell ? "1" : "0") : "", r.algorithm, std::to_string(r.budget), num(r.episode_seconds),
-        r.episodes_to_walk ? std::to_string(*r.episodes_to_walk) : ""};
+        r.episodes_to_walk ? std::to_string(*r.episodes_to_walk) : "", one_line(r.description), r.seed_from};
     for (std::size_t i = 0; i < cells.size(); ++i) {
       if (i) out += ',';
       out += csv_field(cells[i]);
@@ -316,9 +325,29 @@ std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::st
     r.budget = static_cast<std::int64_t>(d(31));
     r.episode_seconds = d(32);
     if (!f[33].empty()) r.episodes_to_walk = static_cast<std::int64_t>(d(33));
+    r.description = f[34];
+    r.seed_from = f[35];
     rows.push_back(std::move(r));
   }
   return rows;
+}
+
+// What each group is, from the study file: its description and the group
+// its runs start from; nothing when no group has either.
+std::string group_descriptions(const std::vector<SummaryRow>& rows) {
+  std::string out;
+  std::vector<std::string> seen;
+  for (const SummaryRow& r : rows) {
+    if (std::find(seen.begin(), seen.end(), r.group) != seen.end()) continue;
+    seen.push_back(r.group);
+    if (r.description.empty() && r.seed_from.empty()) continue;
+    out += "- **" + r.group + "**: " + (r.description.empty() ? "" : r.description);
+    if (!r.seed_from.empty())
+      out += std::string(r.description.empty() ? "" : "; ") + "each run starts from the best of " + r.seed_from +
+             "'s run of the same seed (seed_from)";
+    out += "\n";
+  }
+  return out.empty() ? out : out + "\n";
 }
 
 std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::string& title) {
@@ -329,7 +358,7 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::str
         std::to_string(rows.size()) +
         " runs finished); do not edit. Values are mean ± sd [min–max] over the runs of a group that have at least "
         "one generation; an unfinished run counts with its best so far.\n\n";
-  md += "## Groups\n\n" + markdown_table(groups_table(rows));
+  md += "## Groups\n\n" + group_descriptions(rows) + markdown_table(groups_table(rows));
   if (compares_optimisers(rows)) md += "\n## Optimisers\n\n" + kOptimiserNote + "\n\n" + markdown_table(optimiser_table(rows));
   md += "\n## The paper's findings\n\n" + markdown_table(claims_table(rows));
   md += "\n## Runs\n\n" + markdown_table(runs_table(rows));

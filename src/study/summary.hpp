@@ -43,6 +43,8 @@ struct SummaryRow {
   // Episodes requested until the best of a generation first walked: at least
   // 0.2 m/s (2 m in 10 s) without a fall; none if it never did.
   std::optional<std::int64_t> episodes_to_walk;
+  std::string description;  // the group's, from the study file
+  std::string seed_from;    // the group whose same-seed best each run started from (a curriculum step)
 };
 
 // The walking gait of the optimiser comparison: >= 0.2 m/s over T without a fall.

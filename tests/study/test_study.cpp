@@ -262,7 +262,7 @@ TEST(Study, SeedFromStartsEachRunFromTheEarlierGroupsBestOfTheSameSeed) {
              "seeds = [1, 2]\n"
              "[[group]]\nname = \"first\"\npreset = \"quick\"\n[group.set]\nbp.individuals = 3\nbp.generations = 1\n"
              "bp.clones = 2\nepisode.seconds = 0.5\n"
-             "[[group]]\nname = \"next\"\npreset = \"quick\"\nseed_from = \"first\"\n[group.set]\nbp.individuals = 3\n"
+             "[[group]]\nname = \"next\"\npreset = \"quick\"\nseed_from = \"first\"\ndescription = \"on 5 degrees, from first\"\n[group.set]\nbp.individuals = 3\n"
              "bp.generations = 1\nbp.clones = 2\nepisode.seconds = 0.5\nepisode.terrain = \"slope:5\"\n");
   const auto r = run_quadevo("study " + (dir / "c.toml").string() + " --out " + (dir / "s").string() + " --workers 2");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -274,6 +274,16 @@ TEST(Study, SeedFromStartsEachRunFromTheEarlierGroupsBestOfTheSameSeed) {
   }
   EXPECT_NE(slurp(dir / "s/runs/next-s1/seed_genome.json"), slurp(dir / "s/runs/next-s2/seed_genome.json"))
       << "each seed starts from its own seed's best";
+  // The summary says where each run started, and what its group is.
+  ASSERT_EQ(run_quadevo("study summarize " + (dir / "s").string()).status, 0);
+  const std::vector<SummaryRow> rows = parse_summary_csv(slurp(dir / "s/summary.csv"), "summary.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].seed_from, "");
+  EXPECT_EQ(rows[1].group, "next");
+  EXPECT_EQ(rows[1].seed_from, "first");
+  EXPECT_EQ(rows[1].description, "on 5 degrees, from first");
+  EXPECT_NE(slurp(dir / "s/summary.md").find("- **next**: on 5 degrees, from first; each run starts from the best of first's run"),
+            std::string::npos);
   fs::remove_all(dir);
 }
 
