@@ -228,8 +228,11 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
     }
     if (terrain.find("slope") != std::string::npos) {
       int climbs = 0;
-      for (const SummaryRow* r : rs) climbs += !r->fell && r->distance >= 0.5;  // >= 5 cm/s over 10 s
-      t.push_back({"walks up the slope (Fig. 5)", g, "≥ 0.5 m up without a fall in " + share(climbs, n), verdict(climbs, n)});
+      // A walking gait, as the optimiser comparison counts one: a creep of a
+      // few cm/s (a robot settling on the slope) is not the walk of Fig. 5.
+      for (const SummaryRow* r : rs) climbs += is_walking_gait(r->distance, r->fell, r->episode_seconds);
+      t.push_back({"walks up the slope (Fig. 5)", g, "≥ 0.2 m/s up (2 m in 10 s) without a fall in " + share(climbs, n),
+                   verdict(climbs, n)});
     }
     int cheap = 0;
     for (const SummaryRow* r : rs) cheap += r->cost_neurons <= 0.67 + 1e-9;
