@@ -11,8 +11,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string child(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-
 // nlohmann keeps one value of a repeated object key silently; a genome file
 // with two "weight"s is a mistake, so the parser callback rejects it.
 class DuplicateKeyGuard {
@@ -46,7 +44,7 @@ class DuplicateKeyGuard {
         Frame& top = frames_.back();
         top.key = parsed.get<std::string>();
         if (!top.keys.insert(top.key).second)
-          throw_input_error(file_, child(path(), top.key), "each key once per object", "a repeated key");
+          throw_input_error(file_, JsonFieldReader::child(path(), top.key), "each key once per object", "a repeated key");
         break;
       }
       case json::parse_event_t::value:
@@ -73,7 +71,7 @@ class DuplicateKeyGuard {
       if (!label.empty() && label.front() == '[')
         p += label;
       else
-        p = child(p, label);
+        p = JsonFieldReader::child(p, label);
     }
     return p;
   }
