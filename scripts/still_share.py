@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""How much an opt-in "stop a robot that stands still" rule could save (issue 12).
+usage: still_share.py OUT.md RUN_DIR ...
+Reads each run's phenotypes.bin (docs/formats.md#phenotypesbin): every episode
+the run simulated, with its distance, sim_seconds and flags. An episode that did
+not fall and ended within STILL_M of its start is one such a rule targets; a
+rule that waits WAIT_S of stillness before it stops can save at most
+(T - WAIT_S) / T of that episode's simulated seconds."""
+import struct
+import sys
+import tomllib
+from pathlib import Path
+
+STILL_M = 0.05      # m, |distance| at the end of the episode
+WAIT_S = 3.0        # s of stillness before the rule would stop
+HEADER, RECORD = 32, 64
+
+
+def read_records(path):
+    data = path.read_bytes()
+    if data[:18] != b"quadevo-phenotypes":
+        sys.exit("%s: not a phenotypes.bin (expected the magic 'quadevo-phenotypes')" % path)
+    for off in range(HEADER, len(data) - RECORD + 1, RECORD):
+        _k1, _k2, _fit, _tilt, _rem, distance, sim_seconds, _samples, flags = struct.unpack_from("<QQdddddii", data, off)
+        yield distance, sim_seconds, flags
+
+
+def episode_seconds(run):
+    with open(run / "config.toml", "rb") as f:
+        config = tomllib.load(f)
+    try:
+        return float(config["episode"]["seconds"])
+    except KeyError:
+        sys.exit("%s/config.toml: no [episode] seconds (expected the episode length in s)" % run)
+
+
+out, runs = Path(sys.argv[1]), [Path(p) for p in sys.argv[2:]]
+rows = ["# Simulated time spent on robots that stand still",
+        "",
+        "Written by `scripts/still_share.py` from each run's phenotypes.bin (every episode it simulated). "
+        "\"Still\": did not fall and ended within %.0f cm of its start. \"At most saved\": the share of all simulated "
+        "robot-seconds a rule that stops a still robot after %.0f s could save, (T − %.0f s) / T of the still episodes' "
+        "seconds." % (STILL_M * 100, WAIT_S, WAIT_S),
+        "",
+        "| run | episodes simulated | robot-seconds | fell: share of seconds | still: episodes | still: share of seconds | at most saved |",
+        "|---|---:|---:|---:|---:|---:|---:|"]
+for run in runs:
+    T = episode_seconds(run)
+    total = fell = still = 0.0
+    n = n_still = 0
+    for distance, sim_seconds, flags in read_records(run / "phenotypes.bin"):
+        n += 1
+        total += sim_seconds
+        if flags & 1:
+            fell += sim_seconds
+        elif not flags & 2 and abs(distance) < STILL_M:
+            still += sim_seconds
+            n_still += 1
+    saved = still * max(T - WAIT_S, 0.0) / T
+    rows.append("| `%s` | %d | %.0f | %.0f %% | %d | %.0f %% | %.0f %% |" % (
+        run.relative_to(run.parents[2]) if len(run.parents) > 2 else run, n, total, 100 * fell / total, n_still,
+        100 * still / total, 100 * saved / total))
+tmp = out.with_suffix(".tmp")
+tmp.write_text("\n".join(rows) + "\n")
+tmp.replace(out)
