@@ -196,6 +196,15 @@ foreach(pair genome:quadevo_genome config:quadevo_config robot:quadevo_sim libra
   target_link_libraries(fuzz_${kind} PRIVATE ${lib})
 endforeach()
 
+# The scripts that build docs/ from result files are tested as they are run.
+if(QUADEVO_BUILD_TESTS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME scripts_library_from_study
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_library_from_study.py
+                   $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(scripts_library_from_study PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
+endif()
+
 if(QUADEVO_BUILD_BENCH)
   find_package(benchmark QUIET)
   file(GLOB bsrcs CONFIGURE_DEPENDS bench/*.cpp)

@@ -10,7 +10,7 @@ packages=(
   libode-dev libmujoco-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin iproute2 libpagmo-dev
-  gnuplot-nox graphviz chromium
+  gnuplot-nox graphviz chromium python3
 )
 # The report's 3D replay (three.js) and its browser test (playwright-core) come
 # from npm. A node that brings its own npm (NodeSource's nodejs) conflicts with
