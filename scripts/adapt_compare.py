@@ -13,9 +13,9 @@ With --out DIR it also writes DIR/course-A.md, course-B.md, course-C.md (one
 table each, for docs/ pages to show inline) and DIR/raw.jsonl (every run's
 `quadevo adapt` JSON), each written aside and then renamed.
 """
-import os
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -71,7 +71,7 @@ def main():
         lines = [f"### Course {name}: `{template.format(s='S', t='S+100')}`, {a.seconds:g} s, seeds {a.seeds}", "",
                  "| controller | distance (m) | tilt (deg) | falls | mean active neurons | estimator accuracy (all / settled) | switches |",
                  "| --- | --- | --- | --- | --- | --- | --- |"]
-        print("\n" + "\n".join(lines[:1]) + "\n\n" + "\n".join(lines[2:]))
+        print("\n" + "\n".join(lines))
         for only in [None] + labels:
             rows = []
             for s in seeds:
