@@ -185,14 +185,14 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
   int finished = 0;
   // Counted before the first run: a study grown by groups after a resume can
   // have finished runs after unfinished ones.
-  std::vector<bool> done(cells.size());
+  std::vector<bool> already_finished(cells.size());
   for (std::size_t i = 0; i < cells.size(); ++i)
-    if ((done[i] = run_is_finished(cells[i].dir))) {
+    if ((already_finished[i] = run_is_finished(cells[i].dir))) {
       ++finished;
       finished_wall += run_wall_seconds(cells[i].dir);
     }
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (done[i]) continue;
+    if (already_finished[i]) continue;
     const StudyCell& cell = cells[i];
     const RunConfig& config = study.groups[static_cast<std::size_t>(cell.group)].cells[static_cast<std::size_t>(cell.seed_index)];
     progress.runs_done = finished;
