@@ -233,6 +233,19 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
       for (const SummaryRow* r : rs) climbs += is_walking_gait(r->distance, r->fell, r->episode_seconds);
       t.push_back({"walks up the slope (Fig. 5)", g, "≥ 0.2 m/s up (2 m in 10 s) without a fall in " + share(climbs, n),
                    verdict(climbs, n)});
+      // The slopes issue's bar: in ODE, the paper's engine (a MuJoCo run's
+      // best as replayed there), at least 5 cm/s up without a fall.
+      int climbs_in_ode = 0;
+      for (const SummaryRow* r : rs) {
+        const bool ode = r->engine == "ode";
+        const double d = ode ? r->distance : r->ode_distance.value_or(std::nan(""));
+        const bool fell = ode ? r->fell : r->ode_fell.value_or(true);
+        climbs_in_ode += !fell && std::isfinite(d) && d >= 0.05 * r->episode_seconds;
+      }
+      t.push_back({"climbs the slope in ODE (≥ 5 cm/s)", g,
+                   "≥ 5 cm/s up (0.5 m in 10 s) in ODE without a fall (a MuJoCo run's best replayed in ODE) in " +
+                       share(climbs_in_ode, n),
+                   verdict(climbs_in_ode, n)});
     }
     int cheap = 0;
     for (const SummaryRow* r : rs) cheap += r->cost_neurons <= 0.67 + 1e-9;

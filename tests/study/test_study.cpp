@@ -402,5 +402,44 @@ TEST(Docs, InlineGeneratedTablesEqualTheirFiles) {
   EXPECT_GE(checked, 2) << "docs/robot.md shows the climbing probe's table, docs/reliability.md the fuzz runs'";
 }
 
+// The slope rows of the findings table: walking (>= 0.2 m/s, in the run's own
+// engine) and the slopes issue's bar (>= 5 cm/s without a fall in ODE, where a
+// MuJoCo run counts by its best replayed in ODE).
+TEST(StudySummary, SlopeFindingsCountWalkersAndODEClimbers) {
+  auto row = [](const std::string& engine, double distance, bool fell, std::optional<double> ode_distance,
+                std::optional<bool> ode_fell) {
+    SummaryRow r;
+    r.group = "slope14";
+    r.status = "finished";
+    r.generations_done = 3;
+    r.terrain = "rough:height=0.03,spacing=0.15,seed=1+slope:14";
+    r.engine = engine;
+    r.distance = distance;
+    r.fell = fell;
+    r.ode_distance = ode_distance;
+    r.ode_fell = ode_fell;
+    return r;
+  };
+  const std::vector<SummaryRow> rows = {
+      row("ode", 0.6, false, {}, {}),            // creeps up in ODE: climbs, does not walk
+      row("mujoco", 3.0, false, 0.3, false),     // walks in MuJoCo, too slow in ODE
+      row("mujoco", 0.4, false, 1.0, false),     // climbs when replayed in ODE
+      row("ode", 2.5, true, {}, {}),             // fell
+  };
+  const summary::Table t = summary::claims_table(rows);
+  auto find_row = [&](const std::string& claim) -> const std::vector<std::string>* {
+    for (const auto& r : t)
+      if (r[0] == claim) return &r;
+    return nullptr;
+  };
+  const auto* walks = find_row("walks up the slope (Fig. 5)");
+  const auto* climbs = find_row("climbs the slope in ODE (≥ 5 cm/s)");
+  ASSERT_NE(walks, nullptr);
+  ASSERT_NE(climbs, nullptr);
+  EXPECT_NE((*walks)[2].find("in 1 of 4"), std::string::npos) << (*walks)[2];
+  EXPECT_NE((*climbs)[2].find("in 2 of 4"), std::string::npos) << (*climbs)[2];
+  EXPECT_EQ((*climbs)[3], "partly reproduced");
+}
+
 }  // namespace
 }  // namespace quadevo::test
