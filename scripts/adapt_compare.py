@@ -9,7 +9,7 @@ Markdown table per course: mean distance (m) and tilt (deg) over the seeds,
 falls, mean active neurons, the estimator's accuracy (all samples / settled)
 and the mean number of switches. The terrain seed is the seed of every rough
 segment (a second rough segment gets seed + 100) and the episode's --seed.
-With --out DIR it also writes DIR/course-A.md, course-B.md, course-C.md (one
+With --out DIR it also writes DIR/course-X.md for each course run (one
 table each, for docs/ pages to show inline) and DIR/raw.jsonl (every run's
 `quadevo adapt` JSON), each written aside and then renamed.
 """
@@ -24,6 +24,7 @@ COURSES = {
     "A (flat/rough)": "course:flat(3m),rough:seed={s}(3m),flat(3m),rough:seed={t}(3m)",
     "B (rough, slope 5)": "course:flat(3m),rough:seed={s}(3m),slope:5(3m),flat(3m)",
     "C (rough, slope 14)": "course:flat(3m),rough:seed={s}(3m),slope:14(3m),flat(3m)",
+    "D (rough, slope 20)": "course:flat(3m),rough:seed={s}(3m),slope:20(3m),flat(3m)",
 }
 
 
@@ -55,7 +56,7 @@ def main():
     ap.add_argument("--seeds", default="1,2,3,4,5")
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--jsonl", default="")
-    ap.add_argument("--courses", default="", help="comma-separated course keys (A,B,C); default all")
+    ap.add_argument("--courses", default="", help="comma-separated course keys (A,B,C,D); default all")
     ap.add_argument("--out", default="", help="directory for course-X.md tables and raw.jsonl")
     a = ap.parse_args()
     if a.out:
