@@ -4,7 +4,7 @@ set grid
 set xlabel 'episodes requested'
 set ylabel 'best fitness (lower is better)'
 set logscale y
-set multiplot layout 5,2 title 'Best fitness against episodes: median and interquartile range over the seeds'
+set multiplot layout 6,2 title 'Best fitness against episodes: median and interquartile range over the seeds'
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:14"
 plot "fitness_slope14.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope14.csv" using 1:2 with lines lw 2 lc 1 title "slope14", \
      "fitness_slope14-oscillation.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_slope14-oscillation.csv" using 1:2 with lines lw 2 lc 2 title "slope14-oscillation", \
@@ -20,7 +20,8 @@ plot "fitness_slope20.csv" using 1:3:4 with filledcurves lc 1 fs transparent sol
      "fitness_curriculum-20.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_curriculum-20.csv" using 1:2 with lines lw 2 lc 3 title "curriculum-20", \
      "fitness_curriculum-20-oscillation.csv" using 1:3:4 with filledcurves lc 4 fs transparent solid 0.2 notitle, "fitness_curriculum-20-oscillation.csv" using 1:2 with lines lw 2 lc 4 title "curriculum-20-oscillation", \
      "fitness_ode-20-oscillation.csv" using 1:3:4 with filledcurves lc 5 fs transparent solid 0.2 notitle, "fitness_ode-20-oscillation.csv" using 1:2 with lines lw 2 lc 5 title "ode-20-oscillation", \
-     "fitness_slope20-rate.csv" using 1:3:4 with filledcurves lc 6 fs transparent solid 0.2 notitle, "fitness_slope20-rate.csv" using 1:2 with lines lw 2 lc 6 title "slope20-rate"
+     "fitness_slope20-rate.csv" using 1:3:4 with filledcurves lc 6 fs transparent solid 0.2 notitle, "fitness_slope20-rate.csv" using 1:2 with lines lw 2 lc 6 title "slope20-rate", \
+     "fitness_ode-long-20-oscillation.csv" using 1:3:4 with filledcurves lc 7 fs transparent solid 0.2 notitle, "fitness_ode-long-20-oscillation.csv" using 1:2 with lines lw 2 lc 7 title "ode-long-20-oscillation"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:5"
 plot "fitness_curriculum-5.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_curriculum-5.csv" using 1:2 with lines lw 2 lc 1 title "curriculum-5"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:8"
@@ -41,4 +42,8 @@ set title "rough:height=0.03,spacing=0.15,seed=1+slope:16"
 plot "fitness_ode-long-16-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-long-16-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-long-16-oscillation"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:18"
 plot "fitness_ode-long-18-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-long-18-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-long-18-oscillation"
+set title "course:flat(2m),rough:height=0.03,spacing=0.15,seed=1+slope:14(10m)"
+plot "fitness_ode-approach-14-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-approach-14-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-approach-14-oscillation"
+set title "course:flat(2m),rough:height=0.03,spacing=0.15,seed=1+slope:20(10m)"
+plot "fitness_ode-approach-20-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-approach-20-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-approach-20-oscillation"
 unset multiplot
