@@ -226,7 +226,9 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
                        " neurons; 16 in " + share(sixteen, n),
                    verdict(sixteen, n)});
     }
-    if (terrain.find("slope") != std::string::npos) {
+    // On a course the distance also counts the ground before the slope, so
+    // it is not the distance up the slope: a course group gets no slope row.
+    if (terrain.find("slope") != std::string::npos && terrain.rfind("course:", 0) != 0) {
       int climbs = 0;
       // A walking gait, as the optimiser comparison counts one: a creep of a
       // few cm/s (a robot settling on the slope) is not the walk of Fig. 5.

@@ -439,6 +439,10 @@ TEST(StudySummary, SlopeFindingsCountWalkersAndODEClimbers) {
   EXPECT_NE((*walks)[2].find("in 1 of 4"), std::string::npos) << (*walks)[2];
   EXPECT_NE((*climbs)[2].find("in 2 of 4"), std::string::npos) << (*climbs)[2];
   EXPECT_EQ((*climbs)[3], "partly reproduced");
+  // On a course the distance includes the flat ground before the slope.
+  std::vector<SummaryRow> course = {rows[0]};
+  course[0].terrain = "course:flat(2m),rough+slope:14(10m)";
+  for (const auto& r : summary::claims_table(course)) EXPECT_EQ(r[0].find("slope"), std::string::npos) << r[0];
 }
 
 }  // namespace
