@@ -203,6 +203,9 @@ if(QUADEVO_BUILD_TESTS)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_library_from_study.py
                    $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(scripts_library_from_study PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
+  add_test(NAME scripts_still_share
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_still_share.py ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(scripts_still_share PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
 endif()
 
 if(QUADEVO_BUILD_BENCH)

@@ -16,24 +16,36 @@ WAIT_S = 3.0        # s of stillness before the rule would stop
 HEADER, RECORD = 32, 64
 
 
+def fail(message):
+    sys.stderr.write("still_share.py: %s\n" % message)
+    sys.exit(2)
+
+
 def read_records(path):
-    data = path.read_bytes()
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        fail("%s: expected a run's phenotypes.bin (%s)" % (path, e.strerror))
     if data[:18] != b"quadevo-phenotypes":
-        sys.exit("%s: not a phenotypes.bin (expected the magic 'quadevo-phenotypes')" % path)
+        fail("%s: not a phenotypes.bin (expected the magic 'quadevo-phenotypes')" % path)
     for off in range(HEADER, len(data) - RECORD + 1, RECORD):
         _k1, _k2, _fit, _tilt, _rem, distance, sim_seconds, _samples, flags = struct.unpack_from("<QQdddddii", data, off)
         yield distance, sim_seconds, flags
 
 
 def episode_seconds(run):
-    with open(run / "config.toml", "rb") as f:
-        config = tomllib.load(f)
     try:
+        with open(run / "config.toml", "rb") as f:
+            config = tomllib.load(f)
         return float(config["episode"]["seconds"])
-    except KeyError:
-        sys.exit("%s/config.toml: no [episode] seconds (expected the episode length in s)" % run)
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        fail("%s/config.toml: expected a run's config (%s)" % (run, e))
+    except (KeyError, TypeError, ValueError):
+        fail("%s/config.toml: episode.seconds: expected the episode length in s" % run)
 
 
+if len(sys.argv) < 3:
+    fail("usage: still_share.py OUT.md RUN_DIR ...")
 out, runs = Path(sys.argv[1]), [Path(p) for p in sys.argv[2:]]
 rows = ["# Simulated time spent on robots that stand still",
         "",
@@ -56,6 +68,8 @@ for run in runs:
         elif not flags & 2 and abs(distance) < STILL_M:
             still += sim_seconds
             n_still += 1
+    if total <= 0:
+        fail("%s/phenotypes.bin: no simulated seconds (expected at least one episode)" % run)
     saved = still * max(T - WAIT_S, 0.0) / T
     rows.append("| `%s` | %d | %.0f | %.0f %% | %d | %.0f %% | %.0f %% |" % (
         run.relative_to(run.parents[2]) if len(run.parents) > 2 else run, n, total, 100 * fell / total, n_still,
