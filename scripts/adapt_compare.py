@@ -2,20 +2,27 @@
 """The adaptive controller against each library genome alone (docs/results.md#adaptive-control).
 
     scripts/adapt_compare.py QUADEVO LIB.json [--seeds 1,2,3,4,5] [--seconds 60] [--jsonl OUT.jsonl] [--out DIR]
+                             [--courses A,B,C,D] [--adapt-arg=--hold-steeper ...]
+    scripts/adapt_compare.py --from-raw DIR/raw.jsonl --out DIR   (rewrite the tables from the runs' JSON)
 
 For every course below and every terrain seed, runs `quadevo adapt LIB.json`
 once adaptively and once per library entry with `--only LABEL`, and prints a
 Markdown table per course: mean distance (m) and tilt (deg) over the seeds,
-falls, mean active neurons, the estimator's accuracy (all samples / settled)
+falls, how many runs crossed (reached the course's last segment without a
+fall), mean active neurons, the estimator's accuracy (all samples / settled)
 and the mean number of switches. The terrain seed is the seed of every rough
 segment (a second rough segment gets seed + 100) and the episode's --seed.
 With --out DIR it also writes DIR/course-X.md for each course run (one
 table each, for docs/ pages to show inline) and DIR/raw.jsonl (every run's
-`quadevo adapt` JSON), each written aside and then renamed.
+`quadevo adapt` JSON, with the flags it ran with), each written aside and
+then renamed. --adapt-arg passes a flag on to every `quadevo adapt` run (the
+adaptive one and those of single entries). --from-raw rewrites the tables
+from a raw.jsonl alone, without running anything.
 """
 import argparse
 import json
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -28,8 +35,8 @@ COURSES = {
 }
 
 
-def run(quadevo, lib, course, seed, seconds, only=None):
-    cmd = [quadevo, "adapt", lib, "--terrain", course, "--seconds", str(seconds), "--seed", str(seed)]
+def run(quadevo, lib, course, seed, seconds, only=None, extra=()):
+    cmd = [quadevo, "adapt", lib, "--terrain", course, "--seconds", str(seconds), "--seed", str(seed)] + list(extra)
     if only:
         cmd += ["--only", only]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
@@ -49,16 +56,83 @@ def fmt(values, digits=2):
     return f"{statistics.mean(values):.{digits}f} ± {statistics.stdev(values):.{digits}f}"
 
 
+def segments(terrain):
+    """Segments of a course spec: each ends with its length, "(LENm)"."""
+    return max(1, len(re.findall(r"\((?:\d+(?:\.\d*)?|\.\d+)m?\)", terrain)))
+
+
+def crossed(d):
+    return (not d["fell"]) and d["final_segment"] == segments(d["terrain"]) - 1
+
+
+HEADER = ["| controller | distance (m) | tilt (deg) | falls | crossed | mean active neurons | "
+          "estimator accuracy (all / settled) | switches |",
+          "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+
+
+def table_row(controller, rows):
+    dist = [d["distance"] for d in rows]
+    tilt = [d["tilt"] for d in rows]
+    falls = sum(1 for d in rows if d["fell"])
+    over = sum(1 for d in rows if crossed(d))
+    neurons = [d["active_neurons"]["mean"] for d in rows]
+    acc = [d["estimator"]["accuracy"] for d in rows]
+    settled = [d["estimator"]["settled_accuracy"] for d in rows if d["estimator"]["settled_accuracy"] is not None]
+    switches = [len(d["switches"]) for d in rows]
+    label = "**adaptive**" if controller == "adaptive" else f"`{controller}` alone"
+    return (f"| {label} | {fmt(dist)} | {fmt(tilt)} | {falls}/{len(rows)} | {over}/{len(rows)} | {fmt(neurons, 1)} | "
+            f"{fmt(acc)} / {fmt(settled) if settled else '-'} | {fmt(switches, 1)} |")
+
+
+def course_title(name, records):
+    seeds = ",".join(str(r["seed"]) for r in records if r["controller"] == "adaptive")
+    seconds = records[0]["result"]["seconds"]
+    return f"### Course {name}: `{COURSES[name].format(s='S', t='S+100')}`, {seconds:g} s, seeds {seeds}"
+
+
+def footer(library, flags):
+    how = f" and `quadevo adapt` flags `{' '.join(flags)}`" if flags else ""
+    return f"Written by `scripts/adapt_compare.py` with library `{library}`{how}.\n"
+
+
+def write_tables(out, records):
+    """DIR/course-X.md for every course in `records` (raw.jsonl lines, parsed)."""
+    for name in COURSES:
+        mine = [r for r in records if r["course"] == name]
+        if not mine:
+            continue
+        lines = [course_title(name, mine), ""] + HEADER
+        for controller in dict.fromkeys(r["controller"] for r in mine):
+            lines.append(table_row(controller, [r["result"] for r in mine if r["controller"] == controller]))
+        library = mine[0]["result"]["library"]
+        write_atomic(os.path.join(out, f"course-{name[0]}.md"), "\n".join(lines) + "\n\n" + footer(library, mine[0].get("flags", [])))
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("quadevo")
-    ap.add_argument("library")
+    ap.add_argument("quadevo", nargs="?")
+    ap.add_argument("library", nargs="?")
     ap.add_argument("--seeds", default="1,2,3,4,5")
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--jsonl", default="")
     ap.add_argument("--courses", default="", help="comma-separated course keys (A,B,C,D); default all")
     ap.add_argument("--out", default="", help="directory for course-X.md tables and raw.jsonl")
+    ap.add_argument("--adapt-arg", action="append", default=[], help="a flag for every quadevo adapt run, e.g. --adapt-arg=--hold-steeper")
+    ap.add_argument("--from-raw", default="", help="rewrite DIR/course-X.md (--out DIR) from this raw.jsonl; runs nothing")
     a = ap.parse_args()
+    if a.from_raw:
+        if not a.out:
+            sys.exit("adapt_compare.py: --from-raw needs --out DIR")
+        try:
+            with open(a.from_raw) as f:
+                records = [json.loads(line) for line in f if line.strip()]
+            write_tables(a.out, records)
+        except (OSError, ValueError, KeyError, IndexError) as e:
+            print(f"adapt_compare.py: {a.from_raw}: expected the raw.jsonl of adapt_compare.py ({e})", file=sys.stderr)
+            sys.exit(2)
+        return
+    if not (a.quadevo and a.library):
+        ap.error("expected QUADEVO and LIB.json (or --from-raw)")
     if a.out:
         os.makedirs(a.out, exist_ok=True)
     raw = []
@@ -69,40 +143,27 @@ def main():
     wanted = [k for k in COURSES if not a.courses or k[0] in a.courses.split(",")]
     for name in wanted:
         template = COURSES[name]
-        lines = [f"### Course {name}: `{template.format(s='S', t='S+100')}`, {a.seconds:g} s, seeds {a.seeds}", "",
-                 "| controller | distance (m) | tilt (deg) | falls | mean active neurons | estimator accuracy (all / settled) | switches |",
-                 "| --- | --- | --- | --- | --- | --- | --- |"]
-        print("\n" + "\n".join(lines))
+        print("\n" + f"### Course {name}: `{template.format(s='S', t='S+100')}`, {a.seconds:g} s, seeds {a.seeds}" + "\n\n" + "\n".join(HEADER))
         for only in [None] + labels:
             rows = []
             for s in seeds:
                 course = template.format(s=s, t=s + 100)
-                d = run(a.quadevo, a.library, course, s, a.seconds, only)
+                d = run(a.quadevo, a.library, course, s, a.seconds, only, a.adapt_arg)
                 rows.append(d)
-                line = json.dumps({"course": name, "seed": s, "controller": only or "adaptive", "result": d})
+                record = {"course": name, "seed": s, "controller": only or "adaptive", "result": d}
+                if a.adapt_arg:
+                    record["flags"] = a.adapt_arg
+                line = json.dumps(record)
                 raw.append(line)
                 if sink:
                     sink.write(line + "\n")
-            dist = [d["distance"] for d in rows]
-            tilt = [d["tilt"] for d in rows]
-            falls = sum(1 for d in rows if d["fell"])
-            neurons = [d["active_neurons"]["mean"] for d in rows]
-            acc = [d["estimator"]["accuracy"] for d in rows]
-            settled = [d["estimator"]["settled_accuracy"] for d in rows if d["estimator"]["settled_accuracy"] is not None]
-            switches = [len(d["switches"]) for d in rows]
-            label = "**adaptive**" if only is None else f"`{only}` alone"
-            row = (f"| {label} | {fmt(dist)} | {fmt(tilt)} | {falls}/{len(rows)} | {fmt(neurons, 1)} | "
-                   f"{fmt(acc)} / {fmt(settled) if settled else '-'} | {fmt(switches, 1)} |")
-            lines.append(row)
-            print(row)
+            print(table_row(only or "adaptive", rows))
             sys.stdout.flush()
-        if a.out:
-            write_atomic(os.path.join(a.out, f"course-{name[0]}.md"),
-                         "\n".join(lines) + f"\n\nWritten by `scripts/adapt_compare.py` with library `{a.library}`.\n")
     if sink:
         sink.close()
     if a.out:
         write_atomic(os.path.join(a.out, "raw.jsonl"), "\n".join(raw) + "\n")
+        write_tables(a.out, [json.loads(line) for line in raw])
 
 
 if __name__ == "__main__":

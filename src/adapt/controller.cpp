@@ -61,6 +61,13 @@ int select_entry(const ControllerLibrary& lib, const Condition& c, int current, 
   if (lib.entries.empty()) return -1;
   const double margin = params.slope_margin_deg;
   if (c.cls == GroundClass::kSlope) {
+    if (params.hold_steeper_slope && current >= 0) {
+      const Condition& active = lib.entries[static_cast<std::size_t>(current)].condition;
+      if (active.cls == GroundClass::kSlope && active.slope_deg * c.slope_deg > 0.0 &&
+          std::fabs(c.slope_deg) <= std::fabs(active.slope_deg)) {
+        return current;
+      }
+    }
     const int best = nearest_slope(lib, c.slope_deg);
     if (best >= 0 &&
         std::fabs(lib.entries[static_cast<std::size_t>(best)].condition.slope_deg - c.slope_deg) <= params.slope_tolerance_deg) {

@@ -132,7 +132,8 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
                  {"rough_enter_factor", ep.rough_enter_factor}, {"rough_exit_factor", ep.rough_exit_factor},
                  {"rough_floor_deg", ep.rough_floor_deg},
                  {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
-                 {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg}};
+                 {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg},
+                 {"hold_steeper_slope", sp.hold_steeper_slope}};
   return j;
 }
 
@@ -252,6 +253,8 @@ void add_adapt_command(CLI::App& app, int& status) {
   cmd->add_option("--rough-floor", e.rough_floor_deg, "The rough threshold is never below this (deg)")->capture_default_str();
   cmd->add_option("--blend", s.blend_seconds, "Joint-target cross-fade after a switch (s)")->capture_default_str();
   cmd->add_option("--hold", s.min_hold_seconds, "Minimum time between switches (s)")->capture_default_str();
+  cmd->add_flag("--hold-steeper", s.hold_steeper_slope,
+                "Keep the active slope entry while the estimate is a gentler slope (over a crest)");
   cmd->callback([o, &status] {
     run_adapt(*o);
     status = 0;

@@ -225,6 +225,35 @@ TEST(Controller, SelectsTheEntryForTheCondition) {
   EXPECT_EQ(sel(GroundClass::kRough, 0.0, -1), 1);    // the slope entry nearest to level: slope:5
 }
 
+
+// Over a crest the estimate falls from the slope's angle through every gentler
+// one: with hold_steeper_slope the active slope entry stays until the
+// estimate leaves the slope class or asks for a steeper entry.
+TEST(Controller, HoldsTheSteeperSlopeEntryOverACrest) {
+  ControllerLibrary lib;
+  lib.entries.push_back(entry("rough", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:5", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:14", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:20", shaped_genome({1})));
+  SwitchParams sp;
+  auto sel = [&](GroundClass cls, double deg, int current) { return select_entry(lib, Condition{cls, deg}, current, sp); };
+  // Without the hold, an incline of 6 deg on the way down leaves slope:14
+  // for slope:5.
+  EXPECT_EQ(sel(GroundClass::kSlope, 6.0, 2), 1);
+  sp.hold_steeper_slope = true;
+  EXPECT_EQ(sel(GroundClass::kSlope, 6.0, 2), 2);
+  EXPECT_EQ(sel(GroundClass::kSlope, 3.6, 2), 2);
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 2), 0);       // off the slope: the ground's own entry (rough stands in)
+  EXPECT_EQ(sel(GroundClass::kSlope, 19.0, 2), 3);     // a steeper slope: the steeper entry
+  EXPECT_EQ(sel(GroundClass::kSlope, -8.0, 2), 0);     // a slope the other way is not held
+  EXPECT_EQ(sel(GroundClass::kSlope, 13.0, 1), 2);     // from a gentler entry the rule is unchanged
+  // Without a gentler slope entry, 8.8 deg is within 5 deg of none: the
+  // generalist without the hold, the climbing gait with it.
+  lib.entries.erase(lib.entries.begin() + 1);
+  EXPECT_EQ(sel(GroundClass::kSlope, 8.8, 1), 1);
+  sp.hold_steeper_slope = false;
+  EXPECT_EQ(sel(GroundClass::kSlope, 8.8, 1), 0);
+}
 // The adaptive controller in the one control loop (AdaptRunner on
 // EpisodeRunner, its estimator scored by an observer, the reality gap on)
 // allocates nothing per sample: a 4 s episode allocates exactly what a 1 s one
