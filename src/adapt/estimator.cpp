@@ -30,6 +30,9 @@ void validate_estimator_params(const EstimatorParams& p, const std::string& wher
   if (!(p.rough_exit_dwell_seconds >= 0.0 && p.rough_exit_dwell_seconds <= 60.0)) {
     fail("rough_exit_dwell_seconds", "a time in [0, 60] s", p.rough_exit_dwell_seconds);
   }
+  if (!(p.slope_from_rough_dwell_seconds >= 0.0 && p.slope_from_rough_dwell_seconds <= 60.0)) {
+    fail("slope_from_rough_dwell_seconds", "a time in [0, 60] s", p.slope_from_rough_dwell_seconds);
+  }
   if (!(p.slope_enter_deg > 0.0 && p.slope_enter_deg < 45.0)) fail("slope_enter_deg", "an angle in (0, 45) deg", p.slope_enter_deg);
   if (!(p.slope_exit_deg >= 0.0 && p.slope_exit_deg <= p.slope_enter_deg)) {
     fail("slope_exit_deg", "an angle in [0, slope_enter_deg] deg", p.slope_exit_deg);
@@ -163,8 +166,15 @@ ConditionEstimator::ConditionEstimator(const EstimatorParams& params, const Robo
   bank_var_.init(rw);
   dwell_ = std::max(0, static_cast<int>(std::lround(params_.dwell_seconds / control_dt)));
   rough_exit_dwell_ = std::max(0, static_cast<int>(std::lround(params_.rough_exit_dwell_seconds / control_dt)));
+  slope_from_rough_dwell_ =
+      std::max(0, static_cast<int>(std::lround(params_.slope_from_rough_dwell_seconds / control_dt)));
   rough_baseline_ = params_.default_baseline_deg;
   reset(Condition{});
+}
+
+int ConditionEstimator::dwell_for(GroundClass next) const {
+  if (estimate_.cls != GroundClass::kRough) return dwell_;
+  return next == GroundClass::kSlope ? slope_from_rough_dwell_ : rough_exit_dwell_;
 }
 
 void ConditionEstimator::reset(const Condition& initial) {
@@ -223,7 +233,7 @@ const Condition& ConditionEstimator::update(double pitch, double roll, const std
   candidate_ = said;
   if (said.cls == estimate_.cls) {
     estimate_.slope_deg = said.slope_deg;  // a slope's angle follows the window
-  } else if (candidate_run_ >= std::max(estimate_.cls == GroundClass::kRough ? rough_exit_dwell_ : dwell_, 1)) {
+  } else if (candidate_run_ >= std::max(dwell_for(said.cls), 1)) {
     estimate_ = said;
   }
   return estimate_;

@@ -49,11 +49,16 @@ struct EstimatorParams {
   double rough_floor_deg = 0.3;
   double default_baseline_deg = 0.7;  // the baseline of a gait that was not calibrated
   // A new class must be what the rule says for this long, without a break,
-  // before it becomes the estimate (s); leaving the rough class takes
-  // rough_exit_dwell_seconds instead (taking rough ground for even ground
-  // risks a fall, the other way round only costs speed).
+  // before it becomes the estimate (s); leaving the rough class for flat
+  // ground takes rough_exit_dwell_seconds instead (taking rough ground for
+  // even ground risks a fall, the other way round only costs speed).
   double dwell_seconds = 0.3;
   double rough_exit_dwell_seconds = 2.0;
+  // Leaving rough for a slope takes this long instead (s): missing a steep
+  // slope risks a fall too, as the foot of one knocks a fast rough-ground
+  // gait over within a second (docs/adaptive.md#crests). The default keeps
+  // rough_exit_dwell_seconds' 2 s.
+  double slope_from_rough_dwell_seconds = 2.0;
 };
 
 // Throws InputError naming `where` and the field on a bad value.
@@ -128,9 +133,11 @@ class ConditionEstimator {
     bool full() const { return count == size; }
   };
 
+  int dwell_for(GroundClass next) const;  // samples a new class `next` must hold to replace the estimate
+
   EstimatorParams params_;
   Robot robot_;
-  int dwell_ = 0, rough_exit_dwell_ = 0;
+  int dwell_ = 0, rough_exit_dwell_ = 0, slope_from_rough_dwell_ = 0;
   double rough_baseline_ = 0.7;
   Window incline_mean_;  // incline window
   Window incline_var_;   // rough window

@@ -128,6 +128,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   const SwitchParams& sp = o.adapt.switching;
   j["params"] = {{"incline_window_seconds", ep.incline_window_seconds}, {"rough_window_seconds", ep.rough_window_seconds},
                  {"dwell_seconds", ep.dwell_seconds}, {"rough_exit_dwell_seconds", ep.rough_exit_dwell_seconds},
+                 {"slope_from_rough_dwell_seconds", ep.slope_from_rough_dwell_seconds},
                  {"slope_enter_deg", ep.slope_enter_deg}, {"slope_exit_deg", ep.slope_exit_deg},
                  {"rough_enter_factor", ep.rough_enter_factor}, {"rough_exit_factor", ep.rough_exit_factor},
                  {"rough_floor_deg", ep.rough_floor_deg},
@@ -242,7 +243,10 @@ void add_adapt_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--rough-window", e.rough_window_seconds, "Window of the roughness (s)")->capture_default_str();
   cmd->add_option("--dwell", e.dwell_seconds, "Time a new class must hold before it is the estimate (s)")->capture_default_str();
-  cmd->add_option("--rough-exit-dwell", e.rough_exit_dwell_seconds, "Time a class must hold to replace rough (s)")
+  cmd->add_option("--rough-exit-dwell", e.rough_exit_dwell_seconds, "Time flat ground must hold to replace rough (s)")
+      ->capture_default_str();
+  cmd->add_option("--slope-from-rough-dwell", e.slope_from_rough_dwell_seconds,
+                  "Time a slope must hold to replace rough (s)")
       ->capture_default_str();
   cmd->add_option("--slope-enter", e.slope_enter_deg, "Slope when |incline| rises to this (deg)")->capture_default_str();
   cmd->add_option("--slope-exit", e.slope_exit_deg, "Not a slope any more below this (deg)")->capture_default_str();

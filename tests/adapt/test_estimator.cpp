@@ -154,6 +154,30 @@ TEST(Estimator, ShortBlipsDoNotChangeTheEstimate) {
   EXPECT_NEAR(e.estimate().slope_deg, 8.0, 1e-6);
 }
 
+// Leaving rough takes rough_exit_dwell_seconds for flat ground but
+// slope_from_rough_dwell_seconds for a slope: samples from the start on an
+// 8 deg incline until the estimate that started as rough says slope.
+TEST(Estimator, LeavesRoughForASlopeAfterItsOwnDwell) {
+  const Robot robot = default_robot();
+  const JointAngles stance = stance_angles(robot);
+  const std::array<bool, kLegs> down{true, true, true, true};
+  auto samples_to_slope = [&](const EstimatorParams& p) {
+    ConditionEstimator e(p, robot, kDt);
+    e.reset(kRough);
+    for (int k = 1; k <= 1000; ++k) {
+      if (e.update(8 * kDeg, 0.0, down, stance).cls == GroundClass::kSlope) return k;
+    }
+    return -1;
+  };
+  EstimatorParams p;
+  p.incline_window_seconds = p.rough_window_seconds = 0.5;  // valid after 50 samples
+  EXPECT_EQ(samples_to_slope(p), 50 + 200 - 1);  // the 2 s default: the rough exit's dwell
+  p.slope_from_rough_dwell_seconds = 0.3;
+  EXPECT_EQ(samples_to_slope(p), 50 + 30 - 1);
+  p.rough_exit_dwell_seconds = 5.0;  // flat's dwell does not apply to a slope
+  EXPECT_EQ(samples_to_slope(p), 50 + 30 - 1);
+}
+
 // Sensor windows recorded from each pure terrain while the library's entry
 // for that terrain walks it (20 s; docs/adaptive.md gives the accuracies).
 TEST(Estimator, ClassifiesEachPureTerrain) {
