@@ -61,16 +61,19 @@ int select_entry(const ControllerLibrary& lib, const Condition& c, int current, 
   if (lib.entries.empty()) return -1;
   const double margin = params.slope_margin_deg;
   if (c.cls == GroundClass::kSlope) {
+    const int best = nearest_slope(lib, c.slope_deg);
+    const bool suits = best >= 0 && std::fabs(lib.entries[static_cast<std::size_t>(best)].condition.slope_deg -
+                                              c.slope_deg) <= params.slope_tolerance_deg;
     if (params.hold_steeper_slope && current >= 0) {
       const Condition& active = lib.entries[static_cast<std::size_t>(current)].condition;
-      if (active.cls == GroundClass::kSlope && active.slope_deg * c.slope_deg > 0.0 &&
-          std::fabs(c.slope_deg) <= std::fabs(active.slope_deg)) {
-        return current;
+      if (active.cls == GroundClass::kSlope && active.slope_deg * c.slope_deg > 0.0) {
+        // Gentler: a crest. Steeper than every entry (also a foot's
+        // stretched-leg reading): the steepest climbing gait, not the generalist.
+        if (std::fabs(c.slope_deg) <= std::fabs(active.slope_deg)) return current;
+        if (!suits) return best;
       }
     }
-    const int best = nearest_slope(lib, c.slope_deg);
-    if (best >= 0 &&
-        std::fabs(lib.entries[static_cast<std::size_t>(best)].condition.slope_deg - c.slope_deg) <= params.slope_tolerance_deg) {
+    if (suits) {
       if (current >= 0 && current != best &&
           lib.entries[static_cast<std::size_t>(current)].condition.cls == GroundClass::kSlope) {
         const double dc = std::fabs(lib.entries[static_cast<std::size_t>(current)].condition.slope_deg - c.slope_deg);

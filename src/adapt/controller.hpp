@@ -37,7 +37,8 @@ struct SwitchParams {
   // gait chosen then slides back and falls (docs/adaptive.md#crests). If set,
   // an active slope entry stays while the estimate is a gentler slope of the
   // same sign, and gives way only when the estimate leaves the slope class
-  // or asks for a steeper entry.
+  // or asks for a steeper entry; a slope steeper than every entry then takes
+  // the nearest (steepest) entry instead of the generalist.
   bool hold_steeper_slope = false;
 };
 void validate_switch_params(const SwitchParams& params, const std::string& where);

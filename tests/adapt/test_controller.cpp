@@ -240,11 +240,13 @@ TEST(Controller, HoldsTheSteeperSlopeEntryOverACrest) {
   // Without the hold, an incline of 6 deg on the way down leaves slope:14
   // for slope:5.
   EXPECT_EQ(sel(GroundClass::kSlope, 6.0, 2), 1);
+  EXPECT_EQ(sel(GroundClass::kSlope, 40.0, 2), 0);  // steeper than every entry: the generalist
   sp.hold_steeper_slope = true;
   EXPECT_EQ(sel(GroundClass::kSlope, 6.0, 2), 2);
   EXPECT_EQ(sel(GroundClass::kSlope, 3.6, 2), 2);
   EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 2), 0);       // off the slope: the ground's own entry (rough stands in)
   EXPECT_EQ(sel(GroundClass::kSlope, 19.0, 2), 3);     // a steeper slope: the steeper entry
+  EXPECT_EQ(sel(GroundClass::kSlope, 40.0, 2), 3);     // steeper than every entry: the steepest, not rough
   EXPECT_EQ(sel(GroundClass::kSlope, -8.0, 2), 0);     // a slope the other way is not held
   EXPECT_EQ(sel(GroundClass::kSlope, 13.0, 1), 2);     // from a gentler entry the rule is unchanged
   // Without a gentler slope entry, 8.8 deg is within 5 deg of none: the
