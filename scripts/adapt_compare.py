@@ -8,8 +8,9 @@
 For every course below and every terrain seed, runs `quadevo adapt LIB.json`
 once adaptively and once per library entry with `--only LABEL`, and prints a
 Markdown table per course: mean distance (m) and tilt (deg) over the seeds,
-falls, how many runs crossed (reached the course's last segment without a
-fall), mean active neurons, the estimator's accuracy (all samples / settled)
+falls, how many runs crossed (ended, without a fall, with the torso at least
+0.5 m into the course's last segment: the whole robot past the last kink),
+mean active neurons, the estimator's accuracy (all samples / settled)
 and the mean number of switches. The terrain seed is the seed of every rough
 segment (a second rough segment gets seed + 100) and the episode's --seed.
 With --out DIR it also writes DIR/course-X.md for each course run (one
@@ -56,13 +57,20 @@ def fmt(values, digits=2):
     return f"{statistics.mean(values):.{digits}f} ± {statistics.stdev(values):.{digits}f}"
 
 
-def segments(terrain):
-    """Segments of a course spec: each ends with its length, "(LENm)"."""
-    return max(1, len(re.findall(r"\((?:\d+(?:\.\d*)?|\.\d+)m?\)", terrain)))
+# How far past the start of a course's last segment the torso must end for a
+# run to count as crossed (m): the hind feet, 0.15 m behind the torso, are
+# then 0.35 m onto that ground, so the whole robot is over the last kink.
+CROSSED_BEYOND = 0.5
+
+
+def last_segment_start(terrain):
+    """x (m) where a course's last segment starts: the sum of the other lengths, "(LENm)"."""
+    lengths = [float(v) for v in re.findall(r"\(((?:\d+(?:\.\d*)?|\.\d+))m?\)", terrain)]
+    return sum(lengths[:-1])
 
 
 def crossed(d):
-    return (not d["fell"]) and d["final_segment"] == segments(d["terrain"]) - 1
+    return (not d["fell"]) and d["distance"] >= last_segment_start(d["terrain"]) + CROSSED_BEYOND
 
 
 HEADER = ["| controller | distance (m) | tilt (deg) | falls | crossed | mean active neurons | "

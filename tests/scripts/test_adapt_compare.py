@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """scripts/adapt_compare.py --from-raw: every committed course table under
 docs/results/adapt/ is what the script writes from the raw.jsonl beside it;
-on synthetic runs the "crossed" column counts only the runs that reached the
-course's last segment without a fall; a file that is not a raw.jsonl exits 2.
+on synthetic runs the "crossed" column counts only the runs that ended
+0.5 m or more into the course's last segment without a fall; a file that is not a raw.jsonl exits 2.
 usage: test_adapt_compare.py SOURCE_DIR"""
 import glob
 import json
@@ -43,7 +43,8 @@ with tempfile.TemporaryDirectory() as tmp:
                 "fell": fell, "final_segment": segment, "switches": [], "active_neurons": {"mean": 24.0},
                 "estimator": {"accuracy": 0.5, "settled_accuracy": 0.5}}
 
-    runs = [(False, 3, 10.0), (True, 3, 9.5), (False, 2, 7.0), (False, 3, 12.0)]
+    # the last segment starts at 9 m: 9.5 m counts, 9.2 m (torso just over the crest) does not
+    runs = [(False, 3, 10.0), (True, 3, 9.5), (False, 2, 7.0), (False, 3, 9.5), (False, 3, 9.2)]
     raw = os.path.join(tmp, "raw.jsonl")
     with open(raw, "w") as f:
         for seed, (fell, segment, distance) in enumerate(runs, 1):
@@ -58,9 +59,9 @@ with tempfile.TemporaryDirectory() as tmp:
         text = open(os.path.join(out, "course-C.md")).read()
         row = [l for l in text.splitlines() if l.startswith("| **adaptive**")][0]
         cells = [c.strip() for c in row.strip().strip("|").split("|")]
-        if cells[3] != "1/4" or cells[4] != "2/4":
-            failures.append(f"synthetic: falls and crossed {cells[3]}, {cells[4]}, expected 1/4, 2/4")
-        if "seeds 1,2,3,4" not in text or "`--hold-steeper`" not in text:
+        if cells[3] != "1/5" or cells[4] != "2/5":
+            failures.append(f"synthetic: falls and crossed {cells[3]}, {cells[4]}, expected 1/5, 2/5")
+        if "seeds 1,2,3,4,5" not in text or "`--hold-steeper`" not in text:
             failures.append("synthetic: the title's seeds or the footer's flags are missing:\n" + text)
 
     bad = os.path.join(tmp, "bad.jsonl")
