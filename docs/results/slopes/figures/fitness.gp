@@ -4,7 +4,7 @@ set grid
 set xlabel 'episodes requested'
 set ylabel 'best fitness (lower is better)'
 set logscale y
-set multiplot layout 6,2 title 'Best fitness against episodes: median and interquartile range over the seeds'
+set multiplot layout 8,2 title 'Best fitness against episodes: median and interquartile range over the seeds'
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:14"
 plot "fitness_slope14.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope14.csv" using 1:2 with lines lw 2 lc 1 title "slope14", \
      "fitness_slope14-oscillation.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_slope14-oscillation.csv" using 1:2 with lines lw 2 lc 2 title "slope14-oscillation", \
@@ -46,4 +46,10 @@ set title "course:flat(2m),rough:height=0.03,spacing=0.15,seed=1+slope:14(10m)"
 plot "fitness_ode-approach-14-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-approach-14-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-approach-14-oscillation"
 set title "course:flat(2m),rough:height=0.03,spacing=0.15,seed=1+slope:20(10m)"
 plot "fitness_ode-approach-20-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-approach-20-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-approach-20-oscillation"
+set title "course:flat(0.05m),slope:14(10m)"
+plot "fitness_ode-foot-14-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-foot-14-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-foot-14-oscillation"
+set title "course:flat(0.05m),slope:17(10m)"
+plot "fitness_ode-foot-17-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-foot-17-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-foot-17-oscillation"
+set title "course:flat(0.05m),slope:20(10m)"
+plot "fitness_ode-foot-20-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-foot-20-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-foot-20-oscillation"
 unset multiplot
