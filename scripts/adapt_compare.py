@@ -130,7 +130,8 @@ def main():
     a = ap.parse_args()
     if a.from_raw:
         if not a.out:
-            sys.exit("adapt_compare.py: --from-raw needs --out DIR")
+            print("adapt_compare.py: --from-raw: expected --out DIR, the folder for the tables", file=sys.stderr)
+            sys.exit(2)
         try:
             with open(a.from_raw) as f:
                 records = [json.loads(line) for line in f if line.strip()]
