@@ -51,5 +51,7 @@ plot "fitness_ode-foot-14-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs
 set title "course:flat(0.05m),slope:17(10m)"
 plot "fitness_ode-foot-17-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-foot-17-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-foot-17-oscillation"
 set title "course:flat(0.05m),slope:20(10m)"
-plot "fitness_ode-foot-20-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-foot-20-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-foot-20-oscillation"
+plot "fitness_ode-foot-20-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-foot-20-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-foot-20-oscillation", \
+     "fitness_ode-foot-20-long-oscillation.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_ode-foot-20-long-oscillation.csv" using 1:2 with lines lw 2 lc 2 title "ode-foot-20-long-oscillation", \
+     "fitness_ode-foot-20-direct-oscillation.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_ode-foot-20-direct-oscillation.csv" using 1:2 with lines lw 2 lc 3 title "ode-foot-20-direct-oscillation"
 unset multiplot
