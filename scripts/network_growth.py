@@ -89,6 +89,8 @@ def main(argv):
     if len(argv) < 4:
         fail("usage: network_growth.py QUADEVO OUT.md RUN_DIR ...")
     quadevo, out = argv[1], Path(argv[2])
+    if not out.parent.is_dir():
+        fail("%s: expected OUT.md in an existing folder, got no folder %s" % (out, out.parent))
     rows = [measure(quadevo, Path(run)) for run in argv[3:]]
     text = table(rows)
     tmp = out.with_name(out.name + ".tmp")

@@ -2,7 +2,8 @@
 """scripts/network_growth.py on two committed runs: seed 2's 20° foot gait,
 whose joint targets pass 1e6 rad within its 10 s episode and which diverges in a
 60 s replay, is listed; seed 1's long-curriculum 20° gait, which oscillates, is
-counted and not listed; a folder without best.json is refused with status 2.
+counted and not listed; a folder without best.json, and an OUT.md in a
+missing folder, are refused with status 2.
 usage: test_network_growth.py QUADEVO SOURCE_DIR"""
 import os
 import subprocess
@@ -34,6 +35,10 @@ with tempfile.TemporaryDirectory() as tmp:
     if bad.returncode != 2 or "best.json" not in bad.stderr:
         failures.append("a folder without best.json: expected status 2 naming best.json, got %d %r"
                         % (bad.returncode, bad.stderr))
+    nowhere = os.path.join(tmp, "no", "growth.md")
+    bad = subprocess.run([sys.executable, script, quadevo, nowhere, bounded], capture_output=True, text=True)
+    if bad.returncode != 2 or "existing folder" not in bad.stderr:
+        failures.append("OUT in a missing folder: expected status 2, got %d %r" % (bad.returncode, bad.stderr))
 
 for f in failures:
     print("FAIL:", f)
