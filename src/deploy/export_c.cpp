@@ -236,14 +236,25 @@ std::string step_function(const std::string& p, const std::string& P) {
 
 std::string clamp_function(const std::string& p) {
   std::string h;
-  h += "/* Clamp targets into the joint limits, as the simulator's servos do. */\n";
-  h += "static inline void " + p + "_clamp(double targets[4][4]) {\n"
-       "  int leg, j;\n"
+  h += "/* Clamp targets into the joint limits, as the simulator's servos do.\n"
+       " * A target that is not finite (inf or NaN: the network's state overflowed,\n"
+       " * docs/deploy.md) would pass both limit tests, so it becomes the stance\n"
+       " * angle instead. Returns how many targets were not finite: 0 in normal\n"
+       " * operation; otherwise the state stays non-finite until " + p + "_reset(). */\n";
+  h += "static inline int " + p + "_clamp(double targets[4][4]) {\n"
+       "  int leg, j, not_finite = 0;\n"
        "  for (leg = 0; leg < 4; ++leg)\n"
        "    for (j = 0; j < 4; ++j) {\n"
+       "      /* x - x is 0 exactly when x is finite (no <math.h>: the header includes nothing) */\n"
+       "      if (!(targets[leg][j] - targets[leg][j] == 0.0)) {\n"
+       "        targets[leg][j] = " + p + "_stance[j];\n"
+       "        ++not_finite;\n"
+       "        continue;\n"
+       "      }\n"
        "      if (targets[leg][j] < " + p + "_limit_lo[j]) targets[leg][j] = " + p + "_limit_lo[j];\n"
        "      if (targets[leg][j] > " + p + "_limit_hi[j]) targets[leg][j] = " + p + "_limit_hi[j];\n"
        "    }\n"
+       "  return not_finite;\n"
        "}\n\n";
   return h;
 }

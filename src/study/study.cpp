@@ -181,16 +181,23 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
   fs::create_directories(options.dir / kRunsDir);
   StudyProgress progress;
   progress.runs = static_cast<int>(cells.size());
-  double finished_wall = 0.0;  // of the runs finished so far
   int finished = 0;
-  // Counted before the first run: a study grown by groups after a resume can
-  // have finished runs after unfinished ones.
+  // The wall seconds of the finished runs, per group and over all: the estimate
+  // of the time left. Counted before the first run: a study grown by groups
+  // after a resume can have finished runs after unfinished ones.
+  std::vector<std::vector<double>> group_walls(study.groups.size());
+  std::vector<double> all_walls;
   std::vector<bool> already_finished(cells.size());
+  std::vector<bool> done_now(cells.size());  // finished before or during this call
+  const auto count_finished = [&](std::size_t i) {
+    ++finished;
+    done_now[i] = true;
+    const double wall = run_wall_seconds(cells[i].dir);
+    group_walls[static_cast<std::size_t>(cells[i].group)].push_back(wall);
+    all_walls.push_back(wall);
+  };
   for (std::size_t i = 0; i < cells.size(); ++i)
-    if ((already_finished[i] = run_is_finished(cells[i].dir))) {
-      ++finished;
-      finished_wall += run_wall_seconds(cells[i].dir);
-    }
+    if ((already_finished[i] = run_is_finished(cells[i].dir))) count_finished(i);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (already_finished[i]) continue;
     const StudyCell& cell = cells[i];
@@ -201,13 +208,19 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
     run.dir = cell.dir;
     run.stop = options.stop;
     run.make_evaluator = options.make_evaluator;
-    const int later = progress.runs - finished - 1;  // cells after this one
-    run.on_generation = [&](const GenerationReport& r) {
+    run.on_generation = [&, i](const GenerationReport& r) {
       progress.generation = r;
       const double done = fraction_done(r);
       const double this_total = done > 0 ? r.wall_seconds / done : -1.0;
-      const double per_run = finished > 0 ? finished_wall / finished : this_total;
-      progress.seconds_left = (r.generation > 0 && this_total > 0) ? (this_total - r.wall_seconds) + later * per_run : -1.0;
+      if (r.generation <= 0 || this_total <= 0) {
+        progress.seconds_left = -1.0;
+      } else {
+        double left = this_total - r.wall_seconds;
+        for (std::size_t j = 0; j < cells.size(); ++j)
+          if (j != i && !done_now[j])
+            left += expected_run_seconds(group_walls[static_cast<std::size_t>(cells[j].group)], all_walls, this_total);
+        progress.seconds_left = left;
+      }
       if (options.on_progress) options.on_progress(progress);
     };
     RunOutcome outcome;
@@ -228,8 +241,7 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
       outcome = start_run(c, run);
     }
     if (outcome == RunOutcome::kInterrupted) return outcome;
-    ++finished;
-    finished_wall += run_wall_seconds(cell.dir);
+    count_finished(i);
   }
   progress.runs_done = finished;
   progress.current.clear();
@@ -359,5 +371,21 @@ RunOutcome start_study(const fs::path& study_file, const StudyOptions& options) 
 }
 
 RunOutcome resume_study(const StudyOptions& options) { return run_cells(load_study_directory(options.dir), options); }
+
+namespace {
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+double expected_run_seconds(const std::vector<double>& group_walls, const std::vector<double>& all_walls, double fallback) {
+  if (!group_walls.empty()) return median_of(group_walls);
+  if (!all_walls.empty()) return median_of(all_walls);
+  return fallback;
+}
 
 }  // namespace quadevo

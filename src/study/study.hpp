@@ -61,6 +61,13 @@ struct StudyProgress {
   double seconds_left = -1.0;    // estimate for the whole study; < 0: unknown yet
 };
 
+// The seconds one unfinished run is expected to take: the median wall time of
+// the finished runs of its own group, else of every finished run, else
+// `fallback` (the current run's projection). A median, since one run slowed by
+// other work on the machine must not inflate every later estimate; and per
+// group, since a slope run and a flat run differ in cost.
+double expected_run_seconds(const std::vector<double>& group_walls, const std::vector<double>& all_walls, double fallback);
+
 struct StudyOptions {
   std::filesystem::path dir;
   int workers = 0;                           // > 0 overrides the study's and every run's count

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -202,6 +203,76 @@ TEST(Export, ReflexOnlyControllerWithoutMotorSynapsesMatches) {
   const Compared r = compare_with_simulator(g, w, "cc -std=c99 -pedantic", "reflex");
   EXPECT_GT(r.samples, 10);
   EXPECT_EQ(r.mismatches, 0) << r.first_mismatch;
+}
+
+// Compiles `main_body` (C99) against the header of `net` in `world`; returns its stdout.
+std::string run_c_driver(const Network& net, const World& world, const std::string& tag, const std::string& main_body) {
+  const fs::path dir = scratch(tag);
+  ExportOptions o;
+  o.name = "qg";
+  std::ofstream(dir / "gait.h") << export_c_controller(net, world, o);
+  std::ofstream(dir / "driver.c") << "#include <math.h>\n#include <stdio.h>\n#include \"gait.h\"\nint main(void) {\n" +
+                                         main_body + "  return 0;\n}\n";
+  const std::string bin = (dir / "driver").string();
+  EXPECT_EQ(run("cc -std=c99 -pedantic -O2 -ffp-contract=off -Wall -Wextra -Werror -I" + dir.string() + " " +
+                (dir / "driver.c").string() + " -o " + bin + " -lm 2>" + (dir / "cc.txt").string()),
+            0)
+      << slurp(dir / "cc.txt");
+  EXPECT_EQ(run(bin + " >" + (dir / "out.txt").string()), 0);
+  const std::string out = slurp(dir / "out.txt");
+  fs::remove_all(dir);
+  return out;
+}
+
+TEST(Export, ClampTurnsNonFiniteTargetsIntoTheStanceAndCountsThem) {
+  // NaN compares false against both limits, so a plain clamp would pass it to the servo.
+  const World w = default_world();
+  const std::string out = run_c_driver(expand(evolved_genome()), w, "clamp",
+                                       "  double t[4][4] = {{0}};\n  int leg, j, n;\n"
+                                       "  t[0][0] = NAN; t[1][1] = HUGE_VAL; t[2][2] = -HUGE_VAL; t[3][3] = 1e6; t[3][2] = -1e6;\n"
+                                       "  n = qg_clamp(t);\n  printf(\"%d\\n\", n);\n"
+                                       "  for (leg = 0; leg < 4; ++leg) for (j = 0; j < 4; ++j) printf(\"%a\\n\", t[leg][j]);\n");
+  std::istringstream in(out);
+  int not_finite = -1;
+  in >> not_finite;
+  EXPECT_EQ(not_finite, 3) << out;
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      std::string v;
+      in >> v;
+      const JointLimit& lim = w.robot.limits[static_cast<std::size_t>(j)];
+      const bool was_finite = !(leg == j && leg < 3);
+      const double given = leg == 3 && j == 3 ? 1e6 : leg == 3 && j == 2 ? -1e6 : 0.0;
+      const double want = was_finite ? std::clamp(given, lim.lo, lim.hi) : w.robot.stance[static_cast<std::size_t>(j)];
+      EXPECT_EQ(v, hex(want)) << leg_name(leg) << "." << phys_joint_name(j);
+    }
+}
+
+TEST(Export, GrowingNetworkOverflowsAndTheClampReportsItWithSafeTargets) {
+  // A committed slope best whose state grows without bound (docs/results/network_growth.md),
+  // stepped on the stance's sensor readings (pitch 20 deg, every foot down): within 60 s its state
+  // overflows; from then on every call reports it, and every target it sends is the stance.
+  const std::string run_dir = QUADEVO_SOURCE_DIR "/docs/results/slopes/runs/ode-foot-20-oscillation-s2";
+  const RunConfig c = load_config_file(run_dir + "/config.toml");
+  const Network net = expand(load_genome_file(run_dir + "/best.json", file_limits()));
+  const std::string out = run_c_driver(
+      net, c.world, "growth",
+      "  qg_state st;\n  double s[6] = {0.3490658503988659, 0.0, 1.0, 1.0, 1.0, 1.0}, t[4][4];\n"
+      "  int step, first = -1, later_ok = 1, leg, j, n;\n"
+      "  qg_reset(&st);\n"
+      "  for (step = 0; step < 6000; ++step) {\n"
+      "    qg_step(&st, s, t);\n    n = qg_clamp(t);\n"
+      "    if (n > 0 && first < 0) first = step;\n"
+      "    if (first >= 0 && n == 0) later_ok = 0;\n"
+      "    for (leg = 0; leg < 4; ++leg) for (j = 0; j < 4; ++j)\n"
+      "      if (!(t[leg][j] >= qg_limit_lo[j] && t[leg][j] <= qg_limit_hi[j])) later_ok = 0;\n"
+      "  }\n"
+      "  printf(\"%d %d\\n\", first, later_ok);\n");
+  std::istringstream in(out);
+  int first = -2, ok = -1;
+  in >> first >> ok;
+  EXPECT_GT(first, 0) << "the network overflows within 6000 steps (60 s), and not at once: " << out;
+  EXPECT_EQ(ok, 1) << "every target stays within the limits, and the overflow is reported at every later step";
 }
 
 TEST(Export, HeaderIsSelfContainedAndNamesAreChecked) {

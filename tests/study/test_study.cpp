@@ -116,6 +116,14 @@ TEST(Study, RunsEveryCellAndSummarizesFromTheRunFiles) {
   fs::remove_all(dir);
 }
 
+TEST(Study, TimeLeftIsTheMedianOfTheGroupsFinishedRuns) {
+  // One slow run (the machine was shared) does not move the estimate of the rest.
+  EXPECT_EQ(expected_run_seconds({400, 6000, 500}, {400, 6000, 500, 90}, 1), 500);
+  EXPECT_EQ(expected_run_seconds({400, 600}, {400, 600, 5}, 1), 500) << "an even count takes the middle two";
+  EXPECT_EQ(expected_run_seconds({}, {100, 300, 200}, 1), 200) << "a group with no finished run takes every group's";
+  EXPECT_EQ(expected_run_seconds({}, {}, 42), 42) << "no run finished: the current run's projection";
+}
+
 TEST(Study, KilledAtAKnownPointAndResumedEqualsUninterrupted) {
   const fs::path dir = scratch_dir("study_kill");
   write_text(dir / "tiny.toml", kTinyStudy);
