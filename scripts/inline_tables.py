@@ -7,7 +7,8 @@ A page marks one with
     <!-- end generated -->
 (PATH relative to the repository root). This script replaces the text between
 the markers with PATH's table: its lines from the first that starts with '|'
-to the last. The test Docs.InlineGeneratedTablesEqualTheirFiles checks that
+to the last. PATH#HEADING takes only the part of PATH under the markdown
+heading HEADING (up to the next heading), for a file with several tables. The test Docs.InlineGeneratedTablesEqualTheirFiles checks that
 every such table equals its file, so no inline table is typed.
 """
 import os
@@ -15,15 +16,25 @@ import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-MARK = re.compile(r"(<!-- generated: (?P<path>[^ ]+) -->\n)(?P<body>.*?)(<!-- end generated -->)", re.S)
+MARK = re.compile(r"(<!-- generated: (?P<path>[^\n]+?) -->\n)(?P<body>.*?)(<!-- end generated -->)", re.S)
 
 
-def table_of(path):
+def table_of(spec):
+    path, _, heading = spec.partition("#")
     try:
         text = open(os.path.join(ROOT, path)).read()
     except OSError as e:
         sys.stderr.write(f"inline_tables.py: {path}: expected a generated table, got {e.strerror}\n")
         sys.exit(2)
+    if heading:
+        at = re.search(r"^#+ " + re.escape(heading) + r"\n", text, re.M)
+        if not at:
+            sys.stderr.write(f"inline_tables.py: {path}: expected a heading '{heading}', got none\n")
+            sys.exit(2)
+        text = text[at.end() - 1:]
+        after = re.search(r"^#", text, re.M)
+        if after:
+            text = text[:after.start()]
     start, end = text.find("\n|"), text.rfind("|")
     if start < 0:
         sys.stderr.write(f"inline_tables.py: {path}: expected a markdown table, got none\n")

@@ -400,7 +400,26 @@ TEST(Docs, InlineGeneratedTablesEqualTheirFiles) {
       SCOPED_TRACE(e.path().string() + " shows " + path);
       std::string shown = page.substr(path_end + 4, end - path_end - 4);
       shown = shown.substr(shown.find('|'), shown.rfind('|') - shown.find('|') + 1);
-      const std::string file = slurp(root / path);
+      // PATH#HEADING: the part of PATH under that heading, up to the next one.
+      const auto hash = path.find('#');
+      std::string file = slurp(root / path.substr(0, hash));
+      if (hash != std::string::npos) {
+        const std::string heading = path.substr(hash + 1);
+        std::size_t h = std::string::npos;  // the end of the heading's line
+        for (std::size_t line = 0; line < file.size();) {
+          const auto eol = file.find('\n', line);
+          const std::string text = file.substr(line, eol == std::string::npos ? std::string::npos : eol - line);
+          const auto words = text.find_first_not_of('#');
+          if (words > 0 && words != std::string::npos && text.substr(words) == " " + heading) {
+            h = eol;
+            break;
+          }
+          line = eol == std::string::npos ? file.size() : eol + 1;
+        }
+        ASSERT_NE(h, std::string::npos) << "no heading " << heading << " in " << path;
+        file = file.substr(h);
+        if (const auto next = file.find("\n#"); next != std::string::npos) file = file.substr(0, next + 1);
+      }
       ASSERT_NE(file.find('|'), std::string::npos) << "no table in " << path;
       const std::string table = file.substr(file.find("\n|") + 1, file.rfind('|') - file.find("\n|"));
       EXPECT_EQ(shown, table);
