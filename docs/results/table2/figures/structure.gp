@@ -8,4 +8,5 @@ set y2range [0:4.5]
 set y2tics 1
 set ytics nomirror
 set title 'Fig. 6 over the seeds: structure of the best bacterium, median and range'
-plot "structure_flat.csv" using 1:6:7 with filledcurves lc 1 fs transparent solid 0.15 notitle, "structure_flat.csv" using 1:5 with lines lw 2 lc 1 title "flat neurons", "structure_flat.csv" using 1:2 axes x1y2 with steps dt 2 lc 1 title "flat joints"
+plot "structure_flat.csv" using 1:6:7 with filledcurves lc 1 fs transparent solid 0.15 notitle, "structure_flat.csv" using 1:5 with lines lw 2 lc 1 title "flat neurons", "structure_flat.csv" using 1:2 axes x1y2 with steps dt 2 lc 1 title "flat joints", \
+     "structure_rough.csv" using 1:6:7 with filledcurves lc 2 fs transparent solid 0.15 notitle, "structure_rough.csv" using 1:5 with lines lw 2 lc 2 title "rough neurons", "structure_rough.csv" using 1:2 axes x1y2 with steps dt 2 lc 2 title "rough joints"
