@@ -8,8 +8,9 @@ A page marks one with
 (PATH relative to the repository root). This script replaces the text between
 the markers with PATH's table: its lines from the first that starts with '|'
 to the last. PATH#HEADING takes only the part of PATH under the markdown
-heading HEADING (up to the next heading), for a file with several tables. The test Docs.InlineGeneratedTablesEqualTheirFiles checks that
-every such table equals its file, so no inline table is typed.
+heading HEADING (up to the next heading), for a file with several tables.
+The test Docs.InlineGeneratedTablesEqualTheirFiles checks that every such
+table equals its file, so no inline table is typed.
 """
 import os
 import re
