@@ -187,19 +187,18 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
   // after a resume can have finished runs after unfinished ones.
   std::vector<std::vector<double>> group_walls(study.groups.size());
   std::vector<double> all_walls;
-  std::vector<bool> already_finished(cells.size());
-  std::vector<bool> done_now(cells.size());  // finished before or during this call
+  std::vector<bool> run_done(cells.size());  // finished before or during this call
   const auto count_finished = [&](std::size_t i) {
     ++finished;
-    done_now[i] = true;
+    run_done[i] = true;
     const double wall = run_wall_seconds(cells[i].dir);
     group_walls[static_cast<std::size_t>(cells[i].group)].push_back(wall);
     all_walls.push_back(wall);
   };
   for (std::size_t i = 0; i < cells.size(); ++i)
-    if ((already_finished[i] = run_is_finished(cells[i].dir))) count_finished(i);
+    if (run_is_finished(cells[i].dir)) count_finished(i);
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (already_finished[i]) continue;
+    if (run_done[i]) continue;  // only cell i's own run sets run_done[i] after the count above
     const StudyCell& cell = cells[i];
     const RunConfig& config = study.groups[static_cast<std::size_t>(cell.group)].cells[static_cast<std::size_t>(cell.seed_index)];
     progress.runs_done = finished;
@@ -217,7 +216,7 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
       } else {
         double left = this_total - r.wall_seconds;
         for (std::size_t j = 0; j < cells.size(); ++j)
-          if (j != i && !done_now[j])
+          if (j != i && !run_done[j])
             left += expected_run_seconds(group_walls[static_cast<std::size_t>(cells[j].group)], all_walls, this_total);
         progress.seconds_left = left;
       }
