@@ -69,6 +69,22 @@ std::size_t column(const Trace& t, const std::string& name) {
   return 0;
 }
 
+// Writes gait.h and driver.c into `dir` and compiles them with `compiler` (no
+// FMA contraction, so the C arithmetic is the simulator's); returns the binary's
+// path, or "" after a test failure if it does not compile.
+std::string build_driver(const fs::path& dir, const std::string& compiler, const std::string& header,
+                         const std::string& driver) {
+  {
+    std::ofstream(dir / "gait.h") << header;
+    std::ofstream(dir / "driver.c") << driver;
+  }
+  const std::string bin = (dir / "driver").string();
+  const int cc = run(compiler + " -O2 -ffp-contract=off -Wall -Wextra -Werror -I" + dir.string() + " " +
+                     (dir / "driver.c").string() + " -o " + bin + " -lm 2>" + (dir / "cc.txt").string());
+  EXPECT_EQ(cc, 0) << compiler << ":\n" << slurp(dir / "cc.txt");
+  return cc == 0 ? bin : std::string();
+}
+
 struct Compared {
   int samples = 0;
   int mismatches = 0;
@@ -86,16 +102,9 @@ Compared compare_with_simulator(const Genome& genome, const World& world, const 
   runner.run(net, &trace);
   ExportOptions o;
   o.name = "qg_" + tag;
-  {
-    std::ofstream(dir / "gait.h") << export_c_controller(net, world, o);
-    std::ofstream(dir / "driver.c") << driver_source(o.name);
-  }
-  const std::string bin = (dir / "driver").string();
-  const int cc = run(compiler + " -O2 -ffp-contract=off -Wall -Wextra -Werror -I" + dir.string() + " " +
-                     (dir / "driver.c").string() + " -o " + bin + " 2>" + (dir / "cc.txt").string());
-  EXPECT_EQ(cc, 0) << compiler << ":\n" << slurp(dir / "cc.txt");
+  const std::string bin = build_driver(dir, compiler, export_c_controller(net, world, o), driver_source(o.name));
   Compared out;
-  if (cc != 0) return out;
+  if (bin.empty()) return out;
 
   const std::size_t pitch = column(trace, "pitch"), roll = column(trace, "roll");
   {
@@ -210,14 +219,11 @@ std::string run_c_driver(const Network& net, const World& world, const std::stri
   const fs::path dir = scratch(tag);
   ExportOptions o;
   o.name = "qg";
-  std::ofstream(dir / "gait.h") << export_c_controller(net, world, o);
-  std::ofstream(dir / "driver.c") << "#include <math.h>\n#include <stdio.h>\n#include \"gait.h\"\nint main(void) {\n" +
-                                         main_body + "  return 0;\n}\n";
-  const std::string bin = (dir / "driver").string();
-  EXPECT_EQ(run("cc -std=c99 -pedantic -O2 -ffp-contract=off -Wall -Wextra -Werror -I" + dir.string() + " " +
-                (dir / "driver.c").string() + " -o " + bin + " -lm 2>" + (dir / "cc.txt").string()),
-            0)
-      << slurp(dir / "cc.txt");
+  const std::string bin =
+      build_driver(dir, "cc -std=c99 -pedantic", export_c_controller(net, world, o),
+                   "#include <math.h>\n#include <stdio.h>\n#include \"gait.h\"\nint main(void) {\n" + main_body +
+                       "  return 0;\n}\n");
+  if (bin.empty()) return std::string();
   EXPECT_EQ(run(bin + " >" + (dir / "out.txt").string()), 0);
   const std::string out = slurp(dir / "out.txt");
   fs::remove_all(dir);
