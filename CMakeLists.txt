@@ -209,6 +209,9 @@ if(QUADEVO_BUILD_TESTS)
   add_test(NAME scripts_chain_table
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_chain_table.py ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(scripts_chain_table PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
+  add_test(NAME scripts_bench_table
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_bench_table.py ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(scripts_bench_table PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
   add_test(NAME scripts_adapt_compare
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_adapt_compare.py ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(scripts_adapt_compare PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})

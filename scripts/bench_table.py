@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """A markdown table of `quadevo bench --json` files, one row per file.
-usage: bench_table.py [--levers] OUT.md TITLE BENCH.json ...
+usage: bench_table.py [--levers | --targets] OUT.md TITLE BENCH.json ...
 --levers adds the exact levers the measured generation ran with (bench's
---phenotype-cache and --dispatch) and the episodes it requested and simulated."""
+--phenotype-cache and --dispatch) and the episodes it requested and simulated.
+--targets gives the keys that the throughput targets are set on instead: the
+projected run, simulated seconds per core-second, loop_to_raw and the
+parallel efficiency."""
 import json
 import sys
 from pathlib import Path
@@ -19,10 +22,24 @@ COLUMNS = [("evaluator", "evaluator", "%s"), ("workers", "workers", "%d"),
 LEVERS = [("generation_phenotype_cache", "phenotype cache", "%s"), ("generation_longest_first", "longest first", "%s"),
           ("generation_evaluations", "episodes requested", "%d"), ("generation_simulated", "episodes simulated", "%d")]
 
+TARGETS = [("engine", "engine", "%s"), ("workers", "workers", "%d"),
+           ("generation_measured", "measured generation", "%d"),
+           ("generation_evaluations", "episodes requested", "%d"), ("generation_simulated", "episodes simulated", "%d"),
+           ("generation_seconds", "generation (s)", "%.1f"),
+           ("projected_run_seconds", "projected run (s)", "%.0f"),
+           ("sim_seconds_per_core_s", "sim_seconds_per_core_s", "%.0f"),
+           ("loop_to_raw", "loop_to_raw", "%.2f"), ("parallel_efficiency", "parallel_efficiency", "%.2f")]
+
 args = sys.argv[1:]
-if args and args[0] == "--levers":
+if args and args[0] == "--targets":
+    COLUMNS = TARGETS
+    args = args[1:]
+elif args and args[0] == "--levers":
     COLUMNS = COLUMNS[:1] + COLUMNS[1:2] + LEVERS + [c for c in COLUMNS if c[0].startswith("generation_")]
     args = args[1:]
+if len(args) < 3:
+    print(__doc__.strip(), file=sys.stderr)
+    sys.exit(2)
 out, title, files = Path(args[0]), args[1], args[2:]
 def cell(fmt, value):
     if isinstance(value, bool):
@@ -32,8 +49,21 @@ def cell(fmt, value):
 
 lines = ["# " + title, "", "Written by `scripts/bench_table.py` from the bench files named in the first column.", "",
          "| file | " + " | ".join(c[1] for c in COLUMNS) + " |", "|---|" + "---:|" * len(COLUMNS)]
+def load(f):
+    try:
+        j = json.loads(Path(f).read_text())
+    except (OSError, ValueError) as e:
+        print("%s: not a bench JSON file: %s" % (f, e), file=sys.stderr)
+        sys.exit(2)
+    for key, _, _ in COLUMNS:
+        if key not in j:
+            print("%s: field '%s' missing (expected the output of `quadevo bench --json`)" % (f, key), file=sys.stderr)
+            sys.exit(2)
+    return j
+
+
 for f in files:
-    j = json.loads(Path(f).read_text())
+    j = load(f)
     lines.append("| `%s` | " % Path(f).name + " | ".join(cell(fmt, j[k]) for k, _, fmt in COLUMNS) + " |")
 if COLUMNS[2] == LEVERS[0]:
     # The medians per setting: the VM's speed drifts between runs, so each
