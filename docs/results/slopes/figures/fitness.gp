@@ -54,4 +54,6 @@ set title "course:flat(0.05m),slope:20(10m)"
 plot "fitness_ode-foot-20-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-foot-20-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-foot-20-oscillation", \
      "fitness_ode-foot-20-long-oscillation.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_ode-foot-20-long-oscillation.csv" using 1:2 with lines lw 2 lc 2 title "ode-foot-20-long-oscillation", \
      "fitness_ode-foot-20-direct-oscillation.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_ode-foot-20-direct-oscillation.csv" using 1:2 with lines lw 2 lc 3 title "ode-foot-20-direct-oscillation"
+set title "course:rough:height=0.03,spacing=0.15,seed=1(3m),slope:20(10m)"
+plot "fitness_ode-rough-onto-20-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_ode-rough-onto-20-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "ode-rough-onto-20-oscillation"
 unset multiplot
