@@ -71,7 +71,7 @@ if COLUMNS[2] == LEVERS[0]:
     import statistics
     settings = {}
     for f in files:
-        j = json.loads(Path(f).read_text())
+        j = load(f)
         settings.setdefault((j["generation_phenotype_cache"], j["generation_longest_first"]), []).append(j)
     lines += ["", "| phenotype cache | longest first | runs | episodes simulated | generation (s): median [min–max] | idle at batch ends (worker-s): median |",
               "|---|---|---:|---:|---:|---:|"]
@@ -80,7 +80,7 @@ if COLUMNS[2] == LEVERS[0]:
         lines.append("| %s | %s | %d | %d | %.1f [%.1f–%.1f] | %.2f |" % (
             cell("", cache), cell("", longest), len(js), js[0]["generation_simulated"], statistics.median(t), min(t), max(t),
             statistics.median(j["generation_idle_worker_seconds"] for j in js)))
-j = json.loads(Path(files[0]).read_text())
+j = load(files[0])
 lines += ["", "Machine: %s; engine: %s; measured generation %d of `%s`." % (j["machine"], j["engine"], j["generation_measured"], j["generation_source"]), ""]
 tmp = out.with_suffix(".tmp")
 tmp.write_text("\n".join(lines))
