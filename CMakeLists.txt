@@ -57,8 +57,9 @@ set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 
 # One static library per folder: each is one idea, and a module only sees
 # the modules it links (body, core <- cpg <- genome <- sim/eval <- config <- bp,
-# report, adapt, deploy <- cli; rundir, the run directory's files and their
-# formats, sits on config and under bp, report and adapt).
+# adapt <- report, deploy <- cli; rundir, the run directory's files and their
+# formats, sits on config and under bp, report and adapt; report and study
+# replay the adaptive-loop episodes of adapt/entry_episode.hpp).
 function(quadevo_module name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   if(NOT srcs)  # a module that is all headers so far
@@ -85,12 +86,12 @@ quadevo_module(quadevo_eval eval quadevo_body quadevo_genome quadevo_sim)
 quadevo_module(quadevo_config config quadevo_eval)
 quadevo_module(quadevo_rundir rundir quadevo_config)
 quadevo_module(quadevo_bp bp quadevo_config quadevo_rundir Threads::Threads Pagmo::pagmo)
-quadevo_module(quadevo_report report quadevo_config quadevo_rundir)
+quadevo_module(quadevo_report report quadevo_config quadevo_rundir quadevo_adapt)
 quadevo_module(quadevo_adapt adapt quadevo_config quadevo_rundir)
 quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
 # `quadevo bench`, the measuring tool (its micro-benchmarks are bench/, target quadevo_bench).
 quadevo_module(quadevo_benchmark bench quadevo_bp)
-quadevo_module(quadevo_study study quadevo_report quadevo_bp)
+quadevo_module(quadevo_study study quadevo_report quadevo_bp quadevo_adapt)
 quadevo_module(quadevo_distributed distributed quadevo_bp)
 if(MPI_CXX_FOUND)
   target_link_libraries(quadevo_distributed PUBLIC MPI::MPI_CXX)
@@ -152,6 +153,8 @@ if(QUADEVO_BUILD_TESTS)
         target_link_libraries(test_${mod} PRIVATE quadevo_study)
         target_compile_definitions(test_${mod} PRIVATE QUADEVO_BINARY="$<TARGET_FILE:quadevo>")
         add_dependencies(test_${mod} quadevo)
+      elseif(mod STREQUAL "bp")  # the golden replay replays adaptive-loop runs too
+        target_link_libraries(test_${mod} PRIVATE quadevo_bp quadevo_adapt)
       elseif(mod STREQUAL "cpg")  # cpg tests build networks from genomes
         target_link_libraries(test_${mod} PRIVATE quadevo_genome)
       else()

@@ -41,22 +41,6 @@ int nearest_slope(const ControllerLibrary& lib, double deg) {
 
 }  // namespace
 
-void validate_switch_params(const SwitchParams& p, const std::string& where) {
-  auto fail = [&](const std::string& field, const std::string& expected, double got) {
-    throw_input_error(where, field, expected, format_double(got));
-  };
-  if (!(p.blend_seconds >= 0.0 && p.blend_seconds <= 10.0)) fail("blend_seconds", "a time in [0, 10] s", p.blend_seconds);
-  if (!(p.min_hold_seconds >= 0.0 && p.min_hold_seconds <= 60.0)) {
-    fail("min_hold_seconds", "a time in [0, 60] s", p.min_hold_seconds);
-  }
-  if (!(p.slope_margin_deg >= 0.0 && p.slope_margin_deg <= 45.0)) {
-    fail("slope_margin_deg", "an angle in [0, 45] deg", p.slope_margin_deg);
-  }
-  if (!(p.slope_tolerance_deg >= 0.0 && p.slope_tolerance_deg <= 90.0)) {
-    fail("slope_tolerance_deg", "an angle in [0, 90] deg", p.slope_tolerance_deg);
-  }
-}
-
 int select_entry(const ControllerLibrary& lib, const Condition& c, int current, const SwitchParams& params) {
   if (lib.entries.empty()) return -1;
   const double margin = params.slope_margin_deg;

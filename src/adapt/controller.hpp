@@ -27,21 +27,6 @@
 
 namespace quadevo {
 
-struct SwitchParams {
-  double blend_seconds = 0.5;     // joint-target cross-fade after a switch (s)
-  double min_hold_seconds = 1.0;  // no new switch sooner than this after the last one began (s)
-  double slope_margin_deg = 2.0;  // another slope entry must be this much nearer in angle to replace the active one
-  double slope_tolerance_deg = 5.0;  // a slope entry suits an estimated slope only within this angle
-  // Over a crest the estimated incline falls through every angle between the
-  // slope's and 0 while the hind legs still stand on the slope; a gentler
-  // gait chosen then slides back and falls (docs/adaptive.md#crests). If set,
-  // an active slope entry stays while the estimate is a gentler slope of the
-  // same sign, and gives way only when the estimate leaves the slope class
-  // or asks for a steeper entry; a slope steeper than every entry then takes
-  // the nearest (steepest) entry instead of the generalist.
-  bool hold_steeper_slope = false;
-};
-void validate_switch_params(const SwitchParams& params, const std::string& where);
 
 // The entry that suits condition `c` best (docs/adaptive.md): an entry of the
 // same class (for a slope: the nearest in angle, if within

@@ -163,8 +163,8 @@ struct AdaptRunner::Impl {
   }
 };
 
-std::vector<double> calibrate_flat_roughness(const World& world, const ControllerLibrary& library,
-                                             const AdaptOptions& options, double seconds) {
+double calibrate_entry_roughness(const World& world, const ControllerLibrary& library, const AdaptOptions& options,
+                                 int entry, double seconds) {
   World flat = world;
   flat.terrain = TerrainSpec{};
   flat.episode.seconds = seconds;
@@ -172,26 +172,27 @@ std::vector<double> calibrate_flat_roughness(const World& world, const Controlle
   const auto first = static_cast<std::size_t>(std::lround(
       (std::max(options.estimator.incline_window_seconds, options.estimator.rough_window_seconds) +
        options.estimator.dwell_seconds) / dt));  // the windows are full
+  AdaptOptions o = options;
+  o.fixed_entry = entry;
+  o.rough_baselines.assign(library.entries.size(), options.estimator.default_baseline_deg);
+  AdaptRunner runner(flat, library, o);
+  Trace trace;
+  runner.run(&trace);
+  std::size_t col = 0;
+  for (std::size_t c = 0; c < trace.columns.size(); ++c)
+    if (trace.columns[c] == "roughness_deg") col = c;
+  std::vector<double> r;
+  for (std::size_t k = first; k < trace.rows.size(); ++k) r.push_back(trace.rows[k][col]);
+  if (r.empty()) return options.estimator.default_baseline_deg;
+  std::sort(r.begin(), r.end());
+  return r[std::min(r.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(r.size())))];
+}
+
+std::vector<double> calibrate_flat_roughness(const World& world, const ControllerLibrary& library,
+                                             const AdaptOptions& options, double seconds) {
   std::vector<double> out;
-  for (std::size_t i = 0; i < library.entries.size(); ++i) {
-    AdaptOptions o = options;
-    o.fixed_entry = static_cast<int>(i);
-    o.rough_baselines.assign(library.entries.size(), options.estimator.default_baseline_deg);
-    AdaptRunner runner(flat, library, o);
-    Trace trace;
-    runner.run(&trace);
-    std::size_t col = 0;
-    for (std::size_t c = 0; c < trace.columns.size(); ++c)
-      if (trace.columns[c] == "roughness_deg") col = c;
-    std::vector<double> r;
-    for (std::size_t k = first; k < trace.rows.size(); ++k) r.push_back(trace.rows[k][col]);
-    if (r.empty()) {
-      out.push_back(options.estimator.default_baseline_deg);
-      continue;
-    }
-    std::sort(r.begin(), r.end());
-    out.push_back(r[std::min(r.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(r.size())))]);
-  }
+  for (std::size_t i = 0; i < library.entries.size(); ++i)
+    out.push_back(calibrate_entry_roughness(world, library, options, static_cast<int>(i), seconds));
   return out;
 }
 

@@ -35,6 +35,9 @@ struct AdaptOptions {
 // nothing was measured. A calibration walk, done once before the episode.
 std::vector<double> calibrate_flat_roughness(const World& world, const ControllerLibrary& library,
                                              const AdaptOptions& options, double seconds = 20.0);
+// The same for one entry (index `entry`): it depends on that entry alone.
+double calibrate_entry_roughness(const World& world, const ControllerLibrary& library, const AdaptOptions& options,
+                                 int entry, double seconds = 20.0);
 
 struct SwitchEvent {
   double time = 0.0;  // s, when the switch began

@@ -16,39 +16,6 @@ constexpr double kMinSupport = 0.1;
 
 }  // namespace
 
-void validate_estimator_params(const EstimatorParams& p, const std::string& where) {
-  auto fail = [&](const std::string& field, const std::string& expected, double got) {
-    throw_input_error(where, field, expected, format_double(got));
-  };
-  if (!(p.incline_window_seconds >= 0.05 && p.incline_window_seconds <= 60.0)) {
-    fail("incline_window_seconds", "a time in [0.05, 60] s", p.incline_window_seconds);
-  }
-  if (!(p.rough_window_seconds >= 0.05 && p.rough_window_seconds <= 60.0)) {
-    fail("rough_window_seconds", "a time in [0.05, 60] s", p.rough_window_seconds);
-  }
-  if (!(p.dwell_seconds >= 0.0 && p.dwell_seconds <= 60.0)) fail("dwell_seconds", "a time in [0, 60] s", p.dwell_seconds);
-  if (!(p.rough_exit_dwell_seconds >= 0.0 && p.rough_exit_dwell_seconds <= 60.0)) {
-    fail("rough_exit_dwell_seconds", "a time in [0, 60] s", p.rough_exit_dwell_seconds);
-  }
-  if (!(p.slope_from_rough_dwell_seconds >= 0.0 && p.slope_from_rough_dwell_seconds <= 60.0)) {
-    fail("slope_from_rough_dwell_seconds", "a time in [0, 60] s", p.slope_from_rough_dwell_seconds);
-  }
-  if (!(p.slope_enter_deg > 0.0 && p.slope_enter_deg < 45.0)) fail("slope_enter_deg", "an angle in (0, 45) deg", p.slope_enter_deg);
-  if (!(p.slope_exit_deg >= 0.0 && p.slope_exit_deg <= p.slope_enter_deg)) {
-    fail("slope_exit_deg", "an angle in [0, slope_enter_deg] deg", p.slope_exit_deg);
-  }
-  if (!(p.rough_enter_factor > 0.0 && p.rough_enter_factor <= 100.0)) {
-    fail("rough_enter_factor", "a factor in (0, 100]", p.rough_enter_factor);
-  }
-  if (!(p.rough_exit_factor > 0.0 && p.rough_exit_factor <= p.rough_enter_factor)) {
-    fail("rough_exit_factor", "a factor in (0, rough_enter_factor]", p.rough_exit_factor);
-  }
-  if (!(p.rough_floor_deg >= 0.0 && p.rough_floor_deg < 45.0)) fail("rough_floor_deg", "an angle in [0, 45) deg", p.rough_floor_deg);
-  if (!(p.default_baseline_deg > 0.0 && p.default_baseline_deg < 45.0)) {
-    fail("default_baseline_deg", "an angle in (0, 45) deg", p.default_baseline_deg);
-  }
-}
-
 std::array<double, 2> rough_thresholds(const EstimatorParams& p, double baseline) {
   const double enter = std::max(p.rough_floor_deg, p.rough_enter_factor * baseline);
   return {enter, enter * p.rough_exit_factor / p.rough_enter_factor};

@@ -28,41 +28,13 @@
 #include <vector>
 
 #include "adapt/library.hpp"
+#include "config/adapt_params.hpp"
 #include "cpg/joint_map.hpp"
 #include "cpg/network.hpp"
 #include "sim/robot.hpp"
 
 namespace quadevo {
 
-struct EstimatorParams {
-  double incline_window_seconds = 1.0;  // window of the mean incline (s)
-  double rough_window_seconds = 2.0;    // window of the roughness (s)
-  // Slope when |incline| rises to slope_enter_deg; no longer below slope_exit_deg.
-  double slope_enter_deg = 3.5;
-  double slope_exit_deg = 2.5;
-  // Rough when the roughness rises to rough_enter = max(rough_floor_deg,
-  // rough_enter_factor * baseline); no longer below rough_exit =
-  // rough_enter * rough_exit_factor / rough_enter_factor. The baseline is the
-  // active gait's 98th percentile of roughness on flat ground.
-  double rough_enter_factor = 1.4;
-  double rough_exit_factor = 1.1;
-  double rough_floor_deg = 0.3;
-  double default_baseline_deg = 0.7;  // the baseline of a gait that was not calibrated
-  // A new class must be what the rule says for this long, without a break,
-  // before it becomes the estimate (s); leaving the rough class for flat
-  // ground takes rough_exit_dwell_seconds instead (taking rough ground for
-  // even ground risks a fall, the other way round only costs speed).
-  double dwell_seconds = 0.3;
-  double rough_exit_dwell_seconds = 2.0;
-  // Leaving rough for a slope takes this long instead (s): missing a steep
-  // slope risks a fall too, as the foot of one knocks a fast rough-ground
-  // gait over within a second (docs/adaptive.md#crests). The default keeps
-  // rough_exit_dwell_seconds' 2 s.
-  double slope_from_rough_dwell_seconds = 2.0;
-};
-
-// Throws InputError naming `where` and the field on a bad value.
-void validate_estimator_params(const EstimatorParams& params, const std::string& where);
 
 struct EstimatorFeatures {
   bool valid = false;            // both windows are full and hold enough supported samples

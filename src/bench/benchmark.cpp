@@ -1,5 +1,7 @@
 #include "bench/benchmark.hpp"
 
+#include "core/error.hpp"
+
 #include <time.h>
 
 #include <chrono>
@@ -236,6 +238,10 @@ void measure_random_generation(RunConfig c, const BenchOptions& o, const MakeEva
 }  // namespace
 
 BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
+  // bench times plain episodes; an adaptive-loop run would be timed as something it is not.
+  if (!config.adapt.library.empty())
+    throw_input_error("bench", "adapt.library", "\"\" (bench times plain episodes, not the adaptive loop)",
+                      "\"" + config.adapt.library + "\"");
   BenchReport r;
   r.machine = machine_text();
   r.engine = config.world.episode.engine == PhysicsEngine::kOde

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "genome/expand.hpp"
 #include "genome/json.hpp"
@@ -40,16 +41,16 @@ namespace {
 
 class SerialEvaluator final : public BatchEvaluator {
  public:
-  explicit SerialEvaluator(const World& world) : runner_(world) {}
+  SerialEvaluator(const World& world, const GenomeEpisodeFactory& factory) : episode_(make_genome_episode(world, factory)) {}
   void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
     out.resize(genomes.size());
-    for (std::size_t k = 0; k < genomes.size(); ++k) out[k] = runner_.run(expand(*genomes[k]));
+    for (std::size_t k = 0; k < genomes.size(); ++k) out[k] = episode_->run(*genomes[k]);
     episodes_ += static_cast<std::int64_t>(genomes.size());
   }
   int workers() const override { return 1; }
 
  private:
-  EpisodeRunner runner_;
+  std::unique_ptr<GenomeEpisode> episode_;
 };
 
 // Whole-buffer I/O; false on EOF or error. `socket`: fd is a socket, written
@@ -91,10 +92,10 @@ void stop_if_worker_test_hook() {
   ::raise(SIGSTOP);
 }
 
-[[noreturn]] void worker_main(const World& world, int job_fd, int result_fd) {
+[[noreturn]] void worker_main(const World& world, const GenomeEpisodeFactory& factory, int job_fd, int result_fd) {
   ::signal(SIGINT, SIG_IGN);  // the parent decides when to stop
   ::signal(SIGTERM, SIG_DFL);
-  EpisodeRunner runner(world);
+  const std::unique_ptr<GenomeEpisode> episode = make_genome_episode(world, factory);
   const GenomeLimits limits = widest_genome_limits();
   std::string text;
   for (;;) {
@@ -104,14 +105,15 @@ void stop_if_worker_test_hook() {
     if (!read_all(job_fd, text.data(), len)) ::_exit(0);
     stop_if_worker_test_hook();
     const Genome g = genome_from_text(text, "worker job", limits);
-    const EpisodeResult r = runner.run(expand(g));
+    const EpisodeResult r = episode->run(g);
     if (!write_all(result_fd, &r, sizeof r)) ::_exit(0);
   }
 }
 
 class ProcessEvaluator final : public BatchEvaluator {
  public:
-  ProcessEvaluator(const World& world, int workers) : world_(world) {
+  ProcessEvaluator(const World& world, int workers, GenomeEpisodeFactory factory)
+      : world_(world), factory_(std::move(factory)) {
     workers_.resize(static_cast<std::size_t>(workers <= 0 ? default_worker_count() : workers));
     for (auto& w : workers_) spawn(w);
   }
@@ -204,7 +206,7 @@ class ProcessEvaluator final : public BatchEvaluator {
         if (other.job_fd >= 0) ::close(other.job_fd);
         if (other.result_fd >= 0) ::close(other.result_fd);
       }
-      worker_main(world_, jobs[0], results[1]);
+      worker_main(world_, factory_, jobs[0], results[1]);
     }
     ::close(jobs[0]);
     ::close(results[1]);
@@ -234,17 +236,18 @@ class ProcessEvaluator final : public BatchEvaluator {
   }
 
   const World& world_;
+  GenomeEpisodeFactory factory_;  // called in each worker after the fork
   std::vector<Worker> workers_;
 };
 
 }  // namespace
 
-std::unique_ptr<BatchEvaluator> make_serial_evaluator(const World& world) {
-  return std::make_unique<SerialEvaluator>(world);
+std::unique_ptr<BatchEvaluator> make_serial_evaluator(const World& world, const GenomeEpisodeFactory& episode) {
+  return std::make_unique<SerialEvaluator>(world, episode);
 }
 
-std::unique_ptr<BatchEvaluator> make_process_evaluator(const World& world, int workers) {
-  return std::make_unique<ProcessEvaluator>(world, workers);
+std::unique_ptr<BatchEvaluator> make_process_evaluator(const World& world, int workers, GenomeEpisodeFactory episode) {
+  return std::make_unique<ProcessEvaluator>(world, workers, std::move(episode));
 }
 
 }  // namespace quadevo

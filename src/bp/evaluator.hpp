@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "eval/episode.hpp"
+#include "eval/genome_episode.hpp"
 #include "eval/world.hpp"
 #include "genome/genome.hpp"
 
@@ -31,15 +32,17 @@ class BatchEvaluator {
   double idle_worker_seconds_ = 0.0;
 };
 
-// Runs every episode in this process, one after another.
-std::unique_ptr<BatchEvaluator> make_serial_evaluator(const World& world);
+// Runs every episode in this process, one after another. `episode`: what one
+// genome's episode is (empty: the plain episode, eval/genome_episode.hpp).
+std::unique_ptr<BatchEvaluator> make_serial_evaluator(const World& world, const GenomeEpisodeFactory& episode = {});
 
 // Forks `workers` processes (0 = one per core), each with its own engine:
 // ODE's solver randomness is process-global, so processes, not threads, keep
 // episodes bit-identical (docs/performance.md). Fork it before any thread
 // starts. A worker that dies mid-episode is restarted and the episode runs
 // again; one that kills a second worker scores as diverged.
-std::unique_ptr<BatchEvaluator> make_process_evaluator(const World& world, int workers);
+// Each worker calls `episode` (empty: the plain episode) once, after the fork.
+std::unique_ptr<BatchEvaluator> make_process_evaluator(const World& world, int workers, GenomeEpisodeFactory episode = {});
 
 int default_worker_count();
 

@@ -40,21 +40,6 @@ struct RunState {
   bool budget_reached = false;
 };
 
-// A config key that names an input file, copied into the run directory at its start.
-struct EmbeddedFile {
-  std::string* value;                          // the key's path, in `c` of embedded_files
-  fs::path (RunDirectory::*copy_of)() const;  // where the copy goes
-  fs::path copy(const RunDirectory& dir) const { return (dir.*copy_of)(); }
-};
-// The input files `c` names: CMA-ES's structure file, the seed genome.
-std::vector<EmbeddedFile> embedded_files(RunConfig& c) {
-  std::vector<EmbeddedFile> out;
-  if (c.bp.algorithm == "cmaes" && c.cmaes.structure != "paper")
-    out.push_back({&c.cmaes.structure, &RunDirectory::cmaes_structure});
-  if (!c.bp.seed_genome.empty()) out.push_back({&c.bp.seed_genome, &RunDirectory::seed_genome});
-  return out;
-}
-
 // Thrown before a batch that would take the run past bp.budget.
 struct BudgetReached {};
 
@@ -202,16 +187,34 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resu
   return st;
 }
 
-RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState st) {
-  auto workers = options.make_evaluator ? options.make_evaluator(config) : make_process_evaluator(config.world, config.workers);
-  // With the cache off every genome is simulated (the cache stays empty).
-  PhenotypeCache unused;
-  CachingEvaluator evaluator(*workers, config.world.cpg.coupling, config.bp.phenotype_cache ? st.cache : unused, config.bp.phenotype_cache);
-  BudgetEvaluator budgeted(evaluator, config.bp.budget, st.total_evaluations);
+// The episode kind of `config` (its input files resolved), refused where
+// the options cannot run it.
+GenomeEpisodeFactory run_episode_factory(const RunConfig& config, const RunOptions& options, const std::string& where) {
+  if (config.adapt.library.empty()) return {};
+  if (!options.make_episode)
+    throw_input_error(where, "adapt.library", "\"\" here: this command runs plain episodes only", "\"" + config.adapt.library + "\"");
+  if (options.make_evaluator)
+    throw_input_error(where, "adapt.library",
+                      "\"\" with another evaluator than local worker processes (adaptive-loop episodes run on this machine only)",
+                      "\"" + config.adapt.library + "\"");
+  return options.make_episode(config);
+}
+
+RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState st, GenomeEpisodeFactory episode = {}) {
   // A run's input files are the copies in its directory (start_run).
-  RunConfig optimiser_config = config;
-  for (const EmbeddedFile& f : embedded_files(optimiser_config)) *f.value = (options.dir / *f.value).string();
-  std::unique_ptr<Optimiser> opt = make_optimiser(optimiser_config, budgeted, options.stop);
+  const RunConfig resolved = with_run_inputs(config, options.dir);
+  if (!episode) episode = run_episode_factory(resolved, options, RunDirectory(options.dir).config().string());
+  auto workers = options.make_evaluator ? options.make_evaluator(config)
+                                        : make_process_evaluator(config.world, config.workers, std::move(episode));
+  // With the cache off every genome is simulated (the cache stays empty).
+  // An adaptive-loop episode is not a function of the phenotype alone: a
+  // switch carries the oscillator state over by raw joint and neuron index
+  // (adapt/controller.hpp), so silent neurons matter there, and the cache is off.
+  const bool cache_on = config.bp.phenotype_cache && config.adapt.library.empty();
+  PhenotypeCache unused;
+  CachingEvaluator evaluator(*workers, config.world.cpg.coupling, cache_on ? st.cache : unused, cache_on);
+  BudgetEvaluator budgeted(evaluator, config.bp.budget, st.total_evaluations);
+  std::unique_ptr<Optimiser> opt = make_optimiser(resolved, budgeted, options.stop);
   if (st.next_generation > 0) opt->load_state(st.optimiser_state, (RunDirectory(options.dir).checkpoint()).string());
   const auto t0 = std::chrono::steady_clock::now();
   const double wall_before = st.wall_seconds;
@@ -332,6 +335,7 @@ RunOutcome start_run(const RunConfig& config, const RunOptions& options) {
   RunConfig saved = config;
   load_seed_genome(config);
   if (config.bp.algorithm == "cmaes") load_cmaes_structure(config.cmaes.structure, config.limits);
+  GenomeEpisodeFactory episode = run_episode_factory(config, options, "config");
   std::vector<std::pair<fs::path, std::string>> copies;
   for (const EmbeddedFile& f : embedded_files(saved)) {
     copies.emplace_back(f.copy(RunDirectory(dir)), read_file(*f.value));
@@ -343,7 +347,7 @@ RunOutcome start_run(const RunConfig& config, const RunOptions& options) {
   // of the built-in robot must not change how this run replays or resumes.
   saved.embedded_robot = config.world.robot;
   write_file_atomic(RunDirectory(dir).config(), config_to_toml(saved));
-  return execute(saved, options, RunState{});
+  return execute(saved, options, RunState{}, std::move(episode));
 }
 
 CheckpointSnapshot read_checkpoint(const fs::path& dir) {

@@ -51,6 +51,10 @@ struct RunOptions {
   // on this machine (make_process_evaluator with config.workers). The MPI
   // evaluator (distributed/mpi_session.hpp) comes in here.
   std::function<std::unique_ptr<BatchEvaluator>(const RunConfig&)> make_evaluator;
+  // What one genome's episode is, for a config with adapt.library (its input
+  // files resolved): adapt/entry_episode.hpp's episode_factory. A run with
+  // adapt.library is refused without it, and with make_evaluator.
+  std::function<GenomeEpisodeFactory(const RunConfig&)> make_episode;
 };
 
 enum class RunOutcome { kFinished, kInterrupted };

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "config/run_config.hpp"
+#include "adapt/entry_episode.hpp"
 #include "bp/run.hpp"
 #include "cli/commands.hpp"
 #include "cli/evaluator_option.hpp"
@@ -85,6 +86,7 @@ void add_evolve_command(CLI::App& app, int& status) {
     }
     RunOptions run;
     run.make_evaluator = evaluator_factory(mpi.get());
+    run.make_episode = [](const RunConfig& c) { return episode_factory(c, "config"); };
     if (mpi) explain_mpi_termination("quadevo evolve --resume " + (o->resume.empty() ? o->out : o->resume) +
                                      " (add --evaluator mpi under mpirun)");
     run.stop = &g_stop;

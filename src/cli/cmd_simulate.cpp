@@ -6,15 +6,19 @@
 // every command (config/world_flags.hpp).
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "adapt/entry_episode.hpp"
+#include "bp/run.hpp"
 #include "cli/commands.hpp"
 #include "cli/world_options.hpp"
 #include "config/world_flags.hpp"
+#include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/diagnostics.hpp"
 #include "eval/episode.hpp"
@@ -22,6 +26,7 @@
 #include "eval/world.hpp"
 #include "genome/expand.hpp"
 #include "genome/json.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace quadevo::cli {
 
@@ -83,7 +88,26 @@ void add_simulate_command(CLI::App& app, int& status) {
     flags.engine = given(cmd, "--engine", o.engine);
     const ResolvedWorld resolved = resolve_world(flags, "simulate");
     const World& world = resolved.world;
-    const Network net = expand(load_genome_file(o.genome_file, resolved.limits));
+    const Genome genome = load_genome_file(o.genome_file, resolved.limits);
+    if (!resolved.config.adapt.library.empty()) {
+      // A run evolved in the adaptive loop replays there, as it was scored.
+      if (o.diagnose)
+        throw_input_error("--diagnose", "", "no --diagnose with a config of adapt.library (the adaptive loop)", "");
+      RunConfig c = resolved.config;
+      const std::filesystem::path folder = std::filesystem::path(o.config_file).parent_path();
+      if (!o.config_file.empty() && is_run_directory(folder)) c = with_run_inputs(c, folder);
+      Trace trace;
+      const AdaptResult r = run_entry_episode(world, entry_episode_spec(c, o.config_file), genome,
+                                              o.trace_file.empty() ? nullptr : &trace);
+      if (!o.trace_file.empty()) write_file_atomic(o.trace_file, trace.to_csv());
+      nlohmann::ordered_json out = episode_result_json(r.episode);
+      out["adapt_entry"] = c.adapt.entry;
+      out["switches"] = static_cast<int>(r.switches.size());
+      std::cout << out.dump() << "\n";
+      status = 0;
+      return;
+    }
+    const Network net = expand(genome);
     EpisodeRunner runner(world);
     Trace trace;
     GaitDiagnostics diagnostics;

@@ -120,6 +120,31 @@ void visit_config(RunConfig& c, V& v) {
                  "eq. 9's reading: angle (mean |pitch|+|roll|), oscillation (about their means) or rate (deg/s)");
   v.named("distance", c.world.fitness.distance, parse_distance_reading_field, name_of<DistanceReading>,
                      "eq. 10's l(t): x (forward) or resultant (of x and y, any direction)");
+
+  v.section("adapt", "score each candidate as an entry of a controller library, in the adaptive loop (docs/adaptive.md#evolving-an-entry-in-the-loop)");
+  AdaptEpisodeParams& a = c.adapt;
+  v.string("library", a.library, "controller library JSON (quadevo library add); empty = plain episodes, the genome alone");
+  v.string("entry", a.entry, "the candidate's label in the library, e.g. \"slope:20\" (replaces that entry, or is added)");
+  EstimatorParams& e = a.estimator;
+  v.real("incline_window_seconds", e.incline_window_seconds, 0.05, 60.0, "window of the mean ground incline (s)");
+  v.real("rough_window_seconds", e.rough_window_seconds, 0.05, 60.0, "window of the roughness (s)");
+  v.real("slope_enter_deg", e.slope_enter_deg, 0.001, 44.999, "a slope when |incline| rises to this (deg)");
+  v.real("slope_exit_deg", e.slope_exit_deg, 0.0, 44.999, "no longer a slope below this (deg), at most slope_enter_deg");
+  v.real("rough_enter_factor", e.rough_enter_factor, 0.001, 100.0, "rough above this times the active gait's flat-ground baseline");
+  v.real("rough_exit_factor", e.rough_exit_factor, 0.001, 100.0, "no longer rough below this times the baseline, at most rough_enter_factor");
+  v.real("rough_floor_deg", e.rough_floor_deg, 0.0, 44.999, "the rough threshold is never below this (deg)");
+  v.real("default_baseline_deg", e.default_baseline_deg, 0.001, 44.999, "the baseline of a gait that was not calibrated (deg)");
+  v.real("dwell_seconds", e.dwell_seconds, 0.0, 60.0, "a new class must hold this long before it is the estimate (s)");
+  v.real("rough_exit_dwell_seconds", e.rough_exit_dwell_seconds, 0.0, 60.0, "flat ground must hold this long to replace rough (s)");
+  v.real("slope_from_rough_dwell_seconds", e.slope_from_rough_dwell_seconds, 0.0, 60.0,
+         "a slope must hold this long to replace rough (s)");
+  SwitchParams& s = a.switching;
+  v.real("blend_seconds", s.blend_seconds, 0.0, 10.0, "joint-target cross-fade after a switch (s)");
+  v.real("min_hold_seconds", s.min_hold_seconds, 0.0, 60.0, "no new switch sooner than this after the last one began (s)");
+  v.real("slope_margin_deg", s.slope_margin_deg, 0.0, 45.0, "another slope entry must be this much nearer in angle to replace the active one (deg)");
+  v.real("slope_tolerance_deg", s.slope_tolerance_deg, 0.0, 90.0, "a slope entry suits an estimated slope only within this angle (deg)");
+  v.boolean("hold_steeper_slope", s.hold_steeper_slope,
+            "keep the active slope entry while the estimate is a gentler slope of the same sign (over a crest)");
 }
 
 
@@ -140,6 +165,20 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
     throw_input_error(file, "genome.weight_max", "at least genome.weight_min", format_double(c.limits.weight_max));
   if (c.limits.sensor_min > c.limits.sensor_max)
     throw_input_error(file, "genome.sensor_max", "at least genome.sensor_min", format_double(c.limits.sensor_max));
+  const AdaptEpisodeParams& a = c.adapt;
+  if (a.estimator.slope_exit_deg > a.estimator.slope_enter_deg)
+    throw_input_error(file, "adapt.slope_exit_deg", "at most adapt.slope_enter_deg (" + format_double(a.estimator.slope_enter_deg) + ")",
+                      format_double(a.estimator.slope_exit_deg));
+  if (a.estimator.rough_exit_factor > a.estimator.rough_enter_factor)
+    throw_input_error(file, "adapt.rough_exit_factor",
+                      "at most adapt.rough_enter_factor (" + format_double(a.estimator.rough_enter_factor) + ")",
+                      format_double(a.estimator.rough_exit_factor));
+  if (!a.library.empty()) {
+    if (a.entry.empty())
+      throw_input_error(file, "adapt.entry", "the candidate's label with adapt.library, e.g. \"slope:20\"", "\"\"");
+    if (is_course(parse_terrain(a.entry, file + ": adapt.entry")))
+      throw_input_error(file, "adapt.entry", "a terrain spec without a course (a library label)", "\"" + a.entry + "\"");
+  }
   if (c.world.episode.seconds < c.world.episode.control_dt)
     throw_input_error(file, "episode.seconds", "at least one control sample (episode.control_dt)",
                       format_double(c.world.episode.seconds));

@@ -9,6 +9,7 @@
 
 #include <toml++/toml.h>
 
+#include "config/adapt_params.hpp"
 #include "eval/world.hpp"
 #include "genome/genome.hpp"
 
@@ -55,6 +56,9 @@ struct RunConfig {
   std::optional<Robot> embedded_robot;
   std::string terrain = "flat";
   World world;               // robot and terrain are resolved from the fields above
+  // [adapt]: with a library, each candidate is scored as one entry of it,
+  // inside the adaptive loop (docs/adaptive.md#evolving-an-entry-in-the-loop).
+  AdaptEpisodeParams adapt;
 };
 
 // Defaults, then the TOML file's values; every key is checked. Throws

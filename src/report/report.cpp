@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adapt/entry_episode.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/result_json.hpp"
@@ -86,7 +87,22 @@ struct BestEpisodes {
   Episode run, flat, rough, off;
 };
 
-BestEpisodes record_best(const World& world, const Network& net, const std::string& rough_terrain) {
+// The run's own episode with adapt.library: the genome as its library entry,
+// inside the adaptive loop, as evolve scored it (adapt/entry_episode.hpp).
+Episode record_in_loop(const RunConfig& config, const Genome& genome, BodyTrajectory* trajectory, TerrainMesh* mesh) {
+  const World& w = config.world;
+  const EntryEpisodeSpec spec = entry_episode_spec(config, "config.toml");
+  Episode ep;
+  ep.label = "the run's terrain, in the adaptive loop";
+  ep.terrain = to_string(w.terrain);
+  ep.dt = w.episode.control_dt;
+  ep.result = run_entry_episode(w, spec, genome, &ep.trace, trajectory).episode;
+  if (trajectory && mesh) *mesh = sample_terrain(EpisodeRunner(w).engine(), w.terrain, *trajectory);
+  return ep;
+}
+
+BestEpisodes record_best(const RunConfig& config, const Genome& genome, const Network& net, const std::string& rough_terrain) {
+  const World& world = config.world;
   World flat_w = world;
   flat_w.terrain = TerrainSpec{};
   flat_w.terrain.friction = world.terrain.friction;
@@ -99,9 +115,12 @@ BestEpisodes record_best(const World& world, const Network& net, const std::stri
     rough_w.terrain.friction = world.terrain.friction;
   }
   BestEpisodes e;
-  e.run = record(world, net, "the run's terrain", &e.trajectory, &e.mesh);
-  e.flat = flat_w.terrain == world.terrain ? e.run : record(flat_w, net, "flat", nullptr, nullptr);
-  e.rough = rough_w.terrain == world.terrain ? e.run : record(rough_w, net, "rough", nullptr, nullptr);
+  e.run = config.adapt.library.empty() ? record(world, net, "the run's terrain", &e.trajectory, &e.mesh)
+                                        : record_in_loop(config, genome, &e.trajectory, &e.mesh);
+  // With adapt.library, flat and rough are the entry alone.
+  const bool alone = config.adapt.library.empty();
+  e.flat = alone && flat_w.terrain == world.terrain ? e.run : record(flat_w, net, "flat", nullptr, nullptr);
+  e.rough = alone && rough_w.terrain == world.terrain ? e.run : record(rough_w, net, "rough", nullptr, nullptr);
   e.off = record(rough_w, without_sensory(net), "rough, sensory synapses off", nullptr, nullptr);
   return e;
 }
@@ -281,7 +300,7 @@ BestSections best_sections(const ReportOptions& o, const RunData& run, const fs:
   const World& world = run.config.world;
   const Genome& genome = run.best->genome;
   const Network net = expand(genome);
-  const BestEpisodes ep = record_best(world, net, o.rough_terrain);
+  const BestEpisodes ep = record_best(run.config, genome, net, o.rough_terrain);
   b.best = best_html(run, ep.run, res, summary);
   b.structure = structure_html(genome, net, summary);
   b.cost = cost_html(net, world.cpg.substeps, summary);

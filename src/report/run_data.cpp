@@ -8,6 +8,7 @@
 #include "config/run_config.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "rundir/run_directory.hpp"
 #include "rundir/checkpoint.hpp"
 
 namespace quadevo::report {
@@ -43,7 +44,8 @@ void read_config(RunData& run) {
   }
   try {
     run.config_text = read_file(path);
-    run.config = load_config_file(path.string());
+    // Its input files are the run directory's copies (adapt.library, ...).
+    run.config = with_run_inputs(load_config_file(path.string()), run.dir);
     run.has_config = true;
   } catch (const InputError& e) {
     run.config = RunConfig{};

@@ -43,6 +43,20 @@ bool RunDirectory::holds_any_run_file() const {
          fs::is_regular_file(best(), ec) || fs::is_regular_file(checkpoint(), ec) || fs::is_directory(history(), ec);
 }
 
+std::vector<EmbeddedFile> embedded_files(RunConfig& c) {
+  std::vector<EmbeddedFile> out;
+  if (c.bp.algorithm == "cmaes" && c.cmaes.structure != "paper")
+    out.push_back({&c.cmaes.structure, &RunDirectory::cmaes_structure});
+  if (!c.bp.seed_genome.empty()) out.push_back({&c.bp.seed_genome, &RunDirectory::seed_genome});
+  if (!c.adapt.library.empty()) out.push_back({&c.adapt.library, &RunDirectory::adapt_library});
+  return out;
+}
+
+RunConfig with_run_inputs(RunConfig config, const fs::path& dir) {
+  for (const EmbeddedFile& f : embedded_files(config)) *f.value = (dir / *f.value).string();
+  return config;
+}
+
 namespace {
 
 std::vector<std::string> split(const std::string& s, char sep) {

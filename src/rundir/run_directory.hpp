@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "config/run_config.hpp"
+
 namespace quadevo {
 
 class RunDirectory {
@@ -25,6 +27,8 @@ class RunDirectory {
   std::filesystem::path cmaes_structure() const { return dir_ / "cmaes_structure.json"; }
   // bp.seed_genome's file, copied in when the run starts.
   std::filesystem::path seed_genome() const { return dir_ / "seed_genome.json"; }
+  // adapt.library's controller library, copied in when the run starts.
+  std::filesystem::path adapt_library() const { return dir_ / "adapt_library.json"; }
   std::filesystem::path history_file(int generation) const;                      // history/gen_NNNN.json
 
   // The history files on disk, by generation; other names in history/ are not history.
@@ -38,6 +42,20 @@ class RunDirectory {
  private:
   std::filesystem::path dir_;
 };
+
+// A config key that names an input file, copied into the run directory when
+// the run starts (bp/run.cpp): the run then reads the copy, so that a later
+// change of the file does not change how it resumes or replays.
+struct EmbeddedFile {
+  std::string* value;                                      // the key's path, in `c` of embedded_files
+  std::filesystem::path (RunDirectory::*copy_of)() const;  // where the copy goes
+  std::filesystem::path copy(const RunDirectory& dir) const { return (dir.*copy_of)(); }
+};
+// The input files `c` names: CMA-ES's structure file, the seed genome, the
+// adaptive loop's controller library.
+std::vector<EmbeddedFile> embedded_files(RunConfig& c);
+// A run's config (as its config.toml reads) with every input file the copy in `dir`.
+RunConfig with_run_inputs(RunConfig config, const std::filesystem::path& dir);
 
 // One row of generations.csv.
 struct GenerationRow {

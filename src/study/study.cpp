@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "adapt/entry_episode.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/toml_fields.hpp"
@@ -132,7 +133,7 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
   }
   // The file paths among the keys are relative to the study file's folder, as
   // `config` is, so that a study reads the same from any working directory.
-  for (const auto& [section, key] : {std::pair{"world", "robot"}, {"bp", "seed_genome"}, {"cmaes", "structure"}}) {
+  for (const auto& [section, key] : {std::pair{"world", "robot"}, {"bp", "seed_genome"}, {"cmaes", "structure"}, {"adapt", "library"}}) {
     toml::table* t = overrides[section].as_table();
     toml::node* n = t ? t->get(key) : nullptr;
     if (!n || !n->is_string()) continue;  // absent, or a type apply_config_overrides names
@@ -207,6 +208,7 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
     run.dir = cell.dir;
     run.stop = options.stop;
     run.make_evaluator = options.make_evaluator;
+    run.make_episode = [name = cell.name](const RunConfig& c) { return episode_factory(c, name); };
     run.on_generation = [&, i](const GenerationReport& r) {
       progress.generation = r;
       const double done = fraction_done(r);

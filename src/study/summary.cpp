@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "adapt/entry_episode.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/json_text.hpp"
@@ -80,12 +81,19 @@ void measure_best(const report::RunData& run, SummaryRow& row) {
   row.cost_multiply_adds = static_cast<double>(cost.multiply_adds) / static_cast<double>(conv.multiply_adds);
   row.cost_neurons = net.neuron_count() / 24.0;
 
-  EpisodeRunner runner(world);
   report::Episode ep;
   ep.label = "the run's terrain";
   ep.terrain = to_string(world.terrain);
   ep.dt = world.episode.control_dt;
-  ep.result = runner.run(net, &ep.trace);
+  // With adapt.library, the genome as its library entry in the adaptive loop (as evolve scored it).
+  std::optional<EntryEpisodeSpec> in_loop;
+  if (!run.config.adapt.library.empty()) in_loop = entry_episode_spec(run.config, (run.dir / "config.toml").string());
+  if (in_loop) {
+    ep.result = run_entry_episode(world, *in_loop, genome, &ep.trace).episode;
+  } else {
+    EpisodeRunner runner(world);
+    ep.result = runner.run(net, &ep.trace);
+  }
   row.best_fitness = ep.result.fitness;
   row.distance = ep.result.distance;
   row.tilt = ep.result.tilt;
@@ -108,8 +116,14 @@ void measure_best(const report::RunData& run, SummaryRow& row) {
   if (world.episode.engine == PhysicsEngine::kMuJoCo) {
     World ode = world;
     ode.episode.engine = PhysicsEngine::kOde;
-    EpisodeRunner ode_runner(ode);
-    const EpisodeResult r = ode_runner.run(net);
+    EpisodeResult r;
+    if (in_loop) {  // the other entries' baselines are calibrated in ODE too
+      RunConfig ode_config = run.config;
+      ode_config.world = ode;
+      r = run_entry_episode(ode, entry_episode_spec(ode_config, (run.dir / "config.toml").string()), genome).episode;
+    } else {
+      r = EpisodeRunner(ode).run(net);
+    }
     row.ode_distance = r.distance;
     row.ode_fell = r.fell || r.diverged;
   }

@@ -3,20 +3,24 @@
 // config.toml's world and must give the score recorded in the genome's meta,
 // bit for bit. A refactor, an engine change or a new lever that moves any
 // committed result fails here. Runs evolved in MuJoCo replay in MuJoCo, the
-// others in ODE, so both engines are covered.
+// others in ODE, so both engines are covered. A run with adapt.library
+// replays its best as its library entry, in the adaptive loop, as it was scored.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "adapt/entry_episode.hpp"
 #include "config/run_config.hpp"
 #include "core/files.hpp"
 #include "eval/episode.hpp"
 #include "genome/expand.hpp"
 #include "genome/json.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace quadevo {
 namespace {
@@ -46,15 +50,20 @@ void expect_same_bits(const nlohmann::json& recorded, double replayed, const std
 TEST(GoldenReplay, EveryCommittedBestReplaysToItsRecordedScore) {
   const std::vector<fs::path> runs = committed_runs();
   ASSERT_GE(runs.size(), 4u) << "docs/results/ should hold the committed runs";
-  bool ode = false, mujoco = false;
+  bool ode = false, mujoco = false, in_loop = false;
   for (const fs::path& dir : runs) {
     SCOPED_TRACE(dir.string());
-    const RunConfig config = load_config_file((dir / "config.toml").string());
+    const RunConfig config = with_run_inputs(load_config_file((dir / "config.toml").string()), dir);
     const GenomeDocument doc = load_genome_document(dir / "best.json", config.limits);
     ASSERT_TRUE(doc.meta.contains("result"));
     const nlohmann::json& want = doc.meta.at("result");
-    EpisodeRunner runner(config.world);
-    const EpisodeResult got = runner.run(expand(doc.genome));
+    EpisodeResult got;
+    if (config.adapt.library.empty()) {
+      got = EpisodeRunner(config.world).run(expand(doc.genome));
+    } else {
+      got = run_entry_episode(config.world, entry_episode_spec(config, dir.string()), doc.genome).episode;
+      in_loop = true;
+    }
     expect_same_bits(want.at("fitness"), got.fitness, "fitness");
     expect_same_bits(want.at("tilt"), got.tilt, "tilt");
     expect_same_bits(want.at("remaining"), got.remaining, "remaining");
@@ -66,6 +75,7 @@ TEST(GoldenReplay, EveryCommittedBestReplaysToItsRecordedScore) {
   }
   EXPECT_TRUE(ode) << "no committed ODE run";
   EXPECT_TRUE(mujoco) << "no committed MuJoCo run";
+  if (!in_loop) std::printf("note: no committed run evolved in the adaptive loop (adapt.library)\n");
 }
 
 }  // namespace

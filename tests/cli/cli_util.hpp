@@ -1,5 +1,6 @@
 #pragma once
 // Run the quadevo binary as a user would, capturing its output.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -70,6 +71,27 @@ inline std::string without_last_column(const std::string& text) {
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
+}
+
+// Start `quadevo evolve` in its own process group with the test hook of
+// write_file_atomic (core/files.hpp) set: it stops itself at `stop_at`. Returns
+// once it has stopped there; a run that ends first fails the test.
+inline pid_t start_evolve_stopped_at(const std::filesystem::path& cfg, const std::filesystem::path& run, const std::string& stop_at,
+                              const std::filesystem::path& err = "/dev/null") {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::setenv("QUADEVO_TEST_STOP_AT", stop_at.c_str(), 1);
+    std::freopen(err.c_str(), "w", stderr);
+    const std::string out = run.string();
+    ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "evolve", "--config", cfg.c_str(), "--out", out.c_str(), "--workers", "2",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int st = 0;
+  EXPECT_EQ(::waitpid(pid, &st, WUNTRACED), pid);
+  EXPECT_TRUE(WIFSTOPPED(st)) << "evolve did not reach " << stop_at << " (status " << st << ")";
+  return pid;
 }
 
 }  // namespace quadevo::test

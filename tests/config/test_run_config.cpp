@@ -193,3 +193,47 @@ TEST(Config, FitnessReadingsRoundTripAndNameBadValues) {
 
 }  // namespace
 }  // namespace quadevo
+
+namespace quadevo {
+namespace {
+
+TEST(Config, AdaptSectionRoundTripsAndDefaultsToPlainEpisodes) {
+  EXPECT_TRUE(parse_config("", "t.toml").adapt.library.empty());
+  const RunConfig c = parse_config(
+      "[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\nincline_window_seconds = 0.5\n"
+      "slope_from_rough_dwell_seconds = 0.3\nhold_steeper_slope = true\nblend_seconds = 0.25\n",
+      "t.toml");
+  EXPECT_EQ(c.adapt.library, "lib.json");
+  EXPECT_EQ(c.adapt.entry, "slope:20");
+  EXPECT_EQ(c.adapt.estimator.incline_window_seconds, 0.5);
+  EXPECT_EQ(c.adapt.estimator.slope_from_rough_dwell_seconds, 0.3);
+  EXPECT_TRUE(c.adapt.switching.hold_steeper_slope);
+  EXPECT_EQ(c.adapt.switching.blend_seconds, 0.25);
+  EXPECT_EQ(c.adapt.estimator.dwell_seconds, EstimatorParams{}.dwell_seconds);
+  const std::string text = config_to_toml(c);
+  const RunConfig back = parse_config(text, "back.toml");
+  EXPECT_EQ(config_to_toml(back), text);
+  EXPECT_EQ(back.adapt.entry, "slope:20");
+  EXPECT_TRUE(back.adapt.switching.hold_steeper_slope);
+}
+
+TEST(Config, BadAdaptSectionNamesTheKey) {
+  std::string e = error_of("[adapt]\nlibrary = \"lib.json\"\n");
+  EXPECT_NE(e.find("test.toml: adapt.entry: expected the candidate's label"), std::string::npos) << e;
+  e = error_of("[adapt]\nlibrary = \"lib.json\"\nentry = \"course:flat(1m),slope:5(1m)\"\n");
+  EXPECT_NE(e.find("test.toml: adapt.entry: expected a terrain spec without a course"), std::string::npos) << e;
+  e = error_of("[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:banana\"\n");
+  EXPECT_NE(e.find("adapt.entry"), std::string::npos) << e;
+  e = error_of("[adapt]\nslope_enter_deg = 3.0\nslope_exit_deg = 4.0\n");
+  EXPECT_NE(e.find("test.toml: adapt.slope_exit_deg: expected at most adapt.slope_enter_deg"), std::string::npos) << e;
+  e = error_of("[adapt]\nrough_exit_factor = 2.0\n");
+  EXPECT_NE(e.find("test.toml: adapt.rough_exit_factor"), std::string::npos) << e;
+  e = error_of("[adapt]\nblend_seconds = -1.0\n");
+  EXPECT_NE(e.find("test.toml: adapt.blend_seconds"), std::string::npos) << e;
+  e = error_of("[adapt]\nhold_steeper = true\n");
+  EXPECT_NE(e.find("test.toml: adapt.hold_steeper"), std::string::npos) << e;
+  EXPECT_NE(e.find("hold_steeper_slope"), std::string::npos) << e << " (the keys it could be)";
+}
+
+}  // namespace
+}  // namespace quadevo

@@ -306,6 +306,8 @@ TEST(Study, ShippedStudyFilesReadAndNameExistingFiles) {
     for (const StudyGroup& g : study.groups)
       for (const RunConfig& c : g.cells) {
         if (!c.bp.seed_genome.empty()) EXPECT_TRUE(fs::is_regular_file(c.bp.seed_genome)) << g.name << ": " << c.bp.seed_genome;
+        // adapt.library too is relative to the study file's folder (studies/handover.toml).
+        if (!c.adapt.library.empty()) EXPECT_TRUE(fs::is_regular_file(c.adapt.library)) << g.name << ": " << c.adapt.library;
         if (c.bp.algorithm == "cmaes" && c.cmaes.structure != "paper")
           EXPECT_TRUE(fs::is_regular_file(c.cmaes.structure)) << g.name << ": " << c.cmaes.structure;
       }

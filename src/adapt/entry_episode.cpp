@@ -1,0 +1,82 @@
+#include "adapt/entry_episode.hpp"
+
+#include "core/error.hpp"
+
+namespace quadevo {
+
+namespace {
+
+class EntryEpisode final : public GenomeEpisode {
+ public:
+  EntryEpisode(const World& world, std::shared_ptr<const EntryEpisodeSpec> spec) : world_(world), spec_(std::move(spec)) {}
+  EpisodeResult run(const Genome& genome) override { return run_entry_episode(world_, *spec_, genome).episode; }
+
+ private:
+  World world_;
+  std::shared_ptr<const EntryEpisodeSpec> spec_;
+};
+
+}  // namespace
+
+EntryEpisodeSpec entry_episode_spec(const RunConfig& config, const std::string& where) {
+  const AdaptEpisodeParams& a = config.adapt;
+  if (a.library.empty()) throw_input_error(where, "adapt.library", "a controller library file", "\"\"");
+  ControllerLibrary lib;
+  try {
+    lib = load_library_file(a.library);
+  } catch (const InputError& e) {
+    throw InputError(where + ": adapt.library: " + e.what());
+  }
+  for (std::size_t i = 0; i < lib.entries.size(); ++i)
+    if (!lib.entries[i].genome_file.empty())
+      throw_input_error(where + ": adapt.library: " + a.library, "entries[" + std::to_string(i) + "].genome_file",
+                        "an embedded genome (the run keeps a copy of the library file alone; quadevo library add embeds)",
+                        "\"" + lib.entries[i].genome_file + "\"");
+  EntryEpisodeSpec spec;
+  spec.options.estimator = a.estimator;
+  spec.options.switching = a.switching;
+  // Every other entry's baseline, once, as `quadevo adapt` calibrates them;
+  // the slot's is recalibrated for every candidate (run_entry_episode).
+  spec.options.rough_baselines = lib.entries.empty() ? std::vector<double>{}
+                                                     : calibrate_flat_roughness(config.world, lib, spec.options);
+  spec.slot = lib.find(a.entry);
+  if (spec.slot < 0) {
+    LibraryEntry e;
+    e.label = a.entry;
+    e.condition = parse_label(a.entry, where + ": adapt.entry");
+    lib.entries.push_back(e);
+    spec.slot = static_cast<int>(lib.entries.size()) - 1;
+    spec.options.rough_baselines.push_back(a.estimator.default_baseline_deg);
+  }
+  spec.library = std::move(lib);
+  return spec;
+}
+
+ControllerLibrary library_with_candidate(const EntryEpisodeSpec& spec, const World& world, const Genome& genome) {
+  ControllerLibrary lib = spec.library;
+  LibraryEntry& e = lib.entries[static_cast<std::size_t>(spec.slot)];
+  e.genome = genome;
+  e.genome_meta = nullptr;
+  e.cpg = world.cpg;
+  e.joint_map = world.joint_map;
+  e.source = nullptr;
+  return lib;
+}
+
+AdaptResult run_entry_episode(const World& world, const EntryEpisodeSpec& spec, const Genome& genome, Trace* trace,
+                              BodyTrajectory* bodies) {
+  const ControllerLibrary lib = library_with_candidate(spec, world, genome);
+  AdaptOptions options = spec.options;
+  options.rough_baselines[static_cast<std::size_t>(spec.slot)] =
+      calibrate_entry_roughness(world, lib, options, spec.slot);
+  AdaptRunner runner(world, lib, options);
+  return runner.run(trace, bodies);
+}
+
+GenomeEpisodeFactory episode_factory(const RunConfig& config, const std::string& where) {
+  if (config.adapt.library.empty()) return {};
+  auto spec = std::make_shared<const EntryEpisodeSpec>(entry_episode_spec(config, where));
+  return [spec](const World& world) -> std::unique_ptr<GenomeEpisode> { return std::make_unique<EntryEpisode>(world, spec); };
+}
+
+}  // namespace quadevo

@@ -1,0 +1,51 @@
+#pragma once
+// Evolving a library entry in the loop where it is used
+// (docs/adaptive.md#evolving-an-entry-in-the-loop): with a run config's
+// [adapt] section, a candidate's episode is the adaptive controller walking
+// the world (usually a course) with the library in which the candidate is the
+// entry labelled adapt.entry. The other entries hand over to it in whatever
+// state they reach its ground, as they do in `quadevo adapt`; a gait evolved
+// alone from a standing start never meets those states.
+//
+// The episode is `quadevo adapt` exactly: the same world, library and
+// settings give the same result (tests/adapt/test_entry_episode.cpp). The
+// candidate's roughness baseline is calibrated for every candidate, as
+// `quadevo adapt` calibrates every entry; the other entries' once.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "adapt/course_run.hpp"
+#include "adapt/library.hpp"
+#include "config/run_config.hpp"
+#include "eval/genome_episode.hpp"
+
+namespace quadevo {
+
+struct EntryEpisodeSpec {
+  ControllerLibrary library;  // with the candidate's slot (its genome is replaced per episode)
+  int slot = 0;               // index of the candidate's entry in `library`
+  AdaptOptions options;       // rough_baselines: every entry's, the slot's recalibrated per candidate
+};
+
+// From config.adapt: loads adapt.library (relative to the working directory,
+// or as the run directory's copy), takes its entry of label adapt.entry as
+// the slot (or adds one), and calibrates the other entries' baselines in
+// config.world. Throws InputError "<where>: adapt.library: ..." naming the
+// file and field on a bad library.
+EntryEpisodeSpec entry_episode_spec(const RunConfig& config, const std::string& where);
+
+// `library` with `genome` in the slot, as an entry of the world's cpg and joint map.
+ControllerLibrary library_with_candidate(const EntryEpisodeSpec& spec, const World& world, const Genome& genome);
+
+// One episode of `genome` as the slot's entry; its `episode` is what the
+// candidate scores. `trace`/`bodies` as AdaptRunner::run.
+AdaptResult run_entry_episode(const World& world, const EntryEpisodeSpec& spec, const Genome& genome,
+                              Trace* trace = nullptr, BodyTrajectory* bodies = nullptr);
+
+// The episode kind of a run: empty (the plain episode) when adapt.library is
+// empty; else one that calls run_entry_episode. The spec is built once, here,
+// and shared by the workers (forked after).
+GenomeEpisodeFactory episode_factory(const RunConfig& config, const std::string& where);
+
+}  // namespace quadevo

@@ -1,0 +1,57 @@
+#include "config/adapt_params.hpp"
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+
+namespace quadevo {
+
+void validate_estimator_params(const EstimatorParams& p, const std::string& where) {
+  auto fail = [&](const std::string& field, const std::string& expected, double got) {
+    throw_input_error(where, field, expected, format_double(got));
+  };
+  if (!(p.incline_window_seconds >= 0.05 && p.incline_window_seconds <= 60.0)) {
+    fail("incline_window_seconds", "a time in [0.05, 60] s", p.incline_window_seconds);
+  }
+  if (!(p.rough_window_seconds >= 0.05 && p.rough_window_seconds <= 60.0)) {
+    fail("rough_window_seconds", "a time in [0.05, 60] s", p.rough_window_seconds);
+  }
+  if (!(p.dwell_seconds >= 0.0 && p.dwell_seconds <= 60.0)) fail("dwell_seconds", "a time in [0, 60] s", p.dwell_seconds);
+  if (!(p.rough_exit_dwell_seconds >= 0.0 && p.rough_exit_dwell_seconds <= 60.0)) {
+    fail("rough_exit_dwell_seconds", "a time in [0, 60] s", p.rough_exit_dwell_seconds);
+  }
+  if (!(p.slope_from_rough_dwell_seconds >= 0.0 && p.slope_from_rough_dwell_seconds <= 60.0)) {
+    fail("slope_from_rough_dwell_seconds", "a time in [0, 60] s", p.slope_from_rough_dwell_seconds);
+  }
+  if (!(p.slope_enter_deg > 0.0 && p.slope_enter_deg < 45.0)) fail("slope_enter_deg", "an angle in (0, 45) deg", p.slope_enter_deg);
+  if (!(p.slope_exit_deg >= 0.0 && p.slope_exit_deg <= p.slope_enter_deg)) {
+    fail("slope_exit_deg", "an angle in [0, slope_enter_deg] deg", p.slope_exit_deg);
+  }
+  if (!(p.rough_enter_factor > 0.0 && p.rough_enter_factor <= 100.0)) {
+    fail("rough_enter_factor", "a factor in (0, 100]", p.rough_enter_factor);
+  }
+  if (!(p.rough_exit_factor > 0.0 && p.rough_exit_factor <= p.rough_enter_factor)) {
+    fail("rough_exit_factor", "a factor in (0, rough_enter_factor]", p.rough_exit_factor);
+  }
+  if (!(p.rough_floor_deg >= 0.0 && p.rough_floor_deg < 45.0)) fail("rough_floor_deg", "an angle in [0, 45) deg", p.rough_floor_deg);
+  if (!(p.default_baseline_deg > 0.0 && p.default_baseline_deg < 45.0)) {
+    fail("default_baseline_deg", "an angle in (0, 45) deg", p.default_baseline_deg);
+  }
+}
+
+void validate_switch_params(const SwitchParams& p, const std::string& where) {
+  auto fail = [&](const std::string& field, const std::string& expected, double got) {
+    throw_input_error(where, field, expected, format_double(got));
+  };
+  if (!(p.blend_seconds >= 0.0 && p.blend_seconds <= 10.0)) fail("blend_seconds", "a time in [0, 10] s", p.blend_seconds);
+  if (!(p.min_hold_seconds >= 0.0 && p.min_hold_seconds <= 60.0)) {
+    fail("min_hold_seconds", "a time in [0, 60] s", p.min_hold_seconds);
+  }
+  if (!(p.slope_margin_deg >= 0.0 && p.slope_margin_deg <= 45.0)) {
+    fail("slope_margin_deg", "an angle in [0, 45] deg", p.slope_margin_deg);
+  }
+  if (!(p.slope_tolerance_deg >= 0.0 && p.slope_tolerance_deg <= 90.0)) {
+    fail("slope_tolerance_deg", "an angle in [0, 90] deg", p.slope_tolerance_deg);
+  }
+}
+
+}  // namespace quadevo

@@ -1,0 +1,68 @@
+#pragma once
+// The adaptive controller's settings (docs/adaptive.md): the estimator's and
+// the switching's, and the [adapt] section of a run config, which scores
+// every candidate as one entry of a controller library inside the adaptive
+// loop (docs/adaptive.md#evolving-an-entry-in-the-loop). They live here, below
+// adapt/, so that the run config can carry them.
+#include <string>
+
+namespace quadevo {
+
+struct EstimatorParams {
+  double incline_window_seconds = 1.0;  // window of the mean incline (s)
+  double rough_window_seconds = 2.0;    // window of the roughness (s)
+  // Slope when |incline| rises to slope_enter_deg; no longer below slope_exit_deg.
+  double slope_enter_deg = 3.5;
+  double slope_exit_deg = 2.5;
+  // Rough when the roughness rises to rough_enter = max(rough_floor_deg,
+  // rough_enter_factor * baseline); no longer below rough_exit =
+  // rough_enter * rough_exit_factor / rough_enter_factor. The baseline is the
+  // active gait's 98th percentile of roughness on flat ground.
+  double rough_enter_factor = 1.4;
+  double rough_exit_factor = 1.1;
+  double rough_floor_deg = 0.3;
+  double default_baseline_deg = 0.7;  // the baseline of a gait that was not calibrated
+  // A new class must be what the rule says for this long, without a break,
+  // before it becomes the estimate (s); leaving the rough class for flat
+  // ground takes rough_exit_dwell_seconds instead (taking rough ground for
+  // even ground risks a fall, the other way round only costs speed).
+  double dwell_seconds = 0.3;
+  double rough_exit_dwell_seconds = 2.0;
+  // Leaving rough for a slope takes this long instead (s): missing a steep
+  // slope risks a fall too, as the foot of one knocks a fast rough-ground
+  // gait over within a second (docs/adaptive.md#crests). The default keeps
+  // rough_exit_dwell_seconds' 2 s.
+  double slope_from_rough_dwell_seconds = 2.0;
+};
+
+// Throws InputError naming `where` and the field on a bad value.
+void validate_estimator_params(const EstimatorParams& params, const std::string& where);
+
+struct SwitchParams {
+  double blend_seconds = 0.5;     // joint-target cross-fade after a switch (s)
+  double min_hold_seconds = 1.0;  // no new switch sooner than this after the last one began (s)
+  double slope_margin_deg = 2.0;  // another slope entry must be this much nearer in angle to replace the active one
+  double slope_tolerance_deg = 5.0;  // a slope entry suits an estimated slope only within this angle
+  // Over a crest the estimated incline falls through every angle between the
+  // slope's and 0 while the hind legs still stand on the slope; a gentler
+  // gait chosen then slides back and falls (docs/adaptive.md#crests). If set,
+  // an active slope entry stays while the estimate is a gentler slope of the
+  // same sign, and gives way only when the estimate leaves the slope class
+  // or asks for a steeper entry; a slope steeper than every entry then takes
+  // the nearest (steepest) entry instead of the generalist.
+  bool hold_steeper_slope = false;
+};
+void validate_switch_params(const SwitchParams& params, const std::string& where);
+
+// The run config's [adapt] section. With a library, an episode is not the
+// genome alone in the world: the adaptive controller walks the world with the
+// library in which the genome is the entry labelled `entry` (replacing an
+// entry of that label, or added to the library).
+struct AdaptEpisodeParams {
+  std::string library;  // controller library JSON; "" = plain episodes (the genome alone)
+  std::string entry;    // the candidate's label, a terrain spec without a course, e.g. "slope:20"
+  EstimatorParams estimator;
+  SwitchParams switching;
+};
+
+}  // namespace quadevo

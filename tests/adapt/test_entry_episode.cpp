@@ -1,0 +1,133 @@
+// The adaptive-loop episode (adapt/entry_episode.hpp) against `quadevo adapt`'s
+// own path: AdaptRunner on the library with the candidate in it, every entry
+// calibrated by calibrate_flat_roughness. Bit for bit.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "adapt_test_util.hpp"
+#include "adapt/entry_episode.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "genome/json.hpp"
+
+namespace quadevo {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kLibrary = QUADEVO_SOURCE_DIR "/configs/library/library.json";
+
+// The shipped library's flat gait walks onto the slope in about 2 s, where
+// the candidate takes over.
+RunConfig loop_config(const std::string& entry, const std::string& slope = "14") {
+  const std::string text = "[world]\nterrain = \"course:flat(1m),slope:" + slope + "(3m)\"\n" +
+                           "[episode]\nseconds = 6.0\n" + "[adapt]\nlibrary = \"" + kLibrary + "\"\nentry = \"" + entry +
+                           "\"\nincline_window_seconds = 0.5\nhold_steeper_slope = true\n";
+  return parse_config(text, "loop.toml");
+}
+
+// The candidate: the shipped rough gait with its sensory weights scaled, so
+// that the slot's genome differs from every other entry's. (Its motor
+// synapses all sit on paths that operator-0 neurons silence: scaling them
+// would change nothing.)
+Genome candidate(double scale) {
+  Genome g = load_library_file(kLibrary).entries[1].genome;
+  for (JointNode& j : g.joints)
+    for (NeuronNode& n : j.neurons)
+      for (SensorSynapse& s : n.sensory) s.weight *= scale;
+  return g;
+}
+
+void expect_same(const EpisodeResult& a, const EpisodeResult& b) {
+  EXPECT_EQ(a.fitness, b.fitness);
+  EXPECT_EQ(a.distance, b.distance);
+  EXPECT_EQ(a.tilt, b.tilt);
+  EXPECT_EQ(a.fell, b.fell);
+  EXPECT_EQ(a.samples, b.samples);
+}
+
+TEST(EntryEpisode, IsQuadevoAdaptWithTheCandidateAddedToTheLibrary) {
+  const RunConfig c = loop_config("slope:14");
+  const EntryEpisodeSpec spec = entry_episode_spec(c, "loop.toml");
+  ASSERT_EQ(spec.library.entries.size(), 4u) << "the candidate is added";
+  EXPECT_EQ(spec.slot, 3);
+  EXPECT_EQ(spec.library.entries[3].label, "slope:14");
+  const Genome g = candidate(0.9);
+  const AdaptResult got = run_entry_episode(c.world, spec, g);
+
+  ControllerLibrary lib = load_library_file(kLibrary);
+  LibraryEntry e = test::entry("slope:14", g);
+  e.cpg = c.world.cpg;
+  e.joint_map = c.world.joint_map;
+  lib.entries.push_back(e);
+  AdaptOptions o;  // rough_baselines empty: every entry calibrated, as quadevo adapt does
+  o.estimator = c.adapt.estimator;
+  o.switching = c.adapt.switching;
+  const AdaptResult want = AdaptRunner(c.world, lib, o).run();
+  expect_same(got.episode, want.episode);
+  ASSERT_EQ(got.switches.size(), want.switches.size());
+  bool slot_ran = false;
+  for (const SwitchEvent& s : got.switches) slot_ran = slot_ran || s.to == 3;
+  EXPECT_TRUE(slot_ran) << "the course must hand over to the candidate, or the test proves nothing";
+}
+
+TEST(EntryEpisode, ReplacesAnEntryOfTheSameLabelAndTheCandidateMatters) {
+  const RunConfig c = loop_config("slope:5", "5");
+  const EntryEpisodeSpec spec = entry_episode_spec(c, "loop.toml");
+  EXPECT_EQ(spec.library.entries.size(), 3u) << "slope:5 is replaced, not added";
+  EXPECT_EQ(spec.slot, 2);
+  const AdaptResult ran = run_entry_episode(c.world, spec, candidate(1.0));
+  bool slot_ran = false;
+  for (const SwitchEvent& s : ran.switches) slot_ran = slot_ran || s.to == 2;
+  ASSERT_TRUE(slot_ran) << "the course must hand over to the slot";
+  const EpisodeResult a = ran.episode;
+  const EpisodeResult b = run_entry_episode(c.world, spec, candidate(0.5)).episode;
+  EXPECT_NE(a.fitness, b.fitness) << "another genome in the slot must walk otherwise";
+  expect_same(a, run_entry_episode(c.world, spec, candidate(1.0)).episode);  // deterministic
+}
+
+TEST(EntryEpisode, TheFactoryIsEmptyWithoutALibraryAndRunsTheLoopWithOne) {
+  RunConfig plain = loop_config("slope:14");
+  plain.adapt.library.clear();
+  EXPECT_FALSE(episode_factory(plain, "plain.toml"));
+  const RunConfig c = loop_config("slope:14");
+  const GenomeEpisodeFactory f = episode_factory(c, "loop.toml");
+  ASSERT_TRUE(f);
+  const Genome g = candidate(0.9);
+  expect_same(f(c.world)->run(g), run_entry_episode(c.world, entry_episode_spec(c, "loop.toml"), g).episode);
+}
+
+TEST(EntryEpisode, BadLibraryNamesTheKeyAndTheFile) {
+  RunConfig c = loop_config("slope:14");
+  c.adapt.library = "/nonexistent/lib.json";
+  try {
+    entry_episode_spec(c, "run.toml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("run.toml: adapt.library: /nonexistent/lib.json"), std::string::npos) << m;
+  }
+  // A library whose entry names a genome file: the run's copy would lose it.
+  const fs::path dir = fs::temp_directory_path() / ("quadevo_entry_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_file_atomic(dir / "g.json", genome_to_text(candidate(1.0), nullptr));
+  ControllerLibrary lib = load_library_file(kLibrary);
+  lib.entries[0].genome_file = "g.json";
+  write_file_atomic(dir / "lib.json", library_to_text(lib));
+  c.adapt.library = (dir / "lib.json").string();
+  try {
+    entry_episode_spec(c, "run.toml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("entries[0].genome_file: expected an embedded genome"), std::string::npos) << m;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace quadevo

@@ -1,0 +1,104 @@
+// Evolving a library entry in the adaptive loop (config [adapt];
+// docs/adaptive.md#evolving-an-entry-in-the-loop), through the binary as a
+// user runs it: the run keeps its library, is the same for any number of
+// workers and after a kill and resume, simulates every genome (no phenotype
+// cache), and replays its best to the recorded score.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_util.hpp"
+
+namespace quadevo::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kLibrary = QUADEVO_SOURCE_DIR "/configs/library/library.json";
+
+fs::path loop_config(const fs::path& dir) {
+  write_text(dir / "loop.toml",
+             "seed = 3\n"
+             "[bp]\nindividuals = 3\ngenerations = 2\nclones = 2\ninfections = 1\n"
+             "[genome]\njoints_max = 2\nneurons_max = 2\n"
+             "[world]\nterrain = \"course:flat(1m),slope:5(3m)\"\n"
+             "[episode]\nseconds = 6.0\n"
+             "[adapt]\nlibrary = \"" + kLibrary + "\"\nentry = \"slope:5\"\nincline_window_seconds = 0.5\n");
+  return dir / "loop.toml";
+}
+
+TEST(EvolveInLoop, KeepsItsLibraryIsDeterministicAndReplaysItsScore) {
+  const fs::path dir = scratch_dir("in_loop");
+  const fs::path cfg = loop_config(dir);
+  const auto whole = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "whole").string() + " --workers 1");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  // The library is the run's own copy.
+  EXPECT_EQ(slurp(dir / "whole/adapt_library.json"), slurp(kLibrary));
+  EXPECT_NE(slurp(dir / "whole/config.toml").find("library = \"adapt_library.json\""), std::string::npos);
+  // Every requested genome was simulated: the cache is off in the loop.
+  const std::string csv = slurp(dir / "whole/generations.csv");
+  std::istringstream rows(csv);
+  std::string line;
+  std::getline(rows, line);
+  int checked = 0;
+  bool candidates_differ = false;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 13u) << line;
+    EXPECT_EQ(f[10], f[11]) << "requested and simulated: " << line;
+    candidates_differ = candidates_differ || f[2] != f[4];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+  EXPECT_TRUE(candidates_differ) << "the slot's genome must matter: the course hands over to it";
+  const auto best = nlohmann::json::parse(slurp(dir / "whole/best.json"));
+
+  // Killed inside generation 1 with 2 workers, resumed with 1: the same run.
+  const fs::path run = dir / "killed";
+  const pid_t pid = start_evolve_stopped_at(cfg, run, "history/gen_0000.json");
+  ASSERT_FALSE(HasFailure());
+  ::kill(-pid, SIGKILL);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  const auto resumed = run_quadevo("evolve --resume " + run.string() + " --workers 1");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(without_last_column(slurp(run / "generations.csv")), without_last_column(csv));
+  EXPECT_EQ(slurp(run / "best.json"), slurp(dir / "whole/best.json"));
+
+  // simulate with the run's config replays in the loop, to the recorded score.
+  const auto sim = run_quadevo("simulate " + (dir / "whole/best.json").string() + " --config " +
+                               (dir / "whole/config.toml").string());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const auto replay = nlohmann::json::parse(sim.out);
+  EXPECT_EQ(replay.at("fitness").get<double>(), best.at("meta").at("result").at("fitness").get<double>());
+  EXPECT_EQ(replay.at("adapt_entry"), "slope:5");
+  fs::remove_all(dir);
+}
+
+TEST(EvolveInLoop, RefusesWhatCannotRunTheLoopWithStatus2) {
+  const fs::path dir = scratch_dir("in_loop_bad");
+  const fs::path cfg = loop_config(dir);
+  const auto bench = run_quadevo("bench --config " + cfg.string() + " --seconds 0.1");
+  EXPECT_EQ(bench.status, 2) << bench.err;
+  EXPECT_NE(bench.err.find("adapt.library"), std::string::npos) << bench.err;
+  write_text(dir / "missing.toml", slurp(cfg).replace(slurp(cfg).find(kLibrary), kLibrary.size(), "/nonexistent/lib.json"));
+  const auto missing = run_quadevo("evolve --config " + (dir / "missing.toml").string() + " --out " + (dir / "r").string());
+  EXPECT_EQ(missing.status, 2) << missing.err;
+  EXPECT_NE(missing.err.find("adapt.library"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent/lib.json"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir / "r/config.toml")) << "nothing written for a refused run";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace quadevo::test
