@@ -1,0 +1,11 @@
+set datafile separator ','
+set key outside right
+set grid
+set xlabel 'generation'
+set ylabel 'neurons of the best bacterium (4 legs)'
+set y2label 'joints per leg'
+set y2range [0:4.5]
+set y2tics 1
+set ytics nomirror
+set title 'Fig. 6 over the seeds: structure of the best bacterium, median and range'
+plot "structure_d20-loop-oscillation.csv" using 1:6:7 with filledcurves lc 1 fs transparent solid 0.15 notitle, "structure_d20-loop-oscillation.csv" using 1:5 with lines lw 2 lc 1 title "d20-loop-oscillation neurons", "structure_d20-loop-oscillation.csv" using 1:2 axes x1y2 with steps dt 2 lc 1 title "d20-loop-oscillation joints"
