@@ -267,8 +267,11 @@ LibraryEntry entry_from_run(const std::filesystem::path& dir, const std::string&
   const RunConfig config = load_config_file(config_path.string());
   const GenomeDocument doc = load_genome_document(best_path, config.limits);
   LibraryEntry e;
-  e.label = label.empty() ? config.terrain : label;
-  e.condition = parse_label(e.label, label.empty() ? config_path.string() + ": world.terrain" : "--label");
+  // A run evolved in the adaptive loop was scored as its adapt.entry.
+  const bool in_loop = !config.adapt.library.empty();
+  e.label = !label.empty() ? label : in_loop ? config.adapt.entry : config.terrain;
+  e.condition = parse_label(e.label, !label.empty() ? "--label"
+                                     : config_path.string() + (in_loop ? ": adapt.entry" : ": world.terrain"));
   e.genome = doc.genome;
   e.genome_meta = doc.meta;
   e.cpg = config.world.cpg;

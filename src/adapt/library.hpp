@@ -61,7 +61,8 @@ std::string library_to_text(const ControllerLibrary& library);
 
 // An entry from a run directory: DIR/best.json checked against DIR/config.toml's
 // limits, with that config's oscillator constants. An empty label takes the
-// run's terrain. Throws InputError naming the file and field.
+// run's adapt.entry if it was evolved in the adaptive loop, else its
+// terrain. Throws InputError naming the file and field.
 LibraryEntry entry_from_run(const std::filesystem::path& dir, const std::string& label);
 
 // Parse and check a label (a terrain spec without a course); InputError naming `where`.

@@ -82,6 +82,14 @@ TEST(EvolveInLoop, KeepsItsLibraryIsDeterministicAndReplaysItsScore) {
   const auto replay = nlohmann::json::parse(sim.out);
   EXPECT_EQ(replay.at("fitness").get<double>(), best.at("meta").at("result").at("fitness").get<double>());
   EXPECT_EQ(replay.at("adapt_entry"), "slope:5");
+
+  // library add takes the run's adapt.entry as the label (its terrain is a course).
+  write_text(dir / "lib.json", slurp(kLibrary));
+  const auto add = run_quadevo("library add " + (dir / "lib.json").string() + " " + (dir / "whole").string() + " --replace");
+  ASSERT_EQ(add.status, 0) << add.err;
+  const auto lib = nlohmann::json::parse(slurp(dir / "lib.json"));
+  ASSERT_EQ(lib.at("entries").size(), 3u) << "slope:5 replaced, not added";
+  EXPECT_EQ(lib.at("entries")[2].at("label"), "slope:5");
   fs::remove_all(dir);
 }
 
