@@ -8,4 +8,5 @@ set y2range [0:4.5]
 set y2tics 1
 set ytics nomirror
 set title 'Fig. 6 over the seeds: structure of the best bacterium, median and range'
-plot "structure_d20-loop-oscillation.csv" using 1:6:7 with filledcurves lc 1 fs transparent solid 0.15 notitle, "structure_d20-loop-oscillation.csv" using 1:5 with lines lw 2 lc 1 title "d20-loop-oscillation neurons", "structure_d20-loop-oscillation.csv" using 1:2 axes x1y2 with steps dt 2 lc 1 title "d20-loop-oscillation joints"
+plot "structure_d20-loop-oscillation.csv" using 1:6:7 with filledcurves lc 1 fs transparent solid 0.15 notitle, "structure_d20-loop-oscillation.csv" using 1:5 with lines lw 2 lc 1 title "d20-loop-oscillation neurons", "structure_d20-loop-oscillation.csv" using 1:2 axes x1y2 with steps dt 2 lc 1 title "d20-loop-oscillation joints", \
+     "structure_d20-rough-loop-oscillation.csv" using 1:6:7 with filledcurves lc 2 fs transparent solid 0.15 notitle, "structure_d20-rough-loop-oscillation.csv" using 1:5 with lines lw 2 lc 2 title "d20-rough-loop-oscillation neurons", "structure_d20-rough-loop-oscillation.csv" using 1:2 axes x1y2 with steps dt 2 lc 2 title "d20-rough-loop-oscillation joints"
