@@ -115,10 +115,10 @@ BestEpisodes record_best(const RunConfig& config, const Genome& genome, const Ne
     rough_w.terrain.friction = world.terrain.friction;
   }
   BestEpisodes e;
-  e.run = config.adapt.library.empty() ? record(world, net, "the run's terrain", &e.trajectory, &e.mesh)
-                                        : record_in_loop(config, genome, &e.trajectory, &e.mesh);
-  // With adapt.library, flat and rough are the entry alone.
+  // With adapt.library the run's episode is the adaptive loop's; flat and rough are the entry alone.
   const bool alone = config.adapt.library.empty();
+  e.run = alone ? record(world, net, "the run's terrain", &e.trajectory, &e.mesh)
+                : record_in_loop(config, genome, &e.trajectory, &e.mesh);
   e.flat = alone && flat_w.terrain == world.terrain ? e.run : record(flat_w, net, "flat", nullptr, nullptr);
   e.rough = alone && rough_w.terrain == world.terrain ? e.run : record(rough_w, net, "rough", nullptr, nullptr);
   e.off = record(rough_w, without_sensory(net), "rough, sensory synapses off", nullptr, nullptr);

@@ -87,7 +87,7 @@ void measure_best(const report::RunData& run, SummaryRow& row) {
   ep.dt = world.episode.control_dt;
   // With adapt.library, the genome as its library entry in the adaptive loop (as evolve scored it).
   std::optional<EntryEpisodeSpec> in_loop;
-  if (!run.config.adapt.library.empty()) in_loop = entry_episode_spec(run.config, (run.dir / "config.toml").string());
+  if (!run.config.adapt.library.empty()) in_loop = entry_episode_spec(run.config, RunDirectory(run.dir).config().string());
   if (in_loop) {
     ep.result = run_entry_episode(world, *in_loop, genome, &ep.trace).episode;
   } else {
@@ -120,7 +120,7 @@ void measure_best(const report::RunData& run, SummaryRow& row) {
     if (in_loop) {  // the other entries' baselines are calibrated in ODE too
       RunConfig ode_config = run.config;
       ode_config.world = ode;
-      r = run_entry_episode(ode, entry_episode_spec(ode_config, (run.dir / "config.toml").string()), genome).episode;
+      r = run_entry_episode(ode, entry_episode_spec(ode_config, RunDirectory(run.dir).config().string()), genome).episode;
     } else {
       r = EpisodeRunner(ode).run(net);
     }

@@ -82,6 +82,10 @@ TEST(EvolveInLoop, KeepsItsLibraryIsDeterministicAndReplaysItsScore) {
   const auto replay = nlohmann::json::parse(sim.out);
   EXPECT_EQ(replay.at("fitness").get<double>(), best.at("meta").at("result").at("fitness").get<double>());
   EXPECT_EQ(replay.at("adapt_entry"), "slope:5");
+  const auto diagnose = run_quadevo("simulate " + (dir / "whole/best.json").string() + " --config " +
+                                    (dir / "whole/config.toml").string() + " --diagnose");
+  EXPECT_EQ(diagnose.status, 2) << diagnose.err;
+  EXPECT_NE(diagnose.err.find("--diagnose"), std::string::npos) << diagnose.err;
 
   // library add takes the run's adapt.entry as the label (its terrain is a course).
   write_text(dir / "lib.json", slurp(kLibrary));
