@@ -49,6 +49,9 @@ EntryEpisodeSpec entry_episode_spec(const RunConfig& config, const std::string& 
     spec.options.rough_baselines.push_back(a.estimator.default_baseline_deg);
   }
   spec.library = std::move(lib);
+  for (std::size_t i = 0; i < a.extra_terrains.size(); ++i)
+    spec.extra_terrains.push_back(
+        parse_terrain(a.extra_terrains[i], where + ": adapt.extra_terrains[" + std::to_string(i) + "]"));
   return spec;
 }
 
@@ -63,14 +66,48 @@ ControllerLibrary library_with_candidate(const EntryEpisodeSpec& spec, const Wor
   return lib;
 }
 
+EpisodeResult mean_episode(const std::vector<EpisodeResult>& episodes, const FitnessParams& fitness) {
+  if (episodes.empty()) return {};
+  if (episodes.size() == 1) return episodes.front();
+  EpisodeResult m;
+  for (const EpisodeResult& e : episodes) {
+    m.fitness += e.fitness;
+    m.tilt += e.tilt;
+    m.remaining += e.remaining;
+    m.distance += e.distance;
+    m.fell = m.fell || e.fell;
+    m.diverged = m.diverged || e.diverged;
+    m.samples += e.samples;
+    m.sim_seconds += e.sim_seconds;
+    m.network_bounded = m.network_bounded && e.network_bounded;
+  }
+  const double n = static_cast<double>(episodes.size());
+  m.fitness /= n;
+  m.tilt /= n;
+  m.remaining /= n;
+  m.distance /= n;
+  if (m.diverged) m.fitness = fitness.diverged_fitness;  // a blow-up anywhere is the worst score
+  return m;
+}
+
 AdaptResult run_entry_episode(const World& world, const EntryEpisodeSpec& spec, const Genome& genome, Trace* trace,
-                              BodyTrajectory* bodies) {
+                              BodyTrajectory* bodies, std::vector<EpisodeResult>* per_terrain) {
   const ControllerLibrary lib = library_with_candidate(spec, world, genome);
   AdaptOptions options = spec.options;
   options.rough_baselines[static_cast<std::size_t>(spec.slot)] =
       calibrate_entry_roughness(world, lib, options, spec.slot);
-  AdaptRunner runner(world, lib, options);
-  return runner.run(trace, bodies);
+  AdaptResult first = AdaptRunner(world, lib, options).run(trace, bodies);
+  if (per_terrain) per_terrain->assign(1, first.episode);
+  if (spec.extra_terrains.empty()) return first;
+  std::vector<EpisodeResult> episodes{first.episode};
+  World other = world;
+  for (const TerrainSpec& terrain : spec.extra_terrains) {
+    other.terrain = terrain;
+    episodes.push_back(AdaptRunner(other, lib, options).run().episode);
+  }
+  if (per_terrain) *per_terrain = episodes;
+  first.episode = mean_episode(episodes, world.fitness);
+  return first;
 }
 
 GenomeEpisodeFactory episode_factory(const RunConfig& config, const std::string& where) {

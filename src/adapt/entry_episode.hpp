@@ -11,6 +11,11 @@
 // settings give the same result (tests/adapt/test_entry_episode.cpp). The
 // candidate's roughness baseline is calibrated for every candidate, as
 // `quadevo adapt` calibrates every entry; the other entries' once.
+//
+// With adapt.extra_terrains the candidate walks world.terrain and then each
+// of those terrains, and scores their mean (mean_episode): each episode is
+// still `quadevo adapt` on its terrain. The baselines are measured on the
+// plane, so one calibration serves every terrain.
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,7 +31,13 @@ struct EntryEpisodeSpec {
   ControllerLibrary library;  // with the candidate's slot (its genome is replaced per episode)
   int slot = 0;               // index of the candidate's entry in `library`
   AdaptOptions options;       // rough_baselines: every entry's, the slot's recalibrated per candidate
+  std::vector<TerrainSpec> extra_terrains;  // adapt.extra_terrains, parsed
 };
+
+// The score of several episodes of one genome: the mean fitness, tilt,
+// remaining speed and distance; fell if any fell, diverged (and the
+// diverged score) if any diverged; samples and simulated seconds summed.
+EpisodeResult mean_episode(const std::vector<EpisodeResult>& episodes, const FitnessParams& fitness);
 
 // From config.adapt: loads adapt.library (relative to the working directory,
 // or as the run directory's copy), takes its entry of label adapt.entry as
@@ -38,10 +49,15 @@ EntryEpisodeSpec entry_episode_spec(const RunConfig& config, const std::string& 
 // `library` with `genome` in the slot, as an entry of the world's cpg and joint map.
 ControllerLibrary library_with_candidate(const EntryEpisodeSpec& spec, const World& world, const Genome& genome);
 
-// One episode of `genome` as the slot's entry; its `episode` is what the
-// candidate scores. `trace`/`bodies` as AdaptRunner::run.
+// The episodes of `genome` as the slot's entry: in `world`, then in `world`
+// on each of spec.extra_terrains. The result is the first episode's, with
+// `episode` the score over all of them (mean_episode; the first episode's
+// own when there are no extra terrains). `trace`/`bodies` as
+// AdaptRunner::run, of the first episode; `per_terrain`, if given, gets each
+// episode's result in that order.
 AdaptResult run_entry_episode(const World& world, const EntryEpisodeSpec& spec, const Genome& genome,
-                              Trace* trace = nullptr, BodyTrajectory* bodies = nullptr);
+                              Trace* trace = nullptr, BodyTrajectory* bodies = nullptr,
+                              std::vector<EpisodeResult>* per_terrain = nullptr);
 
 // The episode kind of a run: empty (the plain episode) when adapt.library is
 // empty; else one that calls run_entry_episode. The spec is built once, here,

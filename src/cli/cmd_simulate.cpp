@@ -97,12 +97,22 @@ void add_simulate_command(CLI::App& app, int& status) {
       const std::filesystem::path folder = std::filesystem::path(o.config_file).parent_path();
       if (!o.config_file.empty() && is_run_directory(folder)) c = with_run_inputs(c, folder);
       Trace trace;
+      std::vector<EpisodeResult> per_terrain;
       const AdaptResult r = run_entry_episode(world, entry_episode_spec(c, o.config_file), genome,
-                                              o.trace_file.empty() ? nullptr : &trace);
+                                              o.trace_file.empty() ? nullptr : &trace, nullptr, &per_terrain);
       if (!o.trace_file.empty()) write_file_atomic(o.trace_file, trace.to_csv());
       nlohmann::ordered_json out = episode_result_json(r.episode);
       out["adapt_entry"] = c.adapt.entry;
       out["switches"] = static_cast<int>(r.switches.size());
+      if (!c.adapt.extra_terrains.empty()) {  // the score is their mean; the trace and switches are the first's
+        nlohmann::ordered_json terrains = nlohmann::ordered_json::array();
+        for (std::size_t i = 0; i < per_terrain.size(); ++i) {
+          nlohmann::ordered_json t = episode_result_json(per_terrain[i]);
+          t["terrain"] = i == 0 ? to_string(world.terrain) : c.adapt.extra_terrains[i - 1];
+          terrains.push_back(t);
+        }
+        out["terrains"] = terrains;
+      }
       std::cout << out.dump() << "\n";
       status = 0;
       return;

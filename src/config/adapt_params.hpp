@@ -5,6 +5,7 @@
 // loop (docs/adaptive.md#evolving-an-entry-in-the-loop). They live here, below
 // adapt/, so that the run config can carry them.
 #include <string>
+#include <vector>
 
 namespace quadevo {
 
@@ -61,6 +62,11 @@ void validate_switch_params(const SwitchParams& params, const std::string& where
 struct AdaptEpisodeParams {
   std::string library;  // controller library JSON; "" = plain episodes (the genome alone)
   std::string entry;    // the candidate's label, a terrain spec without a course, e.g. "slope:20"
+  // More worlds: the candidate walks world.terrain and then each of these
+  // terrains (the same robot and settings), and scores the mean of the
+  // episodes (adapt/entry_episode.hpp). One terrain seed is too few to evolve
+  // a handover on (docs/results.md#on-the-courses-with-the-adaptive-controller).
+  std::vector<std::string> extra_terrains;
   EstimatorParams estimator;
   SwitchParams switching;
 };

@@ -125,6 +125,8 @@ void visit_config(RunConfig& c, V& v) {
   AdaptEpisodeParams& a = c.adapt;
   v.string("library", a.library, "controller library JSON (quadevo library add); empty = plain episodes, the genome alone");
   v.string("entry", a.entry, "the candidate's label in the library, e.g. \"slope:20\" (replaces that entry, or is added)");
+  v.strings("extra_terrains", a.extra_terrains,
+            "more terrain specs the candidate also walks after world.terrain; it scores the mean of the episodes");
   EstimatorParams& e = a.estimator;
   v.real("incline_window_seconds", e.incline_window_seconds, 0.05, 60.0, "window of the mean ground incline (s)");
   v.real("rough_window_seconds", e.rough_window_seconds, 0.05, 60.0, "window of the roughness (s)");
@@ -179,6 +181,11 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
     if (is_course(parse_terrain(a.entry, file + ": adapt.entry")))
       throw_input_error(file, "adapt.entry", "a terrain spec without a course (a library label)", "\"" + a.entry + "\"");
   }
+  if (!a.extra_terrains.empty() && a.library.empty())
+    throw_input_error(file, "adapt.extra_terrains", "empty without adapt.library (they are worlds of the adaptive loop)",
+                      std::to_string(a.extra_terrains.size()) + " terrains");
+  for (std::size_t i = 0; i < a.extra_terrains.size(); ++i)
+    parse_terrain(a.extra_terrains[i], file + ": adapt.extra_terrains[" + std::to_string(i) + "]");
   if (c.world.episode.seconds < c.world.episode.control_dt)
     throw_input_error(file, "episode.seconds", "at least one control sample (episode.control_dt)",
                       format_double(c.world.episode.seconds));

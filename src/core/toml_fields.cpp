@@ -129,6 +129,21 @@ void TomlFieldReader::string(const char* key, std::string& out, const char*) {
   out = std::string(*n->value<std::string_view>());
 }
 
+void TomlFieldReader::strings(const char* key, std::vector<std::string>& out, const char*) {
+  const toml::node* n = find(key);
+  if (!n) return;
+  const toml::array* a = n->as_array();
+  if (!a) throw_input_error(file_, path(key), "an array of strings", describe_toml_node(*n));
+  std::vector<std::string> got;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_string())
+      throw_input_error(file_, path(key) + "[" + std::to_string(i) + "]", "a string", describe_toml_node(e));
+    got.emplace_back(*e.value<std::string_view>());
+  }
+  out = std::move(got);
+}
+
 void TomlFieldReader::choice(const char* key, std::string& out, const std::vector<std::string>& choices, const char* doc) {
   std::string text;
   string(key, text, doc);
@@ -212,6 +227,15 @@ void TomlFieldWriter::numbers(const char* key, double* v, std::size_t n, const c
 void TomlFieldWriter::boolean(const char* key, bool& v, const char* doc) { line(key, v ? "true" : "false", doc); }
 
 void TomlFieldWriter::string(const char* key, std::string& v, const char* doc) { line(key, quoted(v), doc); }
+
+void TomlFieldWriter::strings(const char* key, std::vector<std::string>& v, const char* doc) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) s += ", ";
+    s += quoted(v[i]);
+  }
+  line(key, s + "]", doc);
+}
 
 void TomlFieldWriter::choice(const char* key, std::string& v, const std::vector<std::string>& choices, const char* doc) {
   line(key, quoted(v), std::string(doc) + "; one of " + names_of(choices));

@@ -38,6 +38,8 @@ class TomlFieldReader {
   void numbers(const char* key, double* out, std::size_t n, const char* doc);
   void boolean(const char* key, bool& out, const char* doc);
   void string(const char* key, std::string& out, const char* doc);
+  // An array of strings, of any length (replaces `out` when the key is present).
+  void strings(const char* key, std::vector<std::string>& out, const char* doc);
   void choice(const char* key, std::string& out, const std::vector<std::string>& choices, const char* doc);
   // A string turned into an enum by parse(text, where), which throws for a bad name.
   template <class E, class Parse, class Name>
@@ -79,6 +81,7 @@ class TomlFieldWriter {
   void numbers(const char* key, double* v, std::size_t n, const char* doc);
   void boolean(const char* key, bool& v, const char* doc);
   void string(const char* key, std::string& v, const char* doc);
+  void strings(const char* key, std::vector<std::string>& v, const char* doc);
   void choice(const char* key, std::string& v, const std::vector<std::string>& choices, const char* doc);
   template <class E, class Parse, class Name>
   void named(const char* key, E& v, Parse, Name name, const char* doc) {

@@ -94,6 +94,8 @@ Episode record_in_loop(const RunConfig& config, const Genome& genome, BodyTrajec
   const EntryEpisodeSpec spec = entry_episode_spec(config, "config.toml");
   Episode ep;
   ep.label = "the run's terrain, in the adaptive loop";
+  if (!spec.extra_terrains.empty())  // the trace is world.terrain's, the result the score over every terrain
+    ep.label += " (result: the mean over it and " + std::to_string(spec.extra_terrains.size()) + " more terrains)";
   ep.terrain = to_string(w.terrain);
   ep.dt = w.episode.control_dt;
   ep.result = run_entry_episode(w, spec, genome, &ep.trace, trajectory).episode;

@@ -129,5 +129,62 @@ TEST(EntryEpisode, BadLibraryNamesTheKeyAndTheFile) {
   fs::remove_all(dir);
 }
 
+// With adapt.extra_terrains the score is the mean of one `quadevo adapt`
+// episode per terrain: each terrain's episode alone (a config whose
+// world.terrain is that terrain) gives the same result bit for bit.
+TEST(EntryEpisode, ExtraTerrainsScoreTheMeanOfEachTerrainsOwnEpisode) {
+  RunConfig c = loop_config("slope:14");
+  const std::vector<std::string> extras = {"course:flat(1m),slope:5(3m)", "course:flat(0.5m),slope:14(3m)"};
+  c.adapt.extra_terrains = extras;
+  const EntryEpisodeSpec spec = entry_episode_spec(c, "loop.toml");
+  ASSERT_EQ(spec.extra_terrains.size(), 2u);
+  const Genome g = candidate(0.9);
+  Trace trace;
+  std::vector<EpisodeResult> per_terrain;
+  const AdaptResult got = run_entry_episode(c.world, spec, g, &trace, nullptr, &per_terrain);
+  ASSERT_EQ(per_terrain.size(), 3u);
+
+  RunConfig one = loop_config("slope:14");
+  const EntryEpisodeSpec one_spec = entry_episode_spec(one, "one.toml");  // calibrated on the plane: any terrain
+  const AdaptResult first = run_entry_episode(one.world, one_spec, g);
+  expect_same(per_terrain[0], first.episode);
+  EXPECT_EQ(got.switches.size(), first.switches.size()) << "switches are the first terrain's";
+  EXPECT_EQ(static_cast<int>(trace.rows.size()), first.episode.samples) << "the trace is the first terrain's";
+  double fitness = first.episode.fitness, distance = first.episode.distance;
+  int samples = first.episode.samples;
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    one.world.terrain = parse_terrain(extras[i], "test");
+    const EpisodeResult alone = run_entry_episode(one.world, one_spec, g).episode;
+    expect_same(per_terrain[i + 1], alone);
+    fitness += alone.fitness;
+    distance += alone.distance;
+    samples += alone.samples;
+  }
+  EXPECT_NE(per_terrain[1].fitness, per_terrain[0].fitness) << "the terrains must differ, or the mean proves nothing";
+  EXPECT_DOUBLE_EQ(got.episode.fitness, fitness / 3.0);
+  EXPECT_DOUBLE_EQ(got.episode.distance, distance / 3.0);
+  EXPECT_EQ(got.episode.samples, samples);
+  // The evaluators' episode scores the same.
+  expect_same(episode_factory(c, "loop.toml")(c.world)->run(g), got.episode);
+}
+
+TEST(EntryEpisode, MeanEpisodeFallsIfAnyFellAndADivergenceIsTheWorst) {
+  FitnessParams f;
+  EpisodeResult a, b;
+  a.fitness = 10.0;
+  b.fitness = 1010.0;
+  b.fell = true;
+  EpisodeResult m = mean_episode({a, b}, f);
+  EXPECT_DOUBLE_EQ(m.fitness, 510.0);
+  EXPECT_TRUE(m.fell);
+  b.diverged = true;
+  b.network_bounded = false;
+  m = mean_episode({a, b}, f);
+  EXPECT_TRUE(m.diverged);
+  EXPECT_EQ(m.fitness, f.diverged_fitness);
+  EXPECT_FALSE(m.network_bounded);
+  expect_same(mean_episode({a}, f), a);
+}
+
 }  // namespace
 }  // namespace quadevo

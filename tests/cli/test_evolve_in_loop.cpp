@@ -112,5 +112,31 @@ TEST(EvolveInLoop, RefusesWhatCannotRunTheLoopWithStatus2) {
   fs::remove_all(dir);
 }
 
+// adapt.extra_terrains: the run scores the mean over its terrains, and simulate
+// with the run's config replays every terrain to that score.
+TEST(EvolveInLoop, ExtraTerrainsAreScoredAndReplayedAsTheMean) {
+  const fs::path dir = scratch_dir("in_loop_terrains");
+  std::string text = slurp(loop_config(dir));
+  text.replace(text.find("generations = 2"), 15, "generations = 0");
+  text += "extra_terrains = [\"course:flat(0.5m),slope:5(3m)\"]\n";
+  write_text(dir / "terrains.toml", text);
+  const auto run = run_quadevo("evolve --config " + (dir / "terrains.toml").string() + " --out " + (dir / "r").string() +
+                               " --workers 2");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(slurp(dir / "r/config.toml").find("extra_terrains = [\"course:flat(0.5m),slope:5(3m)\"]"), std::string::npos);
+  const auto best = nlohmann::json::parse(slurp(dir / "r/best.json"));
+  const auto sim = run_quadevo("simulate " + (dir / "r/best.json").string() + " --config " + (dir / "r/config.toml").string());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const auto replay = nlohmann::json::parse(sim.out);
+  EXPECT_EQ(replay.at("fitness").get<double>(), best.at("meta").at("result").at("fitness").get<double>());
+  ASSERT_EQ(replay.at("terrains").size(), 2u);
+  EXPECT_EQ(replay.at("terrains")[1].at("terrain"), "course:flat(0.5m),slope:5(3m)");
+  const double a = replay.at("terrains")[0].at("fitness").get<double>();
+  const double b = replay.at("terrains")[1].at("fitness").get<double>();
+  EXPECT_NE(a, b) << "the terrains must differ, or the mean proves nothing";
+  EXPECT_DOUBLE_EQ(replay.at("fitness").get<double>(), (a + b) / 2.0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace quadevo::test

@@ -201,8 +201,11 @@ TEST(Config, AdaptSectionRoundTripsAndDefaultsToPlainEpisodes) {
   EXPECT_TRUE(parse_config("", "t.toml").adapt.library.empty());
   const RunConfig c = parse_config(
       "[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\nincline_window_seconds = 0.5\n"
-      "slope_from_rough_dwell_seconds = 0.3\nhold_steeper_slope = true\nblend_seconds = 0.25\n",
+      "slope_from_rough_dwell_seconds = 0.3\nhold_steeper_slope = true\nblend_seconds = 0.25\n"
+      "extra_terrains = [\"course:rough:seed=2(3m),slope:20(3m)\", \"slope:5\"]\n",
       "t.toml");
+  EXPECT_EQ(c.adapt.extra_terrains, (std::vector<std::string>{"course:rough:seed=2(3m),slope:20(3m)", "slope:5"}));
+  EXPECT_TRUE(parse_config("", "t.toml").adapt.extra_terrains.empty());
   EXPECT_EQ(c.adapt.library, "lib.json");
   EXPECT_EQ(c.adapt.entry, "slope:20");
   EXPECT_EQ(c.adapt.estimator.incline_window_seconds, 0.5);
@@ -215,6 +218,7 @@ TEST(Config, AdaptSectionRoundTripsAndDefaultsToPlainEpisodes) {
   EXPECT_EQ(config_to_toml(back), text);
   EXPECT_EQ(back.adapt.entry, "slope:20");
   EXPECT_TRUE(back.adapt.switching.hold_steeper_slope);
+  EXPECT_EQ(back.adapt.extra_terrains, c.adapt.extra_terrains);
 }
 
 TEST(Config, BadAdaptSectionNamesTheKey) {
@@ -233,6 +237,14 @@ TEST(Config, BadAdaptSectionNamesTheKey) {
   e = error_of("[adapt]\nhold_steeper = true\n");
   EXPECT_NE(e.find("test.toml: adapt.hold_steeper"), std::string::npos) << e;
   EXPECT_NE(e.find("hold_steeper_slope"), std::string::npos) << e << " (the keys it could be)";
+  e = error_of("[adapt]\nextra_terrains = [\"slope:5\"]\n");
+  EXPECT_NE(e.find("test.toml: adapt.extra_terrains: expected empty without adapt.library"), std::string::npos) << e;
+  e = error_of("[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\nextra_terrains = [\"slope:5\", 3]\n");
+  EXPECT_NE(e.find("test.toml: adapt.extra_terrains[1]: expected a string"), std::string::npos) << e;
+  e = error_of("[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\nextra_terrains = \"slope:5\"\n");
+  EXPECT_NE(e.find("test.toml: adapt.extra_terrains: expected an array of strings"), std::string::npos) << e;
+  e = error_of("[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\nextra_terrains = [\"slope:5\", \"bumpy\"]\n");
+  EXPECT_NE(e.find("test.toml: adapt.extra_terrains[1]"), std::string::npos) << e;
 }
 
 }  // namespace
