@@ -191,6 +191,14 @@ TEST(Mpi, BadLaunchesAreClearErrorsAndWriteNothing) {
   const auto workers = run_mpi(2, "evolve --config " + cfg + " --evaluator mpi --workers 2 --out " + out);
   EXPECT_EQ(workers.status, 2);
   EXPECT_NE(workers.err.find("no --workers with --evaluator mpi"), std::string::npos) << workers.err;
+  // An adaptive-loop episode runs on local worker processes only.
+  write_text(dir / "loop.toml", std::string(kTinyConfig) + "\n[adapt]\nlibrary = \"" QUADEVO_SOURCE_DIR
+                                    "/configs/library/library.json\"\nentry = \"slope:5\"\n");
+  const auto loop = run_mpi(3, "evolve --config " + (dir / "loop.toml").string() + " --evaluator mpi --out " + out);
+  EXPECT_EQ(loop.status, 2);
+  EXPECT_NE(loop.err.find("adapt.library: expected \"\" with another evaluator than local worker processes"),
+            std::string::npos)
+      << loop.err;
   EXPECT_FALSE(fs::exists(out)) << "a refused launch wrote a run directory";
   const auto unknown = run_quadevo("evolve --config " + cfg + " --evaluator cluster --out " + out);
   EXPECT_EQ(unknown.status, 2);
