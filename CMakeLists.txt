@@ -222,6 +222,10 @@ if(QUADEVO_BUILD_TESTS)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_network_growth.py
                    $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(scripts_network_growth PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
+  add_test(NAME scripts_servo_compare
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_servo_compare.py
+                   $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(scripts_servo_compare PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
 endif()
 
 if(QUADEVO_BUILD_BENCH)

@@ -22,6 +22,7 @@ namespace {
 // The enum keys: parse(text, where) throws InputError naming `where`.
 PhysicsSolver parse_solver_field(const std::string& t, const std::string& w) { return parse_solver(t, w); }
 CouplingMode parse_coupling_field(const std::string& t, const std::string& w) { return parse_coupling(t, w); }
+MujocoServo parse_mujoco_servo_field(const std::string& t, const std::string& w) { return parse_mujoco_servo(t, w); }
 PhysicsEngine parse_engine_field(const std::string& t, const std::string& w) { return parse_engine(t, w); }
 TiltReading parse_tilt_reading_field(const std::string& t, const std::string& w) { return parse_tilt_reading(t, w); }
 DistanceReading parse_distance_reading_field(const std::string& t, const std::string& w) {
@@ -104,6 +105,8 @@ void visit_config(RunConfig& c, V& v) {
   v.named("engine", c.world.episode.engine, parse_engine_field, name_of<PhysicsEngine>, "physics engine: ode (the paper's) or mujoco (faster)");
   v.named("solver", c.world.episode.solver, parse_solver_field, name_of<PhysicsSolver>, "ODE's solver (ode only): quickstep (fast) or dantzig (direct LCP)");
   v.integer("quickstep_iterations", c.world.episode.quickstep_iterations, 1, 1000, "iterations of QuickStep");
+  v.named("mujoco_servo", c.world.episode.mujoco_servo, parse_mujoco_servo_field, name_of<MujocoServo>,
+          "MuJoCo's servo: rotor (a tendon to a driven rotor, as every run so far) or joint (the joint's own friction loss, 16 fewer dofs)");
   v.real("sensor_noise_deg", c.world.episode.sensor_noise_deg, 0.0, 90.0,
          "reality gap: sigma of Gaussian noise on the pitch and roll the controller reads (deg)");
   v.real("contact_error", c.world.episode.contact_error, 0.0, 1.0,

@@ -36,6 +36,7 @@ EngineSettings engine_settings(const EpisodeSettings& e) {
   s.step_seconds = e.control_dt / e.physics_substeps;
   s.solver = e.solver;
   s.quickstep_iterations = e.quickstep_iterations;
+  s.mujoco_servo = e.mujoco_servo;
   return s;
 }
 

@@ -22,6 +22,9 @@ struct EpisodeSettings {
   PhysicsEngine engine = PhysicsEngine::kOde;  // ODE (the paper's) or MuJoCo (faster; docs/performance.md#mujoco)
   PhysicsSolver solver = PhysicsSolver::kDantzig;  // ODE only; direct LCP: robust gaits, no solver RNG (docs/performance.md)
   int quickstep_iterations = 20;                      // QuickStep solver iterations
+  // MuJoCo's servo formulation (sim/engine.hpp): rotor, as every run so far;
+  // joint has 16 fewer dofs (docs/performance.md#mujoco).
+  MujocoServo mujoco_servo = MujocoServo::kRotor;
 
   // The reality gap, for robustness checks and robust evolution
   // (docs/deploy.md#robustness); all 0 = the ideal robot. They act on what

@@ -18,6 +18,20 @@ PhysicsSolver parse_solver(const std::string& text, const std::string& where) {
   throw_input_error(where, "", "quickstep or dantzig", "'" + text + "'");
 }
 
+const char* to_string(MujocoServo servo) {
+  switch (servo) {
+    case MujocoServo::kRotor: return "rotor";
+    case MujocoServo::kJoint: return "joint";
+  }
+  return "?";
+}
+
+MujocoServo parse_mujoco_servo(const std::string& text, const std::string& where) {
+  if (text == "rotor") return MujocoServo::kRotor;
+  if (text == "joint") return MujocoServo::kJoint;
+  throw_input_error(where, "", "rotor or joint", "'" + text + "'");
+}
+
 const char* to_string(PhysicsEngine engine) {
   switch (engine) {
     case PhysicsEngine::kOde: return "ode";

@@ -31,6 +31,17 @@ const char* to_string(PhysicsEngine engine);
 // "ode" or "mujoco"; otherwise throws InputError "<where>: expected ...".
 PhysicsEngine parse_engine(const std::string& text, const std::string& where);
 
+// How MuJoCo makes the servo, a velocity motor with at most max_torque
+// (docs/robot.md#mujoco). Both are MuJoCo's bounded friction-loss
+// constraint, driven to the commanded rate.
+enum class MujocoServo {
+  kRotor,  // a tendon (joint - rotor) to a free hinge of huge armature whose rate is the command: 16 more dofs
+  kJoint,  // the joint's own friction loss, its reference acceleration shifted to the command: no more dofs
+};
+const char* to_string(MujocoServo servo);
+// "rotor" or "joint"; otherwise throws InputError "<where>: expected ...".
+MujocoServo parse_mujoco_servo(const std::string& text, const std::string& where);
+
 // The raw engine's settings. These defaults serve engine-level tests and
 // benchmarks; episodes take theirs from EpisodeSettings (engine_settings():
 // Dantzig at 10 ms by default).
@@ -39,6 +50,7 @@ struct EngineSettings {
   double step_seconds = 0.005;  // one physics step (s)
   PhysicsSolver solver = PhysicsSolver::kQuickStep;  // ODE only
   int quickstep_iterations = 20;  // iterations of QuickStep's solver (ODE only)
+  MujocoServo mujoco_servo = MujocoServo::kRotor;  // MuJoCo only
 };
 
 // What the robot's sensors and the logger see after the last step.

@@ -266,22 +266,26 @@ static void* counting_mujoco_malloc(std::size_t n) {
 }
 
 TEST(Episode, RepeatedMujocoEpisodesAllocateNothing) {
-  World w = default_world(parse_terrain("rough", "t"));
-  w.episode.engine = PhysicsEngine::kMuJoCo;
-  EpisodeRunner runner(w);
-  const Network net = expand(oscillating_genome());
-  runner.run(net);
-  mju_user_malloc = &counting_mujoco_malloc;  // mju_free still frees with free()
-  const long before = test::heap_allocations(), mujoco_before = g_mujoco_allocations.load();
-  const EpisodeResult r = runner.run(net);
-  const long news = test::heap_allocations() - before, mallocs = g_mujoco_allocations.load() - mujoco_before;
-  EpisodeRunner another(w);  // building an engine does allocate: the hook sees it
-  EXPECT_GT(g_mujoco_allocations.load() - mujoco_before, 0);
-  mju_user_malloc = nullptr;
-  EXPECT_EQ(news, 0);
-  EXPECT_EQ(mallocs, 0);
-  EXPECT_EQ(r.samples, 1000);
-  EXPECT_FALSE(r.diverged);
+  for (MujocoServo servo : {MujocoServo::kRotor, MujocoServo::kJoint}) {
+    SCOPED_TRACE(to_string(servo));
+    World w = default_world(parse_terrain("rough", "t"));
+    w.episode.engine = PhysicsEngine::kMuJoCo;
+    w.episode.mujoco_servo = servo;
+    EpisodeRunner runner(w);
+    const Network net = expand(oscillating_genome());
+    runner.run(net);
+    mju_user_malloc = &counting_mujoco_malloc;  // mju_free still frees with free()
+    const long before = test::heap_allocations(), mujoco_before = g_mujoco_allocations.load();
+    const EpisodeResult r = runner.run(net);
+    const long news = test::heap_allocations() - before, mallocs = g_mujoco_allocations.load() - mujoco_before;
+    EpisodeRunner another(w);  // building an engine does allocate: the hook sees it
+    EXPECT_GT(g_mujoco_allocations.load() - mujoco_before, 0);
+    mju_user_malloc = nullptr;
+    EXPECT_EQ(news, 0);
+    EXPECT_EQ(mallocs, 0);
+    EXPECT_EQ(r.samples, 1000);
+    EXPECT_FALSE(r.diverged);
+  }
 }
 
 TEST(Episode, BadWorldIsAnInputError) {

@@ -45,10 +45,11 @@ EngineCase ode_case(PhysicsSolver solver) {
   return c;
 }
 
-EngineCase mujoco_case() {
+EngineCase mujoco_case(MujocoServo servo = MujocoServo::kRotor) {
   EngineCase c;
-  c.name = "mujoco";
+  c.name = servo == MujocoServo::kRotor ? "mujoco" : "mujoco_joint_servo";
   c.settings.engine = PhysicsEngine::kMuJoCo;
+  c.settings.mujoco_servo = servo;
   c.settings.step_seconds = 0.01;
   c.stand_seconds = 5.0;
   c.tilt_tolerance_deg = 1.0;  // MuJoCo's soft contacts settle a little less level
@@ -196,5 +197,5 @@ TEST_P(EveryEngine, DivergenceIsCaughtAndResetRecovers) {
 
 INSTANTIATE_TEST_SUITE_P(Engines, EveryEngine,
                          ::testing::Values(ode_case(PhysicsSolver::kQuickStep), ode_case(PhysicsSolver::kDantzig),
-                                           mujoco_case()),
+                                           mujoco_case(), mujoco_case(MujocoServo::kJoint)),
                          [](const ::testing::TestParamInfo<EngineCase>& info) { return info.param.name; });

@@ -20,10 +20,11 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-EngineSettings mujoco_settings(double step = 0.01) {
+EngineSettings mujoco_settings(double step = 0.01, MujocoServo servo = MujocoServo::kRotor) {
   EngineSettings s;
   s.engine = PhysicsEngine::kMuJoCo;
   s.step_seconds = step;
+  s.mujoco_servo = servo;
   return s;
 }
 
@@ -70,9 +71,11 @@ TEST(Mujoco, SameBodiesAndStancePoseAsOde) {
   }
 }
 
-TEST(Mujoco, ServosTrackTargetsLikeOde) {
+class MujocoServos : public ::testing::TestWithParam<MujocoServo> {};
+
+TEST_P(MujocoServos, TrackTargetsLikeOde) {
   const Robot r = default_robot();
-  auto e = make_mujoco_engine(r, TerrainSpec{}, mujoco_settings());
+  auto e = make_mujoco_engine(r, TerrainSpec{}, mujoco_settings(0.01, GetParam()));
   hold(*e, stance_angles(r), 0.5);
   JointAngles t = stance_angles(r);
   t[kFrontLeft][kHipX] = 0.9;  // lift the front-left foot, sole level
@@ -106,6 +109,27 @@ TEST(Mujoco, ServosTrackTargetsLikeOde) {
   hold(*e, t, 0.5);
   e->read_joint_angles(a);
   EXPECT_NEAR(a[kFrontLeft][kKnee], r.limits[kKnee].hi, 0.05);
+  // The servo's torque: at most max_torque, and a standing leg's joints carry load.
+  JointAngles torque;
+  e->read_servo_torques(torque);
+  double largest = 0.0;
+  for (int j = 0; j < kJointsPerLeg; ++j) largest = std::max(largest, torque[kHindLeft][j]);
+  EXPECT_GT(largest, 0.1) << "a standing leg's servos hold it";
+  for (const auto& leg : torque)
+    for (double tq : leg) EXPECT_LE(tq, r.servo.max_torque * (1.0 + 1e-9));
+}
+
+INSTANTIATE_TEST_SUITE_P(Servos, MujocoServos, ::testing::Values(MujocoServo::kRotor, MujocoServo::kJoint),
+                         [](const ::testing::TestParamInfo<MujocoServo>& info) { return std::string(to_string(info.param)); });
+
+// The joint servo has no rotors: 16 fewer dofs, the same joints.
+TEST(Mujoco, JointServoHasNoRotors) {
+  const Robot r = default_robot();
+  MujocoEngine rotor(r, TerrainSpec{}, mujoco_settings(0.01, MujocoServo::kRotor));
+  MujocoEngine joint(r, TerrainSpec{}, mujoco_settings(0.01, MujocoServo::kJoint));
+  EXPECT_EQ(rotor.model().nv - joint.model().nv, kLegs * kJointsPerLeg);
+  EXPECT_EQ(joint.model().ntendon, 0);
+  EXPECT_EQ(joint.model().nv, 6 + kLegs * kJointsPerLeg);
 }
 
 TEST(Mujoco, GroundHeightFollowsTheTerrain) {

@@ -184,15 +184,57 @@ void MujocoEngine::find_ids() {
       const int jid = id(mjOBJ_JOINT, joint);
       qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = model_->jnt_qposadr[jid];
       dof_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] = model_->jnt_dofadr[jid];
-      rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] =
-          model_->jnt_dofadr[id(mjOBJ_JOINT, joint + ".rotor")];
+      if (settings_.mujoco_servo == MujocoServo::kRotor)
+        rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)] =
+            model_->jnt_dofadr[id(mjOBJ_JOINT, joint + ".rotor")];
     }
   }
   tendon_servo_.assign(static_cast<std::size_t>(model_->ntendon), -1);
+  dof_servo_.assign(static_cast<std::size_t>(model_->nv), -1);
   for (int leg = 0; leg < kLegs; ++leg)
-    for (int j = 0; j < kJointsPerLeg; ++j)
-      tendon_servo_[static_cast<std::size_t>(id(mjOBJ_TENDON, std::string(leg_name(leg)) + "." + phys_joint_name(j)))] =
-          leg * kJointsPerLeg + j;
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const int servo = leg * kJointsPerLeg + j;
+      if (settings_.mujoco_servo == MujocoServo::kRotor)
+        tendon_servo_[static_cast<std::size_t>(id(mjOBJ_TENDON, std::string(leg_name(leg)) + "." + phys_joint_name(j)))] =
+            servo;
+      else
+        dof_servo_[static_cast<std::size_t>(dof_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)])] = servo;
+    }
+}
+
+// A friction-loss row's reference acceleration is -B * (its velocity) (its
+// position is 0), with B from the row's solref and solimp. B is measured from
+// MuJoCo itself: the reference once more with every servo joint's rate raised
+// by 1 rad/s, then the state's own reference restored. Called after a
+// forward pass (the rows exist); allocates nothing.
+void MujocoEngine::measure_servo_damping() {
+  for (int i = 0; i < data_->nefc; ++i)
+    if (data_->efc_type[i] == mjCNSTR_FRICTION_DOF && dof_servo_[static_cast<std::size_t>(data_->efc_id[i])] >= 0)
+      servo_damping_[static_cast<std::size_t>(dof_servo_[static_cast<std::size_t>(data_->efc_id[i])])] = data_->efc_aref[i];
+  for (const auto& leg : dof_adr_)
+    for (int adr : leg) data_->qvel[adr] += 1.0;
+  mj_referenceConstraint(model_, data_);
+  for (int i = 0; i < data_->nefc; ++i)
+    if (data_->efc_type[i] == mjCNSTR_FRICTION_DOF && dof_servo_[static_cast<std::size_t>(data_->efc_id[i])] >= 0)
+      servo_damping_[static_cast<std::size_t>(dof_servo_[static_cast<std::size_t>(data_->efc_id[i])])] -= data_->efc_aref[i];
+  for (const auto& leg : dof_adr_)
+    for (int adr : leg) data_->qvel[adr] -= 1.0;
+  mj_referenceConstraint(model_, data_);
+  servo_damping_measured_ = true;
+}
+
+// mj_step, split where the servo rows' reference acceleration is set:
+// -B * (rate - command) instead of MuJoCo's -B * rate.
+bool MujocoEngine::step_joint_servo() {
+  if (!guarded_call(&mj_step1, model_, data_)) return false;
+  if (!servo_damping_measured_) measure_servo_damping();
+  for (int i = 0; i < data_->nefc; ++i) {
+    if (data_->efc_type[i] != mjCNSTR_FRICTION_DOF) continue;
+    const int servo = dof_servo_[static_cast<std::size_t>(data_->efc_id[i])];
+    if (servo >= 0)
+      data_->efc_aref[i] += servo_damping_[static_cast<std::size_t>(servo)] * servo_command_[static_cast<std::size_t>(servo)];
+  }
+  return guarded_call(&mj_step2, model_, data_);
 }
 
 // The stance on the terrain, as ODE places it: joints at the stance angles,
@@ -253,15 +295,20 @@ void MujocoEngine::step(const JointAngles& targets) {
     diverged_ = true;
     return;
   }
+  const bool joint_servo = settings_.mujoco_servo == MujocoServo::kJoint;
   for (int leg = 0; leg < kLegs; ++leg) {
     const auto& t = targets[static_cast<std::size_t>(leg)];
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const double angle = data_->qpos[qpos_adr_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]];
-      data_->qvel[rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] =
+      const double rate =
           servo_velocity(robot_.servo, robot_.limits[static_cast<std::size_t>(j)], t[static_cast<std::size_t>(j)], angle);
+      if (joint_servo)
+        servo_command_[static_cast<std::size_t>(leg * kJointsPerLeg + j)] = rate;
+      else
+        data_->qvel[rotor_dof_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]] = rate;
     }
   }
-  if (!guarded_call(&mj_step, model_, data_)) {
+  if (!(joint_servo ? step_joint_servo() : guarded_call(&mj_step, model_, data_))) {
     diverged_ = true;
     return;
   }
@@ -326,8 +373,9 @@ void MujocoEngine::read_servo_torques(JointAngles& out) const {
   // The servo is its tendon's friction loss: that row's force in the last step.
   for (auto& leg : out) leg.fill(0.0);
   for (int i = 0; i < data_->nefc; ++i) {
-    if (data_->efc_type[i] != mjCNSTR_FRICTION_TENDON) continue;
-    const int servo = tendon_servo_[static_cast<std::size_t>(data_->efc_id[i])];
+    int servo = -1;
+    if (data_->efc_type[i] == mjCNSTR_FRICTION_TENDON) servo = tendon_servo_[static_cast<std::size_t>(data_->efc_id[i])];
+    if (data_->efc_type[i] == mjCNSTR_FRICTION_DOF) servo = dof_servo_[static_cast<std::size_t>(data_->efc_id[i])];
     if (servo < 0) continue;
     out[static_cast<std::size_t>(servo / kJointsPerLeg)][static_cast<std::size_t>(servo % kJointsPerLeg)] =
         std::fabs(data_->efc_force[i]);

@@ -9,8 +9,9 @@
 //  - reset() is mj_resetData + the stance pose + mj_forward, so a reset engine
 //    replays bit-identically (MuJoCo has no solver randomness; the seed is
 //    unused).
-//  - step() sets the servo rotors' rates (the commands) and calls mj_step: no heap allocation
-//    (MuJoCo works in mjData's preallocated stack).
+//  - step() sets the servo rotors' rates (the commands) and calls mj_step, or
+//    with the joint servo shifts the servo rows' reference between mj_step1
+//    and mj_step2: no heap allocation (MuJoCo works in mjData's preallocated stack).
 //  - Errors inside MuJoCo (mju_user_error) throw instead of exiting; step()
 //    turns them and every MuJoCo warning into diverged().
 #include <array>
@@ -60,6 +61,8 @@ class MujocoEngine final : public Engine {
   void compute_stance_pose();
   void update_contacts();
   bool state_is_sane() const;
+  void measure_servo_damping();
+  bool step_joint_servo();
 
   Robot robot_;
   TerrainSpec terrain_;
@@ -75,6 +78,13 @@ class MujocoEngine final : public Engine {
   std::array<std::array<int, kJointsPerLeg>, kLegs> dof_adr_{};   // hinge rate in qvel
   std::array<std::array<int, kJointsPerLeg>, kLegs> rotor_dof_{};  // the servo's rotor rate in qvel
   std::vector<int> tendon_servo_;  // per tendon id: leg * kJointsPerLeg + joint of its servo, or -1
+  // MujocoServo::kJoint: per dof, leg * kJointsPerLeg + joint of its servo, or
+  // -1; each servo's friction-loss damping B (1/s), measured by
+  // measure_servo_damping(); the commanded rates of this step (rad/s).
+  std::vector<int> dof_servo_;
+  std::array<double, kLegs * kJointsPerLeg> servo_damping_{};
+  std::array<double, kLegs * kJointsPerLeg> servo_command_{};
+  bool servo_damping_measured_ = false;
   std::array<int, kLegs> foot_geom_{};
   int torso_body_ = -1;
 

@@ -63,6 +63,11 @@ constexpr double kHeightfieldBase = 0.5;         // m, thickness of a heightfiel
 // friction then drives the joint's rate to the rotor's with at most
 // max_torque, and the reaction barely changes the rotor (armature: rate
 // change h * max_torque / kRotorArmature ~ 6e-5 rad/s per step).
+// The joint servo (MujocoServo::kJoint) is the same row on the joint itself,
+// with no rotor: step() shifts the row's reference acceleration from
+// -B * rate to -B * (rate - command) between mj_step1 and mj_step2, so the
+// row drives the joint's rate to the command instead of to 0 (B: the row's
+// damping, measured from MuJoCo at the first step). 16 fewer dofs.
 constexpr double kRotorArmature = 1000.0;        // kg*m^2
 // The friction loss is a soft constraint: under a load f the joint slips at
 // a rate ~ f * R with R = (1 - d) / d of the constraint's inverse inertia, so
@@ -217,7 +222,7 @@ void options_xml(Xml& x, const EngineSettings& settings) {
 
 // One leg under the torso: thigh, shank and foot with their hinges (in `world`),
 // and for each hinge its servo's rotor body (`rotors`) and tendon (`tendons`).
-void leg_xml(const Robot& r, int leg, Xml& world, Xml& rotors, Xml& tendons) {
+void leg_xml(const Robot& r, int leg, MujocoServo servo_kind, Xml& world, Xml& rotors, Xml& tendons) {
   const std::string name = leg_name(leg);
   const double fx = is_hind(leg) ? -1.0 : 1.0;
   const double sy = is_right(leg) ? -1.0 : 1.0;
@@ -231,7 +236,13 @@ void leg_xml(const Robot& r, int leg, Xml& world, Xml& rotors, Xml& tendons) {
     world << "\" axis=\"";
     world.vec(positive_joint_axis(leg, j));
     world << "\" range=\"" << r.limits[static_cast<std::size_t>(j)].lo << ' ' << r.limits[static_cast<std::size_t>(j)].hi
-          << "\"/>\n";
+          << "\"";
+    if (servo_kind == MujocoServo::kJoint) {  // the joint's own friction loss is the servo (step() drives it)
+      world << " frictionloss=\"" << r.servo.max_torque << "\" solimpfriction=\"" << kServoImpedance << ' '
+            << kServoImpedance << " 0.001\"/>\n";
+      return;
+    }
+    world << "/>\n";
     const std::string servo = name + "." + phys_joint_name(j);
     rotors << "    <body name=\"" << servo << ".rotor\"><inertial pos=\"0 0 0\" mass=\"" << kRotorMass
            << "\" diaginertia=\"" << kRotorInertia << ' ' << kRotorInertia << ' ' << kRotorInertia << "\"/><joint name=\""
@@ -281,13 +292,13 @@ std::string MujocoEngine::model_xml(const Robot& r, const TerrainSpec& terrain, 
   world.vec({0.5 * r.torso_size[0], 0.5 * r.torso_size[1], 0.5 * r.torso_size[2]});
   world << "\" mass=\"" << r.torso_mass << "\"/>\n";
   Xml rotors, tendons;
-  for (int leg = 0; leg < kLegs; ++leg) leg_xml(r, leg, world, rotors, tendons);
+  for (int leg = 0; leg < kLegs; ++leg) leg_xml(r, leg, settings.mujoco_servo, world, rotors, tendons);
   world << "    </body>\n";
   world << rotors.str();
 
   x << "  <asset>\n" << assets.str() << "  </asset>\n";
   x << "  <worldbody>\n" << world.str() << "  </worldbody>\n";
-  x << "  <tendon>\n" << tendons.str() << "  </tendon>\n";
+  if (settings.mujoco_servo == MujocoServo::kRotor) x << "  <tendon>\n" << tendons.str() << "  </tendon>\n";
   x << "</mujoco>\n";
   return x.str();
 }
