@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """A markdown table of `quadevo bench --json` files, one row per file.
-usage: bench_table.py [--levers | --targets] OUT.md TITLE BENCH.json ...
+usage: bench_table.py [--levers | --targets | --throughput] OUT.md TITLE BENCH.json ...
 --levers adds the exact levers the measured generation ran with (bench's
 --phenotype-cache and --dispatch) and the episodes it requested and simulated.
 --targets gives the keys that the throughput targets are set on instead: the
 projected run, simulated seconds per core-second, loop_to_raw and the
-parallel efficiency."""
+parallel efficiency. --throughput gives the throughput rows alone (raw and
+in-loop steps per second, episodes per second, simulated seconds per
+core-second), for files measured with --individuals 0."""
 import json
 import sys
 from pathlib import Path
@@ -30,8 +32,16 @@ TARGETS = [("engine", "engine", "%s"), ("workers", "workers", "%d"),
            ("sim_seconds_per_core_s", "sim_seconds_per_core_s", "%.0f"),
            ("loop_to_raw", "loop_to_raw", "%.2f"), ("parallel_efficiency", "parallel_efficiency", "%.2f")]
 
+THROUGHPUT = [("engine", "engine", "%s"), ("workers", "workers", "%d"),
+              ("raw_steps_per_s", "raw steps/s", "%.0f"), ("loop_steps_per_s", "loop steps/s", "%.0f"),
+              ("evals_per_s_1", "episodes/s, 1 worker", "%.1f"), ("evals_per_s_n", "episodes/s, all workers", "%.1f"),
+              ("sim_seconds_per_core_s", "sim_seconds_per_core_s", "%.0f")]
+
 args = sys.argv[1:]
-if args and args[0] == "--targets":
+if args and args[0] == "--throughput":
+    COLUMNS = THROUGHPUT
+    args = args[1:]
+elif args and args[0] == "--targets":
     COLUMNS = TARGETS
     args = args[1:]
 elif args and args[0] == "--levers":
@@ -81,7 +91,10 @@ if COLUMNS[2] == LEVERS[0]:
             cell("", cache), cell("", longest), len(js), js[0]["generation_simulated"], statistics.median(t), min(t), max(t),
             statistics.median(j["generation_idle_worker_seconds"] for j in js)))
 j = load(files[0])
-lines += ["", "Machine: %s; engine: %s; measured generation %d of `%s`." % (j["machine"], j["engine"], j["generation_measured"], j["generation_source"]), ""]
+if COLUMNS is THROUGHPUT:
+    lines += ["", "Machine: %s." % j["machine"], ""]
+else:
+    lines += ["", "Machine: %s; engine: %s; measured generation %d of `%s`." % (j["machine"], j["engine"], j["generation_measured"], j["generation_source"]), ""]
 tmp = out.with_suffix(".tmp")
 tmp.write_text("\n".join(lines))
 tmp.rename(out)
