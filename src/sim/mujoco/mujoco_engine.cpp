@@ -370,7 +370,7 @@ void MujocoEngine::read_sensors(SensorReadings& out) const {
 }
 
 void MujocoEngine::read_servo_torques(JointAngles& out) const {
-  // The servo is its tendon's friction loss: that row's force in the last step.
+  // The servo is its tendon's friction loss (rotor) or its joint's (joint): that row's force in the last step.
   for (auto& leg : out) leg.fill(0.0);
   for (int i = 0; i < data_->nefc; ++i) {
     int servo = -1;
