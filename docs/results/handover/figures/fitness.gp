@@ -7,4 +7,5 @@ set logscale y
 set title "Best fitness against episodes: median and interquartile range over the seeds"
 plot "fitness_d20-loop-oscillation.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_d20-loop-oscillation.csv" using 1:2 with lines lw 2 lc 1 title "d20-loop-oscillation", \
      "fitness_d20-rough-loop-oscillation.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_d20-rough-loop-oscillation.csv" using 1:2 with lines lw 2 lc 2 title "d20-rough-loop-oscillation", \
-     "fitness_d20-rough-loop-terrains-oscillation.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_d20-rough-loop-terrains-oscillation.csv" using 1:2 with lines lw 2 lc 3 title "d20-rough-loop-terrains-oscillation"
+     "fitness_d20-rough-loop-terrains-oscillation.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_d20-rough-loop-terrains-oscillation.csv" using 1:2 with lines lw 2 lc 3 title "d20-rough-loop-terrains-oscillation", \
+     "fitness_d20-rough-loop-terrains-from-loop-oscillation.csv" using 1:3:4 with filledcurves lc 4 fs transparent solid 0.2 notitle, "fitness_d20-rough-loop-terrains-from-loop-oscillation.csv" using 1:2 with lines lw 2 lc 4 title "d20-rough-loop-terrains-from-loop-oscillation"
