@@ -173,10 +173,15 @@ class RecordingEvaluator final : public BatchEvaluator {
 using MakeEvaluator = std::function<std::unique_ptr<BatchEvaluator>(const RunConfig&)>;
 
 // One generation of the run in `dir` from its checkpoint: what the next generation costs.
-void measure_checkpoint_generation(const std::string& dir, const BenchOptions& o, const MakeEvaluator& make,
-                                   BenchReport& r) {
+void measure_checkpoint_generation(const std::string& dir, PhysicsEngine engine, const BenchOptions& o,
+                                   const MakeEvaluator& make, BenchReport& r) {
   CheckpointSnapshot snap = read_checkpoint(dir);
   RunConfig& c = snap.config;
+  r.generation_rescored = c.world.episode.engine != engine;
+  if (r.generation_rescored) {
+    c.world.episode.engine = engine;
+    snap.cache = PhenotypeCache();  // its results are the other engine's
+  }
   c.bp.phenotype_cache = o.phenotype_cache.value_or(c.bp.phenotype_cache);
   r.generation_phenotype_cache = c.bp.phenotype_cache;
   r.generation_longest_first = o.longest_first;
@@ -186,6 +191,19 @@ void measure_checkpoint_generation(const std::string& dir, const BenchOptions& o
   auto workers = make(c);
   RecordingEvaluator recorder(*workers);
   CachingEvaluator evaluator(recorder, c.world.cpg.coupling, snap.cache, c.bp.phenotype_cache);
+  if (r.generation_rescored) {
+    std::vector<const Genome*> genomes;
+    for (const auto& b : snap.population) genomes.push_back(&b.genome);
+    std::vector<EpisodeResult> results;
+    evaluator.evaluate(genomes, results);
+    for (std::size_t i = 0; i < results.size(); ++i) snap.population[i].result = results[i];
+    r.generation_source += " (population re-scored in " + std::string(to_string(engine)) + ")";
+    recorder.batches.clear();
+    recorder.inside_seconds = 0;
+  }
+  for (const auto& b : snap.population) r.generation_population_fallen += b.result.fell ? 1 : 0;
+  const std::int64_t simulated_before = evaluator.episodes();
+  const double idle_before = evaluator.idle_worker_seconds();
   BacterialProgramming bp(c, evaluator);
   bp.set_longest_first(o.longest_first);
   const auto t1 = Clock::now();
@@ -195,8 +213,8 @@ void measure_checkpoint_generation(const std::string& dir, const BenchOptions& o
   r.generation_batch_samples = std::move(recorder.batches);
   r.generation_master_seconds = r.generation_seconds - recorder.inside_seconds;
   r.generation_evaluations = static_cast<long>(bp.evaluations());
-  r.generation_simulated = static_cast<long>(evaluator.episodes());
-  r.generation_idle_worker_seconds = evaluator.idle_worker_seconds();
+  r.generation_simulated = static_cast<long>(evaluator.episodes() - simulated_before);
+  r.generation_idle_worker_seconds = evaluator.idle_worker_seconds() - idle_before;
   // The initial population is one batch of N_ind short episodes: as long as a
   // generation's N_ind / (N_ind * nodes * clones) share, negligible here.
   r.projected_run_seconds = (c.bp.generations + 1) * r.generation_seconds;
@@ -218,6 +236,7 @@ void measure_random_generation(RunConfig c, const BenchOptions& o, const MakeEva
   const auto t0 = Clock::now();
   auto pop = bp.initial_population();
   const double init_s = since(t0);
+  for (const auto& b : pop) r.generation_population_fallen += b.result.fell ? 1 : 0;
   const double init_inside = recorder.inside_seconds;
   const std::size_t initial_batches = recorder.batches.size();
   const auto before = bp.evaluations();
@@ -286,7 +305,7 @@ BenchReport run_benchmarks(const RunConfig& config, const BenchOptions& o) {
   r.sim_seconds_per_core_s = r.evals_per_s_n * world.episode.seconds / r.workers;
 
   if (!o.from_run.empty()) {
-    measure_checkpoint_generation(o.from_run, o, make, r);
+    measure_checkpoint_generation(o.from_run, config.world.episode.engine, o, make, r);
   } else if (o.generation_individuals > 0) {
     RunConfig c = config;
     c.bp.individuals = o.generation_individuals;
@@ -320,6 +339,8 @@ std::string bench_report_json(const BenchReport& r) {
   j["generation_individuals"] = r.generation_individuals;
   j["generation_measured"] = r.generation_measured;
   j["generation_source"] = r.generation_source;
+  j["generation_rescored"] = r.generation_rescored;
+  j["generation_population_fallen"] = r.generation_population_fallen;
   j["generation_phenotype_cache"] = r.generation_phenotype_cache;
   j["generation_longest_first"] = r.generation_longest_first;
   j["machine"] = r.machine;

@@ -24,6 +24,10 @@ struct BenchOptions {
   // population, its phenotype cache, its world) instead of generation 1 of a
   // random population. A late checkpoint, where walkers dominate, gives the
   // projection that holds for a whole run; generation 1 is a lower bound.
+  // With --engine, the run may be of another engine: its population is then
+  // re-scored in this configuration's engine (one batch, untimed) and the
+  // generation starts with an empty cache, since the run's cached results are
+  // of the other engine. An estimate: walkers of one engine may fall in the other.
   std::string from_run;
   // The two exact levers of the generation measurement, switchable to time
   // each side by side (docs/performance.md): the phenotype cache (unset: the
@@ -55,6 +59,8 @@ struct BenchReport {
   int generation_individuals = 0;
   int generation_measured = 1;       // which generation was timed (1, or the checkpoint's + 1)
   std::string generation_source;     // "random population" or the run directory
+  bool generation_rescored = false;  // the --from population was re-scored in another engine
+  int generation_population_fallen = 0;  // bacteria of the measured population that fall, before it
   bool generation_phenotype_cache = true;  // the levers it ran with
   bool generation_longest_first = true;
   double generation_idle_worker_seconds = 0;  // workers idle at the ends of its batches, summed

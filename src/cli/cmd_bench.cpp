@@ -47,14 +47,15 @@ void add_bench_command(CLI::App& app, int& status) {
   auto* p = cmd->add_option("--preset", o->preset, "World and algorithm to measure")->capture_default_str();
   auto* c = cmd->add_option("--config", o->config_file, "Configuration file to measure instead of a preset")->excludes(p);
   add_evaluator_option(cmd, o->bench.evaluator);
-  auto* e = cmd->add_option("--engine", o->engine, "Physics engine to measure: ode or mujoco (default: the configuration's)");
-  // Every measurement of a --from bench is of the run's own world and engine.
+  cmd->add_option("--engine", o->engine,
+                  "Physics engine to measure: ode or mujoco (default: the configuration's; with --from another "
+                  "engine than the run's re-scores its population in this one first)");
+  // Every measurement of a --from bench is of the run's own world (and engine, unless --engine).
   cmd->add_option("--from", o->bench.from_run,
                   "Run directory: time the generation after its last checkpoint (its population, cache and world) "
                   "instead of generation 1 of a random population, and the throughput in the run's world")
       ->excludes(p)
-      ->excludes(c)
-      ->excludes(e);
+      ->excludes(c);
   cmd->callback([o, &status] {
     const std::unique_ptr<MpiSession> mpi = join_evaluator(o->bench.evaluator, o->bench.workers);
     if (mpi && !mpi->is_master()) {

@@ -165,8 +165,27 @@ TEST(BenchCli, FromARunTimesTheGenerationAfterItsCheckpoint) {
   EXPECT_EQ(slurp(dir / "run/phenotypes.bin"), cache);
   EXPECT_EQ(slurp(dir / "run/checkpoint.json"), ckpt);
   EXPECT_EQ(j.at("engine"), "mujoco") << "the throughput is measured in the run's world";
-  EXPECT_EQ(run_quadevo("bench --engine mujoco --from " + (dir / "run").string()).status, 2)
-      << "a --from bench measures the run's own engine";
+  EXPECT_EQ(j.at("generation_rescored"), false);
+  EXPECT_GE(j.at("generation_population_fallen").get<int>(), 0);
+  EXPECT_LE(j.at("generation_population_fallen").get<int>(), 4);
+  // In another engine the population is re-scored first, and the run's cache
+  // (of the other engine) answers nothing; the run's files stay untouched.
+  const auto ode = run_quadevo("bench --json --seconds 0.2 --workers 2 --engine ode --from " + (dir / "run").string());
+  ASSERT_EQ(ode.status, 0) << ode.err;
+  const nlohmann::json o = nlohmann::json::parse(ode.out);
+  EXPECT_EQ(o.at("generation_rescored"), true);
+  EXPECT_EQ(o.at("generation_source"), (dir / "run").string() + " (population re-scored in ode)");
+  EXPECT_EQ(o.at("engine").get<std::string>().rfind("ode", 0), 0u) << o.at("engine");
+  EXPECT_EQ(o.at("generation_measured"), 4);
+  EXPECT_GT(o.at("generation_simulated").get<long>(), 0);
+  EXPECT_EQ(slurp(dir / "run/phenotypes.bin"), cache);
+  EXPECT_EQ(slurp(dir / "run/checkpoint.json"), ckpt);
+  const auto same = run_quadevo("bench --json --seconds 0.2 --workers 2 --engine mujoco --from " + (dir / "run").string());
+  ASSERT_EQ(same.status, 0) << same.err;
+  const nlohmann::json m = nlohmann::json::parse(same.out);
+  EXPECT_EQ(m.at("generation_rescored"), false) << "the run's own engine: nothing to re-score";
+  EXPECT_EQ(m.at("generation_simulated"), j.at("generation_simulated"));
+  EXPECT_EQ(m.at("generation_population_fallen"), j.at("generation_population_fallen"));
   EXPECT_EQ(j.at("generation_phenotype_cache"), true);
   EXPECT_EQ(j.at("generation_longest_first"), true);
   // The same generation with both exact levers off requests the same episodes
