@@ -94,7 +94,14 @@ j = load(files[0])
 if COLUMNS is THROUGHPUT:
     lines += ["", "Machine: %s." % j["machine"], ""]
 else:
-    lines += ["", "Machine: %s; engine: %s; measured generation %d of `%s`." % (j["machine"], j["engine"], j["generation_measured"], j["generation_source"]), ""]
+    lines += ["", "Machine: %s. Measured generations:" % j["machine"], ""]
+    for f in files:
+        k = load(f)
+        fallen = k.get("generation_population_fallen")
+        lines.append("- `%s`: %s, generation %d of `%s`%s." % (
+            Path(f).name, k["engine"], k["generation_measured"], k["generation_source"],
+            "" if fallen is None else "; %d of its %d bacteria fall before it" % (fallen, k["generation_individuals"])))
+    lines.append("")
 tmp = out.with_suffix(".tmp")
 tmp.write_text("\n".join(lines))
 tmp.rename(out)
