@@ -197,6 +197,7 @@ void measure_checkpoint_generation(const std::string& dir, PhysicsEngine engine,
     std::vector<EpisodeResult> results;
     evaluator.evaluate(genomes, results);
     for (std::size_t i = 0; i < results.size(); ++i) snap.population[i].result = results[i];
+    r.generation_rescore_simulated = static_cast<long>(evaluator.episodes());
     r.generation_source += " (population re-scored in " + std::string(to_string(engine)) + ")";
     recorder.batches.clear();
     recorder.inside_seconds = 0;
@@ -340,6 +341,7 @@ std::string bench_report_json(const BenchReport& r) {
   j["generation_measured"] = r.generation_measured;
   j["generation_source"] = r.generation_source;
   j["generation_rescored"] = r.generation_rescored;
+  j["generation_rescore_simulated"] = r.generation_rescore_simulated;
   j["generation_population_fallen"] = r.generation_population_fallen;
   j["generation_phenotype_cache"] = r.generation_phenotype_cache;
   j["generation_longest_first"] = r.generation_longest_first;

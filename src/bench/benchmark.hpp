@@ -60,6 +60,7 @@ struct BenchReport {
   int generation_measured = 1;       // which generation was timed (1, or the checkpoint's + 1)
   std::string generation_source;     // "random population" or the run directory
   bool generation_rescored = false;  // the --from population was re-scored in another engine
+  long generation_rescore_simulated = 0;  // episodes that re-scoring simulated (untimed; 0 without it)
   int generation_population_fallen = 0;  // bacteria of the measured population that fall, before it
   bool generation_phenotype_cache = true;  // the levers it ran with
   bool generation_longest_first = true;

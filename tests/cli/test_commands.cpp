@@ -174,6 +174,8 @@ TEST(BenchCli, FromARunTimesTheGenerationAfterItsCheckpoint) {
   ASSERT_EQ(ode.status, 0) << ode.err;
   const nlohmann::json o = nlohmann::json::parse(ode.out);
   EXPECT_EQ(o.at("generation_rescored"), true);
+  EXPECT_GT(o.at("generation_rescore_simulated").get<long>(), 0)
+      << "the run's cache holds every bacterium, but its results are MuJoCo's: each is simulated in ODE";
   EXPECT_EQ(o.at("generation_source"), (dir / "run").string() + " (population re-scored in ode)");
   EXPECT_EQ(o.at("engine").get<std::string>().rfind("ode", 0), 0u) << o.at("engine");
   EXPECT_EQ(o.at("generation_measured"), 4);
@@ -184,6 +186,7 @@ TEST(BenchCli, FromARunTimesTheGenerationAfterItsCheckpoint) {
   ASSERT_EQ(same.status, 0) << same.err;
   const nlohmann::json m = nlohmann::json::parse(same.out);
   EXPECT_EQ(m.at("generation_rescored"), false) << "the run's own engine: nothing to re-score";
+  EXPECT_EQ(m.at("generation_rescore_simulated"), 0);
   EXPECT_EQ(m.at("generation_simulated"), j.at("generation_simulated"));
   EXPECT_EQ(m.at("generation_population_fallen"), j.at("generation_population_fallen"));
   EXPECT_EQ(j.at("generation_phenotype_cache"), true);
