@@ -1,6 +1,7 @@
 #include "adapt/entry_episode.hpp"
 
 #include "core/error.hpp"
+#include "eval/fitness.hpp"
 
 namespace quadevo {
 
@@ -52,6 +53,10 @@ EntryEpisodeSpec entry_episode_spec(const RunConfig& config, const std::string& 
   for (std::size_t i = 0; i < a.extra_terrains.size(); ++i)
     spec.extra_terrains.push_back(
         parse_terrain(a.extra_terrains[i], where + ": adapt.extra_terrains[" + std::to_string(i) + "]"));
+  spec.score_crossings = a.score == "crossed";
+  if (spec.score_crossings && config.world.terrain.course.size() < 2)  // a flag may have replaced the config's terrain
+    throw_input_error(where, "adapt.score", "\"mean\" unless the terrain is a course of at least two segments",
+                      "\"crossed\" with terrain \"" + to_string(config.world.terrain) + "\"");
   return spec;
 }
 
@@ -90,6 +95,16 @@ EpisodeResult mean_episode(const std::vector<EpisodeResult>& episodes, const Fit
   return m;
 }
 
+EpisodeResult score_terrains(const std::vector<EpisodeResult>& episodes, const std::vector<TerrainSpec>& terrains,
+                             const World& world, bool crossings) {
+  EpisodeResult m = mean_episode(episodes, world.fitness);
+  if (!crossings || m.diverged) return m;
+  int uncrossed = 0;
+  for (std::size_t i = 0; i < episodes.size(); ++i) uncrossed += crossed_course(terrains[i], episodes[i]) ? 0 : 1;
+  m.fitness += uncrossed * uncrossed_penalty(world.fitness, world.episode.fall_tilt_deg);
+  return m;
+}
+
 AdaptResult run_entry_episode(const World& world, const EntryEpisodeSpec& spec, const Genome& genome, Trace* trace,
                               BodyTrajectory* bodies, std::vector<EpisodeResult>* per_terrain) {
   const ControllerLibrary lib = library_with_candidate(spec, world, genome);
@@ -98,15 +113,17 @@ AdaptResult run_entry_episode(const World& world, const EntryEpisodeSpec& spec, 
       calibrate_entry_roughness(world, lib, options, spec.slot);
   AdaptResult first = AdaptRunner(world, lib, options).run(trace, bodies);
   if (per_terrain) per_terrain->assign(1, first.episode);
-  if (spec.extra_terrains.empty()) return first;
+  if (spec.extra_terrains.empty() && !spec.score_crossings) return first;
   std::vector<EpisodeResult> episodes{first.episode};
+  std::vector<TerrainSpec> terrains{world.terrain};
   World other = world;
   for (const TerrainSpec& terrain : spec.extra_terrains) {
     other.terrain = terrain;
     episodes.push_back(AdaptRunner(other, lib, options).run().episode);
+    terrains.push_back(terrain);
   }
   if (per_terrain) *per_terrain = episodes;
-  first.episode = mean_episode(episodes, world.fitness);
+  first.episode = score_terrains(episodes, terrains, world, spec.score_crossings);
   return first;
 }
 

@@ -15,7 +15,11 @@
 // With adapt.extra_terrains the candidate walks world.terrain and then each
 // of those terrains, and scores their mean (mean_episode): each episode is
 // still `quadevo adapt` on its terrain. The baselines are measured on the
-// plane, so one calibration serves every terrain.
+// plane, so one calibration serves every terrain. With adapt.score =
+// "crossed" (opt-in) each course not crossed adds uncrossed_penalty to that
+// mean (score_terrains): crossing one course of three and falling on the
+// others then ranks above standing at the foot of all three, so the search
+// can gain one course at a time.
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,12 +36,19 @@ struct EntryEpisodeSpec {
   int slot = 0;               // index of the candidate's entry in `library`
   AdaptOptions options;       // rough_baselines: every entry's, the slot's recalibrated per candidate
   std::vector<TerrainSpec> extra_terrains;  // adapt.extra_terrains, parsed
+  bool score_crossings = false;             // adapt.score = "crossed"
 };
 
 // The score of several episodes of one genome: the mean fitness, tilt,
 // remaining speed and distance; fell if any fell, diverged (and the
 // diverged score) if any diverged; samples and simulated seconds summed.
 EpisodeResult mean_episode(const std::vector<EpisodeResult>& episodes, const FitnessParams& fitness);
+
+// The score of `episodes`, walked on `terrains` (the same order): their mean
+// (mean_episode), plus, with `crossings`, uncrossed_penalty for each course
+// not crossed (crossed_course). A divergence stays the worst score.
+EpisodeResult score_terrains(const std::vector<EpisodeResult>& episodes, const std::vector<TerrainSpec>& terrains,
+                             const World& world, bool crossings);
 
 // From config.adapt: loads adapt.library (relative to the working directory,
 // or as the run directory's copy), takes its entry of label adapt.entry as
@@ -52,7 +63,7 @@ ControllerLibrary library_with_candidate(const EntryEpisodeSpec& spec, const Wor
 // The episodes of `genome` as the slot's entry: in `world`, then in `world`
 // on each of spec.extra_terrains. The result is the first episode's, with
 // `episode` the score over all of them (mean_episode; the first episode's
-// own when there are no extra terrains). `trace`/`bodies` as
+// own when there are no extra terrains and no crossings score). `trace`/`bodies` as
 // AdaptRunner::run, of the first episode; `per_terrain`, if given, gets each
 // episode's result in that order.
 AdaptResult run_entry_episode(const World& world, const EntryEpisodeSpec& spec, const Genome& genome,

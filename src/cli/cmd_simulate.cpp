@@ -22,6 +22,7 @@
 #include "core/files.hpp"
 #include "eval/diagnostics.hpp"
 #include "eval/episode.hpp"
+#include "eval/fitness.hpp"
 #include "eval/result_json.hpp"
 #include "eval/world.hpp"
 #include "genome/expand.hpp"
@@ -104,11 +105,13 @@ void add_simulate_command(CLI::App& app, int& status) {
       nlohmann::ordered_json out = episode_result_json(r.episode);
       out["adapt_entry"] = c.adapt.entry;
       out["switches"] = static_cast<int>(r.switches.size());
-      if (!c.adapt.extra_terrains.empty()) {  // the score is their mean; the trace and switches are the first's
+      if (!c.adapt.extra_terrains.empty() || c.adapt.score == "crossed") {  // the score is theirs; the trace and switches are the first's
         nlohmann::ordered_json terrains = nlohmann::ordered_json::array();
         for (std::size_t i = 0; i < per_terrain.size(); ++i) {
           nlohmann::ordered_json t = episode_result_json(per_terrain[i]);
           t["terrain"] = i == 0 ? to_string(world.terrain) : c.adapt.extra_terrains[i - 1];
+          const TerrainSpec terrain = i == 0 ? world.terrain : parse_terrain(c.adapt.extra_terrains[i - 1], "adapt.extra_terrains");
+          if (is_course(terrain)) t["crossed"] = crossed_course(terrain, per_terrain[i]);
           terrains.push_back(t);
         }
         out["terrains"] = terrains;

@@ -67,6 +67,12 @@ struct AdaptEpisodeParams {
   // episodes (adapt/entry_episode.hpp). One terrain seed is too few to evolve
   // a handover on (docs/results.md#on-the-courses-with-the-adaptive-controller).
   std::vector<std::string> extra_terrains;
+  // How the episodes combine into one score: "mean" (their mean fitness) or
+  // "crossed" (opt-in: the courses not crossed count first, then the mean;
+  // adapt/entry_episode.hpp). Under the mean, a fall on one course in three
+  // costs more than any crossing gains, so the search settles on standing at
+  // the foot (docs/results.md#on-the-courses-with-the-adaptive-controller).
+  std::string score = "mean";
   EstimatorParams estimator;
   SwitchParams switching;
 };

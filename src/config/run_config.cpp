@@ -14,6 +14,7 @@
 #include "core/files.hpp"
 #include "core/toml_fields.hpp"
 #include "core/toml_text.hpp"
+#include "eval/fitness.hpp"
 
 namespace quadevo {
 
@@ -130,6 +131,8 @@ void visit_config(RunConfig& c, V& v) {
   v.string("entry", a.entry, "the candidate's label in the library, e.g. \"slope:20\" (replaces that entry, or is added)");
   v.strings("extra_terrains", a.extra_terrains,
             "more terrain specs the candidate also walks after world.terrain; it scores the mean of the episodes");
+  v.choice("score", a.score, {"mean", "crossed"},
+           "how the episodes score: mean (their mean fitness) or crossed (courses not crossed first, then the mean; every terrain a course)");
   EstimatorParams& e = a.estimator;
   v.real("incline_window_seconds", e.incline_window_seconds, 0.05, 60.0, "window of the mean ground incline (s)");
   v.real("rough_window_seconds", e.rough_window_seconds, 0.05, 60.0, "window of the roughness (s)");
@@ -189,6 +192,25 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
                       std::to_string(a.extra_terrains.size()) + " terrains");
   for (std::size_t i = 0; i < a.extra_terrains.size(); ++i)
     parse_terrain(a.extra_terrains[i], file + ": adapt.extra_terrains[" + std::to_string(i) + "]");
+  if (a.score == "crossed") {
+    if (a.library.empty())
+      throw_input_error(file, "adapt.score", "\"mean\" without adapt.library (\"crossed\" scores the adaptive loop's courses)",
+                        "\"crossed\"");
+    if (parse_terrain(c.terrain, file + ": world.terrain").course.size() < 2)
+      throw_input_error(file, "adapt.score",
+                        "\"mean\" unless world.terrain is a course of at least two segments (\"crossed\" needs a last segment to reach)",
+                        "\"crossed\" with world.terrain \"" + c.terrain + "\"");
+    for (std::size_t i = 0; i < a.extra_terrains.size(); ++i)
+      if (parse_terrain(a.extra_terrains[i], file + ": adapt.extra_terrains").course.size() < 2)
+        throw_input_error(file, "adapt.extra_terrains[" + std::to_string(i) + "]",
+                          "a course of at least two segments with adapt.score = \"crossed\"", "\"" + a.extra_terrains[i] + "\"");
+    const double worst = crossed_score_ceiling(c.world.fitness, c.world.episode.fall_tilt_deg, 1 + a.extra_terrains.size());
+    if (!(c.world.fitness.diverged_fitness > worst))
+      throw_input_error(file, "adapt.score",
+                        "\"mean\", or fewer terrains: with \"crossed\" a kept score can reach " + format_double(worst) +
+                            ", not below the diverged score",
+                        "\"crossed\"");
+  }
   if (c.world.episode.seconds < c.world.episode.control_dt)
     throw_input_error(file, "episode.seconds", "at least one control sample (episode.control_dt)",
                       format_double(c.world.episode.seconds));

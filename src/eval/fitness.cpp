@@ -90,4 +90,26 @@ std::string check_fitness_params(const FitnessParams& p, double fall_tilt_deg) {
   return "";
 }
 
+bool crossed_course(const TerrainSpec& course, const EpisodeResult& episode) {
+  if (course.course.size() < 2 || episode.fell || episode.diverged) return false;
+  const int last = static_cast<int>(course.course.size()) - 1;
+  return episode.distance >= course_segment_start(course, last) + kCrossedBeyond;
+}
+
+double uncrossed_penalty(const FitnessParams& p, double fall_tilt_deg) {
+  // Scores lie in [alpha2 * (Upsilon - vmax), alpha1 * max_kept_tilt +
+  // alpha2 * (Upsilon + vmax) + 2 * fall_penalty]; one more fall_penalty
+  // makes the penalty strictly larger than that width.
+  const double vmax = speed_clamp(p);
+  const double speed_width = std::isfinite(vmax) ? p.alpha2 * 2.0 * vmax : 0.0;
+  return p.alpha1 * max_kept_tilt(p, fall_tilt_deg) + speed_width + 3.0 * p.fall_penalty;
+}
+
+double crossed_score_ceiling(const FitnessParams& p, double fall_tilt_deg, std::size_t courses) {
+  const double vmax = speed_clamp(p);
+  const double worst_fallen = p.alpha1 * max_kept_tilt(p, fall_tilt_deg) +
+                              (std::isfinite(vmax) ? p.alpha2 * (std::fabs(p.upsilon) + vmax) : 0.0) + 2.0 * p.fall_penalty;
+  return worst_fallen + static_cast<double>(courses) * uncrossed_penalty(p, fall_tilt_deg);
+}
+
 }  // namespace quadevo

@@ -53,4 +53,25 @@ double max_kept_tilt(const FitnessParams& params, double fall_tilt_deg);
 // the reason.
 std::string check_fitness_params(const FitnessParams& params, double fall_tilt_deg);
 
+// ---- scoring several courses by the crossings (adapt.score = "crossed") -----
+// How far past the start of a course's last segment the torso must end for
+// the course to count as crossed (m): the hind feet, 0.15 m behind the
+// torso, are then 0.35 m onto that ground, over the last kink. The same rule
+// as scripts/adapt_compare.py's tables.
+constexpr double kCrossedBeyond = 0.5;
+
+// The episode crossed `course` (a course of at least two segments): it did
+// not fall or diverge, and its forward distance reached the last segment's
+// start + kCrossedBeyond.
+bool crossed_course(const TerrainSpec& course, const EpisodeResult& episode);
+
+// What each course not crossed adds to the score: more than the spread of
+// any two episode scores (kept or fallen), so that fewer courses not crossed
+// always rank first and the mean orders the rest.
+double uncrossed_penalty(const FitnessParams& params, double fall_tilt_deg);
+
+// The largest score a non-diverged result over `courses` courses can reach
+// under "crossed" (the diverged score must stay above it).
+double crossed_score_ceiling(const FitnessParams& params, double fall_tilt_deg, std::size_t courses);
+
 }  // namespace quadevo

@@ -12,6 +12,7 @@
 #include "adapt/entry_episode.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "eval/fitness.hpp"
 #include "genome/json.hpp"
 
 namespace quadevo {
@@ -184,6 +185,77 @@ TEST(EntryEpisode, MeanEpisodeFallsIfAnyFellAndADivergenceIsTheWorst) {
   EXPECT_EQ(m.fitness, f.diverged_fitness);
   EXPECT_FALSE(m.network_bounded);
   expect_same(mean_episode({a}, f), a);
+}
+
+// adapt.score = "crossed": the courses not crossed rank first. Crossing one
+// course of three and falling on the other two beats standing at the foot of
+// all three, which the mean ranks first (docs/results.md: the standing optimum).
+TEST(EntryEpisode, CrossedScoreRanksFewerUncrossedCoursesFirstThenTheMean) {
+  World world = default_world(parse_terrain("course:flat(3m),rough:seed=101(3m),slope:20(3m),flat(3m)", "test"));
+  const std::vector<TerrainSpec> courses(3, world.terrain);
+  EpisodeResult stand, cross, fall;
+  stand.fitness = 11.5, stand.distance = 5.9;          // at the foot of the slope
+  cross.fitness = 8.5, cross.distance = 9.0 + 0.5;  // exactly the crossing line, 0.5 m onto the last segment
+  fall.fitness = 1500.0, fall.distance = 6.2, fall.fell = true;
+  EXPECT_FALSE(crossed_course(world.terrain, stand));
+  EXPECT_TRUE(crossed_course(world.terrain, cross));
+  EpisodeResult short_of_it = cross;
+  short_of_it.distance = 9.49;
+  EXPECT_FALSE(crossed_course(world.terrain, short_of_it));
+  EpisodeResult fell_beyond = cross;
+  fell_beyond.fell = true;
+  EXPECT_FALSE(crossed_course(world.terrain, fell_beyond)) << "a fall is never a crossing";
+  EXPECT_FALSE(crossed_course(parse_terrain("slope:20", "test"), cross)) << "no course, nothing to cross";
+
+  const std::vector<EpisodeResult> standing{stand, stand, stand}, one_crossing{cross, fall, fall};
+  EXPECT_LT(score_terrains(standing, courses, world, false).fitness, score_terrains(one_crossing, courses, world, false).fitness);
+  const double k = uncrossed_penalty(world.fitness, world.episode.fall_tilt_deg);
+  EXPECT_DOUBLE_EQ(score_terrains(standing, courses, world, true).fitness, 11.5 + 3 * k);
+  EXPECT_DOUBLE_EQ(score_terrains(one_crossing, courses, world, true).fitness, (8.5 + 3000.0) / 3.0 + 2 * k);
+  EXPECT_LT(score_terrains(one_crossing, courses, world, true).fitness, score_terrains(standing, courses, world, true).fitness);
+  // Among equal crossings the mean decides: standing beats falling.
+  const std::vector<EpisodeResult> cross_and_stand{cross, stand, stand};
+  EXPECT_LT(score_terrains(cross_and_stand, courses, world, true).fitness,
+            score_terrains(one_crossing, courses, world, true).fitness);
+  EXPECT_LT(score_terrains({cross, cross, cross}, courses, world, true).fitness, 8.5 + 1e-12);
+  // The penalty exceeds the widest gap between two scores: the worst fallen
+  // score of the fitness rules against the best kept one.
+  FitnessParams& f = world.fitness;
+  const double best_kept = f.alpha2 * (f.upsilon - speed_clamp(f));
+  const double worst_fallen = f.alpha1 * max_kept_tilt(f, world.episode.fall_tilt_deg) +
+                              f.alpha2 * (f.upsilon + speed_clamp(f)) + 2.0 * f.fall_penalty;
+  EXPECT_GT(k, worst_fallen - best_kept);
+  EpisodeResult diverged = cross;
+  diverged.diverged = true;
+  EXPECT_EQ(score_terrains({cross, diverged, stand}, courses, world, true).fitness, f.diverged_fitness);
+}
+
+// In the loop: the run's score is score_terrains over each course's own
+// `quadevo adapt` episode, so a course the candidate crosses costs nothing.
+TEST(EntryEpisode, CrossedScoreAddsThePenaltyOfEachCourseNotCrossed) {
+  RunConfig c = loop_config("slope:14");
+  c.adapt.extra_terrains = {"course:flat(1m),slope:5(3m)", "course:flat(0.2m),flat(0.3m)"};
+  const EntryEpisodeSpec mean_spec = entry_episode_spec(c, "loop.toml");
+  c.adapt.score = "crossed";
+  const EntryEpisodeSpec spec = entry_episode_spec(c, "loop.toml");
+  ASSERT_TRUE(spec.score_crossings);
+  const Genome g = candidate(0.9);
+  std::vector<EpisodeResult> per_terrain;
+  const EpisodeResult got = run_entry_episode(c.world, spec, g, nullptr, nullptr, &per_terrain).episode;
+  const EpisodeResult mean = run_entry_episode(c.world, mean_spec, g).episode;
+  ASSERT_EQ(per_terrain.size(), 3u);
+  int uncrossed = 0;
+  uncrossed += crossed_course(c.world.terrain, per_terrain[0]) ? 0 : 1;
+  for (std::size_t i = 1; i < 3; ++i) uncrossed += crossed_course(spec.extra_terrains[i - 1], per_terrain[i]) ? 0 : 1;
+  EXPECT_TRUE(crossed_course(spec.extra_terrains[1], per_terrain[2])) << "the 0.5 m course is crossed in 6 s";
+  EXPECT_GE(uncrossed, 1) << "4 m in 6 s is not";
+  EXPECT_LT(uncrossed, 3);
+  EXPECT_DOUBLE_EQ(got.fitness,
+                   mean.fitness + uncrossed * uncrossed_penalty(c.world.fitness, c.world.episode.fall_tilt_deg));
+  expect_same(episode_factory(c, "loop.toml")(c.world)->run(g), got);
+  // A terrain that is no course (a flag may replace the config's) is refused.
+  c.world.terrain = parse_terrain("slope:5", "test");
+  EXPECT_THROW(entry_episode_spec(c, "loop.toml"), InputError);
 }
 
 }  // namespace

@@ -219,6 +219,26 @@ TEST(Config, AdaptSectionRoundTripsAndDefaultsToPlainEpisodes) {
   EXPECT_EQ(back.adapt.entry, "slope:20");
   EXPECT_TRUE(back.adapt.switching.hold_steeper_slope);
   EXPECT_EQ(back.adapt.extra_terrains, c.adapt.extra_terrains);
+  EXPECT_EQ(back.adapt.score, "mean") << "the default";
+  const RunConfig crossed = parse_config(
+      "[world]\nterrain = \"course:flat(1m),slope:20(3m)\"\n[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\n"
+      "score = \"crossed\"\nextra_terrains = [\"course:rough:seed=2(3m),slope:20(3m)\"]\n",
+      "t.toml");
+  EXPECT_EQ(crossed.adapt.score, "crossed");
+  EXPECT_EQ(parse_config(config_to_toml(crossed), "back.toml").adapt.score, "crossed");
+}
+
+TEST(Config, CrossedScoreNeedsALibraryAndCourses) {
+  const std::string lib = "[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\nscore = \"crossed\"\n";
+  std::string e = error_of("[world]\nterrain = \"course:flat(1m),slope:20(3m)\"\n[adapt]\nscore = \"crossed\"\n");
+  EXPECT_NE(e.find("test.toml: adapt.score: expected \"mean\" without adapt.library"), std::string::npos) << e;
+  e = error_of("[world]\nterrain = \"slope:20\"\n" + lib);
+  EXPECT_NE(e.find("test.toml: adapt.score: expected \"mean\" unless world.terrain is a course"), std::string::npos) << e;
+  e = error_of("[world]\nterrain = \"course:flat(1m),slope:20(3m)\"\n" + lib + "extra_terrains = [\"course:flat(1m),slope:5(1m)\", \"slope:5\"]\n");
+  EXPECT_NE(e.find("test.toml: adapt.extra_terrains[1]: expected a course of at least two segments"), std::string::npos) << e;
+  e = error_of("[world]\nterrain = \"course:flat(1m),slope:20(3m)\"\n[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\nscore = \"most\"\n");
+  EXPECT_NE(e.find("test.toml: adapt.score"), std::string::npos) << e;
+  EXPECT_NE(e.find("crossed"), std::string::npos) << e << " (the choices)";
 }
 
 TEST(Config, BadAdaptSectionNamesTheKey) {
