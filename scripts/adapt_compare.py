@@ -70,6 +70,10 @@ def last_segment_start(terrain):
 
 
 def crossed(d):
+    # quadevo adapt reports it (the rule of adapt.score = "crossed", eval/fitness.hpp);
+    # a raw.jsonl of an older quadevo does not, and the same rule stands in.
+    if d.get("crossed") is not None:
+        return d["crossed"]
     return (not d["fell"]) and d["distance"] >= last_segment_start(d["terrain"]) + CROSSED_BEYOND
 
 

@@ -19,6 +19,7 @@
 #include "config/world_flags.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "eval/fitness.hpp"
 #include "eval/world.hpp"
 #include "report/replay.hpp"
 
@@ -78,6 +79,8 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   j["sim_seconds"] = r.episode.sim_seconds;
   j["fitness"] = r.episode.fitness;
   j["final_segment"] = r.final_segment;
+  // The one crossing rule, as adapt.score = "crossed" scores it; null off a course.
+  j["crossed"] = is_course(w.terrain) ? nlohmann::ordered_json(crossed_course(w.terrain, r.episode)) : nlohmann::ordered_json(nullptr);
   auto sw = nlohmann::ordered_json::array();
   for (const SwitchEvent& s : r.switches) {
     sw.push_back({{"time", s.time}, {"x", s.x}, {"from", label(s.from)}, {"to", label(s.to)}});

@@ -63,6 +63,9 @@ TEST(LibraryCli, AddShowAndAdapt) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   EXPECT_TRUE(r["switches"].is_array());
+  // crossed: no fall and the torso 0.5 m onto the last segment (which starts at 1 m here).
+  ASSERT_TRUE(r["crossed"].is_boolean());
+  EXPECT_EQ(r["crossed"].get<bool>(), !r["fell"].get<bool>() && r["distance"].get<double>() >= 1.0 + 0.5) << ad.out;
   EXPECT_TRUE(r["estimator"].contains("accuracy"));
   EXPECT_EQ(r["estimator"]["per_segment"].size(), 3u);
   EXPECT_GT(r["active_neurons"]["mean"].get<double>(), 0.0);
@@ -74,6 +77,7 @@ TEST(LibraryCli, AddShowAndAdapt) {
   const auto only = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --only rough");
   ASSERT_EQ(only.status, 0) << only.err;
   EXPECT_EQ(nlohmann::json::parse(only.out)["mode"], "single");
+  EXPECT_TRUE(nlohmann::json::parse(only.out)["crossed"].is_null()) << "no course, nothing to cross";
   fs::remove_all(dir);
 }
 
