@@ -138,5 +138,47 @@ TEST(EvolveInLoop, ExtraTerrainsAreScoredAndReplayedAsTheMean) {
   fs::remove_all(dir);
 }
 
+// adapt.score = "crossed": the run records the crossed score, and simulate
+// replays it, with each terrain's `crossed`; the score exceeds the mean by
+// one equal penalty per course not crossed.
+TEST(EvolveInLoop, CrossedScoreIsRecordedAndReplayedWithEachTerrainsCrossing) {
+  const fs::path dir = scratch_dir("in_loop_crossed");
+  std::string text = slurp(loop_config(dir));
+  text.replace(text.find("generations = 2"), 15, "generations = 0");
+  text += "extra_terrains = [\"course:flat(0.2m),flat(0.3m)\", \"course:flat(0.5m),slope:5(3m)\"]\nscore = \"crossed\"\n";
+  write_text(dir / "crossed.toml", text);
+  const auto run = run_quadevo("evolve --config " + (dir / "crossed.toml").string() + " --out " + (dir / "r").string() +
+                               " --workers 2");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(slurp(dir / "r/config.toml").find("score = \"crossed\""), std::string::npos);
+  const auto best = nlohmann::json::parse(slurp(dir / "r/best.json"));
+  const auto sim = run_quadevo("simulate " + (dir / "r/best.json").string() + " --config " + (dir / "r/config.toml").string());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const auto replay = nlohmann::json::parse(sim.out);
+  EXPECT_EQ(replay.at("fitness").get<double>(), best.at("meta").at("result").at("fitness").get<double>());
+  const auto& terrains = replay.at("terrains");
+  ASSERT_EQ(terrains.size(), 3u);
+  double mean = 0.0;
+  int uncrossed = 0;
+  for (const auto& t : terrains) {
+    mean += t.at("fitness").get<double>() / 3.0;
+    uncrossed += t.at("crossed").get<bool>() ? 0 : 1;
+  }
+  EXPECT_TRUE(terrains[1].at("crossed").get<bool>()) << "0.5 m of flat ground in 6 s: " << sim.out;
+  EXPECT_FALSE(terrains[0].at("crossed").get<bool>()) << "4 m in 6 s: " << sim.out;
+  const double penalty = (replay.at("fitness").get<double>() - mean) / uncrossed;
+  EXPECT_GT(penalty, 3000.0) << "more than three fall penalties: " << sim.out;
+  // A terrain that is no course is refused, naming the key.
+  std::string bad = text;
+  bad.replace(bad.find("\"course:flat(0.2m),flat(0.3m)\""), 30, "\"flat\"");
+  write_text(dir / "bad.toml", bad);
+  const auto refused = run_quadevo("evolve --config " + (dir / "bad.toml").string() + " --out " + (dir / "b").string());
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("adapt.extra_terrains[0]: expected a course of at least two segments"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "b")) << "nothing written";
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace quadevo::test
