@@ -99,8 +99,8 @@ void add_simulate_command(CLI::App& app, int& status) {
       if (!o.config_file.empty() && is_run_directory(folder)) c = with_run_inputs(c, folder);
       Trace trace;
       std::vector<EpisodeResult> per_terrain;
-      const AdaptResult r = run_entry_episode(world, entry_episode_spec(c, o.config_file), genome,
-                                              o.trace_file.empty() ? nullptr : &trace, nullptr, &per_terrain);
+      const EntryEpisodeSpec spec = entry_episode_spec(c, o.config_file);
+      const AdaptResult r = run_entry_episode(world, spec, genome, o.trace_file.empty() ? nullptr : &trace, nullptr, &per_terrain);
       if (!o.trace_file.empty()) write_file_atomic(o.trace_file, trace.to_csv());
       nlohmann::ordered_json out = episode_result_json(r.episode);
       out["adapt_entry"] = c.adapt.entry;
@@ -110,7 +110,7 @@ void add_simulate_command(CLI::App& app, int& status) {
         for (std::size_t i = 0; i < per_terrain.size(); ++i) {
           nlohmann::ordered_json t = episode_result_json(per_terrain[i]);
           t["terrain"] = i == 0 ? to_string(world.terrain) : c.adapt.extra_terrains[i - 1];
-          const TerrainSpec terrain = i == 0 ? world.terrain : parse_terrain(c.adapt.extra_terrains[i - 1], "adapt.extra_terrains");
+          const TerrainSpec& terrain = i == 0 ? world.terrain : spec.extra_terrains[i - 1];
           if (is_course(terrain)) t["crossed"] = crossed_course(terrain, per_terrain[i]);
           terrains.push_back(t);
         }

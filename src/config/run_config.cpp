@@ -190,9 +190,14 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
   if (!a.extra_terrains.empty() && a.library.empty())
     throw_input_error(file, "adapt.extra_terrains", "empty without adapt.library (they are worlds of the adaptive loop)",
                       std::to_string(a.extra_terrains.size()) + " terrains");
-  for (std::size_t i = 0; i < a.extra_terrains.size(); ++i)
-    parse_terrain(a.extra_terrains[i], file + ": adapt.extra_terrains[" + std::to_string(i) + "]");
-  if (a.score == "crossed") {
+  const bool crossed = a.score == "crossed";
+  for (std::size_t i = 0; i < a.extra_terrains.size(); ++i) {
+    const std::string key = "adapt.extra_terrains[" + std::to_string(i) + "]";
+    if (parse_terrain(a.extra_terrains[i], file + ": " + key).course.size() < 2 && crossed)
+      throw_input_error(file, key, "a course of at least two segments with adapt.score = \"crossed\"",
+                        "\"" + a.extra_terrains[i] + "\"");
+  }
+  if (crossed) {
     if (a.library.empty())
       throw_input_error(file, "adapt.score", "\"mean\" without adapt.library (\"crossed\" scores the adaptive loop's courses)",
                         "\"crossed\"");
@@ -200,10 +205,6 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
       throw_input_error(file, "adapt.score",
                         "\"mean\" unless world.terrain is a course of at least two segments (\"crossed\" needs a last segment to reach)",
                         "\"crossed\" with world.terrain \"" + c.terrain + "\"");
-    for (std::size_t i = 0; i < a.extra_terrains.size(); ++i)
-      if (parse_terrain(a.extra_terrains[i], file + ": adapt.extra_terrains").course.size() < 2)
-        throw_input_error(file, "adapt.extra_terrains[" + std::to_string(i) + "]",
-                          "a course of at least two segments with adapt.score = \"crossed\"", "\"" + a.extra_terrains[i] + "\"");
     const double worst = crossed_score_ceiling(c.world.fitness, c.world.episode.fall_tilt_deg, 1 + a.extra_terrains.size());
     if (!(c.world.fitness.diverged_fitness > worst))
       throw_input_error(file, "adapt.score",

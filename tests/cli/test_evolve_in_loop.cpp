@@ -114,21 +114,28 @@ TEST(EvolveInLoop, RefusesWhatCannotRunTheLoopWithStatus2) {
 
 // adapt.extra_terrains: the run scores the mean over its terrains, and simulate
 // with the run's config replays every terrain to that score.
-TEST(EvolveInLoop, ExtraTerrainsAreScoredAndReplayedAsTheMean) {
-  const fs::path dir = scratch_dir("in_loop_terrains");
+// Generation 0 of loop_config plus `adapt_keys` in DIR/r, then `quadevo
+// simulate` of its best with the run's config: the replay's JSON, whose
+// fitness must be the recorded one.
+nlohmann::json evolve_and_replay(const fs::path& dir, const std::string& adapt_keys) {
   std::string text = slurp(loop_config(dir));
   text.replace(text.find("generations = 2"), 15, "generations = 0");
-  text += "extra_terrains = [\"course:flat(0.5m),slope:5(3m)\"]\n";
-  write_text(dir / "terrains.toml", text);
-  const auto run = run_quadevo("evolve --config " + (dir / "terrains.toml").string() + " --out " + (dir / "r").string() +
+  write_text(dir / "run.toml", text + adapt_keys);
+  const auto run = run_quadevo("evolve --config " + (dir / "run.toml").string() + " --out " + (dir / "r").string() +
                                " --workers 2");
-  ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_NE(slurp(dir / "r/config.toml").find("extra_terrains = [\"course:flat(0.5m),slope:5(3m)\"]"), std::string::npos);
+  EXPECT_EQ(run.status, 0) << run.err;
   const auto best = nlohmann::json::parse(slurp(dir / "r/best.json"));
   const auto sim = run_quadevo("simulate " + (dir / "r/best.json").string() + " --config " + (dir / "r/config.toml").string());
-  ASSERT_EQ(sim.status, 0) << sim.err;
+  EXPECT_EQ(sim.status, 0) << sim.err;
   const auto replay = nlohmann::json::parse(sim.out);
   EXPECT_EQ(replay.at("fitness").get<double>(), best.at("meta").at("result").at("fitness").get<double>());
+  return replay;
+}
+
+TEST(EvolveInLoop, ExtraTerrainsAreScoredAndReplayedAsTheMean) {
+  const fs::path dir = scratch_dir("in_loop_terrains");
+  const auto replay = evolve_and_replay(dir, "extra_terrains = [\"course:flat(0.5m),slope:5(3m)\"]\n");
+  EXPECT_NE(slurp(dir / "r/config.toml").find("extra_terrains = [\"course:flat(0.5m),slope:5(3m)\"]"), std::string::npos);
   ASSERT_EQ(replay.at("terrains").size(), 2u);
   EXPECT_EQ(replay.at("terrains")[1].at("terrain"), "course:flat(0.5m),slope:5(3m)");
   const double a = replay.at("terrains")[0].at("fitness").get<double>();
@@ -143,19 +150,11 @@ TEST(EvolveInLoop, ExtraTerrainsAreScoredAndReplayedAsTheMean) {
 // one equal penalty per course not crossed.
 TEST(EvolveInLoop, CrossedScoreIsRecordedAndReplayedWithEachTerrainsCrossing) {
   const fs::path dir = scratch_dir("in_loop_crossed");
-  std::string text = slurp(loop_config(dir));
-  text.replace(text.find("generations = 2"), 15, "generations = 0");
-  text += "extra_terrains = [\"course:flat(0.2m),flat(0.3m)\", \"course:flat(0.5m),slope:5(3m)\"]\nscore = \"crossed\"\n";
-  write_text(dir / "crossed.toml", text);
-  const auto run = run_quadevo("evolve --config " + (dir / "crossed.toml").string() + " --out " + (dir / "r").string() +
-                               " --workers 2");
-  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string keys =
+      "extra_terrains = [\"course:flat(0.2m),flat(0.3m)\", \"course:flat(0.5m),slope:5(3m)\"]\nscore = \"crossed\"\n";
+  const auto replay = evolve_and_replay(dir, keys);
+  const std::string sim_out = replay.dump();
   EXPECT_NE(slurp(dir / "r/config.toml").find("score = \"crossed\""), std::string::npos);
-  const auto best = nlohmann::json::parse(slurp(dir / "r/best.json"));
-  const auto sim = run_quadevo("simulate " + (dir / "r/best.json").string() + " --config " + (dir / "r/config.toml").string());
-  ASSERT_EQ(sim.status, 0) << sim.err;
-  const auto replay = nlohmann::json::parse(sim.out);
-  EXPECT_EQ(replay.at("fitness").get<double>(), best.at("meta").at("result").at("fitness").get<double>());
   const auto& terrains = replay.at("terrains");
   ASSERT_EQ(terrains.size(), 3u);
   double mean = 0.0;
@@ -164,12 +163,12 @@ TEST(EvolveInLoop, CrossedScoreIsRecordedAndReplayedWithEachTerrainsCrossing) {
     mean += t.at("fitness").get<double>() / 3.0;
     uncrossed += t.at("crossed").get<bool>() ? 0 : 1;
   }
-  EXPECT_TRUE(terrains[1].at("crossed").get<bool>()) << "0.5 m of flat ground in 6 s: " << sim.out;
-  EXPECT_FALSE(terrains[0].at("crossed").get<bool>()) << "4 m in 6 s: " << sim.out;
+  EXPECT_TRUE(terrains[1].at("crossed").get<bool>()) << "0.5 m of flat ground in 6 s: " << sim_out;
+  EXPECT_FALSE(terrains[0].at("crossed").get<bool>()) << "4 m in 6 s: " << sim_out;
   const double penalty = (replay.at("fitness").get<double>() - mean) / uncrossed;
-  EXPECT_GT(penalty, 3000.0) << "more than three fall penalties: " << sim.out;
+  EXPECT_GT(penalty, 3000.0) << "more than three fall penalties: " << sim_out;
   // A terrain that is no course is refused, naming the key.
-  std::string bad = text;
+  std::string bad = slurp(dir / "run.toml");
   bad.replace(bad.find("\"course:flat(0.2m),flat(0.3m)\""), 30, "\"flat\"");
   write_text(dir / "bad.toml", bad);
   const auto refused = run_quadevo("evolve --config " + (dir / "bad.toml").string() + " --out " + (dir / "b").string());
