@@ -136,6 +136,10 @@ void AdaptiveController::reset(int entry) {
   since_switch_ = hold_samples_;  // a switch may come as soon as the estimate asks
   switches_ = 0;
   stepped_neurons_ = nets_[static_cast<std::size_t>(entry)].neuron_count();
+  if (switching_.handover == Handover::kRunning && fixed_ < 0) {
+    stepped_neurons_ = 0;
+    for (const Network& net : nets_) stepped_neurons_ += net.neuron_count();
+  }
   for (std::size_t i = 0; i < nets_.size(); ++i) states_[i].reset(nets_[i], library_.entries[i].cpg);
   estimator_.reset(library_.entries[static_cast<std::size_t>(entry)].condition);
   estimator_.set_rough_baseline(baselines_[static_cast<std::size_t>(entry)]);
@@ -149,16 +153,20 @@ void AdaptiveController::begin_switch(int entry) {
   const auto from = static_cast<std::size_t>(active_);
   OscillatorState& dst = states_[to];
   const OscillatorState& src = states_[from];
-  // The new structure starts from its initial state (same sizes: no
-  // allocation), then takes over the shared neurons' (u, v).
-  dst.reset(nets_[to], library_.entries[to].cpg);
-  for (const auto& [i, k] : shared_neurons(active_, entry)) {
-    const auto si = static_cast<std::size_t>(i), dk = static_cast<std::size_t>(k);
-    dst.u[dk] = src.u[si];
-    dst.v[dk] = src.v[si];
-    dst.y[dk] = std::max(dst.u[dk], 0.0);
+  if (switching_.handover != Handover::kRunning) {
+    // The new structure starts from its initial state (same sizes: no
+    // allocation); under kShared it then takes over the shared neurons' (u, v).
+    dst.reset(nets_[to], library_.entries[to].cpg);
+    if (switching_.handover == Handover::kShared) {
+      for (const auto& [i, k] : shared_neurons(active_, entry)) {
+        const auto si = static_cast<std::size_t>(i), dk = static_cast<std::size_t>(k);
+        dst.u[dk] = src.u[si];
+        dst.v[dk] = src.v[si];
+        dst.y[dk] = std::max(dst.u[dk], 0.0);
+      }
+    }
+    dst.time = src.time;
   }
-  dst.time = src.time;
   previous_ = active_;
   active_ = entry;
   estimator_.set_rough_baseline(baselines_[to]);
@@ -192,14 +200,19 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
   ++since_switch_;
 
   const auto a = static_cast<std::size_t>(active_);
-  oscillator_step(nets_[a], library_.entries[a].cpg, inputs, dt_, states_[a]);
+  // Under kRunning every entry's oscillator runs on the same sensors (a pinned
+  // entry needs no others); otherwise the active one and, while blending, the
+  // one fading out.
+  const bool all = switching_.handover == Handover::kRunning && fixed_ < 0;
+  stepped_neurons_ = 0;
+  for (std::size_t i = 0; i < nets_.size(); ++i) {
+    if (!all && i != a && static_cast<int>(i) != previous_) continue;
+    oscillator_step(nets_[i], library_.entries[i].cpg, inputs, dt_, states_[i]);
+    stepped_neurons_ += nets_[i].neuron_count();
+  }
   targets_of(active_, targets);
-  stepped_neurons_ = nets_[a].neuron_count();
   if (previous_ >= 0) {
-    const auto p = static_cast<std::size_t>(previous_);
-    oscillator_step(nets_[p], library_.entries[p].cpg, inputs, dt_, states_[p]);
     targets_of(previous_, scratch_);
-    stepped_neurons_ += nets_[p].neuron_count();
     ++blend_done_;
     blend_weight_ = smoothstep01(static_cast<double>(blend_done_) / blend_samples_);
     for (int leg = 0; leg < kLegs; ++leg) {

@@ -3,10 +3,13 @@
 // every library genome expanded once into its own Network and OscillatorState;
 // one of them drives the robot. When the estimated condition calls for another
 // entry, the controller switches:
-//   - the oscillator state (u, v) of every shared neuron is carried over:
-//     neuron k of evolved joint j on leg L exists in both structures
-//     (j < both joint counts, k < both neuron counts of joint j); the new
-//     structure's other neurons start from their documented initial state;
+//   - the incoming structure's oscillator state, by SwitchParams::handover:
+//     shared (the default): the state (u, v) of every shared neuron is
+//     carried over: neuron k of evolved joint j on leg L exists in both
+//     structures (j < both joint counts, k < both neuron counts of joint j);
+//     the new structure's other neurons start from their documented initial
+//     state; fresh: all of them do; running: every entry's oscillator has
+//     run on the same sensors since the episode began, and keeps its state;
 //   - both networks run during blend_seconds and the joint targets are
 //     blended, (1 - a) * old + a * new with a = smoothstep(t / blend_seconds);
 //   - no other switch starts during a blend or within min_hold_seconds of the

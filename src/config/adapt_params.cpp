@@ -38,6 +38,22 @@ void validate_estimator_params(const EstimatorParams& p, const std::string& wher
   }
 }
 
+const char* to_string(Handover handover) {
+  switch (handover) {
+    case Handover::kShared: return "shared";
+    case Handover::kFresh: return "fresh";
+    case Handover::kRunning: return "running";
+  }
+  return "?";
+}
+
+Handover parse_handover(const std::string& text, const std::string& where) {
+  if (text == "shared") return Handover::kShared;
+  if (text == "fresh") return Handover::kFresh;
+  if (text == "running") return Handover::kRunning;
+  throw_input_error(where, "", "shared, fresh or running", "'" + text + "'");
+}
+
 void validate_switch_params(const SwitchParams& p, const std::string& where) {
   auto fail = [&](const std::string& field, const std::string& expected, double got) {
     throw_input_error(where, field, expected, format_double(got));

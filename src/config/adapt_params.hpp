@@ -39,6 +39,21 @@ struct EstimatorParams {
 // Throws InputError naming `where` and the field on a bad value.
 void validate_estimator_params(const EstimatorParams& params, const std::string& where);
 
+// What the incoming entry's oscillator starts from at a switch
+// (docs/adaptive.md#the-handover-state):
+//   kShared  (u, v) of every neuron both structures have at the same place
+//            (leg, joint, index) is carried over, the rest start from the
+//            initial state; every run before this option;
+//   kFresh   the incoming entry starts from its initial state, as it did at
+//            the start of the episodes it was evolved in;
+//   kRunning every entry's oscillator runs all episode long on the same
+//            sensors, so the incoming one takes over in its own rhythm,
+//            entrained by the body it is about to drive.
+enum class Handover { kShared, kFresh, kRunning };
+const char* to_string(Handover handover);
+// Throws InputError naming `where` unless `text` is shared, fresh or running.
+Handover parse_handover(const std::string& text, const std::string& where);
+
 struct SwitchParams {
   double blend_seconds = 0.5;     // joint-target cross-fade after a switch (s)
   double min_hold_seconds = 1.0;  // no new switch sooner than this after the last one began (s)
@@ -52,6 +67,7 @@ struct SwitchParams {
   // or asks for a steeper entry; a slope steeper than every entry then takes
   // the nearest (steepest) entry instead of the generalist.
   bool hold_steeper_slope = false;
+  Handover handover = Handover::kShared;
 };
 void validate_switch_params(const SwitchParams& params, const std::string& where);
 

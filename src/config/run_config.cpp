@@ -29,6 +29,7 @@ TiltReading parse_tilt_reading_field(const std::string& t, const std::string& w)
 DistanceReading parse_distance_reading_field(const std::string& t, const std::string& w) {
   return parse_distance_reading(t, w);
 }
+Handover parse_handover_field(const std::string& t, const std::string& w) { return parse_handover(t, w); }
 template <class E>
 std::string name_of(E e) {
   return to_string(e);
@@ -153,6 +154,8 @@ void visit_config(RunConfig& c, V& v) {
   v.real("slope_tolerance_deg", s.slope_tolerance_deg, 0.0, 90.0, "a slope entry suits an estimated slope only within this angle (deg)");
   v.boolean("hold_steeper_slope", s.hold_steeper_slope,
             "keep the active slope entry while the estimate is a gentler slope of the same sign (over a crest)");
+  v.named("handover", s.handover, parse_handover_field, name_of<Handover>,
+          "what the incoming entry's oscillator starts from at a switch: shared (the neurons both have), fresh (its initial state) or running (every entry runs all along)");
 }
 
 

@@ -144,6 +144,87 @@ TEST(Controller, SwitchCarriesTheSharedOscillatorState) {
   EXPECT_EQ(c.active_neurons(), 20);
 }
 
+TEST(Controller, FreshHandoverStartsTheIncomingEntryFromItsInitialState) {
+  const ControllerLibrary lib = two_structures();
+  SwitchParams sp;
+  sp.handover = Handover::kFresh;
+  AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+  Level s;
+  JointAngles t{};
+  for (int k = 0; k < 123; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  const OscillatorState before = c.state(0);
+  c.begin_switch(1);
+  const OscillatorState& now = c.state(1);
+  for (int k = 0; k < c.network(1).neuron_count(); ++k) {
+    EXPECT_EQ(now.u[static_cast<std::size_t>(k)], initial_inner_state(k, lib.entries[1].cpg));
+    EXPECT_EQ(now.v[static_cast<std::size_t>(k)], 0.0);
+  }
+  // The shared neurons were away from their initial state: a carry would show.
+  int differs = 0;
+  for (const auto& [i, k] : c.shared_neurons(0, 1))
+    differs += before.u[static_cast<std::size_t>(i)] != initial_inner_state(k, lib.entries[1].cpg);
+  EXPECT_GT(differs, 0);
+  EXPECT_EQ(now.time, before.time);
+  // Only the two blended networks run, as under the shared handover.
+  c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  EXPECT_EQ(c.active_neurons(), 32);
+}
+
+TEST(Controller, RunningHandoverRunsEveryEntryOnTheSameSensorsAndKeepsItsState) {
+  const ControllerLibrary lib = two_structures();
+  SwitchParams sp;
+  sp.handover = Handover::kRunning;
+  AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+  // The reference: entry 1's oscillator on its own, fed the same inputs.
+  const Network alone = expand(lib.entries[1].genome);
+  OscillatorState reference;
+  reference.reset(alone, lib.entries[1].cpg);
+  Level s;
+  JointAngles t{};
+  for (int k = 0; k < 123; ++k) {
+    s.inputs[kPitch] = 0.02 * std::sin(0.1 * k);  // sensors that change, as a walking body's do
+    c.step(s.inputs, s.inputs[kPitch], 0.0, s.contact, s.angles, t);
+    oscillator_step(alone, lib.entries[1].cpg, s.inputs, kDt, reference);
+    EXPECT_EQ(c.active_neurons(), 32);  // both entries, though only entry 0 drives
+  }
+  ASSERT_EQ(c.active(), 0);
+  c.begin_switch(1);
+  const OscillatorState& now = c.state(1);
+  for (int k = 0; k < alone.neuron_count(); ++k) {
+    EXPECT_EQ(now.u[static_cast<std::size_t>(k)], reference.u[static_cast<std::size_t>(k)]);
+    EXPECT_EQ(now.v[static_cast<std::size_t>(k)], reference.v[static_cast<std::size_t>(k)]);
+  }
+  // The targets after the blend are entry 1's own, from its own running state.
+  for (int k = 0; k < 60; ++k) {
+    c.step(s.inputs, s.inputs[kPitch], 0.0, s.contact, s.angles, t);
+    oscillator_step(alone, lib.entries[1].cpg, s.inputs, kDt, reference);
+  }
+  EXPECT_FALSE(c.blending());
+  for (int k = 0; k < alone.neuron_count(); ++k)
+    EXPECT_EQ(c.state(1).u[static_cast<std::size_t>(k)], reference.u[static_cast<std::size_t>(k)]);
+  // A pinned entry runs alone.
+  AdaptiveController pinned(lib, EstimatorParams{}, sp, default_robot(), kDt, 1);
+  pinned.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  EXPECT_EQ(pinned.active_neurons(), 20);
+}
+
+TEST(Controller, RunningHandoverAllocatesNothingAcrossSwitches) {
+  const ControllerLibrary lib = two_structures();
+  SwitchParams sp;
+  sp.handover = Handover::kRunning;
+  AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+  Level s;
+  JointAngles t{};
+  c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  const long before = test::heap_allocations();
+  for (int k = 0; k < 2000; ++k) {
+    if (k % 300 == 100) c.begin_switch(1 - c.active());
+    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  }
+  EXPECT_EQ(test::heap_allocations() - before, 0);
+  EXPECT_GE(c.switch_count(), 6);
+}
+
 TEST(Controller, SwitchKeepsJointTargetsContinuous) {
   const ControllerLibrary lib = two_structures();
   // The bound: what either structure moves in one step on its own, plus the

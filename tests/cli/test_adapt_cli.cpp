@@ -153,6 +153,13 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   EXPECT_NE(r.err.find("expected three.js for the 3D replay"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("npm ci --prefix"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(html));
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --handover warm");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--handover: expected shared, fresh or running, got 'warm'"), std::string::npos) << r.err;
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --handover running");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["handover"], "running");
+  EXPECT_EQ(ideal["params"]["handover"], "shared") << "the default";
   r = run_quadevo("adapt " + lib + " --terrain flat --rough-enter-factor 1.2 --rough-exit-factor 1.5");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("rough_exit_factor"), std::string::npos) << r.err;

@@ -226,6 +226,12 @@ TEST(Config, AdaptSectionRoundTripsAndDefaultsToPlainEpisodes) {
       "t.toml");
   EXPECT_EQ(crossed.adapt.score, "crossed");
   EXPECT_EQ(parse_config(config_to_toml(crossed), "back.toml").adapt.score, "crossed");
+  EXPECT_EQ(back.adapt.switching.handover, Handover::kShared) << "the default";
+  for (Handover h : {Handover::kFresh, Handover::kRunning}) {
+    const RunConfig hc = parse_config(std::string("[adapt]\nhandover = \"") + to_string(h) + "\"\n", "t.toml");
+    EXPECT_EQ(hc.adapt.switching.handover, h);
+    EXPECT_EQ(parse_config(config_to_toml(hc), "back.toml").adapt.switching.handover, h);
+  }
 }
 
 TEST(Config, CrossedScoreNeedsALibraryAndCourses) {
@@ -254,6 +260,8 @@ TEST(Config, BadAdaptSectionNamesTheKey) {
   EXPECT_NE(e.find("test.toml: adapt.rough_exit_factor"), std::string::npos) << e;
   e = error_of("[adapt]\nblend_seconds = -1.0\n");
   EXPECT_NE(e.find("test.toml: adapt.blend_seconds"), std::string::npos) << e;
+  e = error_of("[adapt]\nhandover = \"warm\"\n");
+  EXPECT_NE(e.find("test.toml: adapt.handover: expected shared, fresh or running, got 'warm'"), std::string::npos) << e;
   e = error_of("[adapt]\nhold_steeper = true\n");
   EXPECT_NE(e.find("test.toml: adapt.hold_steeper"), std::string::npos) << e;
   EXPECT_NE(e.find("hold_steeper_slope"), std::string::npos) << e << " (the keys it could be)";
