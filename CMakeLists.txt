@@ -218,6 +218,9 @@ if(QUADEVO_BUILD_TESTS)
   add_test(NAME scripts_adapt_compare
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_adapt_compare.py ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(scripts_adapt_compare PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
+  add_test(NAME scripts_handover_table
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_handover_table.py ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(scripts_handover_table PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
   add_test(NAME scripts_network_growth
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_network_growth.py
                    $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})

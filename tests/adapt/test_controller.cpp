@@ -208,23 +208,6 @@ TEST(Controller, RunningHandoverRunsEveryEntryOnTheSameSensorsAndKeepsItsState) 
   EXPECT_EQ(pinned.active_neurons(), 20);
 }
 
-TEST(Controller, RunningHandoverAllocatesNothingAcrossSwitches) {
-  const ControllerLibrary lib = two_structures();
-  SwitchParams sp;
-  sp.handover = Handover::kRunning;
-  AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
-  Level s;
-  JointAngles t{};
-  c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
-  const long before = test::heap_allocations();
-  for (int k = 0; k < 2000; ++k) {
-    if (k % 300 == 100) c.begin_switch(1 - c.active());
-    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
-  }
-  EXPECT_EQ(test::heap_allocations() - before, 0);
-  EXPECT_GE(c.switch_count(), 6);
-}
-
 TEST(Controller, SwitchKeepsJointTargetsContinuous) {
   const ControllerLibrary lib = two_structures();
   // The bound: what either structure moves in one step on its own, plus the
@@ -272,17 +255,21 @@ TEST(Controller, HoldPreventsChatteringWhenTheEstimateFlips) {
 
 TEST(Controller, StepsAllocateNothingAcrossSwitches) {
   const ControllerLibrary lib = two_structures();
-  AdaptiveController c(lib, EstimatorParams{}, SwitchParams{}, default_robot(), kDt);
-  Level s;
-  JointAngles t{};
-  c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
-  const long before = test::heap_allocations();
-  for (int k = 0; k < 2000; ++k) {
-    if (k % 300 == 100) c.begin_switch(1 - c.active());
+  for (Handover handover : {Handover::kShared, Handover::kFresh, Handover::kRunning}) {
+    SwitchParams sp;
+    sp.handover = handover;
+    AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+    Level s;
+    JointAngles t{};
     c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+    const long before = test::heap_allocations();
+    for (int k = 0; k < 2000; ++k) {
+      if (k % 300 == 100) c.begin_switch(1 - c.active());
+      c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+    }
+    EXPECT_EQ(test::heap_allocations() - before, 0) << to_string(handover);
+    EXPECT_GE(c.switch_count(), 6);
   }
-  EXPECT_EQ(test::heap_allocations() - before, 0);
-  EXPECT_GE(c.switch_count(), 6);
 }
 
 TEST(Controller, SelectsTheEntryForTheCondition) {

@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""scripts/handover_table.py: on synthetic raw.jsonl files, a crossing, a fall
+and a run short of the last segment give the cells the table states; a folder
+whose runs used another handover than the one named is refused with status 2;
+the committed docs/results/adapt/handover-state/table.md is what the script
+writes from the committed folders.
+usage: test_handover_table.py SOURCE_DIR"""
+import filecmp
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+root = sys.argv[1]
+script = os.path.join(root, "scripts", "handover_table.py")
+failures = []
+# The committed table's arguments (docs/adaptive.md#the-handover-state).
+COMMITTED = [
+    "seed 4's 14° foot gait, long 20°=shared=docs/results/adapt/slopes-foot-s4",
+    "seed 4's 14° foot gait, long 20°=fresh=docs/results/adapt/handover-state/slopes-foot-s4-fresh",
+    "seed 4's 14° foot gait, long 20°=running=docs/results/adapt/handover-state/slopes-foot-s4-running",
+    "seed 4's 14° foot gait, seed 7's foot-of-20°=shared=docs/results/adapt/slopes-foot20-s7",
+    "seed 4's 14° foot gait, seed 7's foot-of-20°=fresh=docs/results/adapt/handover-state/slopes-foot20-s7-fresh",
+    "seed 4's 14° foot gait, seed 7's foot-of-20°=running=docs/results/adapt/handover-state/slopes-foot20-s7-running",
+]
+
+
+def run(*args):
+    return subprocess.run([sys.executable, script, *args], capture_output=True, text=True, cwd=root)
+
+
+def record(course, controller, distance, fell, handover=None):
+    result = {"terrain": "course:flat(3m),rough(3m),slope:14(3m),flat(3m)", "distance": distance, "fell": fell}
+    if handover:
+        result["params"] = {"handover": handover}
+    return json.dumps({"course": course, "seed": 1, "controller": controller, "result": result})
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    def folder(name, lines):
+        for part in ("test", "validation"):
+            os.makedirs(os.path.join(tmp, name, part))
+            with open(os.path.join(tmp, name, part, "raw.jsonl"), "w") as f:
+                f.write("\n".join(lines) + "\n")
+        return os.path.join(tmp, name)
+
+    old = folder("old", [record("C (rough, slope 14)", "adaptive", 9.6, False),   # crossed: 9 m + 0.5
+                         record("C (rough, slope 14)", "adaptive", 9.4, False),   # short of it
+                         record("C (rough, slope 14)", "adaptive", 20.0, True),   # fell
+                         record("C (rough, slope 14)", "flat", 30.0, False)])     # not the adaptive controller
+    new = folder("new", [record("D (rough, slope 20)", "adaptive", 12.0, False, "fresh")])
+    out = os.path.join(tmp, "table.md")
+    done = run(out, "lib=shared=" + old, "lib=fresh=" + new)
+    if done.returncode != 0:
+        failures.append("script failed: " + done.stderr)
+    else:
+        rows = [[c.strip() for c in l.strip().strip("|").split("|")] for l in open(out) if l.startswith("| lib |")]
+        expect = [["lib", "shared", "–", "–", "1/3 (1 fall)", "–"], ["lib", "fresh", "–", "–", "–", "1/1 (0 falls)"]] * 2
+        if rows != expect:
+            failures.append("rows %r, expected %r" % (rows, expect))
+    bad = run(out, "lib=running=" + new)
+    if bad.returncode != 2 or "params.handover: expected running, got fresh" not in bad.stderr:
+        failures.append("another handover: status %d, stderr %r" % (bad.returncode, bad.stderr))
+    bad = run(out, "lib=fresh=" + os.path.join(tmp, "nosuch"))
+    if bad.returncode != 2 or "nosuch" not in bad.stderr:
+        failures.append("a missing folder: status %d, stderr %r" % (bad.returncode, bad.stderr))
+
+    committed = os.path.join(root, "docs", "results", "adapt", "handover-state", "table.md")
+    regenerated = os.path.join(tmp, "committed-table.md")
+    done = run(regenerated, *COMMITTED)
+    if done.returncode != 0:
+        failures.append("on the committed folders: " + done.stderr)
+    elif not os.path.exists(committed):
+        failures.append("docs/results/adapt/handover-state/table.md is missing")
+    elif not filecmp.cmp(regenerated, committed, shallow=False):
+        failures.append("docs/results/adapt/handover-state/table.md differs from what handover_table.py writes")
+
+for f in failures:
+    print("FAIL:", f)
+sys.exit(1 if failures else 0)
