@@ -64,10 +64,9 @@ def main():
              "(scripts/adapt_compare.py, 60 s, `--hold-steeper --incline-window 0.5 --slope-from-rough-dwell 0.3`). "
              "Each cell: the adaptive controller's runs that crossed the course, of the terrain seeds, and its falls.",
              ""]
-    for part, title in (("test", "Test seeds 1-10"), ("validation", "Validation seeds 11-20")):
-        lines += [f"## {title}", "",
-                  "| library | handover | " + " | ".join(f"course {c}" for c in COURSES) + " |",
-                  "|---|---|" + "---:|" * len(COURSES)]
+    lines += ["| seeds | library | handover | " + " | ".join(f"course {c}" for c in COURSES) + " |",
+              "|---|---|---|" + "---:|" * len(COURSES)]
+    for part, seeds in (("test", "test 1-10"), ("validation", "validation 11-20")):
         for spec in specs:
             try:
                 label, handover, folder = spec.split("=", 2)
@@ -75,8 +74,8 @@ def main():
                 sys.stderr.write(f"handover_table.py: {spec}: expected LABEL=HANDOVER=DIR\n")
                 sys.exit(2)
             per = load(os.path.join(folder, part, "raw.jsonl"), handover)
-            lines.append(f"| {label} | {handover} | " + " | ".join(cell(per.get(c, [])) for c in COURSES) + " |")
-        lines.append("")
+            lines.append(f"| {seeds} | {label} | {handover} | " + " | ".join(cell(per.get(c, [])) for c in COURSES) + " |")
+    lines.append("")
     lines.append("Folders: " + ", ".join(f"`{s.split('=', 2)[2]}` ({s.split('=', 2)[1]})" for s in specs) + ". "
                  "Each was made by `scripts/slopes_library.sh QUADEVO DIR SLOPE14_RUN SLOPE20_RUN FLAG...` with the flags "
                  "above and, but for the shared folders (made before the option), `--handover MODE`.")

@@ -17,9 +17,9 @@ script = os.path.join(root, "scripts", "handover_table.py")
 failures = []
 # The committed table's arguments (docs/adaptive.md#the-handover-state).
 COMMITTED = [
-    "seed 4's 14° foot gait, long 20°=shared=docs/results/adapt/slopes-foot-s4",
-    "seed 4's 14° foot gait, long 20°=fresh=docs/results/adapt/handover-state/slopes-foot-s4-fresh",
-    "seed 4's 14° foot gait, long 20°=running=docs/results/adapt/handover-state/slopes-foot-s4-running",
+    "seed 4's 14° foot gait, seed 1's long-curriculum 20°=shared=docs/results/adapt/slopes-foot-s4",
+    "seed 4's 14° foot gait, seed 1's long-curriculum 20°=fresh=docs/results/adapt/handover-state/slopes-foot-s4-fresh",
+    "seed 4's 14° foot gait, seed 1's long-curriculum 20°=running=docs/results/adapt/handover-state/slopes-foot-s4-running",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=shared=docs/results/adapt/slopes-foot20-s7",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=fresh=docs/results/adapt/handover-state/slopes-foot20-s7-fresh",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=running=docs/results/adapt/handover-state/slopes-foot20-s7-running",
@@ -55,8 +55,10 @@ with tempfile.TemporaryDirectory() as tmp:
     if done.returncode != 0:
         failures.append("script failed: " + done.stderr)
     else:
-        rows = [[c.strip() for c in l.strip().strip("|").split("|")] for l in open(out) if l.startswith("| lib |")]
-        expect = [["lib", "shared", "–", "–", "1/3 (1 fall)", "–"], ["lib", "fresh", "–", "–", "–", "1/1 (0 falls)"]] * 2
+        rows = [[c.strip() for c in l.strip().strip("|").split("|")] for l in open(out) if " | lib | " in l]
+        expect = [[seeds, "lib", "shared", "–", "–", "1/3 (1 fall)", "–"] for seeds in ("test 1-10", "validation 11-20")]
+        expect = [expect[0], [expect[0][0], "lib", "fresh", "–", "–", "–", "1/1 (0 falls)"],
+                  expect[1], [expect[1][0], "lib", "fresh", "–", "–", "–", "1/1 (0 falls)"]]
         if rows != expect:
             failures.append("rows %r, expected %r" % (rows, expect))
     bad = run(out, "lib=running=" + new)
