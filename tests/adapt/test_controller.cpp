@@ -208,6 +208,37 @@ TEST(Controller, RunningHandoverRunsEveryEntryOnTheSameSensorsAndKeepsItsState) 
   EXPECT_EQ(pinned.active_neurons(), 20);
 }
 
+TEST(Controller, RunningHandoverIsTheSharedOneBetweenEntriesOfOneGenome) {
+  // Two labels, one genome: its two running copies have one state, all of
+  // which the shared handover carries, so the targets agree bit for bit.
+  ControllerLibrary lib = two_structures();
+  lib.entries[1] = entry("rough", lib.entries[0].genome);
+  lib.entries[1].cpg = lib.entries[0].cpg;
+  SwitchParams running;
+  running.handover = Handover::kRunning;
+  AdaptiveController shared_c(lib, EstimatorParams{}, SwitchParams{}, default_robot(), kDt);
+  AdaptiveController running_c(lib, EstimatorParams{}, running, default_robot(), kDt);
+  Level s;
+  JointAngles a{}, b{};
+  for (int k = 0; k < 900; ++k) {
+    if (k % 200 == 50) {
+      shared_c.begin_switch(1 - shared_c.active());
+      running_c.begin_switch(1 - running_c.active());
+    }
+    s.inputs[kPitch] = 0.02 * std::sin(0.1 * k);
+    shared_c.step(s.inputs, s.inputs[kPitch], 0.0, s.contact, s.angles, a);
+    running_c.step(s.inputs, s.inputs[kPitch], 0.0, s.contact, s.angles, b);
+    ASSERT_EQ(max_abs_diff(a, b), 0.0) << "step " << k;
+  }
+  EXPECT_GE(shared_c.switch_count(), 5);  // ours, and the estimator's own
+  EXPECT_EQ(shared_c.switch_count(), running_c.switch_count());
+  // And between two different structures they differ: the test can tell.
+  const ControllerLibrary two = two_structures();
+  const SwitchRun shared_run = run_switch(two, SwitchParams{}, 123, 100);
+  const SwitchRun running_run = run_switch(two, running, 123, 100);
+  EXPECT_NE(shared_run.max_step, running_run.max_step);
+}
+
 TEST(Controller, SwitchKeepsJointTargetsContinuous) {
   const ControllerLibrary lib = two_structures();
   // The bound: what either structure moves in one step on its own, plus the
