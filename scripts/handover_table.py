@@ -1,15 +1,18 @@
 #!/usr/bin/env python3
-"""The handover-state comparison: the adaptive controller's crossings and
-falls per course, for the same library under each `quadevo adapt
---handover` mode, from the raw.jsonl files that scripts/adapt_compare.py
-wrote (DIR/validation/raw.jsonl and DIR/test/raw.jsonl).
+"""The handover comparison: the adaptive controller's crossings and falls per
+course, for the same library under each `quadevo adapt --handover` mode and
+with or without the stance before a steeper entry and the crest's step down,
+from the raw.jsonl files that scripts/adapt_compare.py wrote
+(DIR/validation/raw.jsonl and DIR/test/raw.jsonl).
 
-    usage: handover_table.py OUT.md LABEL=HANDOVER=DIR [...]
+    usage: handover_table.py OUT.md LABEL=MODE=DIR [...]
 
-LABEL names the library, HANDOVER the mode the runs in DIR used (the file's
-own `params.handover` is checked where it is recorded; runs written before
-the option existed are "shared"). A run counts as crossed by adapt_compare's
-rule (no fall, the torso 0.5 m onto the last segment).
+LABEL names the library. MODE is the handover the runs in DIR used, then
+optionally `+stand:SECONDS` (--stand-before-steeper) and `+crest`
+(--crest-to-gentler), e.g. fresh+stand:1.5+crest. Each is checked against the
+file's own `params` where it is recorded (runs written before an option
+existed used its default: shared, 0 s, no step down). A run counts as crossed
+by adapt_compare's rule (no fall, the torso 0.5 m onto the last segment).
 """
 import json
 import os
@@ -21,7 +24,36 @@ from adapt_compare import crossed, write_atomic  # noqa: E402
 COURSES = ["A", "B", "C", "D"]
 
 
-def load(path, handover):
+def parse_mode(spec):
+    """MODE -> (handover, stand seconds, crest step down), or None if malformed."""
+    parts = spec.split("+")
+    handover, stand, crest = parts[0], 0.0, False
+    if handover not in ("shared", "fresh", "running"):
+        return None
+    for p in parts[1:]:
+        if p == "crest":
+            crest = True
+        elif p.startswith("stand:"):
+            try:
+                stand = float(p[len("stand:"):])
+            except ValueError:
+                return None
+        else:
+            return None
+    return handover, stand, crest
+
+
+def mode_text(mode):
+    handover, stand, crest = mode
+    text = handover
+    if stand > 0:
+        text += f", stance {stand:g} s"
+    if crest:
+        text += ", crest steps down"
+    return text
+
+
+def load(path, mode):
     try:
         lines = open(path).read().splitlines()
     except OSError as e:
@@ -34,10 +66,13 @@ def load(path, handover):
             if rec["controller"] != "adaptive":
                 continue
             d = rec["result"]
-            got = d.get("params", {}).get("handover", "shared")
-            if got != handover:
-                sys.stderr.write(f"handover_table.py: {path}:{n}: params.handover: expected {handover}, got {got}\n")
-                sys.exit(2)
+            params = d.get("params", {})
+            got = (params.get("handover", "shared"), float(params.get("stand_before_steeper_seconds", 0.0)),
+                   bool(params.get("crest_to_gentler_slope", False)))
+            for key, want, have in zip(("handover", "stand_before_steeper_seconds", "crest_to_gentler_slope"), mode, got):
+                if want != have:
+                    sys.stderr.write(f"handover_table.py: {path}:{n}: params.{key}: expected {want}, got {have}\n")
+                    sys.exit(2)
             out.setdefault(rec["course"][0], []).append(d)
         except (ValueError, KeyError, TypeError, IndexError) as e:
             sys.stderr.write(f"handover_table.py: {path}:{n}: expected a record with controller and result, got {e!r}\n")
@@ -58,7 +93,8 @@ def main():
         sys.stderr.write(__doc__)
         sys.exit(2)
     out, specs = sys.argv[1], sys.argv[2:]
-    lines = ["# The handover state: the same libraries, each switch's incoming oscillator started three ways",
+    lines = ["# The handover: the same libraries, each switch's incoming oscillator started three ways, "
+             "and the stance before a steeper entry",
              "",
              "Written by `scripts/handover_table.py` from the raw.jsonl files of the folders named below "
              "(scripts/adapt_compare.py, 60 s, `--hold-steeper --incline-window 0.5 --slope-from-rough-dwell 0.3`). "
@@ -69,16 +105,24 @@ def main():
     for part, seeds in (("test", "test 1-10"), ("validation", "validation 11-20")):
         for spec in specs:
             try:
-                label, handover, folder = spec.split("=", 2)
+                label, mode_spec, folder = spec.split("=", 2)
             except ValueError:
-                sys.stderr.write(f"handover_table.py: {spec}: expected LABEL=HANDOVER=DIR\n")
+                mode_spec = None
+            mode = parse_mode(mode_spec) if mode_spec is not None else None
+            if mode is None:
+                sys.stderr.write(f"handover_table.py: {spec}: expected LABEL=MODE=DIR, MODE shared, fresh or running "
+                                 "with optional +stand:SECONDS and +crest\n")
                 sys.exit(2)
-            per = load(os.path.join(folder, part, "raw.jsonl"), handover)
-            lines.append(f"| {seeds} | {label} | {handover} | " + " | ".join(cell(per.get(c, [])) for c in COURSES) + " |")
+            per = load(os.path.join(folder, part, "raw.jsonl"), mode)
+            lines.append(f"| {seeds} | {label} | {mode_text(mode)} | " +
+                         " | ".join(cell(per.get(c, [])) for c in COURSES) + " |")
     lines.append("")
     lines.append("Folders: " + ", ".join(f"`{s.split('=', 2)[2]}` ({s.split('=', 2)[1]})" for s in specs) + ". "
                  "Each was made by `scripts/slopes_library.sh QUADEVO DIR SLOPE14_RUN SLOPE20_RUN FLAG...` with the flags "
-                 "above and, but for the shared folders (made before the option), `--handover MODE`.")
+                 "above and, but for the shared folders (made before the option), `--handover MODE`, "
+                 "with `--stand-before-steeper SECONDS` and `--crest-to-gentler` where the mode says so; a library with an "
+                 "entry evolved in the loop was built with `quadevo library add` instead and compared by "
+                 "`scripts/adapt_compare.py` with the same flags (docs/results.md names its run).")
     write_atomic(out, "\n".join(lines) + "\n")
 
 

@@ -39,6 +39,22 @@ int nearest_slope(const ControllerLibrary& lib, double deg) {
   return best;
 }
 
+// The steepest slope entry gentler than slope entry `current`, of the same
+// sign; -1 if there is none or `current` is no slope entry.
+int next_gentler_slope(const ControllerLibrary& lib, int current) {
+  const Condition& active = lib.entries[static_cast<std::size_t>(current)].condition;
+  if (active.cls != GroundClass::kSlope) return -1;
+  int best = -1;
+  for (std::size_t i = 0; i < lib.entries.size(); ++i) {
+    const Condition& e = lib.entries[i].condition;
+    if (e.cls != GroundClass::kSlope || e.slope_deg * active.slope_deg <= 0.0) continue;
+    if (std::fabs(e.slope_deg) >= std::fabs(active.slope_deg)) continue;
+    if (best < 0 || std::fabs(e.slope_deg) > std::fabs(lib.entries[static_cast<std::size_t>(best)].condition.slope_deg))
+      best = static_cast<int>(i);
+  }
+  return best;
+}
+
 }  // namespace
 
 int select_entry(const ControllerLibrary& lib, const Condition& c, int current, const SwitchParams& params) {
@@ -66,8 +82,12 @@ int select_entry(const ControllerLibrary& lib, const Condition& c, int current, 
       }
       return best;
     }
-  } else if (const int same = first_of(lib, c.cls); same >= 0) {
-    return same;
+  } else {
+    if (params.hold_steeper_slope && params.crest_to_gentler_slope && current >= 0) {
+      // Off a slope: one step down to the next gentler slope entry, if any.
+      if (const int down = next_gentler_slope(lib, current); down >= 0) return down;
+    }
+    if (const int same = first_of(lib, c.cls); same >= 0) return same;
   }
   // No entry for the condition: the rough entry is the generalist (it also
   // walks flat ground and gentle slopes), then flat.
@@ -120,6 +140,7 @@ AdaptiveController::AdaptiveController(const ControllerLibrary& library, const E
   }
   blend_samples_ = std::max(1, static_cast<int>(std::lround(switching_.blend_seconds / dt_)));
   hold_samples_ = static_cast<int>(std::lround(switching_.min_hold_seconds / dt_));
+  stand_samples_ = static_cast<int>(std::lround(switching_.stand_before_steeper_seconds / dt_));
   start_ = fixed_ >= 0 ? fixed_ : 0;
   reset(start_);
 }
@@ -133,6 +154,8 @@ void AdaptiveController::reset(int entry) {
   previous_ = -1;
   blend_done_ = 0;
   blend_weight_ = 1.0;
+  stand_left_ = 0;
+  from_stance_ = false;
   since_switch_ = hold_samples_;  // a switch may come as soon as the estimate asks
   switches_ = 0;
   stepped_neurons_ = nets_[static_cast<std::size_t>(entry)].neuron_count();
@@ -167,7 +190,12 @@ void AdaptiveController::begin_switch(int entry) {
     }
     dst.time = src.time;
   }
-  previous_ = active_;
+  // Flat and rough ground count as 0 deg.
+  const auto steepness = [](const Condition& c) { return c.cls == GroundClass::kSlope ? std::fabs(c.slope_deg) : 0.0; };
+  const bool steeper = steepness(library_.entries[to].condition) > steepness(library_.entries[from].condition);
+  stand_left_ = steeper ? stand_samples_ : 0;
+  from_stance_ = stand_left_ > 0;
+  previous_ = from_stance_ ? -1 : active_;
   active_ = entry;
   estimator_.set_rough_baseline(baselines_[to]);
   blend_done_ = 0;
@@ -193,7 +221,7 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
                               const std::array<bool, kLegs>& contact, const JointAngles& measured,
                               JointAngles& targets) {
   const Condition& estimate = estimator_.update(pitch, roll, contact, measured);
-  if (fixed_ < 0 && previous_ < 0 && since_switch_ >= hold_samples_) {
+  if (fixed_ < 0 && previous_ < 0 && !from_stance_ && since_switch_ >= hold_samples_) {
     const int want = select_entry(library_, estimate, active_, switching_);
     if (want >= 0 && want != active_) begin_switch(want);
   }
@@ -201,18 +229,26 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
 
   const auto a = static_cast<std::size_t>(active_);
   // Under kRunning every entry's oscillator runs on the same sensors (a pinned
-  // entry needs no others); otherwise the active one and, while blending, the
-  // one fading out.
+  // entry needs no others); otherwise the active one (not while it waits for
+  // the stance to end) and, while blending, the one fading out.
   const bool all = switching_.handover == Handover::kRunning && fixed_ < 0;
+  const bool standing = stand_left_ > 0;
   stepped_neurons_ = 0;
   for (std::size_t i = 0; i < nets_.size(); ++i) {
-    if (!all && i != a && static_cast<int>(i) != previous_) continue;
+    if (!all && (i != a || standing) && static_cast<int>(i) != previous_) continue;
     oscillator_step(nets_[i], library_.entries[i].cpg, inputs, dt_, states_[i]);
     stepped_neurons_ += nets_[i].neuron_count();
   }
+  if (standing) {
+    --stand_left_;
+    targets = stance_;
+    blend_weight_ = 0.0;
+    return;
+  }
   targets_of(active_, targets);
-  if (previous_ >= 0) {
-    targets_of(previous_, scratch_);
+  if (previous_ >= 0 || from_stance_) {
+    if (from_stance_) scratch_ = stance_;
+    else targets_of(previous_, scratch_);
     ++blend_done_;
     blend_weight_ = smoothstep01(static_cast<double>(blend_done_) / blend_samples_);
     for (int leg = 0; leg < kLegs; ++leg) {
@@ -221,7 +257,10 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
         targets[l][jj] = (1.0 - blend_weight_) * scratch_[l][jj] + blend_weight_ * targets[l][jj];
       }
     }
-    if (blend_done_ >= blend_samples_) previous_ = -1;
+    if (blend_done_ >= blend_samples_) {
+      previous_ = -1;
+      from_stance_ = false;
+    }
   } else {
     blend_weight_ = 1.0;
   }

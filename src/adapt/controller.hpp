@@ -12,8 +12,11 @@
 //     run on the same sensors since the episode began, and keeps its state;
 //   - both networks run during blend_seconds and the joint targets are
 //     blended, (1 - a) * old + a * new with a = smoothstep(t / blend_seconds);
-//   - no other switch starts during a blend or within min_hold_seconds of the
-//     last one, on top of the estimator's own hysteresis.
+//   - with stand_before_steeper_seconds, a switch to a steeper slope entry
+//     first holds the stance for that long, then blends from the stance;
+//   - no other switch starts during a stance or blend or within
+//     min_hold_seconds of the last one, on top of the estimator's own
+//     hysteresis.
 // It is a Controller (eval/controller.hpp), so the one control loop
 // (EpisodeRunner) runs it. Everything is allocated in the constructor; step()
 // allocates nothing.
@@ -72,7 +75,8 @@ class AdaptiveController final : public Controller {
 
   int active() const { return active_; }
   int previous() const { return previous_; }  // the entry being faded out, or -1
-  bool blending() const { return previous_ >= 0; }
+  bool blending() const { return previous_ >= 0 || from_stance_; }  // a stance before a steeper entry counts
+  bool standing() const { return stand_left_ > 0; }  // the joints hold the stance before a steeper entry
   double blend_weight() const { return blend_weight_; }  // a of the current targets (1 = only the active entry)
   // Neurons integrated in the last step (both networks while blending); before
   // the first step, those of the active entry.
@@ -105,6 +109,8 @@ class AdaptiveController final : public Controller {
   int active_ = 0, previous_ = -1;
   int blend_samples_ = 0, blend_done_ = 0;  // blend length and progress (samples)
   int hold_samples_ = 0, since_switch_ = 0;
+  int stand_samples_ = 0, stand_left_ = 0;  // the stance before a steeper slope entry (samples)
+  bool from_stance_ = false;                // the blend fades in from the stance, not an entry
   double blend_weight_ = 1.0;
   int switches_ = 0;
   int stepped_neurons_ = 0;  // neurons integrated in the last step

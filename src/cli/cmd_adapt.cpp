@@ -137,7 +137,8 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
                  {"rough_floor_deg", ep.rough_floor_deg},
                  {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
                  {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg},
-                 {"hold_steeper_slope", sp.hold_steeper_slope}, {"handover", to_string(sp.handover)}};
+                 {"hold_steeper_slope", sp.hold_steeper_slope}, {"crest_to_gentler_slope", sp.crest_to_gentler_slope},
+                 {"stand_before_steeper_seconds", sp.stand_before_steeper_seconds}, {"handover", to_string(sp.handover)}};
   return j;
 }
 
@@ -262,6 +263,11 @@ void add_adapt_command(CLI::App& app, int& status) {
   cmd->add_option("--hold", s.min_hold_seconds, "Minimum time between switches (s)")->capture_default_str();
   cmd->add_flag("--hold-steeper", s.hold_steeper_slope,
                 "Keep the active slope entry while the estimate is a gentler slope (over a crest)");
+  cmd->add_flag("--crest-to-gentler", s.crest_to_gentler_slope,
+                "With --hold-steeper: leaving a slope, hand over to the next gentler slope entry, not the flat or rough one");
+  cmd->add_option("--stand-before-steeper", s.stand_before_steeper_seconds,
+                  "Hold the stance this long at a switch to a steeper slope entry, then fade into it (s; 0 = off)")
+      ->capture_default_str();
   cmd->add_option_function<std::string>(
          "--handover", [&s](const std::string& text) { s.handover = parse_handover(text, "--handover"); },
          "What the incoming entry's oscillator starts from at a switch: shared (the neurons both have; default), fresh "

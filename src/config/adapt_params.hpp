@@ -67,6 +67,19 @@ struct SwitchParams {
   // or asks for a steeper entry; a slope steeper than every entry then takes
   // the nearest (steepest) entry instead of the generalist.
   bool hold_steeper_slope = false;
+  // Over a crest, with hold_steeper_slope: when the estimate leaves the slope
+  // class, the next gentler slope entry of the same sign takes over (one step
+  // down per switch) instead of the flat or rough one. A slope gait hands the
+  // crest to a gentler slope gait, which walks level ground better than a
+  // steep one and stands on the slope better than a level one.
+  bool crest_to_gentler_slope = false;
+  // At a switch to a slope entry steeper than the active one (flat and rough
+  // count as 0 deg), the joints hold the stance for this long (s) before the
+  // incoming entry fades in from it; its oscillator waits too (under fresh it
+  // starts from its initial state at the end of the stance; under running it
+  // runs on). A gait that reaches the foot at speed then hands over a robot
+  // that has stopped, as the steep gaits were evolved from. 0 = off.
+  double stand_before_steeper_seconds = 0.0;
   Handover handover = Handover::kShared;
 };
 void validate_switch_params(const SwitchParams& params, const std::string& where);

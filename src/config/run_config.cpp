@@ -154,6 +154,10 @@ void visit_config(RunConfig& c, V& v) {
   v.real("slope_tolerance_deg", s.slope_tolerance_deg, 0.0, 90.0, "a slope entry suits an estimated slope only within this angle (deg)");
   v.boolean("hold_steeper_slope", s.hold_steeper_slope,
             "keep the active slope entry while the estimate is a gentler slope of the same sign (over a crest)");
+  v.boolean("crest_to_gentler_slope", s.crest_to_gentler_slope,
+            "with hold_steeper_slope: when the estimate leaves the slope class, the next gentler slope entry takes over, not the flat or rough one");
+  v.real("stand_before_steeper_seconds", s.stand_before_steeper_seconds, 0.0, 10.0,
+         "hold the stance this long at a switch to a steeper slope entry, then fade into it (s); 0 = off");
   v.named("handover", s.handover, parse_handover_field, name_of<Handover>,
           "what the incoming entry's oscillator starts from at a switch: shared (the neurons both have), fresh (its initial state) or running (every entry runs all along)");
 }

@@ -285,10 +285,14 @@ TEST(Controller, HoldPreventsChatteringWhenTheEstimateFlips) {
 }
 
 TEST(Controller, StepsAllocateNothingAcrossSwitches) {
-  const ControllerLibrary lib = two_structures();
+  ControllerLibrary lib = two_structures();
+  lib.entries[1].label = "slope:20";  // so that a switch to it may stand first
+  lib.entries[1].condition = Condition{GroundClass::kSlope, 20.0};
+  for (const double stand : {0.0, 0.3})
   for (Handover handover : {Handover::kShared, Handover::kFresh, Handover::kRunning}) {
     SwitchParams sp;
     sp.handover = handover;
+    sp.stand_before_steeper_seconds = stand;
     AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
     Level s;
     JointAngles t{};
@@ -298,7 +302,7 @@ TEST(Controller, StepsAllocateNothingAcrossSwitches) {
       if (k % 300 == 100) c.begin_switch(1 - c.active());
       c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
     }
-    EXPECT_EQ(test::heap_allocations() - before, 0) << to_string(handover);
+    EXPECT_EQ(test::heap_allocations() - before, 0) << to_string(handover) << ", stance " << stand << " s";
     EXPECT_GE(c.switch_count(), 6);
   }
 }
@@ -355,6 +359,78 @@ TEST(Controller, HoldsTheSteeperSlopeEntryOverACrest) {
   sp.hold_steeper_slope = false;
   EXPECT_EQ(sel(GroundClass::kSlope, 8.8, 1), 0);
 }
+
+TEST(Controller, CrestToGentlerSlopeStepsDownOneEntryAtATime) {
+  ControllerLibrary lib;
+  lib.entries.push_back(entry("rough", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:5", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:14", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:20", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:-14", shaped_genome({1})));
+  SwitchParams sp;
+  sp.hold_steeper_slope = true;
+  auto sel = [&](GroundClass cls, double deg, int current) { return select_entry(lib, Condition{cls, deg}, current, sp); };
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 3), 0);  // off: the ground's own entry
+  sp.crest_to_gentler_slope = true;
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 3), 2);   // 20 -> 14, not 20 -> -14 or rough
+  EXPECT_EQ(sel(GroundClass::kRough, 0.0, 2), 1);  // 14 -> 5
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 1), 0);   // 5 -> the ground's own entry
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 4), 0);   // no gentler downhill entry
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 0), 0);   // not on a slope entry: unchanged
+  EXPECT_EQ(sel(GroundClass::kSlope, 6.0, 3), 3);  // on the slope the hold rules
+  sp.hold_steeper_slope = false;                   // it is a refinement of the hold
+  EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 3), 0);
+}
+
+// A switch to a steeper slope entry holds the stance for
+// stand_before_steeper_seconds, with the incoming oscillator waiting, then
+// fades in from the stance; a switch to a gentler entry does not stand (and
+// StepsAllocateNothingAcrossSwitches covers stances too).
+TEST(Controller, StandsBeforeASteeperSlopeEntryThenFadesInFromTheStance) {
+  ControllerLibrary lib = two_structures();
+  lib.entries[1] = entry("slope:20", lib.entries[1].genome);
+  lib.entries[1].cpg = lib.entries[0].cpg;
+  const JointAngles stance = stance_angles(default_robot());
+  for (Handover handover : {Handover::kShared, Handover::kFresh, Handover::kRunning}) {
+    SwitchParams sp;
+    sp.handover = handover;
+    sp.stand_before_steeper_seconds = 0.3;
+    AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+    Level s;
+    JointAngles t{};
+    for (int k = 0; k < 123; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+    ASSERT_GT(max_abs_diff(t, stance), 0.05) << "the gait moves away from the stance";
+    c.begin_switch(1);
+    const OscillatorState waiting = c.state(1);
+    for (int k = 0; k < 30; ++k) {
+      EXPECT_TRUE(c.standing()) << k;
+      EXPECT_TRUE(c.blending());
+      c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+      ASSERT_EQ(max_abs_diff(t, stance), 0.0) << "sample " << k << " of the stance, " << to_string(handover);
+      EXPECT_EQ(c.switch_count(), 1) << "no switch during the stance";
+    }
+    EXPECT_FALSE(c.standing());
+    if (handover == Handover::kRunning) {
+      EXPECT_NE(c.state(1).u, waiting.u) << "a running oscillator runs on";
+    } else {
+      EXPECT_EQ(c.state(1).u, waiting.u) << "the incoming oscillator waits for the stance";
+      EXPECT_EQ(c.state(1).v, waiting.v);
+    }
+    // Then the blend from the stance: the first target is next to it, and
+    // after blend_seconds only the entry drives.
+    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+    EXPECT_GT(max_abs_diff(t, stance), 0.0);
+    EXPECT_LT(max_abs_diff(t, stance), 0.01);
+    for (int k = 0; k < 60; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+    EXPECT_FALSE(c.blending());
+    EXPECT_EQ(c.blend_weight(), 1.0);
+    // Back to the level entry: no stance, the usual blend from entry 1.
+    c.begin_switch(0);
+    EXPECT_FALSE(c.standing());
+    EXPECT_EQ(c.previous(), 1);
+  }
+}
+
 // The adaptive controller in the one control loop (AdaptRunner on
 // EpisodeRunner, its estimator scored by an observer, the reality gap on)
 // allocates nothing per sample: a 4 s episode allocates exactly what a 1 s one

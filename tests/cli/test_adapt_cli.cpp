@@ -160,6 +160,15 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["handover"], "running");
   EXPECT_EQ(ideal["params"]["handover"], "shared") << "the default";
+  EXPECT_EQ(ideal["params"]["stand_before_steeper_seconds"], 0.0) << "the default: off";
+  EXPECT_EQ(ideal["params"]["crest_to_gentler_slope"], false);
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --stand-before-steeper 1.5 --crest-to-gentler");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["stand_before_steeper_seconds"], 1.5);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["crest_to_gentler_slope"], true);
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --stand-before-steeper -1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("stand_before_steeper_seconds"), std::string::npos) << r.err;
   r = run_quadevo("adapt " + lib + " --terrain flat --rough-enter-factor 1.2 --rough-exit-factor 1.5");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("rough_exit_factor"), std::string::npos) << r.err;

@@ -3,6 +3,7 @@
 // killed mid-run, a checkpoint with one byte changed, a deleted best.json.
 // Each ends with a clear message and a status, the last checkpoint stays
 // intact, and a resume after the repair gives the bytes of an uninterrupted run.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -104,7 +105,11 @@ fs::path Faults::dir_;
 // SIGXFSZ ignored the write fails with EFBIG, as on a full disk with ENOSPC.
 TEST_F(Faults, FullDiskWhileTheCheckpointIsWritten) {
   const fs::path run = dir_ / "full", err = dir_ / "full.err";
-  const auto limit = static_cast<rlim_t>(fs::file_size(whole() / "checkpoint.json") - 1);
+  // Below the last checkpoint, but room for config.toml (every config key,
+  // so it grows with the config): the run then fails at a checkpoint, that of
+  // generation 1 here (8.7 kB, above both), and generation 0's stays.
+  const auto limit = static_cast<rlim_t>(
+      std::max(fs::file_size(whole() / "checkpoint.json") - 1, fs::file_size(whole() / "config.toml")));
   const pid_t pid = start(run, err, [limit] {
     ::signal(SIGXFSZ, SIG_IGN);
     const rlimit r{limit, limit};

@@ -20,6 +20,10 @@ COMMITTED = [
     "seed 4's 14° foot gait, seed 1's long-curriculum 20°=shared=docs/results/adapt/slopes-foot-s4",
     "seed 4's 14° foot gait, seed 1's long-curriculum 20°=fresh=docs/results/adapt/handover-state/slopes-foot-s4-fresh",
     "seed 4's 14° foot gait, seed 1's long-curriculum 20°=running=docs/results/adapt/handover-state/slopes-foot-s4-running",
+    "seed 4's 14° foot gait, seed 1's long-curriculum 20°=fresh+stand:1.5=docs/results/adapt/handover-state/slopes-foot-s4-fresh-stand1.5",
+    "seed 4's 14° foot gait, seed 1's long-curriculum 20°=fresh+crest=docs/results/adapt/handover-state/slopes-foot-s4-fresh-crest",
+    "seed 4's 14° foot gait, seed 1's long-curriculum 20°=fresh+stand:1.5+crest=docs/results/adapt/handover-state/slopes-foot-s4-fresh-stand1.5-crest",
+    "seed 4's 14° foot gait, the 20° entry evolved with the stance=fresh+stand:1.5+crest=docs/results/adapt/handover-loop-stand-s1",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=shared=docs/results/adapt/slopes-foot20-s7",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=fresh=docs/results/adapt/handover-state/slopes-foot20-s7-fresh",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=running=docs/results/adapt/handover-state/slopes-foot20-s7-running",
@@ -30,10 +34,10 @@ def run(*args):
     return subprocess.run([sys.executable, script, *args], capture_output=True, text=True, cwd=root)
 
 
-def record(course, controller, distance, fell, handover=None):
+def record(course, controller, distance, fell, handover=None, **params):
     result = {"terrain": "course:flat(3m),rough(3m),slope:14(3m),flat(3m)", "distance": distance, "fell": fell}
     if handover:
-        result["params"] = {"handover": handover}
+        result["params"] = {"handover": handover, **params}
     return json.dumps({"course": course, "seed": 1, "controller": controller, "result": result})
 
 
@@ -61,6 +65,20 @@ with tempfile.TemporaryDirectory() as tmp:
                   expect[1], [expect[1][0], "lib", "fresh", "–", "–", "–", "1/1 (0 falls)"]]
         if rows != expect:
             failures.append("rows %r, expected %r" % (rows, expect))
+    stand = folder("stand", [record("D (rough, slope 20)", "adaptive", 3.0, True, "fresh",
+                                    stand_before_steeper_seconds=1.5, crest_to_gentler_slope=True)])
+    done = run(out, "lib=fresh+stand:1.5+crest=" + stand)
+    rows = [[c.strip() for c in l.strip().strip("|").split("|")] for l in open(out) if " | lib | " in l] \
+        if done.returncode == 0 else done.stderr
+    if rows != [[seeds, "lib", "fresh, stance 1.5 s, crest steps down", "–", "–", "–", "0/1 (1 fall)"]
+                for seeds in ("test 1-10", "validation 11-20")]:
+        failures.append("the stance and crest row: %r" % (rows,))
+    for spec, says in (("lib=fresh+crest=", "params.stand_before_steeper_seconds: expected 0.0, got 1.5"),
+                       ("lib=fresh+stand:1.5=", "params.crest_to_gentler_slope: expected False, got True"),
+                       ("lib=fresh+stand:x=", "expected LABEL=MODE=DIR"), ("lib=warm=", "expected LABEL=MODE=DIR")):
+        bad = run(out, spec + stand)
+        if bad.returncode != 2 or says not in bad.stderr:
+            failures.append("%s: status %d, stderr %r" % (spec, bad.returncode, bad.stderr))
     bad = run(out, "lib=running=" + new)
     if bad.returncode != 2 or "params.handover: expected running, got fresh" not in bad.stderr:
         failures.append("another handover: status %d, stderr %r" % (bad.returncode, bad.stderr))
