@@ -225,6 +225,10 @@ if(QUADEVO_BUILD_TESTS)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_network_growth.py
                    $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(scripts_network_growth PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
+  add_test(NAME docs_config_defaults
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_config_doc.py
+                   $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(docs_config_defaults PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
   add_test(NAME scripts_servo_compare
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_servo_compare.py
                    $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
