@@ -24,6 +24,7 @@ COMMITTED = [
     "seed 4's 14° foot gait, seed 1's long-curriculum 20°=fresh+crest=docs/results/adapt/handover-state/slopes-foot-s4-fresh-crest",
     "seed 4's 14° foot gait, seed 1's long-curriculum 20°=fresh+stand:1.5+crest=docs/results/adapt/handover-state/slopes-foot-s4-fresh-stand1.5-crest",
     "seed 4's 14° foot gait, the 20° entry evolved with the stance=fresh+stand:1.5+crest=docs/results/adapt/handover-loop-stand-s1",
+    "seed 4's 14° foot gait, that 20° entry, the rough entry evolved with the stance=fresh+stand:1.5+crest=docs/results/adapt/handover-rough-loop-stand-s1",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=shared=docs/results/adapt/slopes-foot20-s7",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=fresh=docs/results/adapt/handover-state/slopes-foot20-s7-fresh",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=running=docs/results/adapt/handover-state/slopes-foot20-s7-running",
