@@ -184,6 +184,9 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
   if (a.estimator.slope_exit_deg > a.estimator.slope_enter_deg)
     throw_input_error(file, "adapt.slope_exit_deg", "at most adapt.slope_enter_deg (" + format_double(a.estimator.slope_enter_deg) + ")",
                       format_double(a.estimator.slope_exit_deg));
+  if (a.switching.crest_to_gentler_slope && !a.switching.hold_steeper_slope)
+    throw_input_error(file, "adapt.crest_to_gentler_slope",
+                      "false without adapt.hold_steeper_slope (it changes where the hold gives way)", "true");
   if (a.estimator.rough_exit_factor > a.estimator.rough_enter_factor)
     throw_input_error(file, "adapt.rough_exit_factor",
                       "at most adapt.rough_enter_factor (" + format_double(a.estimator.rough_enter_factor) + ")",

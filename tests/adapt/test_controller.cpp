@@ -37,6 +37,16 @@ ControllerLibrary two_structures() {
   return lib;
 }
 
+// The same two structures with entry 1 a 20 deg slope entry, so that a
+// switch to it is a switch to a steeper one (and may stand first).
+ControllerLibrary level_and_steep() {
+  ControllerLibrary lib = two_structures();
+  const CpgParams cpg = lib.entries[1].cpg;
+  lib.entries[1] = entry("slope:20", lib.entries[1].genome);
+  lib.entries[1].cpg = cpg;
+  return lib;
+}
+
 // Sensors of level ground with every foot down: the estimator says flat.
 struct Level {
   SensorInputs inputs{0.0, 0.0, 1.0, 1.0, 1.0, 1.0};
@@ -285,25 +295,24 @@ TEST(Controller, HoldPreventsChatteringWhenTheEstimateFlips) {
 }
 
 TEST(Controller, StepsAllocateNothingAcrossSwitches) {
-  ControllerLibrary lib = two_structures();
-  lib.entries[1].label = "slope:20";  // so that a switch to it may stand first
-  lib.entries[1].condition = Condition{GroundClass::kSlope, 20.0};
-  for (const double stand : {0.0, 0.3})
-  for (Handover handover : {Handover::kShared, Handover::kFresh, Handover::kRunning}) {
-    SwitchParams sp;
-    sp.handover = handover;
-    sp.stand_before_steeper_seconds = stand;
-    AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
-    Level s;
-    JointAngles t{};
-    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
-    const long before = test::heap_allocations();
-    for (int k = 0; k < 2000; ++k) {
-      if (k % 300 == 100) c.begin_switch(1 - c.active());
+  const ControllerLibrary lib = level_and_steep();
+  for (const double stand : {0.0, 0.3}) {
+    for (Handover handover : {Handover::kShared, Handover::kFresh, Handover::kRunning}) {
+      SwitchParams sp;
+      sp.handover = handover;
+      sp.stand_before_steeper_seconds = stand;
+      AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+      Level s;
+      JointAngles t{};
       c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+      const long before = test::heap_allocations();
+      for (int k = 0; k < 2000; ++k) {
+        if (k % 300 == 100) c.begin_switch(1 - c.active());
+        c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+      }
+      EXPECT_EQ(test::heap_allocations() - before, 0) << to_string(handover) << ", stance " << stand << " s";
+      EXPECT_GE(c.switch_count(), 6);
     }
-    EXPECT_EQ(test::heap_allocations() - before, 0) << to_string(handover) << ", stance " << stand << " s";
-    EXPECT_GE(c.switch_count(), 6);
   }
 }
 
@@ -387,9 +396,7 @@ TEST(Controller, CrestToGentlerSlopeStepsDownOneEntryAtATime) {
 // fades in from the stance; a switch to a gentler entry does not stand (and
 // StepsAllocateNothingAcrossSwitches covers stances too).
 TEST(Controller, StandsBeforeASteeperSlopeEntryThenFadesInFromTheStance) {
-  ControllerLibrary lib = two_structures();
-  lib.entries[1] = entry("slope:20", lib.entries[1].genome);
-  lib.entries[1].cpg = lib.entries[0].cpg;
+  const ControllerLibrary lib = level_and_steep();
   const JointAngles stance = stance_angles(default_robot());
   for (Handover handover : {Handover::kShared, Handover::kFresh, Handover::kRunning}) {
     SwitchParams sp;

@@ -162,7 +162,11 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   EXPECT_EQ(ideal["params"]["handover"], "shared") << "the default";
   EXPECT_EQ(ideal["params"]["stand_before_steeper_seconds"], 0.0) << "the default: off";
   EXPECT_EQ(ideal["params"]["crest_to_gentler_slope"], false);
-  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --stand-before-steeper 1.5 --crest-to-gentler");
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --crest-to-gentler");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("crest_to_gentler_slope: expected false without hold_steeper_slope (--hold-steeper)"),
+            std::string::npos) << r.err;
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --stand-before-steeper 1.5 --hold-steeper --crest-to-gentler");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["stand_before_steeper_seconds"], 1.5);
   EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["crest_to_gentler_slope"], true);

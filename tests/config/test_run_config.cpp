@@ -235,7 +235,7 @@ TEST(Config, AdaptSectionRoundTripsAndDefaultsToPlainEpisodes) {
   EXPECT_FALSE(back.adapt.switching.crest_to_gentler_slope) << "the default";
   EXPECT_EQ(back.adapt.switching.stand_before_steeper_seconds, 0.0) << "the default: off";
   const RunConfig stand = parse_config(
-      "[adapt]\ncrest_to_gentler_slope = true\nstand_before_steeper_seconds = 1.5\n", "t.toml");
+      "[adapt]\nhold_steeper_slope = true\ncrest_to_gentler_slope = true\nstand_before_steeper_seconds = 1.5\n", "t.toml");
   EXPECT_TRUE(stand.adapt.switching.crest_to_gentler_slope);
   EXPECT_EQ(stand.adapt.switching.stand_before_steeper_seconds, 1.5);
   const RunConfig stand_back = parse_config(config_to_toml(stand), "back.toml");
@@ -271,6 +271,9 @@ TEST(Config, BadAdaptSectionNamesTheKey) {
   EXPECT_NE(e.find("test.toml: adapt.blend_seconds"), std::string::npos) << e;
   e = error_of("[adapt]\nhandover = \"warm\"\n");
   EXPECT_NE(e.find("test.toml: adapt.handover: expected shared, fresh or running, got 'warm'"), std::string::npos) << e;
+  e = error_of("[adapt]\ncrest_to_gentler_slope = true\n");
+  EXPECT_NE(e.find("test.toml: adapt.crest_to_gentler_slope: expected false without adapt.hold_steeper_slope"),
+            std::string::npos) << e;
   e = error_of("[adapt]\nstand_before_steeper_seconds = 11.0\n");
   EXPECT_NE(e.find("test.toml: adapt.stand_before_steeper_seconds"), std::string::npos) << e;
   e = error_of("[adapt]\nhold_steeper = true\n");
