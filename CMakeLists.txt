@@ -221,6 +221,9 @@ if(QUADEVO_BUILD_TESTS)
   add_test(NAME scripts_handover_table
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_handover_table.py ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(scripts_handover_table PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
+  add_test(NAME scripts_where_runs_end
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_where_runs_end.py ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(scripts_where_runs_end PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
   add_test(NAME scripts_network_growth
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_network_growth.py
                    $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})

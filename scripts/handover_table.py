@@ -8,10 +8,11 @@ from the raw.jsonl files that scripts/adapt_compare.py wrote
     usage: handover_table.py OUT.md LABEL=MODE=DIR [...]
 
 LABEL names the library. MODE is the handover the runs in DIR used, then
-optionally `+stand:SECONDS` (--stand-before-steeper) and `+crest`
-(--crest-to-gentler), e.g. fresh+stand:1.5+crest. Each is checked against the
-file's own `params` where it is recorded (runs written before an option
-existed used its default: shared, 0 s, no step down). A run counts as crossed
+optionally `+stand:SECONDS` (--stand-before-steeper), `+crest`
+(--crest-to-gentler), `+pitch:DEG` (--stand-on-pitch) and `+crouch:RAD`
+(--stand-crouch), e.g. fresh+stand:1.5+crest+pitch:10+crouch:0.2. Each is
+checked against the file's own `params` where it is recorded (runs written
+before an option existed used its default: shared, 0 s, no step down, 0, 0). A run counts as crossed
 by adapt_compare's rule (no fall, the torso 0.5 m onto the last segment).
 """
 import json
@@ -24,32 +25,41 @@ from adapt_compare import crossed, write_atomic  # noqa: E402
 COURSES = ["A", "B", "C", "D"]
 
 
+NUMBERS = {"stand": 1, "pitch": 3, "crouch": 4}  # MODE part -> place in the mode tuple
+PARAMS = ("handover", "stand_before_steeper_seconds", "crest_to_gentler_slope", "stand_on_pitch_deg", "stand_crouch_rad")
+
+
 def parse_mode(spec):
-    """MODE -> (handover, stand seconds, crest step down), or None if malformed."""
+    """MODE -> (handover, stand seconds, crest step down, reflex pitch deg, crouch rad), or None if malformed."""
     parts = spec.split("+")
-    handover, stand, crest = parts[0], 0.0, False
-    if handover not in ("shared", "fresh", "running"):
+    mode = [parts[0], 0.0, False, 0.0, 0.0]
+    if mode[0] not in ("shared", "fresh", "running"):
         return None
     for p in parts[1:]:
+        name, _, value = p.partition(":")
         if p == "crest":
-            crest = True
-        elif p.startswith("stand:"):
+            mode[2] = True
+        elif name in NUMBERS and value:
             try:
-                stand = float(p[len("stand:"):])
+                mode[NUMBERS[name]] = float(value)
             except ValueError:
                 return None
         else:
             return None
-    return handover, stand, crest
+    return tuple(mode)
 
 
 def mode_text(mode):
-    handover, stand, crest = mode
+    handover, stand, crest, pitch, crouch = mode
     text = handover
     if stand > 0:
         text += f", stance {stand:g} s"
     if crest:
         text += ", crest steps down"
+    if pitch > 0:
+        text += f", pitch reflex {pitch:g}°"
+    if crouch > 0:
+        text += f", crouch {crouch:g} rad"
     return text
 
 
@@ -68,8 +78,9 @@ def load(path, mode):
             d = rec["result"]
             params = d.get("params", {})
             got = (params.get("handover", "shared"), float(params.get("stand_before_steeper_seconds", 0.0)),
-                   bool(params.get("crest_to_gentler_slope", False)))
-            for key, want, have in zip(("handover", "stand_before_steeper_seconds", "crest_to_gentler_slope"), mode, got):
+                   bool(params.get("crest_to_gentler_slope", False)), float(params.get("stand_on_pitch_deg", 0.0)),
+                   float(params.get("stand_crouch_rad", 0.0)))
+            for key, want, have in zip(PARAMS, mode, got):
                 if want != have:
                     sys.stderr.write(f"handover_table.py: {path}:{n}: params.{key}: expected {want}, got {have}\n")
                     sys.exit(2)
@@ -111,7 +122,7 @@ def main():
             mode = parse_mode(mode_spec) if mode_spec is not None else None
             if mode is None:
                 sys.stderr.write(f"handover_table.py: {spec}: expected LABEL=MODE=DIR, MODE shared, fresh or running "
-                                 "with optional +stand:SECONDS and +crest\n")
+                                 "with optional +stand:SECONDS, +crest, +pitch:DEG and +crouch:RAD\n")
                 sys.exit(2)
             per = load(os.path.join(folder, part, "raw.jsonl"), mode)
             lines.append(f"| {seeds} | {label} | {mode_text(mode)} | " +
@@ -120,7 +131,8 @@ def main():
     lines.append("Folders: " + ", ".join(f"`{s.split('=', 2)[2]}` ({s.split('=', 2)[1]})" for s in specs) + ". "
                  "Each was made by `scripts/slopes_library.sh QUADEVO DIR SLOPE14_RUN SLOPE20_RUN FLAG...` with the flags "
                  "above and, but for the shared folders (made before the option), `--handover MODE`, "
-                 "with `--stand-before-steeper SECONDS` and `--crest-to-gentler` where the mode says so; a library with an "
+                 "with `--stand-before-steeper SECONDS`, `--crest-to-gentler`, `--stand-on-pitch DEG` and `--stand-crouch RAD` "
+                 "where the mode says so; a library with an "
                  "entry evolved in the loop was built with `quadevo library add` instead and compared by "
                  "`scripts/adapt_compare.py` with the same flags (docs/results.md names its run).")
     write_atomic(out, "\n".join(lines) + "\n")

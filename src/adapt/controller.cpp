@@ -107,6 +107,19 @@ AdaptiveController::AdaptiveController(const ControllerLibrary& library, const E
       fixed_(fixed_entry),
       estimator_(estimator, robot, control_dt) {
   validate_switch_params(switching_, "switching");
+  // The crouched stance: hip_x and ankle + c, knee + 2c, within the limits.
+  stand_pose_ = stance_;
+  const double c = switching_.stand_crouch_rad;
+  for (auto& leg : stand_pose_) {
+    leg[kHipX] += c;
+    leg[kKnee] += 2.0 * c;
+    leg[kAnkle] += c;
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const JointLimit& lim = robot.limits[static_cast<std::size_t>(j)];
+      leg[static_cast<std::size_t>(j)] = std::clamp(leg[static_cast<std::size_t>(j)], lim.lo, lim.hi);
+    }
+  }
+  reflex_pitch_rad_ = switching_.stand_on_pitch_deg * M_PI / 180.0;
   const auto n = library_.entries.size();
   if (n == 0) throw InputError("controller library: expected at least one entry, got none");
   if (fixed_ >= static_cast<int>(n)) throw std::invalid_argument("AdaptiveController: fixed entry out of range");
@@ -156,6 +169,8 @@ void AdaptiveController::reset(int entry) {
   blend_weight_ = 1.0;
   stand_left_ = 0;
   from_stance_ = false;
+  reflex_ = false;
+  reflexes_ = 0;
   since_switch_ = hold_samples_;  // a switch may come as soon as the estimate asks
   switches_ = 0;
   stepped_neurons_ = nets_[static_cast<std::size_t>(entry)].neuron_count();
@@ -193,8 +208,12 @@ void AdaptiveController::begin_switch(int entry) {
   // Flat and rough ground count as 0 deg.
   const auto steepness = [](const Condition& c) { return c.cls == GroundClass::kSlope ? std::fabs(c.slope_deg) : 0.0; };
   const bool steeper = steepness(library_.entries[to].condition) > steepness(library_.entries[from].condition);
+  // A switch during the pitch reflex's stance: to a steeper entry the stance
+  // starts again; to another, the joints fade in from the stance held.
+  const bool was_standing = stand_left_ > 0;
   stand_left_ = steeper ? stand_samples_ : 0;
-  from_stance_ = stand_left_ > 0;
+  from_stance_ = stand_left_ > 0 || was_standing;
+  reflex_ = false;
   previous_ = from_stance_ ? -1 : active_;
   active_ = entry;
   estimator_.set_rough_baseline(baselines_[to]);
@@ -221,7 +240,19 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
                               const std::array<bool, kLegs>& contact, const JointAngles& measured,
                               JointAngles& targets) {
   const Condition& estimate = estimator_.update(pitch, roll, contact, measured);
-  if (fixed_ < 0 && previous_ < 0 && !from_stance_ && since_switch_ >= hold_samples_) {
+  // The pitch reflex: a gait for level ground that pitches beyond the
+  // threshold stops in the stance before the estimator has called the slope.
+  if (reflex_pitch_rad_ > 0.0 && fixed_ < 0 && previous_ < 0 && !from_stance_ &&
+      library_.entries[static_cast<std::size_t>(active_)].condition.cls != GroundClass::kSlope &&
+      std::fabs(pitch) > reflex_pitch_rad_) {
+    stand_left_ = stand_samples_;
+    from_stance_ = true;
+    reflex_ = true;
+    blend_done_ = 0;
+    ++reflexes_;
+  }
+  const bool may_switch = previous_ < 0 && (!from_stance_ || (reflex_ && stand_left_ > 0));
+  if (fixed_ < 0 && may_switch && since_switch_ >= hold_samples_) {
     const int want = select_entry(library_, estimate, active_, switching_);
     if (want >= 0 && want != active_) begin_switch(want);
   }
@@ -240,14 +271,14 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
     stepped_neurons_ += nets_[i].neuron_count();
   }
   if (standing) {
-    --stand_left_;
-    targets = stance_;
+    if (--stand_left_ == 0) reflex_ = false;
+    targets = stand_pose_;
     blend_weight_ = 0.0;
     return;
   }
   targets_of(active_, targets);
   if (previous_ >= 0 || from_stance_) {
-    if (from_stance_) scratch_ = stance_;
+    if (from_stance_) scratch_ = stand_pose_;
     else targets_of(previous_, scratch_);
     ++blend_done_;
     blend_weight_ = smoothstep01(static_cast<double>(blend_done_) / blend_samples_);

@@ -14,6 +14,9 @@
 //     blended, (1 - a) * old + a * new with a = smoothstep(t / blend_seconds);
 //   - with stand_before_steeper_seconds, a switch to a steeper slope entry
 //     first holds the stance for that long, then blends from the stance;
+//     with stand_on_pitch_deg, a body pitch beyond it on a flat or rough
+//     entry starts that stance at once (the pitch reflex), and a switch may
+//     start while it holds; with stand_crouch_rad, every stance is crouched;
 //   - no other switch starts during a stance or blend or within
 //     min_hold_seconds of the last one, on top of the estimator's own
 //     hysteresis.
@@ -77,6 +80,9 @@ class AdaptiveController final : public Controller {
   int previous() const { return previous_; }  // the entry being faded out, or -1
   bool blending() const { return previous_ >= 0 || from_stance_; }  // a stance before a steeper entry counts
   bool standing() const { return stand_left_ > 0; }  // the joints hold the stance before a steeper entry
+  bool reflex() const { return reflex_; }  // the stance was started by the pitch, not by a switch
+  int reflex_count() const { return reflexes_; }  // pitch reflexes this episode
+  const JointAngles& stand_pose() const { return stand_pose_; }  // the stance held (stand_crouch_rad applied)
   double blend_weight() const { return blend_weight_; }  // a of the current targets (1 = only the active entry)
   // Neurons integrated in the last step (both networks while blending); before
   // the first step, those of the active entry.
@@ -95,7 +101,8 @@ class AdaptiveController final : public Controller {
 
   ControllerLibrary library_;  // a copy: the controller owns what it runs
   SwitchParams switching_;
-  JointAngles stance_{};
+  JointAngles stance_{};      // the robot's: the targets' base
+  JointAngles stand_pose_{};  // held during a stance and blended from
   double dt_ = 0.01;
   int fixed_ = -1;
   int start_ = 0;
@@ -111,6 +118,9 @@ class AdaptiveController final : public Controller {
   int hold_samples_ = 0, since_switch_ = 0;
   int stand_samples_ = 0, stand_left_ = 0;  // the stance before a steeper slope entry (samples)
   bool from_stance_ = false;                // the blend fades in from the stance, not an entry
+  bool reflex_ = false;                     // the stance held now was started by the pitch
+  double reflex_pitch_rad_ = 0.0;           // stand_on_pitch_deg; 0 = off
+  int reflexes_ = 0;
   double blend_weight_ = 1.0;
   int switches_ = 0;
   int stepped_neurons_ = 0;  // neurons integrated in the last step

@@ -89,6 +89,7 @@ class CourseScorer final : public EpisodeObserver, public TraceColumns {
     out_.mean_neurons = e.steps > 0 ? neuron_sum_ / e.steps : 0.0;
     if (e.fell) out_.fall_time = e.t;
     out_.final_segment = segment_at(e.sensors.position[0]);
+    out_.pitch_reflexes = controller_.reflex_count();
   }
 
   void trace_columns(std::vector<std::string>& columns) const override {

@@ -86,6 +86,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
     sw.push_back({{"time", s.time}, {"x", s.x}, {"from", label(s.from)}, {"to", label(s.to)}});
   }
   j["switches"] = sw;
+  j["pitch_reflexes"] = r.pitch_reflexes;
   nlohmann::ordered_json est;
   est["accuracy"] = r.accuracy();
   est["settled_accuracy"] = r.settled_scored ? nlohmann::ordered_json(r.settled_accuracy()) : nlohmann::ordered_json(nullptr);
@@ -138,7 +139,9 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
                  {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
                  {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg},
                  {"hold_steeper_slope", sp.hold_steeper_slope}, {"crest_to_gentler_slope", sp.crest_to_gentler_slope},
-                 {"stand_before_steeper_seconds", sp.stand_before_steeper_seconds}, {"handover", to_string(sp.handover)}};
+                 {"stand_before_steeper_seconds", sp.stand_before_steeper_seconds},
+                 {"stand_on_pitch_deg", sp.stand_on_pitch_deg}, {"stand_crouch_rad", sp.stand_crouch_rad},
+                 {"handover", to_string(sp.handover)}};
   return j;
 }
 
@@ -267,6 +270,12 @@ void add_adapt_command(CLI::App& app, int& status) {
                 "With --hold-steeper: leaving a slope, hand over to the next gentler slope entry, not the flat or rough one");
   cmd->add_option("--stand-before-steeper", s.stand_before_steeper_seconds,
                   "Hold the stance this long at a switch to a steeper slope entry, then fade into it (s; 0 = off)")
+      ->capture_default_str();
+  cmd->add_option("--stand-on-pitch", s.stand_on_pitch_deg,
+                  "With --stand-before-steeper: on a flat or rough entry, a |pitch| beyond this starts the stance at once (deg; 0 = off)")
+      ->capture_default_str();
+  cmd->add_option("--stand-crouch", s.stand_crouch_rad,
+                  "Every stance is the robot's flexed by this: hip_x and ankle + c, knee + 2c (rad; 0 = the robot's stance)")
       ->capture_default_str();
   cmd->add_option_function<std::string>(
          "--handover", [&s](const std::string& text) { s.handover = parse_handover(text, "--handover"); },

@@ -74,6 +74,16 @@ void validate_switch_params(const SwitchParams& p, const std::string& where) {
   if (!(p.stand_before_steeper_seconds >= 0.0 && p.stand_before_steeper_seconds <= 10.0)) {
     fail("stand_before_steeper_seconds", "a time in [0, 10] s", p.stand_before_steeper_seconds);
   }
+  if (!(p.stand_on_pitch_deg >= 0.0 && p.stand_on_pitch_deg <= 90.0)) {
+    fail("stand_on_pitch_deg", "an angle in [0, 90] deg", p.stand_on_pitch_deg);
+  }
+  if (p.stand_on_pitch_deg > 0.0 && !(p.stand_before_steeper_seconds > 0.0)) {
+    throw_input_error(where, "stand_on_pitch_deg", "0 without stand_before_steeper_seconds (--stand-before-steeper), the stance it starts",
+                      format_double(p.stand_on_pitch_deg));
+  }
+  if (!(p.stand_crouch_rad >= 0.0 && p.stand_crouch_rad <= 1.0)) {
+    fail("stand_crouch_rad", "an angle in [0, 1] rad", p.stand_crouch_rad);
+  }
 }
 
 }  // namespace quadevo

@@ -80,6 +80,18 @@ struct SwitchParams {
   // runs on). A gait that reaches the foot at speed then hands over a robot
   // that has stopped, as the steep gaits were evolved from. 0 = off.
   double stand_before_steeper_seconds = 0.0;
+  // With stand_before_steeper_seconds: while a flat or rough entry is active,
+  // a body pitch beyond this (|pitch|, deg) starts that stance at once, before
+  // the estimator has called the slope; a switch may start while it holds (a
+  // switch to a steeper entry restarts it). The gait that walks onto a steep
+  // slope rears up on its hind legs within the incline window and the dwell,
+  // and a stance begun after that comes too late (docs/adaptive.md#the-pitch-reflex). 0 = off.
+  double stand_on_pitch_deg = 0.0;
+  // Every stance (of the two options above) is the robot's stance flexed by
+  // this much (rad): hip_x and ankle + c, knee + 2c (with equal thigh and
+  // shank the foot stays under the hip and the sole's pitch is kept; the
+  // hips come lower, and so the centre of mass), within the joint limits.
+  double stand_crouch_rad = 0.0;
   Handover handover = Handover::kShared;
 };
 void validate_switch_params(const SwitchParams& params, const std::string& where);

@@ -158,6 +158,10 @@ void visit_config(RunConfig& c, V& v) {
             "with hold_steeper_slope: when the estimate leaves the slope class, the next gentler slope entry takes over, not the flat or rough one");
   v.real("stand_before_steeper_seconds", s.stand_before_steeper_seconds, 0.0, 10.0,
          "hold the stance this long at a switch to a steeper slope entry, then fade into it (s); 0 = off");
+  v.real("stand_on_pitch_deg", s.stand_on_pitch_deg, 0.0, 90.0,
+         "with stand_before_steeper_seconds: on a flat or rough entry, a |pitch| beyond this starts the stance at once (deg); 0 = off");
+  v.real("stand_crouch_rad", s.stand_crouch_rad, 0.0, 1.0,
+         "every stance flexes the robot's stance by this: hip_x and ankle + c, knee + 2c (rad)");
   v.named("handover", s.handover, parse_handover_field, name_of<Handover>,
           "what the incoming entry's oscillator starts from at a switch: shared (the neurons both have), fresh (its initial state) or running (every entry runs all along)");
 }
@@ -187,6 +191,10 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
   if (a.switching.crest_to_gentler_slope && !a.switching.hold_steeper_slope)
     throw_input_error(file, "adapt.crest_to_gentler_slope",
                       "false without adapt.hold_steeper_slope (it changes where the hold gives way)", "true");
+  if (a.switching.stand_on_pitch_deg > 0.0 && !(a.switching.stand_before_steeper_seconds > 0.0))
+    throw_input_error(file, "adapt.stand_on_pitch_deg",
+                      "0 without adapt.stand_before_steeper_seconds (the stance it starts)",
+                      format_double(a.switching.stand_on_pitch_deg));
   if (a.estimator.rough_exit_factor > a.estimator.rough_enter_factor)
     throw_input_error(file, "adapt.rough_exit_factor",
                       "at most adapt.rough_enter_factor (" + format_double(a.estimator.rough_enter_factor) + ")",

@@ -301,6 +301,7 @@ TEST(Controller, StepsAllocateNothingAcrossSwitches) {
       SwitchParams sp;
       sp.handover = handover;
       sp.stand_before_steeper_seconds = stand;
+      sp.stand_on_pitch_deg = stand > 0.0 ? 10.0 : 0.0;  // and the pitch reflex, on every 7th sample's pitch
       AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
       Level s;
       JointAngles t{};
@@ -308,7 +309,7 @@ TEST(Controller, StepsAllocateNothingAcrossSwitches) {
       const long before = test::heap_allocations();
       for (int k = 0; k < 2000; ++k) {
         if (k % 300 == 100) c.begin_switch(1 - c.active());
-        c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+        c.step(s.inputs, k % 7 == 0 ? 0.3 : 0.0, 0.0, s.contact, s.angles, t);
       }
       EXPECT_EQ(test::heap_allocations() - before, 0) << to_string(handover) << ", stance " << stand << " s";
       EXPECT_GE(c.switch_count(), 6);
@@ -436,6 +437,127 @@ TEST(Controller, StandsBeforeASteeperSlopeEntryThenFadesInFromTheStance) {
     EXPECT_FALSE(c.standing());
     EXPECT_EQ(c.previous(), 1);
   }
+}
+
+// The crouched stance (stand_crouch_rad): hip_x and ankle + c, knee + 2c on
+// every leg, within the joint limits.
+TEST(Controller, CrouchedStanceFlexesHipAnkleAndTwiceTheKneeWithinLimits) {
+  const ControllerLibrary lib = level_and_steep();
+  const Robot robot = default_robot();
+  SwitchParams sp;
+  EXPECT_EQ(max_abs_diff(AdaptiveController(lib, EstimatorParams{}, sp, robot, kDt).stand_pose(), stance_angles(robot)), 0.0)
+      << "the default: the robot's stance";
+  sp.stand_crouch_rad = 0.2;
+  JointAngles want = stance_angles(robot);
+  for (auto& leg : want) {
+    leg[kHipX] += 0.2;
+    leg[kKnee] += 2.0 * 0.2;
+    leg[kAnkle] += 0.2;
+  }
+  EXPECT_EQ(max_abs_diff(AdaptiveController(lib, EstimatorParams{}, sp, robot, kDt).stand_pose(), want), 0.0);
+  sp.stand_crouch_rad = 1.0;  // the knee would pass its limit
+  const JointAngles deep = AdaptiveController(lib, EstimatorParams{}, sp, robot, kDt).stand_pose();
+  const JointAngles stance = stance_angles(robot);
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const auto& want_leg = stance[static_cast<std::size_t>(leg)];
+    const auto& got = deep[static_cast<std::size_t>(leg)];
+    EXPECT_EQ(got[kHipY], want_leg[kHipY]);
+    EXPECT_EQ(got[kHipX], std::min(want_leg[kHipX] + 1.0, robot.limits[kHipX].hi));
+    EXPECT_EQ(got[kKnee], std::min(want_leg[kKnee] + 2.0, robot.limits[kKnee].hi));
+    EXPECT_EQ(got[kAnkle], std::min(want_leg[kAnkle] + 1.0, robot.limits[kAnkle].hi));
+    EXPECT_EQ(got[kKnee], robot.limits[kKnee].hi) << "clamped";
+  }
+}
+
+// The pitch reflex (stand_on_pitch_deg): on a level entry a pitch beyond the
+// threshold starts the (crouched) stance at once, without a switch, and the
+// entry then fades in again from it; not below the threshold, not on a slope
+// entry, not with the option off.
+TEST(Controller, PitchBeyondTheThresholdOnALevelEntryStartsTheStance) {
+  const ControllerLibrary lib = level_and_steep();
+  SwitchParams sp;
+  sp.handover = Handover::kFresh;
+  sp.stand_before_steeper_seconds = 0.3;
+  sp.stand_on_pitch_deg = 10.0;
+  sp.stand_crouch_rad = 0.2;
+  const double below = 9.9 * M_PI / 180.0, beyond = 10.1 * M_PI / 180.0;
+  AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+  const JointAngles pose = c.stand_pose();
+  Level s;
+  JointAngles t{};
+  for (int k = 0; k < 20; ++k) c.step(s.inputs, below, 0.0, s.contact, s.angles, t);
+  EXPECT_FALSE(c.standing());
+  EXPECT_EQ(c.reflex_count(), 0) << "not below the threshold";
+  ASSERT_GT(max_abs_diff(t, pose), 0.05) << "the gait drives";
+  c.step(s.inputs, -beyond, 0.0, s.contact, s.angles, t);  // nose down counts too
+  EXPECT_TRUE(c.standing());
+  EXPECT_TRUE(c.reflex());
+  EXPECT_EQ(c.reflex_count(), 1);
+  EXPECT_EQ(c.active(), 0) << "a reflex is no switch";
+  EXPECT_EQ(c.switch_count(), 0);
+  EXPECT_EQ(max_abs_diff(t, pose), 0.0);
+  const OscillatorState waiting = c.state(0);
+  for (int k = 1; k < 30; ++k) {
+    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+    ASSERT_EQ(max_abs_diff(t, pose), 0.0) << "sample " << k << " of the stance";
+  }
+  EXPECT_FALSE(c.standing());
+  EXPECT_FALSE(c.reflex());
+  EXPECT_EQ(c.state(0).u, waiting.u) << "the entry's oscillator waits for the stance";
+  c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  EXPECT_GT(max_abs_diff(t, pose), 0.0) << "then it fades in from the stance";
+  EXPECT_LT(max_abs_diff(t, pose), 0.01);
+  for (int k = 0; k < 60; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  EXPECT_FALSE(c.blending());
+
+  // A switch to a steeper entry during the reflex starts the stance again.
+  c.step(s.inputs, beyond, 0.0, s.contact, s.angles, t);
+  ASSERT_TRUE(c.reflex());
+  for (int k = 0; k < 10; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  c.begin_switch(1);
+  EXPECT_FALSE(c.reflex());
+  for (int k = 0; k < 30; ++k) {
+    EXPECT_TRUE(c.standing()) << k;
+    c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+    ASSERT_EQ(max_abs_diff(t, pose), 0.0) << "sample " << k << " of the switch's stance";
+  }
+  for (int k = 0; k < 60; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  ASSERT_FALSE(c.blending());
+  c.step(s.inputs, 3.0 * beyond, 0.0, s.contact, s.angles, t);
+  EXPECT_FALSE(c.standing()) << "no reflex on a slope entry";
+  EXPECT_EQ(c.reflex_count(), 2);
+
+  sp.stand_on_pitch_deg = 0.0;
+  AdaptiveController off(lib, EstimatorParams{}, sp, default_robot(), kDt);
+  for (int k = 0; k < 20; ++k) off.step(s.inputs, 1.0, 0.0, s.contact, s.angles, t);
+  EXPECT_EQ(off.reflex_count(), 0) << "off: no reflex at any pitch";
+}
+
+// During the reflex's stance the estimate may switch: a steep pitch read as
+// a slope calls the slope entry before the reflex's stance has ended.
+TEST(Controller, TheEstimateMaySwitchDuringThePitchReflex) {
+  const ControllerLibrary lib = level_and_steep();
+  SwitchParams sp;
+  sp.stand_before_steeper_seconds = 1.0;
+  sp.stand_on_pitch_deg = 10.0;
+  EstimatorParams ep;  // short windows: the estimate follows within a few samples
+  ep.dwell_seconds = 0.05;
+  ep.incline_window_seconds = 0.05;
+  ep.rough_window_seconds = 0.05;
+  AdaptiveController c(lib, ep, sp, default_robot(), kDt);
+  Level s;
+  JointAngles t{};
+  const double pitch = 20.0 * M_PI / 180.0;
+  int switched_at = -1;
+  for (int k = 0; k < 100 && switched_at < 0; ++k) {
+    c.step(s.inputs, pitch, 0.0, s.contact, s.angles, t);
+    if (c.switch_count() > 0) switched_at = k;
+  }
+  EXPECT_EQ(c.reflex_count(), 1);
+  ASSERT_GE(switched_at, 1) << "the reflex first, then the switch";
+  EXPECT_LT(switched_at, 100) << "before the reflex's 1 s stance ended";
+  EXPECT_EQ(c.active(), 1);
+  EXPECT_TRUE(c.standing()) << "the switch's own stance";
 }
 
 // The adaptive controller in the one control loop (AdaptRunner on

@@ -241,6 +241,13 @@ TEST(Config, AdaptSectionRoundTripsAndDefaultsToPlainEpisodes) {
   const RunConfig stand_back = parse_config(config_to_toml(stand), "back.toml");
   EXPECT_TRUE(stand_back.adapt.switching.crest_to_gentler_slope);
   EXPECT_EQ(stand_back.adapt.switching.stand_before_steeper_seconds, 1.5);
+  EXPECT_EQ(back.adapt.switching.stand_on_pitch_deg, 0.0) << "the default: off";
+  EXPECT_EQ(back.adapt.switching.stand_crouch_rad, 0.0) << "the default: the robot's stance";
+  const RunConfig reflex = parse_config(
+      "[adapt]\nstand_before_steeper_seconds = 1.5\nstand_on_pitch_deg = 10.0\nstand_crouch_rad = 0.2\n", "t.toml");
+  const RunConfig reflex_back = parse_config(config_to_toml(reflex), "back.toml");
+  EXPECT_EQ(reflex_back.adapt.switching.stand_on_pitch_deg, 10.0);
+  EXPECT_EQ(reflex_back.adapt.switching.stand_crouch_rad, 0.2);
 }
 
 TEST(Config, CrossedScoreNeedsALibraryAndCourses) {
@@ -276,6 +283,13 @@ TEST(Config, BadAdaptSectionNamesTheKey) {
             std::string::npos) << e;
   e = error_of("[adapt]\nstand_before_steeper_seconds = 11.0\n");
   EXPECT_NE(e.find("test.toml: adapt.stand_before_steeper_seconds"), std::string::npos) << e;
+  e = error_of("[adapt]\nstand_on_pitch_deg = 10.0\n");
+  EXPECT_NE(e.find("test.toml: adapt.stand_on_pitch_deg: expected 0 without adapt.stand_before_steeper_seconds"),
+            std::string::npos) << e;
+  e = error_of("[adapt]\nstand_before_steeper_seconds = 1.5\nstand_on_pitch_deg = 91.0\n");
+  EXPECT_NE(e.find("test.toml: adapt.stand_on_pitch_deg"), std::string::npos) << e;
+  e = error_of("[adapt]\nstand_crouch_rad = -0.1\n");
+  EXPECT_NE(e.find("test.toml: adapt.stand_crouch_rad"), std::string::npos) << e;
   e = error_of("[adapt]\nhold_steeper = true\n");
   EXPECT_NE(e.find("test.toml: adapt.hold_steeper"), std::string::npos) << e;
   EXPECT_NE(e.find("hold_steeper_slope"), std::string::npos) << e << " (the keys it could be)";
