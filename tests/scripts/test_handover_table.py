@@ -26,6 +26,7 @@ COMMITTED = [
     "seed 4's 14° foot gait, the 20° entry evolved with the stance=fresh+stand:1.5+crest=docs/results/adapt/handover-loop-stand-s1",
     "seed 4's 14° foot gait, that 20° entry, the rough entry evolved with the stance=fresh+stand:1.5+crest=docs/results/adapt/handover-rough-loop-stand-s1",
     "seed 4's 14° foot gait, the 20° entry evolved with the stance=fresh+stand:1.5+crest+pitch:10+crouch:0.2=docs/results/adapt/handover-reflex-s1",
+    "seed 4's 14° foot gait, the 20° entry evolved with the pitch reflex=fresh+stand:1.5+crest+pitch:10+crouch:0.2=docs/results/adapt/handover-reflex-loop-s1",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=shared=docs/results/adapt/slopes-foot20-s7",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=fresh=docs/results/adapt/handover-state/slopes-foot20-s7-fresh",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=running=docs/results/adapt/handover-state/slopes-foot20-s7-running",

@@ -17,7 +17,8 @@ script = os.path.join(root, "scripts", "where_runs_end.py")
 failures = []
 HELDOUT = "docs/results/adapt/handover-reflex-s1/heldout-61-100"
 COMMITTED = ["without the reflex=" + HELDOUT + "-without/raw.jsonl",
-             "pitch reflex 10°, crouch 0.2 rad=" + HELDOUT + "/raw.jsonl"]
+             "pitch reflex 10°, crouch 0.2 rad=" + HELDOUT + "/raw.jsonl",
+             "and the 20° entry evolved with them=docs/results/adapt/handover-reflex-loop-s1/heldout-61-100/raw.jsonl"]
 
 
 def run(*args):
