@@ -533,6 +533,30 @@ TEST(Controller, PitchBeyondTheThresholdOnALevelEntryStartsTheStance) {
   EXPECT_EQ(off.reflex_count(), 0) << "off: no reflex at any pitch";
 }
 
+// A switch during the reflex's stance to an entry that is not steeper (here
+// flat to rough) ends the stance, and the new entry fades in from it.
+TEST(Controller, ASwitchToALevelEntryDuringThePitchReflexFadesInFromTheStance) {
+  const ControllerLibrary lib = two_structures();
+  SwitchParams sp;
+  sp.stand_before_steeper_seconds = 0.3;
+  sp.stand_on_pitch_deg = 10.0;
+  sp.stand_crouch_rad = 0.2;
+  AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
+  const JointAngles pose = c.stand_pose();
+  Level s;
+  JointAngles t{};
+  for (int k = 0; k < 20; ++k) c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  c.step(s.inputs, 0.2, 0.0, s.contact, s.angles, t);
+  ASSERT_TRUE(c.reflex());
+  c.begin_switch(1);
+  EXPECT_FALSE(c.standing()) << "not steeper: the stance ends";
+  EXPECT_TRUE(c.blending());
+  EXPECT_EQ(c.previous(), -1) << "the fade starts from the stance, not from the flat entry";
+  c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
+  EXPECT_GT(max_abs_diff(t, pose), 0.0);
+  EXPECT_LT(max_abs_diff(t, pose), 0.01);
+}
+
 // During the reflex's stance the estimate may switch: a steep pitch read as
 // a slope calls the slope entry before the reflex's stance has ended.
 TEST(Controller, TheEstimateMaySwitchDuringThePitchReflex) {
