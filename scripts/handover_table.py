@@ -9,10 +9,11 @@ from the raw.jsonl files that scripts/adapt_compare.py wrote
 
 LABEL names the library. MODE is the handover the runs in DIR used, then
 optionally `+stand:SECONDS` (--stand-before-steeper), `+crest`
-(--crest-to-gentler), `+pitch:DEG` (--stand-on-pitch) and `+crouch:RAD`
-(--stand-crouch), e.g. fresh+stand:1.5+crest+pitch:10+crouch:0.2. Each is
-checked against the file's own `params` where it is recorded (runs written
-before an option existed used its default: shared, 0 s, no step down, 0, 0). A run counts as crossed
+(--crest-to-gentler), `+pitch:DEG` (--stand-on-pitch), `+crouch:RAD`
+(--stand-crouch) and `+crest-hold:SECONDS` (--crest-hold), e.g.
+fresh+stand:1.5+crest+pitch:10+crouch:0.2. Each is checked against the
+file's own `params` where it is recorded (runs written before an option
+existed used its default: shared, 0 s, no step down, 0, 0, 0 s). A run counts as crossed
 by adapt_compare's rule (no fall, the torso 0.5 m onto the last segment).
 """
 import json
@@ -25,14 +26,16 @@ from adapt_compare import crossed, write_atomic  # noqa: E402
 COURSES = ["A", "B", "C", "D"]
 
 
-NUMBERS = {"stand": 1, "pitch": 3, "crouch": 4}  # MODE part -> place in the mode tuple
-PARAMS = ("handover", "stand_before_steeper_seconds", "crest_to_gentler_slope", "stand_on_pitch_deg", "stand_crouch_rad")
+NUMBERS = {"stand": 1, "pitch": 3, "crouch": 4, "crest-hold": 5}  # MODE part -> place in the mode tuple
+PARAMS = ("handover", "stand_before_steeper_seconds", "crest_to_gentler_slope", "stand_on_pitch_deg", "stand_crouch_rad",
+          "crest_hold_seconds")
 
 
 def parse_mode(spec):
-    """MODE -> (handover, stand seconds, crest step down, reflex pitch deg, crouch rad), or None if malformed."""
+    """MODE -> (handover, stand seconds, crest step down, reflex pitch deg, crouch rad, crest hold seconds), or None
+    if malformed."""
     parts = spec.split("+")
-    mode = [parts[0], 0.0, False, 0.0, 0.0]
+    mode = [parts[0], 0.0, False, 0.0, 0.0, 0.0]
     if mode[0] not in ("shared", "fresh", "running"):
         return None
     for p in parts[1:]:
@@ -50,7 +53,7 @@ def parse_mode(spec):
 
 
 def mode_text(mode):
-    handover, stand, crest, pitch, crouch = mode
+    handover, stand, crest, pitch, crouch, crest_hold = mode
     text = handover
     if stand > 0:
         text += f", stance {stand:g} s"
@@ -60,6 +63,8 @@ def mode_text(mode):
         text += f", pitch reflex {pitch:g}°"
     if crouch > 0:
         text += f", crouch {crouch:g} rad"
+    if crest_hold > 0:
+        text += f", crest hold {crest_hold:g} s"
     return text
 
 
@@ -79,7 +84,7 @@ def load(path, mode):
             params = d.get("params", {})
             got = (params.get("handover", "shared"), float(params.get("stand_before_steeper_seconds", 0.0)),
                    bool(params.get("crest_to_gentler_slope", False)), float(params.get("stand_on_pitch_deg", 0.0)),
-                   float(params.get("stand_crouch_rad", 0.0)))
+                   float(params.get("stand_crouch_rad", 0.0)), float(params.get("crest_hold_seconds", 0.0)))
             for key, want, have in zip(PARAMS, mode, got):
                 if want != have:
                     sys.stderr.write(f"handover_table.py: {path}:{n}: params.{key}: expected {want}, got {have}\n")
@@ -122,7 +127,7 @@ def main():
             mode = parse_mode(mode_spec) if mode_spec is not None else None
             if mode is None:
                 sys.stderr.write(f"handover_table.py: {spec}: expected LABEL=MODE=DIR, MODE shared, fresh or running "
-                                 "with optional +stand:SECONDS, +crest, +pitch:DEG and +crouch:RAD\n")
+                                 "with optional +stand:SECONDS, +crest, +pitch:DEG, +crouch:RAD and +crest-hold:SECONDS\n")
                 sys.exit(2)
             per = load(os.path.join(folder, part, "raw.jsonl"), mode)
             lines.append(f"| {seeds} | {label} | {mode_text(mode)} | " +
@@ -131,7 +136,7 @@ def main():
     lines.append("Folders: " + ", ".join(f"`{s.split('=', 2)[2]}` ({s.split('=', 2)[1]})" for s in specs) + ". "
                  "Each was made by `scripts/slopes_library.sh QUADEVO DIR SLOPE14_RUN SLOPE20_RUN FLAG...` with the flags "
                  "above and, but for the shared folders (made before the option), `--handover MODE`, "
-                 "with `--stand-before-steeper SECONDS`, `--crest-to-gentler`, `--stand-on-pitch DEG` and `--stand-crouch RAD` "
+                 "with `--stand-before-steeper SECONDS`, `--crest-to-gentler`, `--stand-on-pitch DEG`, `--stand-crouch RAD` and `--crest-hold SECONDS` "
                  "where the mode says so; a library with an "
                  "entry evolved in the loop was built with `quadevo library add` instead and compared by "
                  "`scripts/adapt_compare.py` with the same flags (docs/results.md names its run).")

@@ -120,6 +120,9 @@ AdaptiveController::AdaptiveController(const ControllerLibrary& library, const E
     }
   }
   reflex_pitch_rad_ = switching_.stand_on_pitch_deg * M_PI / 180.0;
+  unheld_ = switching_;
+  unheld_.hold_steeper_slope = false;
+  unheld_.crest_to_gentler_slope = false;
   const auto n = library_.entries.size();
   if (n == 0) throw InputError("controller library: expected at least one entry, got none");
   if (fixed_ >= static_cast<int>(n)) throw std::invalid_argument("AdaptiveController: fixed entry out of range");
@@ -154,6 +157,7 @@ AdaptiveController::AdaptiveController(const ControllerLibrary& library, const E
   blend_samples_ = std::max(1, static_cast<int>(std::lround(switching_.blend_seconds / dt_)));
   hold_samples_ = static_cast<int>(std::lround(switching_.min_hold_seconds / dt_));
   stand_samples_ = static_cast<int>(std::lround(switching_.stand_before_steeper_seconds / dt_));
+  crest_hold_samples_ = static_cast<int>(std::lround(switching_.crest_hold_seconds / dt_));
   start_ = fixed_ >= 0 ? fixed_ : 0;
   reset(start_);
 }
@@ -171,6 +175,8 @@ void AdaptiveController::reset(int entry) {
   from_stance_ = false;
   reflex_ = false;
   reflexes_ = 0;
+  held_samples_ = 0;
+  crest_timeouts_ = 0;
   since_switch_ = hold_samples_;  // a switch may come as soon as the estimate asks
   switches_ = 0;
   stepped_neurons_ = nets_[static_cast<std::size_t>(entry)].neuron_count();
@@ -220,6 +226,7 @@ void AdaptiveController::begin_switch(int entry) {
   blend_done_ = 0;
   blend_weight_ = 0.0;
   since_switch_ = 0;
+  held_samples_ = 0;
   ++switches_;
 }
 
@@ -252,9 +259,30 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
     ++reflexes_;
   }
   const bool may_switch = previous_ < 0 && (!from_stance_ || (reflex_ && stand_left_ > 0));
-  if (fixed_ < 0 && may_switch && since_switch_ >= hold_samples_) {
+  if (fixed_ < 0) {
     const int want = select_entry(library_, estimate, active_, switching_);
-    if (want >= 0 && want != active_) begin_switch(want);
+    // The hold's timeout: how long the hold alone has kept the active slope
+    // entry against a gentler slope of the same sign (not against a reading
+    // steeper than every entry, which the hold also answers).
+    const Condition& held = library_.entries[static_cast<std::size_t>(active_)].condition;
+    int unheld = -1;
+    if (crest_hold_samples_ > 0 && want == active_ && held.cls == GroundClass::kSlope &&
+        estimate.cls == GroundClass::kSlope && estimate.slope_deg * held.slope_deg > 0.0 &&
+        std::fabs(estimate.slope_deg) < std::fabs(held.slope_deg)) {
+      unheld = select_entry(library_, estimate, active_, unheld_);
+      held_samples_ = unheld != active_ ? held_samples_ + 1 : 0;
+    } else {
+      held_samples_ = 0;
+    }
+    if (may_switch && since_switch_ >= hold_samples_) {
+      if (want >= 0 && want != active_) {
+        begin_switch(want);
+      } else if (held_samples_ >= crest_hold_samples_ && unheld >= 0 && unheld != active_) {
+        const int down = switching_.crest_to_gentler_slope ? next_gentler_slope(library_, active_) : -1;
+        ++crest_timeouts_;
+        begin_switch(down >= 0 ? down : unheld);
+      }
+    }
   }
   ++since_switch_;
 

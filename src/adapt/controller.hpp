@@ -17,6 +17,8 @@
 //     with stand_on_pitch_deg, a body pitch beyond it on a flat or rough
 //     entry starts that stance at once (the pitch reflex), and a switch may
 //     start while it holds; with stand_crouch_rad, every stance is crouched;
+//   - with crest_hold_seconds, the hold of hold_steeper_slope gives way after
+//     keeping the active slope entry that long against the estimate;
 //   - no other switch starts during a stance or blend or within
 //     min_hold_seconds of the last one, on top of the estimator's own
 //     hysteresis.
@@ -82,6 +84,7 @@ class AdaptiveController final : public Controller {
   bool standing() const { return stand_left_ > 0; }  // the joints hold the stance before a steeper entry
   bool reflex() const { return reflex_; }  // the stance was started by the pitch, not by a switch
   int reflex_count() const { return reflexes_; }  // pitch reflexes this episode
+  int crest_timeout_count() const { return crest_timeouts_; }  // holds ended by crest_hold_seconds this episode
   const JointAngles& stand_pose() const { return stand_pose_; }  // the stance held (stand_crouch_rad applied)
   double blend_weight() const { return blend_weight_; }  // a of the current targets (1 = only the active entry)
   // Neurons integrated in the last step (both networks while blending); before
@@ -120,6 +123,10 @@ class AdaptiveController final : public Controller {
   bool from_stance_ = false;                // the blend fades in from the stance, not an entry
   bool reflex_ = false;                     // the stance held now was started by the pitch
   double reflex_pitch_rad_ = 0.0;           // stand_on_pitch_deg; 0 = off
+  SwitchParams unheld_{};                   // switching_ without hold_steeper_slope
+  int crest_hold_samples_ = 0;              // crest_hold_seconds; 0 = off
+  int held_samples_ = 0;                    // the hold has kept the active entry against the estimate this long
+  int crest_timeouts_ = 0;
   int reflexes_ = 0;
   double blend_weight_ = 1.0;
   int switches_ = 0;

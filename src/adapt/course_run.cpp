@@ -90,6 +90,7 @@ class CourseScorer final : public EpisodeObserver, public TraceColumns {
     if (e.fell) out_.fall_time = e.t;
     out_.final_segment = segment_at(e.sensors.position[0]);
     out_.pitch_reflexes = controller_.reflex_count();
+    out_.crest_timeouts = controller_.crest_timeout_count();
   }
 
   void trace_columns(std::vector<std::string>& columns) const override {

@@ -59,6 +59,7 @@ struct AdaptResult {
   double fall_time = -1.0;   // s, when it fell, or -1
   int final_segment = 0;     // segment under the torso at the end
   int pitch_reflexes = 0;    // stances started by the pitch (SwitchParams::stand_on_pitch_deg)
+  int crest_timeouts = 0;    // holds ended by SwitchParams::crest_hold_seconds
   std::vector<double> segment_seconds;  // time spent with the torso over each segment (s)
   std::vector<int> segment_correct, segment_scored;  // estimator per true segment
 

@@ -87,6 +87,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   }
   j["switches"] = sw;
   j["pitch_reflexes"] = r.pitch_reflexes;
+  j["crest_timeouts"] = r.crest_timeouts;
   nlohmann::ordered_json est;
   est["accuracy"] = r.accuracy();
   est["settled_accuracy"] = r.settled_scored ? nlohmann::ordered_json(r.settled_accuracy()) : nlohmann::ordered_json(nullptr);
@@ -139,6 +140,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
                  {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
                  {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg},
                  {"hold_steeper_slope", sp.hold_steeper_slope}, {"crest_to_gentler_slope", sp.crest_to_gentler_slope},
+                 {"crest_hold_seconds", sp.crest_hold_seconds},
                  {"stand_before_steeper_seconds", sp.stand_before_steeper_seconds},
                  {"stand_on_pitch_deg", sp.stand_on_pitch_deg}, {"stand_crouch_rad", sp.stand_crouch_rad},
                  {"handover", to_string(sp.handover)}};
@@ -268,6 +270,9 @@ void add_adapt_command(CLI::App& app, int& status) {
                 "Keep the active slope entry while the estimate is a gentler slope (over a crest)");
   cmd->add_flag("--crest-to-gentler", s.crest_to_gentler_slope,
                 "With --hold-steeper: leaving a slope, hand over to the next gentler slope entry, not the flat or rough one");
+  cmd->add_option("--crest-hold", s.crest_hold_seconds,
+                  "With --hold-steeper: the hold gives way after keeping a slope entry this long against an estimate that asks for a gentler one (s; 0 = never)")
+      ->capture_default_str();
   cmd->add_option("--stand-before-steeper", s.stand_before_steeper_seconds,
                   "Hold the stance this long at a switch to a steeper slope entry, then fade into it (s; 0 = off)")
       ->capture_default_str();

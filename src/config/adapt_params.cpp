@@ -71,6 +71,13 @@ void validate_switch_params(const SwitchParams& p, const std::string& where) {
   if (p.crest_to_gentler_slope && !p.hold_steeper_slope) {
     throw_input_error(where, "crest_to_gentler_slope", "false without hold_steeper_slope (--hold-steeper)", "true");
   }
+  if (!(p.crest_hold_seconds >= 0.0 && p.crest_hold_seconds <= 60.0)) {
+    fail("crest_hold_seconds", "a time in [0, 60] s", p.crest_hold_seconds);
+  }
+  if (p.crest_hold_seconds > 0.0 && !p.hold_steeper_slope) {
+    throw_input_error(where, "crest_hold_seconds", "0 without hold_steeper_slope (--hold-steeper), the hold it ends",
+                      format_double(p.crest_hold_seconds));
+  }
   if (!(p.stand_before_steeper_seconds >= 0.0 && p.stand_before_steeper_seconds <= 10.0)) {
     fail("stand_before_steeper_seconds", "a time in [0, 10] s", p.stand_before_steeper_seconds);
   }

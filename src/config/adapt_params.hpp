@@ -73,6 +73,14 @@ struct SwitchParams {
   // crest to a gentler slope gait, which walks level ground better than a
   // steep one and stands on the slope better than a level one.
   bool crest_to_gentler_slope = false;
+  // With hold_steeper_slope: the hold gives way when it has kept the active
+  // slope entry against an estimate that asks for a gentler one for this long
+  // (s) without a break; then, with crest_to_gentler_slope, the next gentler
+  // slope entry takes over, otherwise the entry the estimate asks for. A
+  // climbing gait that stalls on the crest, its hind feet on the slope and
+  // the estimate a gentle slope, otherwise stands there until the episode
+  // ends (docs/adaptive.md#crests). 0 = off: the hold never times out.
+  double crest_hold_seconds = 0.0;
   // At a switch to a slope entry steeper than the active one (flat and rough
   // count as 0 deg), the joints hold the stance for this long (s) before the
   // incoming entry fades in from it; its oscillator waits too (under fresh it

@@ -156,6 +156,8 @@ void visit_config(RunConfig& c, V& v) {
             "keep the active slope entry while the estimate is a gentler slope of the same sign (over a crest)");
   v.boolean("crest_to_gentler_slope", s.crest_to_gentler_slope,
             "with hold_steeper_slope: when the estimate leaves the slope class, the next gentler slope entry takes over, not the flat or rough one");
+  v.real("crest_hold_seconds", s.crest_hold_seconds, 0.0, 60.0,
+         "with hold_steeper_slope: the hold gives way after keeping the active slope entry this long against an estimate that asks for a gentler one (s); 0 = never");
   v.real("stand_before_steeper_seconds", s.stand_before_steeper_seconds, 0.0, 10.0,
          "hold the stance this long at a switch to a steeper slope entry, then fade into it (s); 0 = off");
   v.real("stand_on_pitch_deg", s.stand_on_pitch_deg, 0.0, 90.0,
@@ -191,6 +193,9 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
   if (a.switching.crest_to_gentler_slope && !a.switching.hold_steeper_slope)
     throw_input_error(file, "adapt.crest_to_gentler_slope",
                       "false without adapt.hold_steeper_slope (it changes where the hold gives way)", "true");
+  if (a.switching.crest_hold_seconds > 0.0 && !a.switching.hold_steeper_slope)
+    throw_input_error(file, "adapt.crest_hold_seconds", "0 without adapt.hold_steeper_slope (the hold it ends)",
+                      format_double(a.switching.crest_hold_seconds));
   if (a.switching.stand_on_pitch_deg > 0.0 && !(a.switching.stand_before_steeper_seconds > 0.0))
     throw_input_error(file, "adapt.stand_on_pitch_deg",
                       "0 without adapt.stand_before_steeper_seconds (the stance it starts)",

@@ -392,6 +392,98 @@ TEST(Controller, CrestToGentlerSlopeStepsDownOneEntryAtATime) {
   EXPECT_EQ(sel(GroundClass::kFlat, 0.0, 3), 0);
 }
 
+// With crest_hold_seconds the hold gives way after keeping the active slope
+// entry that long against an estimate that asks for a gentler one: a climbing
+// gait that stalls on a crest (its hind feet on the slope, the estimate a
+// gentle slope) otherwise stands there for good. The estimate here comes from
+// the body pitch over a stance on level legs.
+TEST(Controller, CrestHoldGivesWayAfterItsTimeout) {
+  ControllerLibrary lib;
+  lib.entries.push_back(entry("rough", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:14", shaped_genome({1})));
+  lib.entries.push_back(entry("slope:20", shaped_genome({1})));
+  EstimatorParams ep;  // short windows: the estimate follows within a few samples
+  ep.dwell_seconds = 0.05;
+  ep.incline_window_seconds = 0.05;
+  ep.rough_window_seconds = 0.05;
+  const double deg = M_PI / 180.0;
+  // Run `seconds` at `pitch_deg`; the sample of the first switch, or -1.
+  struct Run {
+    int gentler_from = -1;  // first sample the estimate is a gentler slope
+    int switched_at = -1;
+  };
+  auto walk = [&](AdaptiveController& c, double pitch_deg, int samples) {
+    Level s;
+    JointAngles t{};
+    Run r;
+    const int before = c.switch_count();
+    for (int k = 0; k < samples; ++k) {
+      c.step(s.inputs, pitch_deg * deg, 0.0, s.contact, s.angles, t);
+      const Condition& e = c.estimator().estimate();
+      if (r.gentler_from < 0 && e.cls == GroundClass::kSlope && e.slope_deg < 19.0) r.gentler_from = k;
+      if (r.switched_at < 0 && c.switch_count() > before) r.switched_at = k;
+    }
+    return r;
+  };
+  SwitchParams sp;
+  sp.hold_steeper_slope = true;
+  sp.crest_to_gentler_slope = true;
+  sp.crest_hold_seconds = 0.5;
+  {
+    AdaptiveController c(lib, ep, sp, default_robot(), kDt);
+    c.reset(2);
+    EXPECT_EQ(walk(c, 20.0, 200).switched_at, -1) << "on the slope the estimate asks for the active entry";
+    EXPECT_EQ(walk(c, 40.0, 200).switched_at, -1) << "steeper than every entry: the hold answers, no timeout runs";
+    // On the crest at 6 deg (no entry within 5 deg: the estimate asks for the
+    // generalist) the hold keeps slope:20 for 0.5 s, then hands over one step down.
+    const Run r = walk(c, 6.0, 120);
+    ASSERT_GE(r.gentler_from, 0);
+    ASSERT_GE(r.switched_at, 0) << "the hold gave way";
+    EXPECT_EQ(r.switched_at - r.gentler_from, 49) << "on the 50th sample held, after crest_hold_seconds";
+    EXPECT_EQ(c.active(), 1) << "crest_to_gentler_slope: the next gentler slope entry, not rough";
+    EXPECT_EQ(c.crest_timeout_count(), 1);
+    // Then slope:14 is held against the 6 deg estimate too, and gives way to
+    // rough (after min_hold_seconds from the last switch).
+    walk(c, 6.0, 200);
+    EXPECT_EQ(c.active(), 0);
+    EXPECT_EQ(c.crest_timeout_count(), 2);
+  }
+  {
+    // An estimate that returns to the slope's angle before the timeout starts it again.
+    AdaptiveController c(lib, ep, sp, default_robot(), kDt);
+    c.reset(2);
+    walk(c, 20.0, 100);
+    for (int i = 0; i < 5; ++i) {
+      EXPECT_EQ(walk(c, 6.0, 35).switched_at, -1) << i;
+      walk(c, 20.0, 20);
+    }
+    EXPECT_EQ(c.active(), 2);
+    EXPECT_EQ(c.crest_timeout_count(), 0);
+  }
+  {
+    // Without crest_to_gentler_slope the timeout hands over to what the estimate asks for.
+    SwitchParams plain = sp;
+    plain.crest_to_gentler_slope = false;
+    AdaptiveController c(lib, ep, plain, default_robot(), kDt);
+    c.reset(2);
+    walk(c, 20.0, 100);
+    walk(c, 6.0, 200);
+    EXPECT_EQ(c.active(), 0);
+    EXPECT_EQ(c.crest_timeout_count(), 1);
+  }
+  {
+    // Off (0, the default): the hold keeps the climbing gait on the crest for good.
+    SwitchParams off = sp;
+    off.crest_hold_seconds = 0.0;
+    AdaptiveController c(lib, ep, off, default_robot(), kDt);
+    c.reset(2);
+    walk(c, 20.0, 100);
+    EXPECT_EQ(walk(c, 6.0, 3000).switched_at, -1);
+    EXPECT_EQ(c.active(), 2);
+    EXPECT_EQ(c.crest_timeout_count(), 0);
+  }
+}
+
 // A switch to a steeper slope entry holds the stance for
 // stand_before_steeper_seconds, with the incoming oscillator waiting, then
 // fades in from the stance; a switch to a gentler entry does not stand (and

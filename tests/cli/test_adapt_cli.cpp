@@ -183,6 +183,15 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["stand_on_pitch_deg"], 10.0);
   EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["stand_crouch_rad"], 0.2);
+  EXPECT_EQ(ideal["params"]["crest_hold_seconds"], 0.0) << "the default: off";
+  EXPECT_EQ(ideal["crest_timeouts"], 0);
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --crest-hold 8");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("crest_hold_seconds: expected 0 without hold_steeper_slope (--hold-steeper)"), std::string::npos)
+      << r.err;
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --hold-steeper --crest-hold 8");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["crest_hold_seconds"], 8.0);
   r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --stand-crouch 1.5");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("stand_crouch_rad"), std::string::npos) << r.err;

@@ -248,6 +248,9 @@ TEST(Config, AdaptSectionRoundTripsAndDefaultsToPlainEpisodes) {
   const RunConfig reflex_back = parse_config(config_to_toml(reflex), "back.toml");
   EXPECT_EQ(reflex_back.adapt.switching.stand_on_pitch_deg, 10.0);
   EXPECT_EQ(reflex_back.adapt.switching.stand_crouch_rad, 0.2);
+  EXPECT_EQ(back.adapt.switching.crest_hold_seconds, 0.0) << "the default: the hold never times out";
+  const RunConfig crest = parse_config("[adapt]\nhold_steeper_slope = true\ncrest_hold_seconds = 8.0\n", "t.toml");
+  EXPECT_EQ(parse_config(config_to_toml(crest), "back.toml").adapt.switching.crest_hold_seconds, 8.0);
 }
 
 TEST(Config, CrossedScoreNeedsALibraryAndCourses) {
@@ -281,6 +284,11 @@ TEST(Config, BadAdaptSectionNamesTheKey) {
   e = error_of("[adapt]\ncrest_to_gentler_slope = true\n");
   EXPECT_NE(e.find("test.toml: adapt.crest_to_gentler_slope: expected false without adapt.hold_steeper_slope"),
             std::string::npos) << e;
+  e = error_of("[adapt]\ncrest_hold_seconds = 8.0\n");
+  EXPECT_NE(e.find("test.toml: adapt.crest_hold_seconds: expected 0 without adapt.hold_steeper_slope"), std::string::npos)
+      << e;
+  e = error_of("[adapt]\nhold_steeper_slope = true\ncrest_hold_seconds = 61.0\n");
+  EXPECT_NE(e.find("test.toml: adapt.crest_hold_seconds"), std::string::npos) << e;
   e = error_of("[adapt]\nstand_before_steeper_seconds = 11.0\n");
   EXPECT_NE(e.find("test.toml: adapt.stand_before_steeper_seconds"), std::string::npos) << e;
   e = error_of("[adapt]\nstand_on_pitch_deg = 10.0\n");

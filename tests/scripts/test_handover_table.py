@@ -27,6 +27,7 @@ COMMITTED = [
     "seed 4's 14° foot gait, that 20° entry, the rough entry evolved with the stance=fresh+stand:1.5+crest=docs/results/adapt/handover-rough-loop-stand-s1",
     "seed 4's 14° foot gait, the 20° entry evolved with the stance=fresh+stand:1.5+crest+pitch:10+crouch:0.2=docs/results/adapt/handover-reflex-s1",
     "seed 4's 14° foot gait, the 20° entry evolved with the pitch reflex=fresh+stand:1.5+crest+pitch:10+crouch:0.2=docs/results/adapt/handover-reflex-loop-s1",
+    "seed 4's 14° foot gait, the 20° entry evolved with the pitch reflex=fresh+stand:1.5+crest+pitch:10+crouch:0.2+crest-hold:8=docs/results/adapt/handover-reflex-loop-crest-hold-s1",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=shared=docs/results/adapt/slopes-foot20-s7",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=fresh=docs/results/adapt/handover-state/slopes-foot20-s7-fresh",
     "seed 4's 14° foot gait, seed 7's foot-of-20°=running=docs/results/adapt/handover-state/slopes-foot20-s7-running",
@@ -84,6 +85,18 @@ with tempfile.TemporaryDirectory() as tmp:
     if rows != [[seeds, "lib", "fresh, stance 1.5 s, crest steps down, pitch reflex 10°, crouch 0.2 rad", "–", "–", "–",
                  "0/1 (1 fall)"] for seeds in ("test 1-10", "validation 11-20")]:
         failures.append("the pitch reflex row: %r" % (rows,))
+    timeout = folder("timeout", [record("D (rough, slope 20)", "adaptive", 3.0, True, "fresh", stand_before_steeper_seconds=1.5,
+                                        crest_to_gentler_slope=True, stand_on_pitch_deg=10.0, stand_crouch_rad=0.2,
+                                        crest_hold_seconds=8.0)])
+    done = run(out, "lib=fresh+stand:1.5+crest+pitch:10+crouch:0.2+crest-hold:8=" + timeout)
+    rows = [[c.strip() for c in l.strip().strip("|").split("|")] for l in open(out) if " | lib | " in l] \
+        if done.returncode == 0 else done.stderr
+    if rows != [[seeds, "lib", "fresh, stance 1.5 s, crest steps down, pitch reflex 10°, crouch 0.2 rad, crest hold 8 s",
+                 "–", "–", "–", "0/1 (1 fall)"] for seeds in ("test 1-10", "validation 11-20")]:
+        failures.append("the crest hold row: %r" % (rows,))
+    bad = run(out, "lib=fresh+stand:1.5+crest+pitch:10+crouch:0.2=" + timeout)
+    if bad.returncode != 2 or "params.crest_hold_seconds: expected 0.0, got 8.0" not in bad.stderr:
+        failures.append("a crest hold not named: status %d, stderr %r" % (bad.returncode, bad.stderr))
     bad = run(out, "lib=fresh+stand:1.5+crest+pitch:10=" + reflex)
     if bad.returncode != 2 or "params.stand_crouch_rad: expected 0.0, got 0.2" not in bad.stderr:
         failures.append("a crouch not named: status %d, stderr %r" % (bad.returncode, bad.stderr))

@@ -2,8 +2,8 @@
 """scripts/where_runs_end.py: on a synthetic raw.jsonl, a crossing, falls over
 two segments and a stop give the counts the table states, single entries and
 other courses are left out, a bad file is refused with status 2; the committed
-docs/results/adapt/handover-reflex-s1/heldout-61-100/where.md is what the
-script writes from the committed files.
+where.md tables (held-out seeds 61-100 and 141-180) are what the script
+writes from the committed files.
 usage: test_where_runs_end.py SOURCE_DIR"""
 import filecmp
 import json
@@ -18,7 +18,12 @@ failures = []
 HELDOUT = "docs/results/adapt/handover-reflex-s1/heldout-61-100"
 COMMITTED = ["without the reflex=" + HELDOUT + "-without/raw.jsonl",
              "pitch reflex 10°, crouch 0.2 rad=" + HELDOUT + "/raw.jsonl",
-             "and the 20° entry evolved with them=docs/results/adapt/handover-reflex-loop-s1/heldout-61-100/raw.jsonl"]
+             "and the 20° entry evolved with them=docs/results/adapt/handover-reflex-loop-s1/heldout-61-100/raw.jsonl",
+             "and the crest's hold ends after 8 s=docs/results/adapt/handover-reflex-loop-crest-hold-s1/heldout-61-100/raw.jsonl"]
+# The seeds 141-180, held out from every choice above (where.md beside the crest hold's runs).
+FRESH = "docs/results/adapt/handover-reflex-loop-crest-hold-s1/heldout-141-180"
+COMMITTED_FRESH = ["the 20° entry evolved with the pitch reflex=docs/results/adapt/handover-reflex-loop-s1/heldout-141-180/raw.jsonl",
+                   "and the crest's hold ends after 8 s=" + FRESH + "/raw.jsonl"]
 
 
 def run(*args):
@@ -59,12 +64,13 @@ with tempfile.TemporaryDirectory() as tmp:
         failures.append("a bad record: status %d, stderr %r" % (bad.returncode, bad.stderr))
 
     regenerated = os.path.join(tmp, "committed.md")
-    done = run(regenerated, "D", *COMMITTED)
-    committed = os.path.join(root, HELDOUT, "where.md")
-    if done.returncode != 0:
-        failures.append("on the committed files: " + done.stderr)
-    elif not filecmp.cmp(regenerated, committed, shallow=False):
-        failures.append(HELDOUT + "/where.md differs from what where_runs_end.py writes")
+    for folder, files in ((HELDOUT, COMMITTED), (FRESH, COMMITTED_FRESH)):
+        done = run(regenerated, "D", *files)
+        committed = os.path.join(root, folder, "where.md")
+        if done.returncode != 0:
+            failures.append("on the committed files: " + done.stderr)
+        elif not filecmp.cmp(regenerated, committed, shallow=False):
+            failures.append(folder + "/where.md differs from what where_runs_end.py writes")
 
 for f in failures:
     print("FAIL:", f)
