@@ -16,6 +16,7 @@
 #include "adapt/library.hpp"
 #include "adapt/timeline.hpp"
 #include "cli/commands.hpp"
+#include "config/run_config.hpp"
 #include "config/world_flags.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -42,6 +43,7 @@ struct AdaptCliOptions {
   std::string viewer;
   std::string only;   // a label: that entry alone
   std::string start;  // a label: the entry at t = 0
+  std::string adapt_config;  // a run config whose [adapt] estimator and switching keys replace the flags
   AdaptOptions adapt;
 };
 
@@ -131,6 +133,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   j["estimator"]["calibration"] = cal;
   const EstimatorParams& ep = o.adapt.estimator;
   const SwitchParams& sp = o.adapt.switching;
+  if (!o.adapt_config.empty()) j["adapt_config"] = o.adapt_config;
   j["params"] = {{"incline_window_seconds", ep.incline_window_seconds}, {"rough_window_seconds", ep.rough_window_seconds},
                  {"dwell_seconds", ep.dwell_seconds}, {"rough_exit_dwell_seconds", ep.rough_exit_dwell_seconds},
                  {"slope_from_rough_dwell_seconds", ep.slope_from_rough_dwell_seconds},
@@ -197,6 +200,12 @@ void run_adapt(AdaptCliOptions& o) {
   w.episode.contact_error = o.contact_error;
   w.episode.control_delay_samples = o.control_delay_samples;
   validate_world(w, "adapt");
+  if (!o.adapt_config.empty()) {
+    // Every key is checked by the run config's reader (status 2 naming the file and key).
+    const RunConfig c = load_config_file(o.adapt_config);
+    o.adapt.estimator = c.adapt.estimator;
+    o.adapt.switching = c.adapt.switching;
+  }
   validate_estimator_params(o.adapt.estimator, "adapt");
   validate_switch_params(o.adapt.switching, "adapt");
   if (!o.only.empty()) o.adapt.fixed_entry = entry_index(lib, o.only, "--only", o.library_file);
@@ -246,6 +255,10 @@ void add_adapt_command(CLI::App& app, int& status) {
   cmd->add_option("--viewer", o->viewer, "Directory with replay.js and node_modules/three (default: the source tree's viewer/)");
   cmd->add_option("--only", o->only, "Use this library entry alone for the whole episode (the estimator still runs)");
   cmd->add_option("--start", o->start, "Entry at t = 0 (default: the library's flat entry)");
+  cmd->add_option("--adapt-config", o->adapt_config,
+                      "Run config TOML whose [adapt] estimator and switching keys set the controller (docs/config.md), "
+                      "e.g. configs/adapt/slope-courses.toml; not with the flags that set them");
+  const std::size_t first_tuning = cmd->get_options().size();
   EstimatorParams& e = o->adapt.estimator;
   SwitchParams& s = o->adapt.switching;
   cmd->add_option("--incline-window", e.incline_window_seconds, "Window of the mean ground incline (s)")
@@ -287,7 +300,15 @@ void add_adapt_command(CLI::App& app, int& status) {
          "What the incoming entry's oscillator starts from at a switch: shared (the neurons both have; default), fresh "
          "(its initial state) or running (every entry runs all episode long)")
       ->type_name("shared|fresh|running");
-  cmd->callback([o, &status] {
+  // The file or the flags, not both: which one wins would be a guess.
+  const std::vector<CLI::Option*> all = cmd->get_options();
+  const std::vector<CLI::Option*> tuning(all.begin() + static_cast<std::ptrdiff_t>(first_tuning), all.end());
+  cmd->callback([o, tuning, &status] {
+    if (!o->adapt_config.empty()) {
+      for (const CLI::Option* opt : tuning)
+        if (opt->count() > 0)
+          throw_input_error("--adapt-config", "", "no flag that sets the same keys beside it", opt->get_name());
+    }
     run_adapt(*o);
     status = 0;
   });

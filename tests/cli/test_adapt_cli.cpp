@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -199,6 +200,66 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("rough_exit_factor"), std::string::npos) << r.err;
   fs::remove_all(dir);
+}
+
+// --adapt-config FILE sets the controller from a run config's [adapt]
+// section: the same params as the flags it stands for, exclusive with them,
+// every key checked; and configs/adapt/slope-courses.toml replays a committed
+// course-D run of docs/results.md bit for bit.
+TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
+  const fs::path src(QUADEVO_SOURCE_DIR);
+  const std::string lib = (src / "docs/results/adapt/handover-reflex-loop-crest-hold-s1/library.json").string();
+  const std::string file = (src / "configs/adapt/slope-courses.toml").string();
+  const std::string flags = " --incline-window 0.5 --slope-from-rough-dwell 0.3 --hold-steeper --crest-to-gentler "
+                            "--crest-hold 8 --handover fresh --stand-before-steeper 1.5 --stand-on-pitch 10 --stand-crouch 0.2";
+  auto by_flags = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5" + flags);
+  ASSERT_EQ(by_flags.status, 0) << by_flags.err;
+  auto by_file = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5 --adapt-config " + file);
+  ASSERT_EQ(by_file.status, 0) << by_file.err;
+  const auto jf = nlohmann::json::parse(by_file.out);
+  EXPECT_EQ(jf["params"], nlohmann::json::parse(by_flags.out)["params"]);
+  EXPECT_EQ(jf["adapt_config"], file);
+  EXPECT_EQ(jf["params"]["crest_hold_seconds"], 8.0) << "not the defaults";
+
+  auto both = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5 --adapt-config " + file + " --hold-steeper");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("--adapt-config: expected no flag that sets the same keys beside it, got --hold-steeper"),
+            std::string::npos) << both.err;
+  const fs::path dir = scratch_dir("adapt-config");
+  write_text(dir / "bad.toml", "[adapt]\ncrest_hold_seconds = 8.0\n");
+  auto bad = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5 --adapt-config " + (dir / "bad.toml").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("bad.toml: adapt.crest_hold_seconds: expected 0 without adapt.hold_steeper_slope"), std::string::npos)
+      << bad.err;
+  write_text(dir / "typo.toml", "[adapt]\ncrest_hold = 8.0\n");
+  bad = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5 --adapt-config " + (dir / "typo.toml").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("typo.toml: adapt.crest_hold"), std::string::npos) << bad.err;
+  bad = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5 --adapt-config " + (dir / "none.toml").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("none.toml"), std::string::npos) << bad.err;
+
+  // Test seed 1 of course D, as scripts/adapt_compare.py ran it with the flags.
+  nlohmann::json committed;
+  {
+    std::ifstream in(src / "docs/results/adapt/handover-reflex-loop-crest-hold-s1/test/raw.jsonl");
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto rec = nlohmann::json::parse(line);
+      if (rec["controller"] == "adaptive" && rec["seed"] == 1 && rec["course"].get<std::string>()[0] == 'D')
+        committed = rec["result"];
+    }
+  }
+  ASSERT_FALSE(committed.is_null());
+  auto replay = run_quadevo("adapt " + lib + " --terrain '" + committed["terrain"].get<std::string>() +
+                            "' --seconds 60 --seed 1 --adapt-config " + file);
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const auto jr = nlohmann::json::parse(replay.out);
+  EXPECT_EQ(jr["distance"].get<double>(), committed["distance"].get<double>());
+  EXPECT_EQ(jr["tilt"].get<double>(), committed["tilt"].get<double>());
+  EXPECT_EQ(jr["crossed"], committed["crossed"]);
+  EXPECT_EQ(jr["switches"], committed["switches"]);
+  EXPECT_EQ(jr["params"], committed["params"]);
 }
 
 }  // namespace quadevo::test
