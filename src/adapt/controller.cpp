@@ -230,6 +230,20 @@ void AdaptiveController::begin_switch(int entry) {
   ++switches_;
 }
 
+int AdaptiveController::count_crest_hold(const Condition& estimate, int want) {
+  // Only the hold against a gentler slope of the same sign counts, not its
+  // answer to a reading steeper than every entry.
+  const Condition& held = library_.entries[static_cast<std::size_t>(active_)].condition;
+  if (want != active_ || held.cls != GroundClass::kSlope || estimate.cls != GroundClass::kSlope ||
+      estimate.slope_deg * held.slope_deg <= 0.0 || std::fabs(estimate.slope_deg) >= std::fabs(held.slope_deg)) {
+    held_samples_ = 0;
+    return -1;
+  }
+  const int unheld = select_entry(library_, estimate, active_, unheld_);
+  held_samples_ = unheld != active_ ? held_samples_ + 1 : 0;
+  return unheld;
+}
+
 void AdaptiveController::targets_of(int entry, JointAngles& out) {
   const auto e = static_cast<std::size_t>(entry);
   joint_signals(nets_[e], states_[e], theta_);
@@ -259,22 +273,13 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
     ++reflexes_;
   }
   const bool may_switch = previous_ < 0 && (!from_stance_ || (reflex_ && stand_left_ > 0));
-  if (fixed_ < 0) {
+  const bool ready = may_switch && since_switch_ >= hold_samples_;
+  // The crest's timeout counts every sample, so it needs the choice even
+  // while no switch may start; without it the choice is made only when one may.
+  if (fixed_ < 0 && (ready || crest_hold_samples_ > 0)) {
     const int want = select_entry(library_, estimate, active_, switching_);
-    // The hold's timeout: how long the hold alone has kept the active slope
-    // entry against a gentler slope of the same sign (not against a reading
-    // steeper than every entry, which the hold also answers).
-    const Condition& held = library_.entries[static_cast<std::size_t>(active_)].condition;
-    int unheld = -1;
-    if (crest_hold_samples_ > 0 && want == active_ && held.cls == GroundClass::kSlope &&
-        estimate.cls == GroundClass::kSlope && estimate.slope_deg * held.slope_deg > 0.0 &&
-        std::fabs(estimate.slope_deg) < std::fabs(held.slope_deg)) {
-      unheld = select_entry(library_, estimate, active_, unheld_);
-      held_samples_ = unheld != active_ ? held_samples_ + 1 : 0;
-    } else {
-      held_samples_ = 0;
-    }
-    if (may_switch && since_switch_ >= hold_samples_) {
+    const int unheld = crest_hold_samples_ > 0 ? count_crest_hold(estimate, want) : -1;
+    if (ready) {
       if (want >= 0 && want != active_) {
         begin_switch(want);
       } else if (held_samples_ >= crest_hold_samples_ && unheld >= 0 && unheld != active_) {

@@ -101,6 +101,10 @@ class AdaptiveController final : public Controller {
 
  private:
   void targets_of(int entry, JointAngles& out);
+  // With crest_hold_seconds: advance held_samples_ (samples the hold alone has
+  // kept the active slope entry against a gentler estimate); returns the entry
+  // the estimate asks for without the hold then, or -1.
+  int count_crest_hold(const Condition& estimate, int want);
 
   ControllerLibrary library_;  // a copy: the controller owns what it runs
   SwitchParams switching_;

@@ -256,8 +256,8 @@ void add_adapt_command(CLI::App& app, int& status) {
   cmd->add_option("--only", o->only, "Use this library entry alone for the whole episode (the estimator still runs)");
   cmd->add_option("--start", o->start, "Entry at t = 0 (default: the library's flat entry)");
   cmd->add_option("--adapt-config", o->adapt_config,
-                      "Run config TOML whose [adapt] estimator and switching keys set the controller (docs/config.md), "
-                      "e.g. configs/adapt/slope-courses.toml; not with the flags that set them");
+                  "Run config TOML whose [adapt] estimator and switching keys set the controller (docs/config.md), "
+                  "e.g. configs/adapt/slope-courses.toml; not with the flags that set them");
   const std::size_t first_tuning = cmd->get_options().size();
   EstimatorParams& e = o->adapt.estimator;
   SwitchParams& s = o->adapt.switching;
