@@ -67,6 +67,14 @@ TEST(CommittedResults, NoHistoryAndACheckpointOnlyWhileTheRunIsUnfinished) {
     if (p.filename() == "checkpoint.json") runs_with_checkpoint.insert(p.parent_path().string());
   }
   EXPECT_LE(files.size(), 3000u) << "docs/results/ holds what regenerates every table, not run data";
+  std::uintmax_t bytes = 0;
+  for (const std::string& f : files)
+    if (fs::is_regular_file(kRoot / f)) bytes += fs::file_size(kRoot / f);
+  EXPECT_LE(bytes, 30u * 1000 * 1000) << "docs/results/ is at most 30 MB as committed";
+  // The phenotype cache is rebuilt by a resume; only a golden fixture keeps one.
+  for (const std::string& f : tracked_files("."))
+    if (fs::path(f).filename() == "phenotypes.bin")
+      EXPECT_EQ(f.rfind("tests/data/golden/", 0), 0u) << f << ": phenotypes.bin is not committed (docs/study.md)";
   for (const std::string& run : runs_with_checkpoint) {
     SCOPED_TRACE(run);
     EXPECT_FALSE(fs::exists(kRoot / run / "finished.json")) << "a finished run keeps finished.json, not its checkpoint";
