@@ -33,18 +33,53 @@ bool better(const EpisodeResult& a, const EpisodeResult& b) {
   return fa < fb;
 }
 
-std::vector<int> rank_population(const std::vector<Bacterium>& pop) {
-  std::vector<int> order(pop.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return better(pop[static_cast<std::size_t>(a)].result, pop[static_cast<std::size_t>(b)].result);
+int active_neurons(const Genome& g) { return 4 * g.neurons_per_leg(); }
+
+CandidateOrder::CandidateOrder(const BpParams& bp)
+    : parsimony_(bp.parsimony == "lexicographic"), epsilon_(bp.parsimony_epsilon) {}
+
+double CandidateOrder::bucket(double fitness) const {
+  if (std::isnan(fitness)) return INFINITY;
+  if (epsilon_ <= 0.0 || std::isinf(fitness)) return fitness;
+  return std::floor(fitness / epsilon_);
+}
+
+bool CandidateOrder::before(const EpisodeResult& a, int neurons_a, const EpisodeResult& b, int neurons_b) const {
+  if (!parsimony_) return better(a, b);
+  const double ba = bucket(a.fitness), bb = bucket(b.fitness);
+  if (ba != bb) return ba < bb;
+  if (neurons_a != neurons_b) return neurons_a < neurons_b;
+  return better(a, b);
+}
+
+bool CandidateOrder::before(const Bacterium& a, const Bacterium& b) const {
+  return before(a.result, active_neurons(a.genome), b.result, active_neurons(b.genome));
+}
+
+double CandidateOrder::racing_bound(const EpisodeResult& incumbent, int incumbent_neurons, int clone_neurons) const {
+  const double f = incumbent.fitness;
+  if (!parsimony_ || clone_neurons == incumbent_neurons || std::isnan(f) || std::isinf(f)) return f;
+  // With epsilon 0 the bucket is the fitness: fewer neurons also win a tie.
+  if (epsilon_ <= 0.0) return clone_neurons < incumbent_neurons ? std::nextafter(f, INFINITY) : f;
+  // Fewer neurons win anywhere below the bucket's upper edge, more neurons only
+  // below its lower edge. The margin covers the rounding of f / epsilon, so a
+  // clone stopped at the bound could not have ranked first.
+  const double edge = (bucket(f) + (clone_neurons < incumbent_neurons ? 1.0 : 0.0)) * epsilon_;
+  return edge + 1e-9 * std::max(std::abs(edge), epsilon_);
+}
+
+std::vector<int> rank_population(const std::vector<Bacterium>& pop, const CandidateOrder& order) {
+  std::vector<int> ranks(pop.size());
+  std::iota(ranks.begin(), ranks.end(), 0);
+  std::stable_sort(ranks.begin(), ranks.end(), [&](int a, int b) {
+    return order.before(pop[static_cast<std::size_t>(a)], pop[static_cast<std::size_t>(b)]);
   });
-  return order;
+  return ranks;
 }
 
 BacterialProgramming::BacterialProgramming(const RunConfig& config, BatchEvaluator& evaluator,
                                            const std::atomic<bool>* stop)
-    : config_(config), evaluator_(evaluator), stop_(stop) {}
+    : config_(config), order_(config.bp), evaluator_(evaluator), stop_(stop) {}
 
 void BacterialProgramming::check_stop() const {
   if (stop_ && stop_->load()) throw Interrupted{};
@@ -151,7 +186,7 @@ void BacterialProgramming::bacterial_mutation(std::vector<Bacterium>& pop, int g
         } else {
           p.slot.push_back(static_cast<int>(batch.size()));
           batch.push_back(&clone);
-          bounds.push_back(pop[b].result.fitness);
+          bounds.push_back(order_.racing_bound(pop[b].result, active_neurons(pop[b].genome), active_neurons(clone)));
         }
       }
     }
@@ -164,11 +199,14 @@ void BacterialProgramming::bacterial_mutation(std::vector<Bacterium>& pop, int g
       Progress& p = state[b];
       int winner = -1;
       const EpisodeResult* best = &pop[b].result;
+      int best_neurons = active_neurons(pop[b].genome);
       for (std::size_t c = 0; c < p.clones.size(); ++c) {
         if (p.slot[c] < 0) continue;
         const EpisodeResult& r = results[static_cast<std::size_t>(p.slot[c])];
-        if (better(r, *best)) {
+        const int neurons = active_neurons(p.clones[c]);
+        if (order_.before(r, neurons, *best, best_neurons)) {
           best = &r;
+          best_neurons = neurons;
           winner = static_cast<int>(c);
         }
       }
@@ -188,7 +226,7 @@ std::vector<Infection> BacterialProgramming::gene_transfer(std::vector<Bacterium
   const int superior = n / 2;
   std::vector<EpisodeResult> results;
   for (int t = 0; t < config_.bp.infections; ++t) {
-    const std::vector<int> order = rank_population(pop);
+    const std::vector<int> order = rank_population(pop, order_);
     Infection inf;
     inf.source_rank = static_cast<int>(rng.below(static_cast<std::uint64_t>(superior)));
     inf.destination_rank = superior + static_cast<int>(rng.below(static_cast<std::uint64_t>(n - superior)));

@@ -30,8 +30,39 @@ struct Interrupted {};
 
 // Lower fitness is better; NaN ranks last; ties keep the lower index first.
 bool better(const EpisodeResult& a, const EpisodeResult& b);
-// Population indices, best first.
-std::vector<int> rank_population(const std::vector<Bacterium>& pop);
+
+// The neurons that parsimony counts: the motor neurons of the mirrored
+// network, 4 x the neurons of one leg (the paper's "16 neurons").
+int active_neurons(const Genome& g);
+
+// How BP orders two candidates (bp.parsimony; docs/model.md#parsimony). By
+// fitness alone (better() above), or lexicographically: by fitness bucket
+// floor(f / epsilon) first, then active neurons (fewer first), then fitness.
+// Buckets, not "differs by less than epsilon", because that relation is not
+// transitive and a sort needs a strict weak order.
+class CandidateOrder {
+ public:
+  CandidateOrder() = default;  // fitness alone
+  explicit CandidateOrder(const BpParams& bp);
+
+  bool parsimony() const { return parsimony_; }
+  // Whether a ranks strictly before b.
+  bool before(const EpisodeResult& a, int neurons_a, const EpisodeResult& b, int neurons_b) const;
+  bool before(const Bacterium& a, const Bacterium& b) const;
+  // The racing bound of a clone with `clone_neurons` neurons against the
+  // candidate it must beat: a clone whose (worst-of-trials) fitness is at
+  // least this cannot rank before `incumbent`. Never below the exact edge, so
+  // racing stays exact.
+  double racing_bound(const EpisodeResult& incumbent, int incumbent_neurons, int clone_neurons) const;
+
+ private:
+  double bucket(double fitness) const;
+  bool parsimony_ = false;
+  double epsilon_ = 0.0;
+};
+
+// Population indices, best first under `order`; ties keep the lower index first.
+std::vector<int> rank_population(const std::vector<Bacterium>& pop, const CandidateOrder& order = CandidateOrder());
 
 // The genome of bp.seed_genome, checked against the run's limits; none when
 // the key is empty. Throws InputError "bp.seed_genome: <file>: ...".
@@ -74,6 +105,7 @@ class BacterialProgramming {
   void check_stop() const;
 
   const RunConfig& config_;
+  CandidateOrder order_;
   BatchEvaluator& evaluator_;
   const std::atomic<bool>* stop_;
   std::int64_t evaluations_ = 0;

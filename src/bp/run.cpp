@@ -39,6 +39,7 @@ struct RunState {
   double wall_seconds = 0.0;
   int best_generation = 0;  // generation that found the current best
   double best_fitness = INFINITY;
+  int best_neurons = 0;     // active_neurons of that best (for bp.parsimony's order)
   std::string optimiser_state;  // Optimiser::save_state() at the checkpoint
   bool budget_reached = false;
   // With [trials]: the best's trials replayed for best.json's meta.trials,
@@ -98,11 +99,14 @@ std::string csv_row(const GenerationReport& r) {
   return s.str();
 }
 
-GenerationReport summarize(const std::vector<Bacterium>& pop, int generation, int generations) {
+// The best_* columns describe the candidate that ranks first under the run's
+// order (with bp.parsimony, not always the lowest fitness): best.json's genome.
+GenerationReport summarize(const std::vector<Bacterium>& pop, const CandidateOrder& ranking, int generation,
+                           int generations) {
   GenerationReport r;
   r.generation = generation;
   r.generations = generations;
-  const std::vector<int> order = rank_population(pop);
+  const std::vector<int> order = rank_population(pop, ranking);
   const Bacterium& best = pop[static_cast<std::size_t>(order.front())];
   r.best_fitness = best.result.fitness;
   r.worst_fitness = pop[static_cast<std::size_t>(order.back())].result.fitness;
@@ -154,7 +158,8 @@ std::uint64_t world_fingerprint(const fs::path& dir) {
 
 // best.json: the best of the population as it stands, with the generation that found it.
 void write_best(const fs::path& dir, const RunConfig& config, RunState& st) {
-  const Bacterium& best = st.population[static_cast<std::size_t>(rank_population(st.population).front())];
+  const Bacterium& best =
+      st.population[static_cast<std::size_t>(rank_population(st.population, CandidateOrder(config.bp)).front())];
   json meta = genome_meta(config, best, st.best_generation);
   if (config.trials.active()) {
     const std::string text = genome_to_text(best.genome);
@@ -172,7 +177,7 @@ void write_best(const fs::path& dir, const RunConfig& config, RunState& st) {
 }
 
 void save_generation(const fs::path& dir, const RunConfig& config, RunState& st, int generation) {
-  const std::vector<int> order = rank_population(st.population);
+  const std::vector<int> order = rank_population(st.population, CandidateOrder(config.bp));
   const Bacterium& best = st.population[static_cast<std::size_t>(order.front())];
 
   fs::create_directories(RunDirectory(dir).history());
@@ -251,7 +256,10 @@ RunState load_checkpoint(const fs::path& dir, const RunConfig& config, bool resu
   st.population = std::move(c.population);
   st.optimiser_state = std::move(c.optimiser_state);
   st.budget_reached = c.budget_reached;
-  st.best_fitness = st.population[static_cast<std::size_t>(rank_population(st.population).front())].result.fitness;
+  const Bacterium& best =
+      st.population[static_cast<std::size_t>(rank_population(st.population, CandidateOrder(config.bp)).front())];
+  st.best_fitness = best.result.fitness;
+  st.best_neurons = active_neurons(best.genome);
   if (st.cache_saved > 0 && !fs::exists(RunDirectory(dir).phenotypes())) {
     // A run committed without its cache (docs/study.md#what-a-committed-run-keeps):
     // the cache is exact, so it starts empty and the scores are the same;
@@ -296,6 +304,7 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
   BudgetEvaluator budgeted(evaluator, config.bp.budget, st.total_evaluations);
   std::unique_ptr<Optimiser> opt = make_optimiser(resolved, budgeted, options.stop);
   if (st.next_generation > 0) opt->load_state(st.optimiser_state, (RunDirectory(options.dir).checkpoint()).string());
+  const CandidateOrder ranking(config.bp);
   const auto t0 = std::chrono::steady_clock::now();
   const double wall_before = st.wall_seconds;
   std::int64_t simulated_before = 0;  // evaluator.episodes() when the generation began
@@ -305,9 +314,14 @@ RunOutcome execute(const RunConfig& config, const RunOptions& options, RunState 
     st.total_evaluations += evaluations;
     st.total_simulated += simulated;
     st.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    GenerationReport r = summarize(st.population, generation, config.bp.generations);
-    if (r.best_fitness < st.best_fitness || generation == 0) {
+    GenerationReport r = summarize(st.population, ranking, generation, config.bp.generations);
+    EpisodeResult best_so_far;
+    best_so_far.fitness = st.best_fitness;
+    EpisodeResult best_now;
+    best_now.fitness = r.best_fitness;
+    if (ranking.before(best_now, r.best_total_neurons, best_so_far, st.best_neurons) || generation == 0) {
       st.best_fitness = r.best_fitness;
+      st.best_neurons = r.best_total_neurons;
       st.best_generation = generation;
     }
     r.budget = config.bp.budget;

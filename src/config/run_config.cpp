@@ -57,6 +57,10 @@ void visit_config(RunConfig& c, V& v) {
             "stop after the last whole generation within this many episodes requested; 0 = no budget");
   v.string("seed_genome", c.bp.seed_genome,
            "genome file generation 0 starts from (itself, and mutants of it); empty = random genomes");
+  v.choice("parsimony", c.bp.parsimony, {"none", "lexicographic"},
+           "none, or lexicographic: candidates whose fitness falls in the same bucket of width parsimony_epsilon rank by active neurons, fewer first");
+  v.real("parsimony_epsilon", c.bp.parsimony_epsilon, 0.0, 1e6,
+         "bucket width of bp.parsimony (fitness units; 0 = only equal fitness ranks by neurons)");
 
   v.section("ga", "the genetic algorithm, bp.algorithm = \"ga\"");
   v.integer("tournament", c.ga.tournament, 1, 1000, "tournament size of parent selection");
@@ -201,6 +205,9 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
   if (!c.bp.seed_genome.empty() && c.bp.algorithm == "cmaes")
     throw_input_error(file, "bp.seed_genome", "empty with bp.algorithm = \"cmaes\" (CMA-ES starts from cmaes.structure)",
                       "\"" + c.bp.seed_genome + "\"");
+  if (c.bp.parsimony != "none" && c.bp.algorithm != "bacterial")
+    throw_input_error(file, "bp.parsimony", "\"none\" with bp.algorithm = \"" + c.bp.algorithm +
+                      "\" (parsimony orders Bacterial Programming's candidates)", "\"" + c.bp.parsimony + "\"");
   if (c.bp.budget > 0 && c.bp.budget < c.bp.individuals)
     throw_input_error(file, "bp.budget", "0 (none) or at least bp.individuals (" + std::to_string(c.bp.individuals) +
                       "), the episodes of generation 0", std::to_string(c.bp.budget));

@@ -26,6 +26,11 @@ struct BpParams {
   int budget = 0;  // episodes requested; the run ends at the last whole generation within it (0 = none)
   // A genome file generation 0 starts from ("" = random; docs/optimisers.md#seed-genome).
   std::string seed_genome;
+  // Parsimony pressure (docs/model.md#parsimony): "none", or "lexicographic":
+  // candidates in the same fitness bucket of width parsimony_epsilon rank by
+  // active neurons, fewer first.
+  std::string parsimony = "none";
+  double parsimony_epsilon = 0.1;  // bucket width, fitness units (eq. 11)
 };
 
 // The genetic algorithm (bp.algorithm = "ga"; docs/optimisers.md#ga).

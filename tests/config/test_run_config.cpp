@@ -153,6 +153,25 @@ TEST(Config, BadEngineNamesTheKeyAndTheChoices) {
   EXPECT_NE(e.find("episode.engine: expected a string"), std::string::npos) << e;
 }
 
+TEST(Config, ParsimonyRoundTripsOffByDefaultAndIsChecked) {
+  const RunConfig plain = parse_config("", "empty.toml");
+  EXPECT_EQ(plain.bp.parsimony, "none");
+  const RunConfig c = parse_config("[bp]\nparsimony = \"lexicographic\"\nparsimony_epsilon = 0.25\n", "p.toml");
+  EXPECT_EQ(c.bp.parsimony, "lexicographic");
+  EXPECT_EQ(c.bp.parsimony_epsilon, 0.25);
+  const RunConfig back = parse_config(config_to_toml(c), "back.toml");
+  EXPECT_EQ(back.bp.parsimony, "lexicographic");
+  EXPECT_EQ(back.bp.parsimony_epsilon, 0.25);
+  std::string e = error_of("[bp]\nparsimony = \"size\"\n");
+  EXPECT_NE(e.find("test.toml: bp.parsimony"), std::string::npos) << e;
+  EXPECT_NE(e.find("lexicographic"), std::string::npos) << e;
+  e = error_of("[bp]\nparsimony_epsilon = -1.0\n");
+  EXPECT_NE(e.find("test.toml: bp.parsimony_epsilon"), std::string::npos) << e;
+  e = error_of("[bp]\nparsimony = \"lexicographic\"\nalgorithm = \"cmaes\"\n");
+  EXPECT_NE(e.find("test.toml: bp.parsimony"), std::string::npos) << e;
+  EXPECT_NE(e.find("cmaes"), std::string::npos) << e;
+}
+
 TEST(Config, PresetsExistAndShippedFilesMatch) {
   for (const auto& name : preset_names()) {
     const RunConfig c = preset_config(name);
