@@ -191,10 +191,13 @@ Table runs_table(const std::vector<SummaryRow>& rows) {
 Table claims_table(const std::vector<SummaryRow>& rows) {
   Table t = {{"paper's finding", "group", "measured (mean ± sd, n)", "verdict"}};
   auto share = [](int k, std::size_t n) { return std::to_string(k) + " of " + std::to_string(n); };
+  // The strict rule (docs/study.md#the-findings-table): reproduced in at least
+  // 4 of 5 runs, partly in 2-3 of 5, not in 0-1; for other n the same shares.
   auto verdict = [](int k, std::size_t n) {
     if (n == 0) return std::string("not run");
-    if (k == static_cast<int>(n)) return std::string("reproduced");
-    return k > 0 ? std::string("partly reproduced") : std::string("not reproduced");
+    const auto k5 = 5 * static_cast<std::size_t>(k);
+    if (k5 >= 4 * n) return std::string("reproduced");
+    return k5 >= 2 * n ? std::string("partly reproduced") : std::string("not reproduced");
   };
   for (const std::string& g : group_order(rows)) {
     const auto rs = measured_rows(rows, g);
@@ -237,6 +240,21 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
                    stat_text(stat(rs, [](const SummaryRow& r) { return static_cast<double>(r.total_neurons); }), "%.1f") +
                        " neurons; 16 in " + share(sixteen, n),
                    verdict(sixteen, n)});
+      // Fig. 9: "every leg has 0.25 phase difference": P1-P2 a quarter cycle
+      // (either way round), so P1-P3 and P2-P4 half a cycle, each within 1/8.
+      auto near = [](double phase, double target) {
+        const double d = std::abs(phase - target);
+        return std::min(d, 1 - d) < 0.125;
+      };
+      int quarter = 0;
+      for (const SummaryRow* r : rs)
+        quarter += r->phase_p1_p2 && r->phase_p1_p3 && r->phase_p2_p4 &&
+                   (near(*r->phase_p1_p2, 0.25) || near(*r->phase_p1_p2, 0.75)) && near(*r->phase_p1_p3, 0.5) &&
+                   near(*r->phase_p2_p4, 0.5);
+      t.push_back({"rough: legs a quarter cycle apart (Fig. 9)", g,
+                   stat_text(stat(rs, [](const SummaryRow& r) { return r.phase_p1_p2.value_or(std::nan("")); }), "%.2f") +
+                       " cycles P1–P2; P1–P2 within 1/8 of a quarter and P1–P3, P2–P4 of a half in " + share(quarter, n),
+                   verdict(quarter, n)});
     }
     // On a course the distance also counts the ground before the slope, so
     // it is not the distance up the slope: a course group gets no slope row.

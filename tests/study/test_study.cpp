@@ -423,6 +423,38 @@ TEST(StudySummary, SlopeFindingsCountWalkersAndODEClimbers) {
   for (const auto& r : summary::claims_table(course)) EXPECT_EQ(r[0].find("slope"), std::string::npos) << r[0];
 }
 
+// The strict rule: reproduced in >= 4 of 5, partly in 2-3, not in 0-1; and
+// the Fig. 9 row counts rough gaits whose legs are a quarter cycle apart.
+TEST(StudySummary, StrictVerdictAndTheQuarterCyclePhaseRow) {
+  auto rough = [](int joints, double p1_p2, double p1_p3, double p2_p4) {
+    SummaryRow r;
+    r.group = "rough";
+    r.status = "finished";
+    r.generations_done = 3;
+    r.algorithm = "bacterial";
+    r.terrain = "rough";
+    r.joints = joints;
+    r.phase_p1_p2 = p1_p2;
+    r.phase_p1_p3 = p1_p3;
+    r.phase_p2_p4 = p2_p4;
+    return r;
+  };
+  auto verdict_of = [](const std::vector<SummaryRow>& rows, const std::string& claim) {
+    for (const auto& r : summary::claims_table(rows))
+      if (r[0] == claim) return r[2] + " | " + r[3];
+    return std::string("no row");
+  };
+  const std::string joints = "rough: 3 joints per leg", quarter = "rough: legs a quarter cycle apart (Fig. 9)";
+  std::vector<SummaryRow> rows = {rough(3, 0.25, 0.5, 0.5), rough(3, 0.74, 0.45, 0.55), rough(3, 0.5, 0.5, 0.5),
+                                  rough(3, 0.25, 0.1, 0.5), rough(2, 0.0, 0.0, 0.0)};
+  EXPECT_NE(verdict_of(rows, joints).find("3 in 4 of 5 | reproduced"), std::string::npos) << verdict_of(rows, joints);
+  EXPECT_NE(verdict_of(rows, quarter).find("in 2 of 5 | partly reproduced"), std::string::npos) << verdict_of(rows, quarter);
+  rows[0].joints = 2;
+  EXPECT_NE(verdict_of(rows, joints).find("3 in 3 of 5 | partly reproduced"), std::string::npos) << verdict_of(rows, joints);
+  rows[1].phase_p1_p2 = 0.5;
+  EXPECT_NE(verdict_of(rows, quarter).find("in 1 of 5 | not reproduced"), std::string::npos) << verdict_of(rows, quarter);
+}
+
 // The groups table counts, of each group's walking bests, those that still
 // walk in the other engine over at least 70 % of their own distance; the new
 // columns go through summary.csv and back.
