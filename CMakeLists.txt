@@ -91,7 +91,7 @@ quadevo_module(quadevo_adapt adapt quadevo_config quadevo_rundir)
 quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
 # `quadevo bench`, the measuring tool (its micro-benchmarks are bench/, target quadevo_bench).
 quadevo_module(quadevo_benchmark bench quadevo_bp)
-quadevo_module(quadevo_study study quadevo_report quadevo_bp quadevo_adapt)
+quadevo_module(quadevo_study study quadevo_report quadevo_bp quadevo_adapt quadevo_deploy)
 quadevo_module(quadevo_distributed distributed quadevo_bp)
 if(MPI_CXX_FOUND)
   target_link_libraries(quadevo_distributed PUBLIC MPI::MPI_CXX)

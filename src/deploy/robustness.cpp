@@ -52,6 +52,18 @@ std::vector<RobustnessCase> robustness_cases(const World& nominal) {
   return out;
 }
 
+std::vector<RobustnessCase> transfer_cases(const World& nominal) {
+  const std::vector<RobustnessCase> all = robustness_cases(nominal);
+  const std::string delay = "delay_" + num(2 * nominal.episode.control_dt * 1000.0) + "ms";
+  const std::string other = nominal.episode.engine == PhysicsEngine::kOde ? "mujoco" : "ode";
+  std::vector<RobustnessCase> out;
+  for (const std::string& name : {delay, std::string("weak_servos"), std::string("slippery"), std::string("payload_25pct"),
+                                  std::string("tilt_noise_3deg"), other})
+    for (const RobustnessCase& c : all)
+      if (c.name == name) out.push_back(c);
+  return out;
+}
+
 std::vector<RobustnessResult> run_robustness(const Network& net, const std::vector<RobustnessCase>& cases, int seeds) {
   std::vector<RobustnessResult> out;
   for (const RobustnessCase& c : cases) {

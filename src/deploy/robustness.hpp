@@ -23,6 +23,13 @@ struct RobustnessCase {
 // The standard battery around `nominal` (its first case is `nominal` itself).
 std::vector<RobustnessCase> robustness_cases(const World& nominal);
 
+// The transfer cases (issue 38's bar, docs/study.md#transfer), cases of the
+// battery above, in this order: 2 control samples of delay (20 ms at the
+// default 10 ms), servo torque -30 %, friction x 0.5, torso +25 %, tilt noise
+// 3 deg (episode seed 1), and the other engine.
+inline constexpr int kTransferCases = 6;
+std::vector<RobustnessCase> transfer_cases(const World& nominal);
+
 struct RobustnessResult {
   std::string name, what;
   int episodes = 0;

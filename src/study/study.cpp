@@ -261,7 +261,7 @@ Study parse_study(const std::string& text, const std::string& file, const fs::pa
     throw InputError(file + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column) +
                      ": expected valid TOML: " + std::string(e.description()));
   }
-  check_keys(root, {"name", "description", "seeds", "workers", "group"}, file, "");
+  check_keys(root, {"name", "description", "seeds", "workers", "battery", "group"}, file, "");
   Study study;
   study.name = string_of(root, "name", file, "");
   study.description = string_of(root, "description", file, "");
@@ -271,6 +271,10 @@ Study parse_study(const std::string& text, const std::string& file, const fs::pa
     if (!w->is_integer() || *w->value<std::int64_t>() < 0 || *w->value<std::int64_t>() > 1024)
       throw_input_error(file, "workers", "an integer in [0, 1024]", describe_toml_node(*w));
     study.workers = static_cast<int>(*w->value<std::int64_t>());
+  }
+  if (const toml::node* b = root.get("battery")) {
+    if (!b->is_boolean()) throw_input_error(file, "battery", "true or false", describe_toml_node(*b));
+    study.battery = *b->value<bool>();
   }
   const toml::node* groups = root.get("group");
   if (!groups || !groups->is_array_of_tables() || groups->as_array()->empty())

@@ -32,6 +32,9 @@ struct StudyGroup {
 struct Study {
   std::string name, description;
   int workers = 0;                 // 0 = one per core; --workers overrides
+  // `battery = true`: study summarize also replays every best in the transfer
+  // cases (docs/study.md#transfer); five more episodes per run.
+  bool battery = false;
   std::vector<StudyGroup> groups;
 };
 

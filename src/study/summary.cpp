@@ -10,6 +10,7 @@
 #include "core/files.hpp"
 #include "core/json_text.hpp"
 #include "cpg/oscillator.hpp"
+#include "deploy/robustness.hpp"
 #include "eval/gait_measures.hpp"
 #include "genome/expand.hpp"
 #include "report/analysis.hpp"
@@ -35,9 +36,16 @@ using summary::markdown_table;
 using summary::num;
 using summary::runs_table;
 using summary::write_figures;
+using summary::has_battery;
+using summary::transfer_table;
 
 namespace {
 
+const std::string kTransferNote =
+    "Each best replayed in its run's own (nominal) world and in six transfer cases: 2 control samples (20 ms) of "
+    "delay, servo torque -30 %, ground friction x 0.5, torso +25 %, tilt noise of 3 deg (episode seed 1) and the "
+    "other physics engine. Walk: at least 0.2 m/s without a fall. Keep walking: walk in the own world and in the "
+    "case, over at least 70 % of the own-world distance. Counts are of the runs with these replays.";
 const std::string kOptimiserNote =
     "Best fitness is each run's best within its budget (lower is better). A search run in MuJoCo has its best also "
     "replayed in ODE, the paper's engine: a gait that only one engine carries is not a gait to trust. "
@@ -71,7 +79,7 @@ void open_loop(const Network& net, const CpgParams& cpg, double dt, SummaryRow& 
   }
 }
 
-void measure_best(const report::RunData& run, SummaryRow& row) {
+void measure_best(const report::RunData& run, bool battery, SummaryRow& row) {
   const Genome& genome = run.best->genome;
   const Network net = expand(genome);
   const World& world = run.config.world;
@@ -137,6 +145,16 @@ void measure_best(const report::RunData& run, SummaryRow& row) {
   }
   (mujoco ? row.ode_distance : row.mujoco_distance) = r.distance;
   (mujoco ? row.ode_fell : row.mujoco_fell) = r.fell || r.diverged;
+  if (battery && !in_loop) {
+    const std::vector<RobustnessCase> cases = transfer_cases(world);
+    for (std::size_t k = 0; k < kBatteryCases.size() && k < cases.size(); ++k) {
+      World w = cases[k].world;
+      if (cases[k].stochastic) w.episode.seed = 1;  // as `quadevo robustness --seeds 1`
+      const EpisodeResult e = EpisodeRunner(w).run(net);
+      row.battery_distance[k] = e.distance;
+      row.battery_fell[k] = e.fell || e.diverged;
+    }
+  }
 }
 
 // Episodes requested through the first generation whose best walked
@@ -160,7 +178,9 @@ const std::vector<std::string>& columns() {
       "total_neurons", "distance", "tilt", "fell", "cost_multiply_adds", "cost_neurons", "period", "phase_p1_p3",
       "phase_p2_p4", "phase_p1_p2", "open_loop_oscillates", "open_loop_swing", "ode_distance", "ode_fell",
       "algorithm", "budget", "episode_seconds", "episodes_to_walk", "description", "seed_from", "stride_hz",
-      "duty_factor", "cost_of_transport", "slip_share", "mujoco_distance", "mujoco_fell"};
+      "duty_factor", "cost_of_transport", "slip_share", "mujoco_distance", "mujoco_fell", "delay_20ms_distance",
+      "delay_20ms_fell", "weak_servos_distance", "weak_servos_fell", "slippery_distance", "slippery_fell",
+      "payload_25pct_distance", "payload_25pct_fell", "tilt_noise_3deg_distance", "tilt_noise_3deg_fell"};
   return c;
 }
 
@@ -223,11 +243,23 @@ std::optional<std::pair<double, bool>> other_engine_replay(const SummaryRow& row
   return std::make_pair(*d, fell.value_or(true));
 }
 
+bool keeps_walking(const SummaryRow& row, double distance, bool fell) {
+  return is_walking_gait(row.distance, row.fell, row.episode_seconds) &&
+         is_walking_gait(distance, fell, row.episode_seconds) && distance >= kKeepsWalking * row.distance;
+}
+
 bool keeps_walking_in_other_engine(const SummaryRow& row) {
-  if (!is_walking_gait(row.distance, row.fell, row.episode_seconds)) return false;
   const auto other = other_engine_replay(row);
-  return other && is_walking_gait(other->first, other->second, row.episode_seconds) &&
-         other->first >= kKeepsWalking * row.distance;
+  return other && keeps_walking(row, other->first, other->second);
+}
+
+std::optional<int> transfer_cases_kept(const SummaryRow& row) {
+  for (const auto& d : row.battery_distance)
+    if (!d) return std::nullopt;
+  int kept = keeps_walking_in_other_engine(row);
+  for (std::size_t k = 0; k < kBatteryCases.size(); ++k)
+    kept += keeps_walking(row, *row.battery_distance[k], row.battery_fell[k].value_or(true));
+  return kept;
 }
 
 std::vector<SummaryRow> summarize_study(const fs::path& dir) {
@@ -259,7 +291,7 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
         row.episodes = run.total_evaluations;
         row.simulated = run.total_simulated;
         row.wall_seconds = run.wall_seconds;
-        measure_best(run, row);
+        measure_best(run, study.battery, row);
         row.episodes_to_walk = episodes_to_walk(run, row.episode_seconds);
       }
     }
@@ -287,9 +319,14 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
         r.episodes_to_walk ? std::to_string(*r.episodes_to_walk) : "", one_line(r.description), r.seed_from,
         opt(r.stride_hz), opt(r.duty_factor), opt(r.cost_of_transport), opt(r.slip_share), opt(r.mujoco_distance),
         r.mujoco_fell ? (*r.mujoco_fell ? "1" : "0") : ""};
-    for (std::size_t i = 0; i < cells.size(); ++i) {
+    std::vector<std::string> all = cells;
+    for (std::size_t k = 0; k < kBatteryCases.size(); ++k) {
+      all.push_back(opt(r.battery_distance[k]));
+      all.push_back(r.battery_fell[k] ? (*r.battery_fell[k] ? "1" : "0") : "");
+    }
+    for (std::size_t i = 0; i < all.size(); ++i) {
       if (i) out += ',';
-      out += csv_field(cells[i]);
+      out += csv_field(all[i]);
     }
     out += "\n";
   }
@@ -366,6 +403,10 @@ std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::st
     r.slip_share = o(39);
     r.mujoco_distance = o(40);
     if (!f[41].empty()) r.mujoco_fell = f[41] == "1";
+    for (std::size_t k = 0; k < kBatteryCases.size(); ++k) {
+      r.battery_distance[k] = o(42 + 2 * k);
+      if (!f[43 + 2 * k].empty()) r.battery_fell[k] = f[43 + 2 * k] == "1";
+    }
     rows.push_back(std::move(r));
   }
   return rows;
@@ -399,6 +440,7 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::str
         "one generation; an unfinished run counts with its best so far.\n\n";
   md += "## Groups\n\n" + group_descriptions(rows) + markdown_table(groups_table(rows));
   if (compares_optimisers(rows)) md += "\n## Optimisers\n\n" + kOptimiserNote + "\n\n" + markdown_table(optimiser_table(rows));
+  if (has_battery(rows)) md += "\n## Transfer\n\n" + kTransferNote + "\n\n" + markdown_table(transfer_table(rows));
   md += "\n## The paper's findings\n\n" + markdown_table(claims_table(rows));
   md += "\n## Runs\n\n" + markdown_table(runs_table(rows));
   return md;
@@ -422,6 +464,8 @@ void write_study_summary(const fs::path& dir) {
   h += "<h2>Groups</h2>\n" + html_table(groups_table(rows));
   if (compares_optimisers(rows))
     h += "<h2>Optimisers</h2>\n<p>" + report::html_escape(kOptimiserNote) + "</p>\n" + html_table(optimiser_table(rows));
+  if (has_battery(rows))
+    h += "<h2>Transfer</h2>\n<p>" + report::html_escape(kTransferNote) + "</p>\n" + html_table(transfer_table(rows));
   h += "<h2>The paper's findings</h2>\n" + html_table(claims_table(rows));
   for (const auto& s : stems) {
     if (fs::exists(dir / "figures" / (s + ".svg")))

@@ -3,6 +3,7 @@
 // run's own files and a replay of its best genome (docs/study.md), written as
 // DIR/summary.csv; DIR/summary.md and DIR/index.html are made from the rows
 // alone, so the tables can be regenerated from a committed summary.csv.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -52,7 +53,18 @@ struct SummaryRow {
   std::optional<double> stride_hz, duty_factor, cost_of_transport, slip_share;  // Hz, share, 1, share
   std::optional<double> mujoco_distance;  // ODE runs: the best genome replayed in MuJoCo
   std::optional<bool> mujoco_fell;
+  // With the study's `battery = true` (docs/study.md#transfer): the best
+  // replayed in the first five transfer cases (deploy/robustness.hpp's
+  // transfer_cases; the sixth, the other engine, is the column above), in
+  // kBatteryCases' order: distance (m) and fell. None without the key, and for
+  // an adaptive-loop entry (its episode is not the genome's alone).
+  std::array<std::optional<double>, 5> battery_distance;
+  std::array<std::optional<bool>, 5> battery_fell;
 };
+
+// The CSV names of the five battery cases (SummaryRow::battery_distance).
+inline constexpr std::array<const char*, 5> kBatteryCases = {"delay_20ms", "weak_servos", "slippery", "payload_25pct",
+                                                             "tilt_noise_3deg"};
 
 // A best's replay in the engine it was not evolved in: (distance m, fell),
 // ODE's for a MuJoCo run and MuJoCo's for an ODE run; none if not replayed.
@@ -65,6 +77,13 @@ bool keeps_walking_in_other_engine(const SummaryRow& row);
 
 // The walking gait of the optimiser comparison: >= 0.2 m/s over T without a fall.
 bool is_walking_gait(double distance, bool fell, double episode_seconds);
+
+// Whether the best keeps walking in a case that gave (distance, fell): it walks
+// in its own world and in the case, covering kKeepsWalking of its own distance.
+bool keeps_walking(const SummaryRow& row, double distance, bool fell);
+// Of the six transfer cases (five battery cases, then the other engine), in
+// how many the best keeps walking; none without battery data.
+std::optional<int> transfer_cases_kept(const SummaryRow& row);
 
 // Rows of every cell of the study in DIR (replays each best genome).
 std::vector<SummaryRow> summarize_study(const std::filesystem::path& dir);

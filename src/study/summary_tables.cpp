@@ -290,6 +290,44 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
   return t;
 }
 
+bool has_battery(const std::vector<SummaryRow>& rows) {
+  for (const auto& r : rows)
+    if (transfer_cases_kept(r)) return true;
+  return false;
+}
+
+Table transfer_table(const std::vector<SummaryRow>& rows) {
+  Table t = {{"group", "runs", "walk in their own world", "walk in the other engine", "keep walking: delay 20 ms",
+              "servo torque −30 %", "friction × 0.5", "torso +25 %", "tilt noise 3°", "the other engine",
+              "keep walking in ≥ 5 of the 6"}};
+  for (const std::string& g : group_order(rows)) {
+    std::vector<const SummaryRow*> rs;
+    for (const SummaryRow* r : measured_rows(rows, g))
+      if (transfer_cases_kept(*r)) rs.push_back(r);
+    if (rs.empty()) continue;
+    const std::string n = std::to_string(rs.size());
+    auto count = [&](auto&& pred) {
+      int k = 0;
+      for (const SummaryRow* r : rs) k += pred(*r) ? 1 : 0;
+      return std::to_string(k) + " of " + n;
+    };
+    std::vector<std::string> row = {
+        g, n, count([](const SummaryRow& r) { return is_walking_gait(r.distance, r.fell, r.episode_seconds); }),
+        count([](const SummaryRow& r) {
+          const auto other = other_engine_replay(r);
+          return other && is_walking_gait(other->first, other->second, r.episode_seconds);
+        })};
+    for (std::size_t k = 0; k < kBatteryCases.size(); ++k)
+      row.push_back(count([k](const SummaryRow& r) {
+        return keeps_walking(r, *r.battery_distance[k], r.battery_fell[k].value_or(true));
+      }));
+    row.push_back(count([](const SummaryRow& r) { return keeps_walking_in_other_engine(r); }));
+    row.push_back(count([](const SummaryRow& r) { return *transfer_cases_kept(r) >= 5; }));
+    t.push_back(std::move(row));
+  }
+  return t;
+}
+
 bool compares_optimisers(const std::vector<SummaryRow>& rows) {
   for (const auto& r : rows)
     if (r.algorithm != rows.front().algorithm) return true;

@@ -2,6 +2,8 @@
 // the bytes of an uninterrupted study, bad study files, and summary values
 // checked against the run files they come from.
 #include <gtest/gtest.h>
+#include <array>
+#include <map>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -114,6 +116,8 @@ TEST(Study, RunsEveryCellAndSummarizesFromTheRunFiles) {
     ASSERT_EQ(mujoco.status, 0) << mujoco.err;
     ASSERT_TRUE(row.mujoco_distance && row.mujoco_fell);
     EXPECT_EQ(*row.mujoco_distance, nlohmann::json::parse(mujoco.out)["distance"].get<double>());
+    EXPECT_FALSE(row.battery_distance[0]) << "the transfer cases run only with the study's battery = true";
+    EXPECT_FALSE(transfer_cases_kept(row));
   }
   EXPECT_EQ(rows[1].terrain.rfind("rough", 0), 0u);
   // The markdown is a function of the csv alone.
@@ -336,6 +340,74 @@ struct BadStudy {
   const char* must_say;
 };
 
+// battery = true: each best is also replayed in the five battery cases of
+// the transfer bar, with the distances `quadevo robustness --seeds 1` gives.
+TEST(Study, BatteryReplaysEachBestInTheTransferCases) {
+  const fs::path dir = scratch_dir("study_battery");
+  write_text(dir / "b.toml",
+             "name = \"battery\"\nseeds = [1]\nbattery = true\n[[group]]\nname = \"flat\"\npreset = \"quick\"\n"
+             "[group.set]\nbp.individuals = 4\nbp.generations = 1\nbp.clones = 2\nbp.infections = 2\nepisode.seconds = 2.0\n");
+  ASSERT_EQ(run_quadevo("study " + (dir / "b.toml").string() + " --out " + (dir / "s").string() + " --workers 2").status, 0);
+  const auto s = run_quadevo("study summarize " + (dir / "s").string());
+  ASSERT_EQ(s.status, 0) << s.err;
+  const std::vector<SummaryRow> rows = parse_summary_csv(slurp(dir / "s/summary.csv"), "summary.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  const fs::path run = dir / "s/runs/flat-s1";
+  const auto rob = run_quadevo("robustness " + (run / "best.json").string() + " --config " + (run / "config.toml").string() +
+                               " --seeds 1");
+  ASSERT_EQ(rob.status, 0) << rob.err;
+  std::map<std::string, nlohmann::json> cases;
+  const nlohmann::json report = nlohmann::json::parse(rob.out);
+  for (const auto& c : report["cases"]) cases[c["name"].get<std::string>()] = c;
+  for (std::size_t k = 0; k < kBatteryCases.size(); ++k) {
+    SCOPED_TRACE(kBatteryCases[k]);
+    ASSERT_TRUE(cases.count(kBatteryCases[k]));
+    ASSERT_TRUE(rows[0].battery_distance[k] && rows[0].battery_fell[k]);
+    EXPECT_EQ(*rows[0].battery_distance[k], cases[kBatteryCases[k]]["distance_mean"].get<double>());
+    EXPECT_EQ(*rows[0].battery_fell[k], cases[kBatteryCases[k]]["falls"].get<int>() + cases[kBatteryCases[k]]["diverged"].get<int>() > 0);
+  }
+  EXPECT_TRUE(transfer_cases_kept(rows[0]));
+  EXPECT_NE(slurp(dir / "s/summary.md").find("## Transfer"), std::string::npos);
+  EXPECT_EQ(summary_markdown(rows, "Study battery"), slurp(dir / "s/summary.md"));
+  fs::remove_all(dir);
+}
+
+// The transfer table counts per group, with the 70 % rule of the other engine.
+TEST(StudySummary, TransferTableCountsTheCasesEachBestKeepsWalkingIn) {
+  auto row = [](double own, double other, std::array<double, 5> cases) {
+    SummaryRow r;
+    r.group = "g";
+    r.status = "finished";
+    r.generations_done = 1;
+    r.engine = "ode";
+    r.distance = own;
+    r.mujoco_distance = other;
+    r.mujoco_fell = false;
+    for (std::size_t k = 0; k < 5; ++k) {
+      r.battery_distance[k] = cases[k];
+      r.battery_fell[k] = false;
+    }
+    return r;
+  };
+  std::vector<SummaryRow> rows = {
+      row(4.0, 4.0, {4.0, 4.0, 4.0, 4.0, 4.0}),  // keeps walking in all 6
+      row(4.0, 2.5, {4.0, 4.0, 4.0, 4.0, 2.7}),  // other engine: walks, but 62 % of its distance; tilt noise 67 %
+      row(1.0, 4.0, {4.0, 4.0, 4.0, 4.0, 4.0}),  // does not walk in its own world: keeps none
+  };
+  rows[0].battery_fell[1] = true;  // fell with weak servos: 5 of 6
+  EXPECT_EQ(transfer_cases_kept(rows[0]), 5);
+  EXPECT_EQ(transfer_cases_kept(rows[1]), 4);
+  EXPECT_EQ(transfer_cases_kept(rows[2]), 0);
+  const summary::Table t = summary::transfer_table(rows);
+  ASSERT_EQ(t.size(), 2u);
+  const std::vector<std::string> expected = {"g", "3", "2 of 3", "3 of 3", "2 of 3", "1 of 3", "2 of 3", "2 of 3", "1 of 3",
+                                             "1 of 3", "1 of 3"};
+  EXPECT_EQ(t[1], expected);
+  SummaryRow none;
+  none.group = "g";
+  EXPECT_TRUE(summary::transfer_table({none}).size() == 1u) << "no row without the replays";
+}
+
 TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
   const fs::path dir = scratch_dir("study_bad");
   const std::vector<BadStudy> cases = {
@@ -354,6 +426,7 @@ TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
       {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[group.set]\nseed = 4\n", "set.seed"},
       {"seeds = [1]\n[[group]]\nname = \"a\"\nconfig = \"missing.toml\"\n", "group[0].config: expected a config file"},
       {"seeds = [1\n", "expected valid TOML"},
+      {"seeds = [1]\nbattery = 1\n[[group]]\nname = \"a\"\npreset = \"quick\"\n", "battery: expected true or false"},
       {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\nseed_from = \"b\"\n[[group]]\nname = \"b\"\npreset = \"quick\"\n",
        "group[0].seed_from: expected the name of an earlier group"},
       {"[[group]]\nname = \"a\"\npreset = \"quick\"\nseeds = [1]\n[[group]]\nname = \"b\"\npreset = \"quick\"\nseeds = [1, 2]\n"
