@@ -43,6 +43,31 @@ if(QUADEVO_SANITIZE)
   add_link_options(-fsanitize=${QUADEVO_SANITIZE})
 endif()
 
+# The Python package quadevo (docs/python.md), made with pybind11 from the same
+# libraries as the CLI: ON builds it when pybind11 and Python 3's headers are
+# found (Debian pybind11-dev, python3-dev; scripts/setup.sh installs them), and
+# says so when they are not. Never with sanitizers: an ASan extension does not
+# load into a python started without the ASan runtime. Debian's python3 by
+# default, not one a version manager puts first on PATH.
+option(QUADEVO_PYTHON "Build the Python package quadevo when pybind11 and Python 3's headers are found" ON)
+set(QUADEVO_PYTHON_BUILD OFF)
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python 3 interpreter of the Python package and the script tests")
+endif()
+if(QUADEVO_PYTHON AND NOT QUADEVO_SANITIZE AND NOT QUADEVO_FUZZ)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_Development.Module_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python3_Development.Module_FOUND AND pybind11_FOUND)
+    set(QUADEVO_PYTHON_BUILD ON)
+    # The libraries go into the extension module, a shared object.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "quadevo: not building the Python package (needs pybind11-dev and python3-dev)")
+  endif()
+endif()
+
 # -DQUADEVO_FUZZ=ON (clang only): the libFuzzer targets fuzz_* (fuzz/,
 # scripts/fuzz.sh); give -DQUADEVO_SANITIZE=address,undefined with it.
 option(QUADEVO_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -59,7 +84,8 @@ set(QUADEVO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 # the modules it links (body, core <- cpg <- genome <- sim/eval <- config <- bp,
 # adapt <- report, deploy <- cli; rundir, the run directory's files and their
 # formats, sits on config and under bp, report and adapt; report and study
-# replay the adaptive-loop episodes of adapt/entry_episode.hpp).
+# replay the adaptive-loop episodes of adapt/entry_episode.hpp; simulate, the
+# one episode of `quadevo simulate` and of the Python package, on bp and adapt).
 function(quadevo_module name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   if(NOT srcs)  # a module that is all headers so far
@@ -93,6 +119,8 @@ quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
 quadevo_module(quadevo_benchmark bench quadevo_bp)
 quadevo_module(quadevo_study study quadevo_report quadevo_bp quadevo_adapt)
 quadevo_module(quadevo_distributed distributed quadevo_bp)
+# `quadevo simulate`'s episode, shared by the CLI and the Python package.
+quadevo_module(quadevo_simulate simulate quadevo_bp quadevo_adapt)
 if(MPI_CXX_FOUND)
   target_link_libraries(quadevo_distributed PUBLIC MPI::MPI_CXX)
   target_compile_definitions(quadevo_distributed PUBLIC QUADEVO_HAVE_MPI=1 OMPI_SKIP_MPICXX=1)
@@ -104,7 +132,7 @@ endif()
 file(GLOB cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(quadevo ${cli_srcs})
 target_compile_options(quadevo PRIVATE ${QUADEVO_WARNINGS})
-target_link_libraries(quadevo PRIVATE quadevo_bp quadevo_benchmark quadevo_report quadevo_adapt quadevo_deploy quadevo_study quadevo_distributed CLI11::CLI11)
+target_link_libraries(quadevo PRIVATE quadevo_simulate quadevo_bp quadevo_benchmark quadevo_report quadevo_adapt quadevo_deploy quadevo_study quadevo_distributed CLI11::CLI11)
 target_compile_definitions(quadevo PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # `cmake --install build --prefix P`: P/bin/quadevo and what it reads at run
@@ -118,6 +146,28 @@ install(DIRECTORY viewer/node_modules/three/build DESTINATION ${CMAKE_INSTALL_DA
 install(FILES viewer/node_modules/three/package.json DESTINATION ${CMAKE_INSTALL_DATADIR}/quadevo/viewer/node_modules/three
         OPTIONAL)
 install(DIRECTORY configs robots DESTINATION ${CMAKE_INSTALL_DATADIR}/quadevo)
+
+# The Python package: build-dir/python/quadevo (PYTHONPATH=build-dir/python), and
+# `cmake --install` puts it in P/lib/python3/dist-packages/quadevo (which
+# Debian's python3 reads for P = /usr/local; any other P goes on PYTHONPATH).
+if(QUADEVO_PYTHON_BUILD)
+  set(QUADEVO_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where under the prefix the Python package goes")
+  set(python_pkg ${CMAKE_BINARY_DIR}/python/quadevo)
+  file(GLOB python_srcs CONFIGURE_DEPENDS python/src/*.cpp)
+  # NO_EXTRAS: no link-time optimisation of the module, whose episodes are the
+  # libraries' code as the CLI links it.
+  pybind11_add_module(_quadevo MODULE NO_EXTRAS ${python_srcs})
+  target_compile_options(_quadevo PRIVATE ${QUADEVO_WARNINGS})
+  target_link_libraries(_quadevo PRIVATE quadevo_simulate quadevo_study quadevo_report quadevo_bp quadevo_adapt)
+  set_target_properties(_quadevo PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${python_pkg})
+  file(GLOB python_files CONFIGURE_DEPENDS python/quadevo/*.py)
+  foreach(f ${python_files})
+    get_filename_component(name ${f} NAME)
+    configure_file(${f} ${python_pkg}/${name} COPYONLY)
+  endforeach()
+  install(TARGETS _quadevo LIBRARY DESTINATION ${QUADEVO_PYTHON_INSTALL_DIR}/quadevo)
+  install(FILES ${python_files} DESTINATION ${QUADEVO_PYTHON_INSTALL_DIR}/quadevo)
+endif()
 
 # Measuring tools that are not part of the CLI (docs/robot.md#slopes).
 option(QUADEVO_BUILD_TOOLS "Build the measuring tools in tools/ (quadevo_climb_probe)" OFF)
@@ -279,6 +329,22 @@ if(QUADEVO_BUILD_TESTS)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/levers/test_servo_compare.py
                    $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(scripts_servo_compare PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
+endif()
+
+# The Python package's tests (tests/python): unittest files run by the package's
+# interpreter on the build tree's package, beside the CLI they compare with.
+if(QUADEVO_BUILD_TESTS AND QUADEVO_PYTHON_BUILD)
+  set(python_test_env ${QUADEVO_TEST_ENV} "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1"
+      "QUADEVO_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}" "QUADEVO_BINARY=$<TARGET_FILE:quadevo>")
+  foreach(name genome bad_input simulate config runs)
+    add_test(NAME python_${name}
+             COMMAND Python3::Interpreter -m unittest -v test_${name}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
+    set_tests_properties(python_${name} PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${python_test_env}")
+  endforeach()
+  add_test(NAME python_installed
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_python.sh ${CMAKE_BINARY_DIR} $<TARGET_FILE:Python3::Interpreter>)
+  set_tests_properties(python_installed PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
 endif()
 
 if(QUADEVO_BUILD_BENCH)

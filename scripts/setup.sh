@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin iproute2 libpagmo-dev
   gnuplot-nox graphviz chromium python3
+  python3-dev pybind11-dev python3-pybind11 python3-numpy
 )
 # The report's 3D replay (three.js) and its browser test (playwright-core) come
 # from npm. A node that brings its own npm (NodeSource's nodejs) conflicts with

@@ -31,10 +31,6 @@ struct CpgOptions {
 
 std::string run_cpg_csv(const Network& net, const CpgParams& params, double seconds) {
   constexpr double kControlDt = 0.01;  // s, the paper's time sampling
-  OscillatorState state;
-  state.reset(net, params);
-  const SensorInputs sensors{};  // open loop
-  JointSignals theta{};
   std::ostringstream out;
   out << "t";
   for (int i = 0; i < net.neuron_count(); ++i) out << "," << net.neuron_name(i) << ".y";
@@ -43,20 +39,14 @@ std::string run_cpg_csv(const Network& net, const CpgParams& params, double seco
       out << "," << leg_name(leg) << "." << phys_joint_name(kEvolvedToPhys[static_cast<std::size_t>(j)]);
   out << "\n";
   const long samples = std::lround(seconds / kControlDt);
-  auto row = [&](long k) {
-    joint_signals(net, state, theta);
+  run_open_loop(net, params, samples, kControlDt, [&](long k, const OscillatorState& state, const JointSignals& theta) {
     out << format_double(static_cast<double>(k) * kControlDt);
     for (double y : state.y) out << "," << format_double(y);
     for (int leg = 0; leg < kLegs; ++leg)
       for (int j = 0; j < net.evolved_joints; ++j)
         out << "," << format_double(theta[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)]);
     out << "\n";
-  };
-  row(0);
-  for (long k = 1; k <= samples; ++k) {
-    oscillator_step(net, params, sensors, kControlDt, state);
-    row(k);
-  }
+  });
   return out.str();
 }
 

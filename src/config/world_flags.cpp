@@ -11,7 +11,10 @@ ResolvedWorld resolve_world(const WorldFlags& f, const std::string& command) {
   RunConfig c;
   if (!f.config_file.empty() && !f.preset.empty())
     throw_input_error("--preset", "", "either --config or --preset, not both", f.preset);
-  if (!f.config_file.empty()) {
+  if (f.config) {
+    c = *f.config;
+    out.source = !f.config_file.empty() ? f.config_file : !f.preset.empty() ? "preset " + f.preset : "the built-in defaults";
+  } else if (!f.config_file.empty()) {
     c = load_config_file(f.config_file);
     out.source = f.config_file;
   } else if (!f.preset.empty()) {

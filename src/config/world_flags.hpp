@@ -17,6 +17,10 @@ namespace quadevo {
 struct WorldFlags {
   std::string config_file;  // --config: a run configuration, e.g. a run's config.toml
   std::string preset;       // --preset: a built-in configuration (excludes --config)
+  // A configuration already made, used instead of reading config_file or
+  // preset again, which then only name where it came from (the Python
+  // package's quadevo.Config, which may have changed keys since).
+  std::optional<RunConfig> config;
   // The overrides; unset = the configuration's value (or the built-in default).
   std::optional<std::string> terrain;     // --terrain SPEC
   std::optional<std::string> robot_file;  // --robot FILE (replaces an embedded robot)

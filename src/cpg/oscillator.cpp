@@ -131,4 +131,19 @@ void joint_signals(const Network& net, const OscillatorState& st, JointSignals& 
   }
 }
 
+void run_open_loop(const Network& net, const CpgParams& params, long samples, double dt,
+                   const std::function<void(long k, const OscillatorState& state, const JointSignals& theta)>& row) {
+  OscillatorState state;
+  state.reset(net, params);
+  const SensorInputs sensors{};  // open loop
+  JointSignals theta{};
+  joint_signals(net, state, theta);
+  row(0, state, theta);
+  for (long k = 1; k <= samples; ++k) {
+    oscillator_step(net, params, sensors, dt, state);
+    joint_signals(net, state, theta);
+    row(k, state, theta);
+  }
+}
+
 }  // namespace quadevo

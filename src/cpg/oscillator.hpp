@@ -6,6 +6,7 @@
 // Classic RK4 with `substeps` equal sub-steps per control sample; the sensors
 // are held constant over the sample (zero-order hold). docs/model.md.
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "cpg/network.hpp"
@@ -44,5 +45,11 @@ void oscillator_step(const Network& net, const CpgParams& params, const SensorIn
 // Eq. (4): Theta of every (leg, evolved joint), Theta = sum_j J_j y_j.
 using JointSignals = std::array<std::array<double, kMaxEvolvedJoints>, kLegs>;
 void joint_signals(const Network& net, const OscillatorState& state, JointSignals& theta);
+
+// The network open loop (all sensors 0), as `quadevo cpg` and the Python
+// package's open_loop integrate it: row(k, state, theta) sees the state at
+// k * dt (s) for k = 0 (after the reset) .. samples.
+void run_open_loop(const Network& net, const CpgParams& params, long samples, double dt,
+                   const std::function<void(long k, const OscillatorState& state, const JointSignals& theta)>& row);
 
 }  // namespace quadevo

@@ -1,0 +1,62 @@
+"""The bad-input corpus (tests/data/bad) from Python: every file raises
+quadevo.InputError, a ValueError, with the CLI's message for the same file;
+none crashes the interpreter. Genomes through Genome.load (the CLI: simulate
+FILE), configs through Config.load (config --config FILE), robots and
+terrains through simulate (simulate --robot FILE, --terrain SPEC)."""
+import os
+import unittest
+
+import quadevo
+from qtest import BAD, cli_error
+
+GOOD_GENOME = os.path.join(BAD, "fixtures", "good_genome.json")
+
+
+def corpus(kind):
+    with open(os.path.join(BAD, "manifest.tsv")) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            path, expected = line.rstrip("\n").split("\t")
+            if path.startswith(kind + "/"):
+                yield os.path.join(BAD, path), expected
+
+
+def read_text(path):
+    with open(path, "rb") as f:
+        return f.read().decode("utf-8", errors="surrogateescape")
+
+
+# kind -> (what Python calls, the CLI's arguments for the same input)
+KINDS = {
+    "genome": (lambda p: quadevo.Genome.load(p), lambda p: ["simulate", p]),
+    "config": (lambda p: quadevo.Config.load(p), lambda p: ["config", "--config", p]),
+    "robot": (lambda p: quadevo.simulate(GOOD_GENOME, robot=p, seconds=0.1), lambda p: ["simulate", GOOD_GENOME, "--robot", p, "--seconds", "0.1"]),
+    "terrain": (lambda p: quadevo.simulate(GOOD_GENOME, terrain=read_text(p), seconds=0.1),
+                lambda p: ["simulate", GOOD_GENOME, "--terrain", read_text(p), "--seconds", "0.1"]),
+}
+
+
+class BadInputTest(unittest.TestCase):
+    def test_every_bad_file_raises_the_cli_message(self):
+        for kind, (call, cli_args) in KINDS.items():
+            cases = list(corpus(kind))
+            self.assertGreater(len(cases), 5, kind)
+            for path, expected in cases:
+                with self.subTest(path):
+                    with self.assertRaises(quadevo.InputError) as e:
+                        call(path)
+                    message = str(e.exception)
+                    self.assertIsInstance(e.exception, ValueError)
+                    self.assertIn(expected, message)
+                    if kind != "terrain":
+                        self.assertIn(path, message)
+                    self.assertEqual(message, cli_error(*cli_args(path)))
+
+    def test_controls_are_accepted(self):
+        quadevo.Genome.load(GOOD_GENOME)
+        quadevo.Config.load(os.path.join(BAD, "fixtures", "tiny_run.toml"))
+
+
+if __name__ == "__main__":
+    unittest.main()

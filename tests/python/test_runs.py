@@ -1,0 +1,99 @@
+"""quadevo.Run and quadevo.Study read run and study directories through the C++ readers."""
+import csv
+import os
+import shutil
+import tempfile
+import unittest
+
+import quadevo
+from qtest import GOLDEN, cli
+
+RUN = os.path.join(GOLDEN, "paper-flat-s1")
+
+
+class RunTest(unittest.TestCase):
+    def test_a_committed_run(self):
+        run = quadevo.Run(RUN)
+        self.assertEqual(run.config["bp.individuals"], 20)
+        self.assertEqual(run.config["episode.engine"], "mujoco")
+        self.assertEqual(run.best, quadevo.Genome.load(os.path.join(RUN, "best.json")))
+        self.assertEqual(run.best_result, run.best.meta["result"])
+        self.assertEqual(run.checkpoint_generation, 20)
+        with open(os.path.join(RUN, "generations.csv")) as f:
+            rows = list(csv.DictReader(f))
+        gens = run.generations
+        self.assertEqual(len(gens), len(rows))
+        for got, want in zip(gens, rows):
+            self.assertEqual(got["generation"], int(want["generation"]))
+            self.assertEqual(got["best"], float(want["best_fitness"]))
+            self.assertEqual(got["neurons_per_joint"], [int(n) for n in want["best_neurons_per_joint"].split(";")])
+        self.assertEqual(gens[-1]["best"], run.best_result["fitness"])
+        # The run's best replays in its own config to what it recorded.
+        score = quadevo.simulate(run.best, config=run.config)
+        self.assertEqual(score["fitness"], run.best_result["fitness"])
+
+    def test_generations_frame_needs_pandas(self):
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            with self.assertRaises(ImportError):
+                quadevo.generations_frame(RUN)
+            return
+        frame = quadevo.generations_frame(RUN)
+        self.assertEqual(len(frame), len(quadevo.Run(RUN).generations))
+
+    def test_no_run_raises_input_error(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            with self.assertRaises(quadevo.InputError):
+                quadevo.Run(tmp)
+            with self.assertRaises(quadevo.InputError):
+                quadevo.Study(tmp)
+
+
+STUDY = """name = "tiny"
+seeds = [1, 2]
+[[group]]
+name = "flat"
+preset = "quick"
+[group.set]
+bp.individuals = 2
+bp.generations = 1
+bp.clones = 1
+bp.infections = 1
+episode.seconds = 0.2
+"""
+
+
+class StudyTest(unittest.TestCase):
+    def test_a_tiny_study(self):
+        tmp = tempfile.mkdtemp(dir=os.environ.get("TMPDIR"))
+        try:
+            path = os.path.join(tmp, "tiny.toml")
+            with open(path, "w") as f:
+                f.write(STUDY)
+            out = os.path.join(tmp, "study")
+            status, _, err = cli("study", path, "--out", out, "--workers", "1")
+            self.assertEqual(status, 0, err)
+            status, _, err = cli("study", "summarize", out)
+            self.assertEqual(status, 0, err)
+            study = quadevo.Study(out)
+            self.assertEqual(study.name, "tiny")
+            self.assertEqual([g["name"] for g in study.groups], ["flat"])
+            self.assertEqual([c["name"] for c in study.cells], ["flat-s1", "flat-s2"])
+            runs = study.runs()
+            self.assertEqual(len(runs), 2)
+            self.assertTrue(all(r.finished for r in runs))
+            rows = study.summary()
+            self.assertEqual([r["run"] for r in rows], ["flat-s1", "flat-s2"])
+            with open(os.path.join(out, "summary.csv")) as f:
+                want = list(csv.DictReader(f))
+            for row, run, csv_row in zip(rows, runs, want):
+                self.assertEqual(row["status"], "finished")
+                self.assertEqual(row["best_fitness"], run.best_result["fitness"])
+                self.assertEqual(row["best_fitness"], float(csv_row["best_fitness"]))
+        finally:
+            shutil.rmtree(tmp)
+
+
+if __name__ == "__main__":
+    unittest.main()
