@@ -148,10 +148,12 @@ install(FILES viewer/node_modules/three/package.json DESTINATION ${CMAKE_INSTALL
 install(DIRECTORY configs robots DESTINATION ${CMAKE_INSTALL_DATADIR}/quadevo)
 
 # The Python package: build-dir/python/quadevo (PYTHONPATH=build-dir/python), and
-# `cmake --install` puts it in P/lib/python3/dist-packages/quadevo (which
-# Debian's python3 reads for P = /usr/local; any other P goes on PYTHONPATH).
+# `cmake --install` puts it in P/lib/python3.11/dist-packages/quadevo (for
+# Debian's python3 3.11), which that python3 reads for P = /usr/local; any
+# other P goes on PYTHONPATH.
 if(QUADEVO_PYTHON_BUILD)
-  set(QUADEVO_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where under the prefix the Python package goes")
+  set(QUADEVO_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
+      CACHE STRING "Where under the prefix the Python package goes")
   set(python_pkg ${CMAKE_BINARY_DIR}/python/quadevo)
   file(GLOB python_srcs CONFIGURE_DEPENDS python/src/*.cpp)
   # NO_EXTRAS: no link-time optimisation of the module, whose episodes are the
@@ -336,14 +338,19 @@ endif()
 if(QUADEVO_BUILD_TESTS AND QUADEVO_PYTHON_BUILD)
   set(python_test_env ${QUADEVO_TEST_ENV} "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1"
       "QUADEVO_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}" "QUADEVO_BINARY=$<TARGET_FILE:quadevo>")
-  foreach(name genome bad_input simulate config runs)
+  foreach(name genome bad_input simulate config runs evolve)
     add_test(NAME python_${name}
              COMMAND Python3::Interpreter -m unittest -v test_${name}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
     set_tests_properties(python_${name} PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${python_test_env}")
   endforeach()
+  # docs/python.md's tour, on the committed paper study (docs/results/paper) as the page shows it.
+  add_test(NAME docs_python_tour COMMAND Python3::Interpreter -m unittest -v test_docs_tour
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
+  set_tests_properties(docs_python_tour PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${python_test_env}")
   add_test(NAME python_installed
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_python.sh ${CMAKE_BINARY_DIR} $<TARGET_FILE:Python3::Interpreter>)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_python.sh ${CMAKE_BINARY_DIR}
+                   $<TARGET_FILE:Python3::Interpreter> ${QUADEVO_PYTHON_INSTALL_DIR})
   set_tests_properties(python_installed PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
 endif()
 

@@ -50,5 +50,6 @@ void bind_genome(py::module_& m);
 void bind_config(py::module_& m);
 void bind_simulate(py::module_& m);
 void bind_runs(py::module_& m);
+void bind_evolve(py::module_& m);
 
 }  // namespace quadevo::python

@@ -31,4 +31,5 @@ PYBIND11_MODULE(_quadevo, m) {
   quadevo::python::bind_genome(m);
   quadevo::python::bind_simulate(m);
   quadevo::python::bind_runs(m);
+  quadevo::python::bind_evolve(m);
 }

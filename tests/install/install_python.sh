@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
 # The installed Python package works on its own: `cmake --install BUILD
 # --prefix P`, then, from a directory outside the checkout and with only
-# PYTHONPATH=P/lib/python3/dist-packages, `import quadevo` finds the installed
-# package (not the build tree's) and its episode is the installed CLI's.
-# Usage: install_python.sh BUILD_DIR PYTHON
+# PYTHONPATH=P/SITE (SITE: QUADEVO_PYTHON_INSTALL_DIR, lib/python3.11/dist-packages),
+# `import quadevo` finds the installed package (not the build tree's) and its
+# episode is the installed CLI's.
+# Usage: install_python.sh BUILD_DIR PYTHON SITE
 set -euo pipefail
 build=$(cd "$1" && pwd)
 python=$2
+site_dir=$3
 work=$(mktemp -d "${TMPDIR:-/tmp}/quadevo_install_python.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
 
 cmake --install "$build" --prefix "$prefix" >/dev/null
-site="$prefix/lib/python3/dist-packages"
+site="$prefix/$site_dir"
 for f in "$site/quadevo/__init__.py" "$site"/quadevo/_quadevo*.so; do
   [ -e "$f" ] || { echo "FAIL: not installed: $f"; exit 1; }
 done
