@@ -93,9 +93,17 @@ py::dict summary_dict(const SummaryRow& r) {
 }
 
 struct PyStudy {
-  fs::path dir;
+  fs::path dir;       // empty for a study file read by Study.from_file
+  std::string file;   // that file
   Study study;
 };
+
+// Cells, runs and the summary are a study directory's.
+const PyStudy& with_directory(const PyStudy& s) {
+  if (s.dir.empty())
+    throw_input_error(s.file, "", "a study directory (quadevo study FILE --out DIR makes one)", "a study file");
+  return s;
+}
 
 }  // namespace
 
@@ -165,7 +173,19 @@ void bind_runs(py::module_& m) {
              return s;
            }),
            py::arg("path"))
-      .def_property_readonly("dir", [](const PyStudy& s) { return s.dir.string(); })
+      .def_static("from_file",
+                  [](const py::object& path) {
+                    PyStudy s;
+                    s.file = path_text(path);
+                    s.study = load_study_file(s.file);
+                    return s;
+                  },
+                  py::arg("path"),
+                  "A study file (e.g. studies/paper.toml) read and checked as `quadevo study FILE` reads it, every "
+                  "cell's configuration built; its groups, no runs yet")
+      .def_property_readonly("dir", [](const PyStudy& s) -> py::object {
+        return s.dir.empty() ? py::none() : py::cast(s.dir.string());
+      })
       .def_property_readonly("name", [](const PyStudy& s) { return s.study.name; })
       .def_property_readonly("description", [](const PyStudy& s) { return s.study.description; })
       .def_property_readonly("groups",
@@ -186,7 +206,7 @@ void bind_runs(py::module_& m) {
       .def_property_readonly("cells",
                              [](const PyStudy& s) {
                                py::list cells;
-                               for (const StudyCell& c : study_cells(s.study, s.dir)) {
+                               for (const StudyCell& c : study_cells(s.study, with_directory(s).dir)) {
                                  const StudyGroup& g = s.study.groups[static_cast<std::size_t>(c.group)];
                                  py::dict d;
                                  d["name"] = c.name;
@@ -202,20 +222,20 @@ void bind_runs(py::module_& m) {
       .def("runs",
            [](const PyStudy& s) {
              py::list runs;
-             for (const StudyCell& c : study_cells(s.study, s.dir))
+             for (const StudyCell& c : study_cells(s.study, with_directory(s).dir))
                if (RunDirectory(c.dir).holds_any_run_file()) runs.append(py::cast(report::load_run(c.dir)));
              return runs;
            },
            "The started cells' runs, as Run")
       .def("summary",
            [](const PyStudy& s) {
-             const fs::path file = s.dir / "summary.csv";
+             const fs::path file = with_directory(s).dir / "summary.csv";
              py::list rows;
              for (const SummaryRow& r : parse_summary_csv(read_file(file), file.string())) rows.append(summary_dict(r));
              return rows;
            },
            "summary.csv (`quadevo study summarize`), one dict per run")
-      .def("__repr__", [](const PyStudy& s) { return "<quadevo.Study " + s.dir.string() + ">"; });
+      .def("__repr__", [](const PyStudy& s) { return "<quadevo.Study " + (s.dir.empty() ? s.file : s.dir.string()) + ">"; });
 }
 
 }  // namespace quadevo::python

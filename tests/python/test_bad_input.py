@@ -1,15 +1,19 @@
 """The bad-input corpus (tests/data/bad) from Python: every file raises
 quadevo.InputError, a ValueError, with the CLI's message for the same file;
 none crashes the interpreter. Genomes through Genome.load (the CLI: simulate
-FILE), configs through Config.load (config --config FILE), robots and
-terrains through simulate (simulate --robot FILE, --terrain SPEC)."""
+FILE), configs through Config.load (config --config FILE), study files
+through Study.from_file (study FILE --out DIR), robots and terrains through
+simulate (simulate --robot FILE, --terrain SPEC)."""
 import os
+import shutil
+import tempfile
 import unittest
 
 import quadevo
 from qtest import BAD, cli_error
 
 GOOD_GENOME = os.path.join(BAD, "fixtures", "good_genome.json")
+SCRATCH = tempfile.mkdtemp(dir=os.environ.get("TMPDIR"))  # where `quadevo study` must begin nothing
 
 
 def corpus(kind):
@@ -32,6 +36,7 @@ KINDS = {
     "genome": (lambda p: quadevo.Genome.load(p), lambda p: ["simulate", p]),
     "config": (lambda p: quadevo.Config.load(p), lambda p: ["config", "--config", p]),
     "robot": (lambda p: quadevo.simulate(GOOD_GENOME, robot=p, seconds=0.1), lambda p: ["simulate", GOOD_GENOME, "--robot", p, "--seconds", "0.1"]),
+    "study": (lambda p: quadevo.Study.from_file(p), lambda p: ["study", p, "--out", os.path.join(SCRATCH, "study")]),
     "terrain": (lambda p: quadevo.simulate(GOOD_GENOME, terrain=read_text(p), seconds=0.1),
                 lambda p: ["simulate", GOOD_GENOME, "--terrain", read_text(p), "--seconds", "0.1"]),
 }
@@ -52,6 +57,10 @@ class BadInputTest(unittest.TestCase):
                     if kind != "terrain":
                         self.assertIn(path, message)
                     self.assertEqual(message, cli_error(*cli_args(path)))
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(SCRATCH)
 
     def test_controls_are_accepted(self):
         quadevo.Genome.load(GOOD_GENOME)

@@ -71,6 +71,11 @@ class StudyTest(unittest.TestCase):
             path = os.path.join(tmp, "tiny.toml")
             with open(path, "w") as f:
                 f.write(STUDY)
+            planned = quadevo.Study.from_file(path)  # the file alone: its groups, no runs
+            self.assertIsNone(planned.dir)
+            self.assertEqual(planned.groups[0]["seeds"], [1, 2])
+            with self.assertRaises(quadevo.InputError):
+                planned.runs()
             out = os.path.join(tmp, "study")
             status, _, err = cli("study", path, "--out", out, "--workers", "1")
             self.assertEqual(status, 0, err)
