@@ -48,6 +48,9 @@ class GenomeTest(unittest.TestCase):
         self.assertEqual(again.to_text(), g.to_text())
         self.assertEqual(again.meta, g.meta)
         self.assertEqual(quadevo.Genome.from_text(g.to_text()), g)
+        with self.assertRaises(quadevo.OutputError) as e:  # an OSError, as the CLI's exit status 3
+            g.save(os.path.join(BEST, "cannot", "be.json"))
+        self.assertIsInstance(e.exception, OSError)
 
     def test_a_config_limits_the_genome_as_the_cli(self):
         # quick's search space has at most 2 joints; a preset does not limit a
