@@ -1,7 +1,7 @@
 """quadevo.simulate is `quadevo simulate`: the committed bests replay to their
 recorded scores bit for bit, the dict is the CLI's JSON, the trace its CSV."""
+import concurrent.futures
 import csv
-import io
 import os
 import tempfile
 import unittest
@@ -31,6 +31,16 @@ class SimulateTest(unittest.TestCase):
                 # A Genome object and a Config object are the same episode as the files.
                 again = quadevo.simulate(quadevo.Genome.load(best, config=config), config=quadevo.Config.load(config))
                 self.assertEqual(again, got)
+
+    def test_episodes_in_threads_are_the_same_episodes(self):
+        # simulate releases the GIL; ODE and MuJoCo worlds are per episode (sim/ode keeps ODE's
+        # data per thread), so episodes in threads at once are each the serial one.
+        jobs = [(os.path.join(GOLDEN, name, "best.json"), os.path.join(GOLDEN, name, "config.toml"), seconds)
+                for name in FIXTURES for seconds in (2.0, 3.0)]
+        serial = [quadevo.simulate(b, config=c, seconds=t) for b, c, t in jobs]
+        with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
+            threaded = list(pool.map(lambda job: quadevo.simulate(job[0], config=job[1], seconds=job[2]), jobs))
+        self.assertEqual(threaded, serial)
 
     def test_world_flags_are_the_cli_flags(self):
         run = os.path.join(GOLDEN, "paper-flat-reduced")
