@@ -62,6 +62,18 @@ class BadInputTest(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(SCRATCH)
 
+    def test_the_fuzzers_crash_inputs_load_or_raise_input_error(self):
+        # tests/data/fuzz: inputs that once crashed a reader; each must now read or be an InputError.
+        fuzz = os.path.join(os.path.dirname(BAD), "fuzz", "robot")
+        names = sorted(os.listdir(fuzz))
+        self.assertTrue(names)
+        for name in names:
+            with self.subTest(name):
+                try:
+                    quadevo.simulate(GOOD_GENOME, robot=os.path.join(fuzz, name), seconds=0.1)
+                except quadevo.InputError:
+                    pass
+
     def test_controls_are_accepted(self):
         quadevo.Genome.load(GOOD_GENOME)
         quadevo.Config.load(os.path.join(BAD, "fixtures", "tiny_run.toml"))
