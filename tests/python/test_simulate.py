@@ -13,12 +13,16 @@ from qtest import GOLDEN, cli, cli_json
 
 # MuJoCo (paper-flat-s1) and ODE (paper-flat-reduced), both engines.
 FIXTURES = ["paper-flat-s1", "paper-flat-reduced"]
+# Every golden fixture with a best and its config (tests/data/golden/README.md).
+GOLDEN_RUNS = sorted(d for d in os.listdir(GOLDEN)
+                     if os.path.isfile(os.path.join(GOLDEN, d, "best.json")) and os.path.isfile(os.path.join(GOLDEN, d, "config.toml")))
 RECORDED = ["fitness", "tilt", "remaining", "distance", "fell", "diverged", "samples", "sim_seconds"]
 
 
 class SimulateTest(unittest.TestCase):
     def test_committed_bests_replay_to_their_recorded_scores(self):
-        for name in FIXTURES:
+        self.assertTrue(set(FIXTURES) <= set(GOLDEN_RUNS))
+        for name in GOLDEN_RUNS:
             with self.subTest(name):
                 run = os.path.join(GOLDEN, name)
                 best = os.path.join(run, "best.json")
