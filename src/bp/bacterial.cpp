@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "genome/json.hpp"
 #include "genome/ops.hpp"
+#include "bp/optimiser.hpp"
 
 namespace quadevo {
 
@@ -79,7 +80,16 @@ std::vector<int> rank_population(const std::vector<Bacterium>& pop, const Candid
 
 BacterialProgramming::BacterialProgramming(const RunConfig& config, BatchEvaluator& evaluator,
                                            const std::atomic<bool>* stop)
-    : config_(config), order_(config.bp), evaluator_(evaluator), stop_(stop) {}
+    : config_(config), order_(config.bp), structure_(load_bp_structure(config)), evaluator_(evaluator), stop_(stop) {}
+
+void BacterialProgramming::mutate(Rng& rng, Genome& g, NodeRef node) const {
+  if (!structure_ || !node.is_joint()) {
+    mutate_node(rng, g, node, config_.limits);
+    return;
+  }
+  const int neurons = static_cast<int>(g.joints[static_cast<std::size_t>(node.joint)].neurons.size());
+  for (int k = 0; k < neurons; ++k) mutate_node(rng, g, NodeRef{node.joint, k}, config_.limits);
+}
 
 void BacterialProgramming::check_stop() const {
   if (stop_ && stop_->load()) throw Interrupted{};
@@ -103,6 +113,22 @@ std::optional<Genome> load_seed_genome(const RunConfig& config) {
   }
 }
 
+std::optional<Genome> load_bp_structure(const RunConfig& config) {
+  if (config.bp.structure.empty()) return std::nullopt;
+  Genome shape = config.bp.structure == "paper" ? FixedStructure::paper_shape() : Genome{};
+  if (config.bp.structure != "paper") {
+    try {
+      shape = load_genome_file(config.bp.structure, config.limits);
+    } catch (const InputError& e) {
+      throw InputError(std::string("bp.structure: ") + e.what());
+    }
+  }
+  if (const auto problem = validate(shape, config.limits))
+    throw InputError("bp.structure: \"" + config.bp.structure + "\": expected a structure within the run's genome limits, got " +
+                     *problem);
+  return shape;
+}
+
 Genome initial_genome(const RunConfig& config, const std::optional<Genome>& seed, int i) {
   Rng rng = Rng::stream(config.seed, {kInit, 0, static_cast<std::uint64_t>(i)});
   if (!seed) return random_genome(rng, config.limits);
@@ -120,7 +146,15 @@ std::vector<Bacterium> BacterialProgramming::initial_population() {
   std::vector<Bacterium> pop(static_cast<std::size_t>(n));
   std::vector<const Genome*> batch;
   for (int i = 0; i < n; ++i) {
-    pop[static_cast<std::size_t>(i)].genome = initial_genome(config_, seed, i);
+    if (structure_) {  // the structure, every neuron with synapses drawn by the genome's rules
+      Rng rng = Rng::stream(config_.seed, {kInit, 0, static_cast<std::uint64_t>(i)});
+      Genome& g = pop[static_cast<std::size_t>(i)].genome = *structure_;
+      for (int j = 0; j < g.joint_count(); ++j)
+        for (int k = 0; k < static_cast<int>(g.joints[static_cast<std::size_t>(j)].neurons.size()); ++k)
+          mutate_node(rng, g, NodeRef{j, k}, config_.limits);
+    } else {
+      pop[static_cast<std::size_t>(i)].genome = initial_genome(config_, seed, i);
+    }
     batch.push_back(&pop[static_cast<std::size_t>(i)].genome);
   }
   std::vector<EpisodeResult> results;
@@ -172,7 +206,7 @@ void BacterialProgramming::bacterial_mutation(std::vector<Bacterium>& pop, int g
       if (p.next == p.order.size()) continue;
       const NodeRef node = p.order[p.next++];
       p.clones.assign(clones, pop[b].genome);
-      for (auto& clone : p.clones) mutate_node(p.rng, clone, node, config_.limits);
+      for (auto& clone : p.clones) mutate(p.rng, clone, node);
     }
     // Longest expected episodes first (a clone of a walking parent before a
     // clone of a fallen one), so no worker idles at the batch's end while one
@@ -238,8 +272,11 @@ std::vector<Infection> BacterialProgramming::gene_transfer(std::vector<Bacterium
     const std::vector<NodeRef> from_nodes = enumerate_nodes(src.genome);
     const NodeRef from = from_nodes[rng.below(from_nodes.size())];
     std::vector<NodeRef> to_nodes;
+    // With bp.structure the subtree goes to the same place (joint, neuron):
+    // onto another joint it would bring another neuron count, onto another
+    // neuron another operator.
     for (const NodeRef& node : enumerate_nodes(dst.genome))
-      if (node.is_joint() == from.is_joint()) to_nodes.push_back(node);
+      if (structure_ ? node == from : node.is_joint() == from.is_joint()) to_nodes.push_back(node);
     const NodeRef to = to_nodes[rng.below(to_nodes.size())];
 
     Genome infected = dst.genome;

@@ -68,6 +68,10 @@ std::vector<int> rank_population(const std::vector<Bacterium>& pop, const Candid
 // the key is empty. Throws InputError "bp.seed_genome: <file>: ...".
 std::optional<Genome> load_seed_genome(const RunConfig& config);
 
+// The structure of bp.structure, checked against the run's limits; none when
+// the key is empty. Throws InputError "bp.structure: <file>: ...".
+std::optional<Genome> load_bp_structure(const RunConfig& config);
+
 // Bacterium i of generation 0, from the stream (seed, generation 0's phase, 0, i):
 // a random genome, or with a seed genome the seed itself (i = 0) and the seed
 // with one node, drawn at random, mutated (i > 0).
@@ -103,9 +107,13 @@ class BacterialProgramming {
   void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out,
                 const std::vector<double>* bounds = nullptr);
   void check_stop() const;
+  // mutate_node, but with bp.structure a joint node keeps its neuron count and
+  // operators: each of its neurons gets new synapses instead.
+  void mutate(Rng& rng, Genome& g, NodeRef node) const;
 
   const RunConfig& config_;
   CandidateOrder order_;
+  std::optional<Genome> structure_;  // bp.structure
   BatchEvaluator& evaluator_;
   const std::atomic<bool>* stop_;
   std::int64_t evaluations_ = 0;

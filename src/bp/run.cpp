@@ -431,6 +431,7 @@ RunOutcome start_run(const RunConfig& config, const RunOptions& options) {
   RunConfig saved = config;
   load_seed_genome(config);
   if (config.bp.algorithm == "cmaes") load_cmaes_structure(config.cmaes.structure, config.limits);
+  load_bp_structure(config);
   GenomeEpisodeFactory episode = run_episode_factory(config, options, "config");
   std::vector<std::pair<fs::path, std::string>> copies;
   for (const EmbeddedFile& f : embedded_files(saved)) {

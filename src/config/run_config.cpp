@@ -57,6 +57,8 @@ void visit_config(RunConfig& c, V& v) {
             "stop after the last whole generation within this many episodes requested; 0 = no budget");
   v.string("seed_genome", c.bp.seed_genome,
            "genome file generation 0 starts from (itself, and mutants of it); empty = random genomes");
+  v.string("structure", c.bp.structure,
+           "empty = evolve the structure; \"paper\" (hip-x and knee, a + and a - neuron each) or a genome file: BP keeps its joints, neurons and operators and evolves the synapses alone");
   v.choice("parsimony", c.bp.parsimony, {"none", "lexicographic"},
            "none, or lexicographic: candidates whose fitness falls in the same bucket of width parsimony_epsilon rank by active neurons, fewer first");
   v.real("parsimony_epsilon", c.bp.parsimony_epsilon, 0.0, 1e6,
@@ -205,6 +207,12 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
   if (!c.bp.seed_genome.empty() && c.bp.algorithm == "cmaes")
     throw_input_error(file, "bp.seed_genome", "empty with bp.algorithm = \"cmaes\" (CMA-ES starts from cmaes.structure)",
                       "\"" + c.bp.seed_genome + "\"");
+  if (!c.bp.structure.empty() && c.bp.algorithm != "bacterial")
+    throw_input_error(file, "bp.structure", "empty with bp.algorithm = \"" + c.bp.algorithm +
+                      "\" (CMA-ES takes its structure from cmaes.structure)", "\"" + c.bp.structure + "\"");
+  if (!c.bp.structure.empty() && !c.bp.seed_genome.empty())
+    throw_input_error(file, "bp.structure", "empty with bp.seed_genome (a seed genome brings its own structure)",
+                      "\"" + c.bp.structure + "\"");
   if (c.bp.parsimony != "none" && c.bp.algorithm != "bacterial")
     throw_input_error(file, "bp.parsimony", "\"none\" with bp.algorithm = \"" + c.bp.algorithm +
                       "\" (parsimony orders Bacterial Programming's candidates)", "\"" + c.bp.parsimony + "\"");

@@ -29,6 +29,10 @@ struct BpParams {
   // Parsimony pressure (docs/model.md#parsimony): "none", or "lexicographic":
   // candidates in the same fitness bucket of width parsimony_epsilon rank by
   // active neurons, fewer first.
+  // A fixed structure ("" = evolve it, the paper's BP; "paper" or a genome
+  // file, docs/optimisers.md#a-fixed-structure): BP keeps its joints, neurons
+  // per joint and operators, and evolves the synapses alone.
+  std::string structure;
   std::string parsimony = "none";
   double parsimony_epsilon = 0.1;  // bucket width, fitness units (eq. 11)
 };

@@ -48,6 +48,7 @@ std::vector<EmbeddedFile> embedded_files(RunConfig& c) {
   std::vector<EmbeddedFile> out;
   if (c.bp.algorithm == "cmaes" && c.cmaes.structure != "paper")
     out.push_back({&c.cmaes.structure, &RunDirectory::cmaes_structure});
+  if (!c.bp.structure.empty() && c.bp.structure != "paper") out.push_back({&c.bp.structure, &RunDirectory::bp_structure});
   if (!c.bp.seed_genome.empty()) out.push_back({&c.bp.seed_genome, &RunDirectory::seed_genome});
   if (!c.adapt.library.empty()) out.push_back({&c.adapt.library, &RunDirectory::adapt_library});
   return out;

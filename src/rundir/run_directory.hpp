@@ -27,6 +27,7 @@ class RunDirectory {
   std::filesystem::path history() const { return dir_ / "history"; }             // the best of each generation
   // CMA-ES's structure file, copied in when the run starts (cmaes.structure of its config.toml names it).
   std::filesystem::path cmaes_structure() const { return dir_ / "cmaes_structure.json"; }
+  std::filesystem::path bp_structure() const { return dir_ / "bp_structure.json"; }  // bp.structure's copy
   // bp.seed_genome's file, copied in when the run starts.
   std::filesystem::path seed_genome() const { return dir_ / "seed_genome.json"; }
   // adapt.library's controller library, copied in when the run starts.

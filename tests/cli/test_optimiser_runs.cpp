@@ -191,6 +191,51 @@ TEST(OptimiserRuns, SeedGenomeStartsGenerationZeroAndTravelsWithTheRun) {
   fs::remove_all(dir);
 }
 
+// bp.structure: the file travels with the run (bp_structure.json), every
+// bacterium keeps its shape, 1 and 2 workers and a kill and resume without
+// the original file give the same run; parsimony on top changes nothing of that.
+TEST(OptimiserRuns, FixedStructureTravelsWithTheRunAndIsDeterministic) {
+  const fs::path dir = scratch_dir("optimiser_structure");
+  const fs::path structure = dir / "rough.json";
+  fs::copy_file(fs::path(QUADEVO_SOURCE_DIR) / "configs/structures/paper-rough.json", structure);
+  std::string text = tiny("bacterial");
+  text.replace(text.find("[bp]\n"), 5, "[bp]\nstructure = \"" + structure.string() + "\"\nparsimony = \"lexicographic\"\n");
+  text.replace(text.find("joints_max = 2"), 14, "joints_max = 3");
+  const fs::path cfg = dir / "s.toml", one = dir / "one", two = dir / "two", killed = dir / "killed";
+  write_text(cfg, text);
+  ASSERT_EQ(run_quadevo("evolve --config " + cfg.string() + " --out " + one.string() + " --workers 1").status, 0);
+  ASSERT_EQ(run_quadevo("evolve --config " + cfg.string() + " --out " + two.string() + " --workers 2").status, 0);
+  EXPECT_EQ(comparable(one), comparable(two));
+  EXPECT_EQ(slurp(one / "bp_structure.json"), slurp(structure));
+  EXPECT_NE(slurp(one / "config.toml").find("structure = \"bp_structure.json\""), std::string::npos);
+  for (const auto& b : nlohmann::json::parse(slurp(one / "checkpoint.json"))["population"]) {
+    std::string shape;
+    for (const auto& j : b["genome"]["joints"]) {
+      for (const auto& n : j["neurons"]) shape += n["op"].get<std::string>();
+      shape += ";";
+    }
+    EXPECT_EQ(shape, "+;+-;+;");
+  }
+  ASSERT_EQ(run_stopped_at(cfg, killed, "history/gen_0001.json"), 0) << "the run did not reach generation 1";
+  fs::remove(structure);
+  const auto r = run_quadevo("evolve --resume " + killed.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(comparable(one), comparable(killed));
+
+  write_text(cfg, text);  // names the removed file
+  const auto missing = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("bp.structure: " + structure.string()), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  std::string cmaes = tiny("cmaes");
+  cmaes.replace(cmaes.find("[bp]\n"), 5, "[bp]\nstructure = \"paper\"\n");
+  write_text(cfg, cmaes);
+  const auto refused = run_quadevo("evolve --config " + cfg.string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("bp.structure: expected empty with bp.algorithm = \"cmaes\""), std::string::npos) << refused.err;
+  fs::remove_all(dir);
+}
+
 TEST(OptimiserRuns, BadAlgorithmAndBudgetNameTheChoices) {
   const fs::path dir = scratch_dir("optimiser_bad");
   write_text(dir / "a.toml", "[bp]\nalgorithm = \"pso\"\n");
