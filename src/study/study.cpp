@@ -107,7 +107,7 @@ bool valid_name(const std::string& s) {
 StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::uint64_t>& default_seeds,
                        const std::string& file, const fs::path& base_dir) {
   const std::string where = "group[" + std::to_string(index) + "].";
-  check_keys(g, {"name", "description", "preset", "config", "seeds", "seed_from", "set"}, file, where);
+  check_keys(g, {"name", "description", "preset", "config", "seeds", "seed_from", "stage", "set"}, file, where);
   StudyGroup out;
   out.name = string_of(g, "name", file, where);
   if (!valid_name(out.name))
@@ -117,6 +117,11 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
   out.preset = string_of(g, "preset", file, where);
   out.seed_from = string_of(g, "seed_from", file, where);
   out.config_file = string_of(g, "config", file, where);
+  if (const toml::node* st = g.get("stage")) {
+    if (!st->is_integer() || *st->value<std::int64_t>() < 0 || *st->value<std::int64_t>() > 100)
+      throw_input_error(file, where + "stage", "an integer in [0, 100]", describe_toml_node(*st));
+    out.stage = static_cast<int>(*st->value<std::int64_t>());
+  }
   if (out.preset.empty() == out.config_file.empty())
     throw_input_error(file, where + "preset", "either preset = NAME or config = FILE",
                       out.preset.empty() ? "neither" : "both");
@@ -294,14 +299,19 @@ Study parse_study(const std::string& text, const std::string& file, const fs::pa
     const StudyGroup& group = study.groups[g];
     if (group.seed_from.empty()) continue;
     const std::string field = "group[" + std::to_string(g) + "].seed_from";
+    // Earlier: an earlier group of the same stage, or any group of an earlier stage.
     std::size_t source = 0;
-    while (source < g && study.groups[source].name != group.seed_from) ++source;
-    if (source == g)
+    while (source < study.groups.size() && (source == g || study.groups[source].name != group.seed_from)) ++source;
+    if (source == study.groups.size() || (source > g && study.groups[source].stage >= group.stage))
       throw_input_error(file, field, "the name of an earlier group", "\"" + group.seed_from + "\"");
+    if (study.groups[source].stage > group.stage)
+      throw_input_error(file, field, "a group of this stage or an earlier one (stage " + std::to_string(group.stage) + ")",
+                        "\"" + group.seed_from + "\" of stage " + std::to_string(study.groups[source].stage));
+    const bool earlier_stage = study.groups[source].stage < group.stage;
     const auto& from = study.groups[source].seeds;
     for (std::size_t i = 0; i < group.seeds.size(); ++i) {
       const auto at = std::find(from.begin(), from.end(), group.seeds[i]);
-      if (at == from.end() || static_cast<std::size_t>(at - from.begin()) > i)
+      if (at == from.end() || (!earlier_stage && static_cast<std::size_t>(at - from.begin()) > i))
         throw_input_error(file, field, "a group that runs seed " + std::to_string(group.seeds[i]) + " at or before position " +
                                            std::to_string(i + 1) + " of its seeds",
                           "\"" + group.seed_from + "\" " + (at == from.end() ? "without it" : "later"));
@@ -318,17 +328,23 @@ Study load_study_file(const fs::path& path) {
 std::vector<StudyCell> study_cells(const Study& study, const fs::path& dir) {
   std::vector<StudyCell> cells;
   std::size_t most = 0;
-  for (const auto& g : study.groups) most = std::max(most, g.seeds.size());
-  for (std::size_t s = 0; s < most; ++s) {
-    for (std::size_t g = 0; g < study.groups.size(); ++g) {
-      const StudyGroup& group = study.groups[g];
-      if (s >= group.seeds.size()) continue;
-      StudyCell c;
-      c.group = static_cast<int>(g);
-      c.seed_index = static_cast<int>(s);
-      c.name = group.name + "-s" + std::to_string(group.seeds[s]);
-      c.dir = dir / kRunsDir / c.name;
-      cells.push_back(std::move(c));
+  std::set<int> stages;
+  for (const auto& g : study.groups) {
+    most = std::max(most, g.seeds.size());
+    stages.insert(g.stage);
+  }
+  for (const int stage : stages) {
+    for (std::size_t s = 0; s < most; ++s) {
+      for (std::size_t g = 0; g < study.groups.size(); ++g) {
+        const StudyGroup& group = study.groups[g];
+        if (group.stage != stage || s >= group.seeds.size()) continue;
+        StudyCell c;
+        c.group = static_cast<int>(g);
+        c.seed_index = static_cast<int>(s);
+        c.name = group.name + "-s" + std::to_string(group.seeds[s]);
+        c.dir = dir / kRunsDir / c.name;
+        cells.push_back(std::move(c));
+      }
     }
   }
   return cells;

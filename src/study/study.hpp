@@ -26,6 +26,8 @@ struct StudyGroup {
   // A curriculum step: each run starts from the best.json of this group's
   // run with the same seed (bp.seed_genome), an earlier group of the study.
   std::string seed_from;
+  // Cells run stage by stage (0 first), and within a stage seed by seed.
+  int stage = 0;
   std::vector<RunConfig> cells;    // one validated config per seed, built when the study is read
 };
 
@@ -52,9 +54,10 @@ struct StudyCell {
   std::filesystem::path dir;
 };
 
-// Every cell of the study in the order they run: seed by seed, every group
-// for the first seed before any group's second, so an unfinished study has
-// evenly many runs per group.
+// Every cell of the study in the order they run: stage by stage (a group's
+// `stage`, default 0), and within a stage seed by seed, every group for the
+// first seed before any group's second, so an unfinished stage has evenly
+// many runs per group.
 std::vector<StudyCell> study_cells(const Study& study, const std::filesystem::path& dir);
 
 struct StudyProgress {

@@ -340,6 +340,20 @@ struct BadStudy {
   const char* must_say;
 };
 
+// `stage`: every cell of stage 0 runs before any of stage 1; within a stage,
+// seed by seed as before.
+TEST(Study, StagesRunInOrderAndSeedBySeedWithin) {
+  const Study study = parse_study(
+      "seeds = [1, 2]\n"
+      "[[group]]\nname = \"slope\"\npreset = \"quick\"\nstage = 1\nseed_from = \"flat\"\n"
+      "[[group]]\nname = \"flat\"\npreset = \"quick\"\n"
+      "[[group]]\nname = \"rough\"\npreset = \"quick\"\n",
+      "s.toml", fs::path("."));
+  std::vector<std::string> names;
+  for (const StudyCell& c : study_cells(study, "out")) names.push_back(c.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"flat-s1", "rough-s1", "flat-s2", "rough-s2", "slope-s1", "slope-s2"}));
+}
+
 // battery = true: each best is also replayed in the five battery cases of
 // the transfer bar, with the distances `quadevo robustness --seeds 1` gives.
 TEST(Study, BatteryReplaysEachBestInTheTransferCases) {
@@ -427,6 +441,10 @@ TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
       {"seeds = [1]\n[[group]]\nname = \"a\"\nconfig = \"missing.toml\"\n", "group[0].config: expected a config file"},
       {"seeds = [1\n", "expected valid TOML"},
       {"seeds = [1]\nbattery = 1\n[[group]]\nname = \"a\"\npreset = \"quick\"\n", "battery: expected true or false"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\nstage = -1\n", "group[0].stage: expected an integer in [0, 100]"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\nstage = 1\n[[group]]\nname = \"b\"\npreset = \"quick\"\n"
+       "seed_from = \"a\"\n",
+       "group[1].seed_from: expected a group of this stage or an earlier one"},
       {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\nseed_from = \"b\"\n[[group]]\nname = \"b\"\npreset = \"quick\"\n",
        "group[0].seed_from: expected the name of an earlier group"},
       {"[[group]]\nname = \"a\"\npreset = \"quick\"\nseeds = [1]\n[[group]]\nname = \"b\"\npreset = \"quick\"\nseeds = [1, 2]\n"
