@@ -138,12 +138,13 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
   }
   // The file paths among the keys are relative to the study file's folder, as
   // `config` is, so that a study reads the same from any working directory.
-  for (const auto& [section, key] : {std::pair{"world", "robot"}, {"bp", "seed_genome"}, {"cmaes", "structure"}, {"adapt", "library"}}) {
+  for (const auto& [section, key] :
+       {std::pair{"world", "robot"}, {"bp", "seed_genome"}, {"bp", "structure"}, {"cmaes", "structure"}, {"adapt", "library"}}) {
     toml::table* t = overrides[section].as_table();
     toml::node* n = t ? t->get(key) : nullptr;
     if (!n || !n->is_string()) continue;  // absent, or a type apply_config_overrides names
     const std::string value(*n->value<std::string_view>());
-    if (value.empty() || (std::string(section) == "cmaes" && value == "paper") || fs::path(value).is_absolute()) continue;
+    if (value.empty() || (std::string(key) == "structure" && value == "paper") || fs::path(value).is_absolute()) continue;
     t->insert_or_assign(key, (base_dir / value).lexically_normal().string());
   }
   RunConfig base;

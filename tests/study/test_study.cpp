@@ -272,11 +272,15 @@ TEST(Study, FilePathsInSetAreRelativeToTheStudyFile) {
   write_text(dir / "files/r.toml", robot);
   write_text(dir / "files/s.toml",
              "seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[group.set]\nbp.individuals = 2\n"
-             "bp.generations = 0\nepisode.seconds = 0.5\nworld.robot = \"r.toml\"\n");
+             "bp.generations = 0\nepisode.seconds = 0.5\nworld.robot = \"r.toml\"\n"
+             "[[group]]\nname = \"b\"\npreset = \"quick\"\n[group.set]\nbp.individuals = 2\n"
+             "bp.generations = 0\nepisode.seconds = 0.5\nbp.structure = \"st.json\"\ngenome.joints_max = 3\n");
+  fs::copy_file(fs::path(QUADEVO_SOURCE_DIR) / "configs/structures/paper-rough.json", dir / "files/st.json");
   const auto r = run_quadevo("study " + (dir / "files/s.toml").string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(slurp(dir / "out/runs/a-s1/config.toml").find("name = \"next-to-the-study\""), std::string::npos)
       << "the run embeds the robot next to the study file";
+  EXPECT_EQ(slurp(dir / "out/runs/b-s1/bp_structure.json"), slurp(dir / "files/st.json")) << "bp.structure next to the study file";
   ASSERT_EQ(run_quadevo("study summarize " + (dir / "out").string()).status, 0);
   fs::remove_all(dir);
 }
