@@ -130,6 +130,9 @@ void measure_best(const report::RunData& run, bool battery, SummaryRow& row) {
     d -= std::floor(d);
     row.phase_p2_p4 = d;
   }
+  const std::vector<report::Peak> maxima =
+      report::section_maxima(ep.column_from("pitch", report::transient_seconds(ep)), ep.dt);
+  if (const auto fit = report::fit_return_map(maxima); fit && std::isfinite(fit->slope)) row.pitch_return_slope = fit->slope;
   open_loop(net, world.cpg, world.episode.control_dt, row);
   // The other engine: ODE for a MuJoCo run, MuJoCo for an ODE run.
   const bool mujoco = world.episode.engine == PhysicsEngine::kMuJoCo;
@@ -180,7 +183,8 @@ const std::vector<std::string>& columns() {
       "algorithm", "budget", "episode_seconds", "episodes_to_walk", "description", "seed_from", "stride_hz",
       "duty_factor", "cost_of_transport", "slip_share", "mujoco_distance", "mujoco_fell", "delay_20ms_distance",
       "delay_20ms_fell", "weak_servos_distance", "weak_servos_fell", "slippery_distance", "slippery_fell",
-      "payload_25pct_distance", "payload_25pct_fell", "tilt_noise_3deg_distance", "tilt_noise_3deg_fell"};
+      "payload_25pct_distance", "payload_25pct_fell", "tilt_noise_3deg_distance", "tilt_noise_3deg_fell",
+      "pitch_return_slope"};
   return c;
 }
 
@@ -324,6 +328,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
       all.push_back(opt(r.battery_distance[k]));
       all.push_back(r.battery_fell[k] ? (*r.battery_fell[k] ? "1" : "0") : "");
     }
+    all.push_back(opt(r.pitch_return_slope));
     for (std::size_t i = 0; i < all.size(); ++i) {
       if (i) out += ',';
       out += csv_field(all[i]);
@@ -407,6 +412,7 @@ std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::st
       r.battery_distance[k] = o(42 + 2 * k);
       if (!f[43 + 2 * k].empty()) r.battery_fell[k] = f[43 + 2 * k] == "1";
     }
+    r.pitch_return_slope = o(52);
     rows.push_back(std::move(r));
   }
   return rows;

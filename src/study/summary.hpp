@@ -60,6 +60,11 @@ struct SummaryRow {
   // an adaptive-loop entry (its episode is not the genome's alone).
   std::array<std::optional<double>, 5> battery_distance;
   std::array<std::optional<bool>, 5> battery_fell;
+  // The stability number of Fig. 11: the slope of the least-squares return
+  // map through successive pitch maxima of the replay after its transient
+  // (report/analysis.hpp's fit_return_map); |slope| < 1: the maxima are drawn
+  // to a fixed point. None with fewer than 3 maxima.
+  std::optional<double> pitch_return_slope;
 };
 
 // The CSV names of the five battery cases (SummaryRow::battery_distance).

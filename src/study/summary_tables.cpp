@@ -279,6 +279,16 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
                        share(climbs_in_ode, n),
                    verdict(climbs_in_ode, n)});
     }
+    // Fig. 11 (flat and rough ground): the tilt's Poincaré map has a stable fixed point.
+    if (terrain == "flat" || (terrain.rfind("rough", 0) == 0 && terrain.find("slope") == std::string::npos)) {
+      int stable = 0;
+      for (const SummaryRow* r : rs) stable += r->pitch_return_slope && std::abs(*r->pitch_return_slope) < 1.0;
+      t.push_back({"stable tilt: the return map of the pitch maxima contracts, slope in (−1, 1) (Fig. 11)", g,
+                   stat_text(stat(rs, [](const SummaryRow& r) { return r.pitch_return_slope.value_or(std::nan("")); }),
+                             "%.2f") +
+                       " slope; in (−1, 1) in " + share(stable, n),
+                   verdict(stable, n)});
+    }
     int cheap = 0;
     for (const SummaryRow* r : rs) cheap += r->cost_neurons <= 0.67 + 1e-9;
     t.push_back({"cost reduced to 67 % (16 of 24 neurons)", g,

@@ -548,6 +548,16 @@ TEST(StudySummary, StrictVerdictAndTheQuarterCyclePhaseRow) {
   EXPECT_NE(verdict_of(rows, joints).find("3 in 3 of 5 | partly reproduced"), std::string::npos) << verdict_of(rows, joints);
   rows[1].phase_p1_p2 = 0.5;
   EXPECT_NE(verdict_of(rows, quarter).find("in 1 of 5 | not reproduced"), std::string::npos) << verdict_of(rows, quarter);
+  // Fig. 11: |return-map slope| < 1 counts as stable; no slope counts as not.
+  const std::string stable = "stable tilt: the return map of the pitch maxima contracts, slope in (−1, 1) (Fig. 11)";
+  rows[0].pitch_return_slope = 0.3;
+  rows[1].pitch_return_slope = -0.9;
+  rows[2].pitch_return_slope = 1.2;
+  rows[3].pitch_return_slope = -1.0;
+  EXPECT_NE(verdict_of(rows, stable).find("in 2 of 5 | partly reproduced"), std::string::npos) << verdict_of(rows, stable);
+  std::vector<SummaryRow> back = parse_summary_csv(summary_csv(rows), "rows.csv");
+  EXPECT_EQ(back[1].pitch_return_slope, -0.9);
+  EXPECT_FALSE(back[4].pitch_return_slope);
 }
 
 // The groups table counts, of each group's walking bests, those that still
