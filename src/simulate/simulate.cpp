@@ -69,16 +69,24 @@ nlohmann::ordered_json simulate_genome(const ResolvedWorld& resolved, const Geno
     // A run with [trials] scored the genome by their aggregate: that is the
     // score, every trial is listed, and the run's own world is "nominal"
     // (the trace and diagnostics are its).
-    TrialsEpisode trials(make_trial_set(world, resolved.config.trials, resolved.config.seed, "simulate --config"));
-    const std::vector<EpisodeResult> each = trials.run_each(genome);
+    // Each trial is the episode TrialsEpisode runs (a fresh runner on its
+    // world), here with its gait measures recorded too.
+    const TrialSet set = make_trial_set(world, resolved.config.trials, resolved.config.seed, "simulate --config");
+    std::vector<EpisodeResult> each;
     nlohmann::ordered_json listed = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < each.size(); ++i) {
-      nlohmann::ordered_json t = episode_result_json(each[i]);
-      t["world"] = to_string(trials.set().specs[i]);
+    for (std::size_t i = 0; i < set.worlds.size(); ++i) {
+      EpisodeRunner trial_runner(set.worlds[i]);
+      GaitMeasures trial_gait;
+      GaitMeasuresRecorder trial_recorder(set.worlds[i], trial_gait);
+      EpisodeObserver* trial_observers[] = {&trial_recorder};
+      each.push_back(trial_runner.run_observed(net, nullptr, trial_observers));
+      nlohmann::ordered_json t = episode_result_json(each.back());
+      t["world"] = to_string(set.specs[i]);
+      t["gait"] = gait_measures_json(trial_gait);
       listed.push_back(t);
     }
-    nlohmann::ordered_json scored = episode_result_json(aggregate_trials(each, trials.set().aggregate));
-    scored["aggregate"] = to_string(trials.set().aggregate);
+    nlohmann::ordered_json scored = episode_result_json(aggregate_trials(each, set.aggregate));
+    scored["aggregate"] = to_string(set.aggregate);
     scored["trials"] = listed;
     scored["nominal"] = out;
     out = scored;

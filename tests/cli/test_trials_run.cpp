@@ -71,7 +71,10 @@ TEST(TrialsRun, WorkersKillAndResumeGiveTheSameRunAndSimulateReplaysEveryTrial) 
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(j["trials"][i]["fitness"].get<double>(), meta["trials"][i]["result"]["fitness"].get<double>()) << i;
     EXPECT_EQ(j["trials"][i]["world"], meta["trials"][i]["world"]) << i;
+    ASSERT_TRUE(j["trials"][i]["gait"].contains("stride_hz")) << "each trial has its gait measures";
   }
+  // The nominal trial's gait measures are the nominal replay's.
+  EXPECT_EQ(j["trials"][0]["gait"], j["nominal"]["gait"]);
   EXPECT_EQ(j["nominal"]["fitness"].get<double>(), meta["trials"][0]["result"]["fitness"].get<double>())
       << "the nominal trial is the run's own world";
   fs::remove_all(dir);
