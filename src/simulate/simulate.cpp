@@ -30,8 +30,13 @@ nlohmann::ordered_json simulate_entry(const ResolvedWorld& resolved, const Genom
   if (!request.config_file.empty() && is_run_directory(folder)) c = with_run_inputs(c, folder);
   std::vector<EpisodeResult> per_terrain;
   const EntryEpisodeSpec spec = entry_episode_spec(c, request.config_file);
-  const AdaptResult r = run_entry_episode(world, spec, genome, request.trace, nullptr, &per_terrain);
+  // The gait measures of the first terrain's episode, the one the trace records.
+  GaitMeasures gait;
+  GaitMeasuresRecorder gait_recorder(world, gait);
+  EpisodeObserver* observers[] = {&gait_recorder};
+  const AdaptResult r = run_entry_episode(world, spec, genome, request.trace, nullptr, &per_terrain, observers);
   nlohmann::ordered_json out = episode_result_json(r.episode);
+  out["gait"] = gait_measures_json(gait);
   out["adapt_entry"] = c.adapt.entry;
   out["switches"] = static_cast<int>(r.switches.size());
   if (!c.adapt.extra_terrains.empty() || c.adapt.score == "crossed") {  // the score is theirs; the trace and switches are the first's

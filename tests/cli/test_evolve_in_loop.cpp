@@ -82,6 +82,11 @@ TEST(EvolveInLoop, KeepsItsLibraryIsDeterministicAndReplaysItsScore) {
   const auto replay = nlohmann::json::parse(sim.out);
   EXPECT_EQ(replay.at("fitness").get<double>(), best.at("meta").at("result").at("fitness").get<double>());
   EXPECT_EQ(replay.at("adapt_entry"), "slope:5");
+  // The gait measures of the loop's episode (the first terrain's).
+  const double duty = replay.at("gait").at("duty_factor").get<double>();
+  EXPECT_GE(duty, 0.0);
+  EXPECT_LE(duty, 1.0);
+  EXPECT_GE(replay.at("gait").at("stride_hz").get<double>(), 0.0);
   const auto diagnose = run_quadevo("simulate " + (dir / "whole/best.json").string() + " --config " +
                                     (dir / "whole/config.toml").string() + " --diagnose");
   EXPECT_EQ(diagnose.status, 2) << diagnose.err;
