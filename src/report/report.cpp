@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/gait_measures.hpp"
+#include "eval/trials.hpp"
 #include "eval/result_json.hpp"
 #include "cpg/network.hpp"
 #include "genome/expand.hpp"
@@ -141,10 +142,43 @@ BestEpisodes record_best(const RunConfig& config, const Genome& genome, const Ne
   return e;
 }
 
-// Best fitness: as evolve scored it, and as re-simulated here.
-std::string best_html(const RunData& run, const Episode& run_ep, ReportResult& res, ojson& summary) {
+// A run with [trials] scored the best by the aggregate of its trials: each
+// trial replayed (a fresh runner on its world, as a worker runs it).
+struct TrialsReplay {
+  TrialSet set;
+  std::vector<EpisodeResult> each;  // as listed
+  EpisodeResult aggregate;
+};
+std::optional<TrialsReplay> replay_trials(const RunConfig& config, const Network& net) {
+  if (!config.trials.active()) return std::nullopt;
+  TrialsReplay t{make_trial_set(config.world, config.trials, config.seed, "report"), {}, {}};
+  for (const World& w : t.set.worlds) t.each.push_back(EpisodeRunner(w).run(net));
+  t.aggregate = aggregate_trials(t.each, t.set.aggregate);
+  return t;
+}
+
+std::string trials_html(const TrialsReplay& t, ojson& summary) {
+  std::vector<std::vector<std::string>> rows;
+  ojson listed = ojson::array();
+  for (std::size_t i = 0; i < t.each.size(); ++i) {
+    const EpisodeResult& r = t.each[i];
+    rows.push_back({to_string(t.set.specs[i]), fmt("%.6g", r.fitness), fmt("%.3g", r.distance), fmt("%.3g", r.tilt),
+                    r.fell || r.diverged ? "yes" : "no"});
+    listed.push_back({{"world", to_string(t.set.specs[i])}, {"result", episode_result_json(r)}});
+  }
+  summary["aggregate"] = to_string(t.set.aggregate);
+  summary["trials"] = listed;
+  return "<h3>Trials</h3>\n<p>The run scored every candidate by the " + esc(to_string(t.set.aggregate)) +
+         " fitness of these " + std::to_string(t.each.size()) +
+         " trial worlds (docs/deploy.md); the best's score above is that aggregate, replayed here.</p>\n" +
+         table({"trial world", "fitness f", "distance (m)", "tilt (deg)", "fell"}, rows);
+}
+
+// Best fitness: as evolve scored it, and as re-simulated here (`now`: the
+// replay's score, the trials' aggregate for a run with [trials]).
+std::string best_html(const RunData& run, const Episode& run_ep, const EpisodeResult& now, ReportResult& res,
+                      ojson& summary) {
   const World& world = run.config.world;
-  const EpisodeResult& now = run_ep.result;
   const std::optional<EpisodeResult>& then = run.best_result;
   const bool same = then && std::memcmp(&then->fitness, &now.fitness, sizeof(double)) == 0;
   std::vector<std::vector<std::string>> rows;
@@ -329,7 +363,9 @@ BestSections best_sections(const ReportOptions& o, const RunData& run, const fs:
   const Genome& genome = run.best->genome;
   const Network net = expand(genome);
   const BestEpisodes ep = record_best(run.config, genome, net, o.rough_terrain);
-  b.best = best_html(run, ep.run, res, summary) + gait_html(ep.gait, summary);
+  const std::optional<TrialsReplay> trials = replay_trials(run.config, net);
+  b.best = best_html(run, ep.run, trials ? trials->aggregate : ep.run.result, res, summary) +
+           (trials ? trials_html(*trials, summary) : std::string()) + gait_html(ep.gait, summary);
   b.structure = structure_html(genome, net, summary);
   b.cost = cost_html(net, world.cpg.substeps, summary);
   items.push_back(phases_item(out, net, ep.flat, res, summary));

@@ -75,6 +75,18 @@ TEST(TrialsRun, WorkersKillAndResumeGiveTheSameRunAndSimulateReplaysEveryTrial) 
   }
   // The nominal trial's gait measures are the nominal replay's.
   EXPECT_EQ(j["trials"][0]["gait"], j["nominal"]["gait"]);
+  // report replays every trial too: the best's score is their aggregate, bit for bit.
+  const auto rep = run_quadevo("report " + (dir / "w1").string() + " --out " + (dir / "report").string());
+  ASSERT_EQ(rep.status, 0) << rep.err;
+  const auto summary = nlohmann::json::parse(slurp(dir / "report/summary.json"));
+  EXPECT_EQ(summary["best"]["reproduced"], true);
+  EXPECT_EQ(summary["aggregate"], "worst");
+  ASSERT_EQ(summary["trials"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(summary["trials"][i]["world"], meta["trials"][i]["world"]) << i;
+    EXPECT_EQ(summary["trials"][i]["result"]["fitness"].get<double>(), meta["trials"][i]["result"]["fitness"].get<double>()) << i;
+  }
+  EXPECT_NE(slurp(dir / "report/index.html").find("<h3>Trials</h3>"), std::string::npos);
   EXPECT_EQ(j["nominal"]["fitness"].get<double>(), meta["trials"][0]["result"]["fitness"].get<double>())
       << "the nominal trial is the run's own world";
   fs::remove_all(dir);
