@@ -280,64 +280,50 @@ foreach(pair genome:quadevo_genome config:quadevo_config robot:quadevo_sim libra
   target_link_libraries(fuzz_${kind} PRIVATE ${lib})
 endforeach()
 
-# The scripts that build docs/ from result files are tested as they are run.
+# The scripts that build docs/ from result files are tested as they are run. Those that read run
+# and study directories do so through the Python package (studies/results_io.py), so they run on
+# the build tree's package (python_test_env: PYTHONPATH=build-dir/python) and exist only where it
+# is built (not with QUADEVO_PYTHON=OFF, nor in a sanitizer or fuzz build); the others run everywhere.
 if(QUADEVO_BUILD_TESTS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
-  add_test(NAME scripts_library_from_study
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_library_from_study.py
-                   $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_library_from_study PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
-  add_test(NAME scripts_bench_table
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_bench_table.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_bench_table PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME docs_bench_tables
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_docs_bench_tables.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(docs_bench_tables PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME docs_config_defaults
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/test_config_doc.py
-                   $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(docs_config_defaults PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
+  set(python_test_env ${QUADEVO_TEST_ENV})
+  if(QUADEVO_PYTHON_BUILD)
+    list(APPEND python_test_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1"
+         "QUADEVO_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}" "QUADEVO_BINARY=$<TARGET_FILE:quadevo>")
+  else()
+    message(STATUS "quadevo: no Python package, so no tests of the scripts that read runs and studies through it "
+                   "(scripts_library_from_study, scripts_results_io, scripts_still_share, scripts_chain_table, "
+                   "docs_slopes_chain, scripts_servo_compare)")
+  endif()
+  # NAME SCRIPT ARGS...: a test of a script, run by Python 3 with the package when there is one.
+  function(quadevo_script_test name script)
+    add_test(NAME ${name} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${python_test_env}")
+  endfunction()
+  set(script_src ${CMAKE_CURRENT_SOURCE_DIR})
+  quadevo_script_test(scripts_bench_table tests/scripts/test_bench_table.py ${script_src})
+  quadevo_script_test(docs_bench_tables tests/scripts/test_docs_bench_tables.py ${script_src})
+  quadevo_script_test(docs_config_defaults tests/scripts/test_config_doc.py $<TARGET_FILE:quadevo> ${script_src})
   # The one-study scripts live beside their study (studies/STUDY/), with their tests, on fixtures of
   # their own (tests/data/scripts/NAME); the docs_ tests regenerate the committed tables under docs/results.
-  add_test(NAME scripts_results_io
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/test_results_io.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_results_io PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME scripts_still_share
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/levers/test_still_share.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_still_share PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME scripts_chain_table
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/slopes/test_chain_table.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_chain_table PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME docs_slopes_chain
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/slopes/test_docs_chain.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(docs_slopes_chain PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME scripts_adapt_compare
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/adapt/test_adapt_compare.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_adapt_compare PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME scripts_handover_table
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/adapt/test_handover_table.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_handover_table PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME scripts_where_runs_end
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/adapt/test_where_runs_end.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_where_runs_end PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME docs_adapt_tables
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/adapt/test_docs_tables.py ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(docs_adapt_tables PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT})
-  add_test(NAME scripts_network_growth
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/network-growth/test_network_growth.py
-                   $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_network_growth PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
-  add_test(NAME scripts_servo_compare
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/studies/levers/test_servo_compare.py
-                   $<TARGET_FILE:quadevo> ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(scripts_servo_compare PROPERTIES TIMEOUT ${QUADEVO_TEST_TIMEOUT} ENVIRONMENT "${QUADEVO_TEST_ENV}")
+  quadevo_script_test(scripts_adapt_compare studies/adapt/test_adapt_compare.py ${script_src})
+  quadevo_script_test(scripts_handover_table studies/adapt/test_handover_table.py ${script_src})
+  quadevo_script_test(scripts_where_runs_end studies/adapt/test_where_runs_end.py ${script_src})
+  quadevo_script_test(docs_adapt_tables studies/adapt/test_docs_tables.py ${script_src})
+  quadevo_script_test(scripts_network_growth studies/network-growth/test_network_growth.py $<TARGET_FILE:quadevo> ${script_src})
+  if(QUADEVO_PYTHON_BUILD)
+    quadevo_script_test(scripts_library_from_study tests/scripts/test_library_from_study.py $<TARGET_FILE:quadevo> ${script_src})
+    quadevo_script_test(scripts_results_io studies/test_results_io.py ${script_src})
+    quadevo_script_test(scripts_still_share studies/levers/test_still_share.py ${script_src})
+    quadevo_script_test(scripts_chain_table studies/slopes/test_chain_table.py ${script_src})
+    quadevo_script_test(docs_slopes_chain studies/slopes/test_docs_chain.py ${script_src})
+    quadevo_script_test(scripts_servo_compare studies/levers/test_servo_compare.py $<TARGET_FILE:quadevo> ${script_src})
+  endif()
 endif()
 
 # The Python package's tests (tests/python): unittest files run by the package's
 # interpreter on the build tree's package, beside the CLI they compare with.
 if(QUADEVO_BUILD_TESTS AND QUADEVO_PYTHON_BUILD)
-  set(python_test_env ${QUADEVO_TEST_ENV} "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1"
-      "QUADEVO_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}" "QUADEVO_BINARY=$<TARGET_FILE:quadevo>")
   foreach(name genome bad_input simulate config runs evolve)
     add_test(NAME python_${name}
              COMMAND Python3::Interpreter -m unittest -v test_${name}

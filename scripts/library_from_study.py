@@ -6,7 +6,8 @@ run was evolved for (docs/results.md#adaptive-control).
     scripts/library_from_study.py QUADEVO STUDY_DIR OUT_DIR [--slots flat,rough,slope:5,slope:14]
                                   [--seeds 11,12,...,20] [--seconds 60] [--jobs 2]
 
-Candidates: every run of STUDY_DIR/summary.csv whose status is "finished".
+Candidates: every run of STUDY_DIR/summary.csv whose status is "finished",
+read by the Python package quadevo (docs/python.md: PYTHONPATH=build/python).
 Each slot is validated on its own terrain, with the episode's --seed and every
 rough segment's seed set to each validation seed:
     flat        flat
@@ -24,7 +25,6 @@ Then compare it on the test seeds (1-10, which the selection never saw):
 """
 import argparse
 import concurrent.futures
-import csv
 import json
 import os
 import statistics
@@ -76,10 +76,16 @@ def main():
     seeds = [int(s) for s in a.seeds.split(",")]
     summary = os.path.join(a.study, "summary.csv")
     try:
-        with open(summary) as f:
-            runs = [r["run"] for r in csv.DictReader(f) if r["status"] == "finished"]
-    except (OSError, KeyError) as e:
-        fail(f"{summary}: expected a study summary with 'run' and 'status' columns ({e})")
+        import quadevo as package  # the Python package; quadevo() here runs the CLI
+    except ImportError as e:
+        fail(f"expected the Python package quadevo, got {e}: build it (cmake --build build, docs/python.md) "
+             "and run with PYTHONPATH=build/python")
+    if not os.path.isfile(summary):
+        fail(f"{summary}: expected a study's summary.csv (`quadevo study summarize` writes it), got no such file")
+    try:
+        runs = [r["run"] for r in package.read_summary(summary) if r["status"] == "finished"]
+    except package.InputError as e:
+        fail(str(e))
     if not runs:
         fail(f"{summary}: no finished run")
     for slot in slots:

@@ -27,17 +27,31 @@ usage: project_cluster.py OUT.md NAME=BENCH.json:RUN_DIR:RUNS_IN_STUDY ...
 """
 import heapq
 import json
-import re
 import sys
 from pathlib import Path
 
 CORES = [16, 64, 256]
 
 
-def config_value(run_dir, key, default):
-    text = (Path(run_dir) / "config.toml").read_text()
-    m = re.search(r"^%s = ([0-9.e+-]+)" % re.escape(key), text, re.M)
-    return float(m.group(1)) if m else default
+def fail(message):
+    sys.stderr.write("project_cluster.py: %s\n" % message)
+    sys.exit(2)
+
+
+def run_config(run_dir):
+    """RUN_DIR's config.toml as a quadevo.Config, read by the package (docs/python.md) as the CLI reads it."""
+    try:
+        import quadevo
+    except ImportError as e:
+        fail("expected the Python package quadevo, got %s: build it (cmake --build build, docs/python.md) "
+             "and run with PYTHONPATH=build/python" % e)
+    path = Path(run_dir) / "config.toml"
+    if not path.is_file():
+        fail("%s: expected a run directory with config.toml" % run_dir)
+    try:
+        return quadevo.Config.load(path)
+    except quadevo.InputError as e:
+        fail(str(e))
 
 
 def batch_seconds(costs, workers, dispatch):
@@ -72,9 +86,10 @@ def main():
         bench_file, run_dir, runs = rest.split(":")
         runs = int(runs)
         bench = json.loads(Path(bench_file).read_text())
-        substeps = config_value(run_dir, "physics_substeps", 1)
-        control_samples = config_value(run_dir, "seconds", 10.0) / config_value(run_dir, "control_dt", 0.01)
-        generations = int(config_value(run_dir, "generations", 50))
+        config = run_config(run_dir)
+        substeps = config["episode.physics_substeps"]
+        control_samples = config["episode.seconds"] / config["episode.control_dt"]
+        generations = config["bp.generations"]
         w = bench["workers"]
         samples = sum(sum(x) for x in bench["generation_batch_samples"])
         busy = w * (bench["generation_seconds"] - bench["generation_master_seconds"]) - bench["generation_idle_worker_seconds"]

@@ -2,20 +2,27 @@
 """results_io.py on its fixture (tests/data/scripts/results_io/slopes: the
 summary.csv rows and run files of two runs of the slopes study, one started
 from a seed genome, one from random genomes) and on synthetic record files: a
-run's config.toml, best.json, generations.csv and seed_genome.json read as
-TOML, JSON, dict rows and JSON (None without one); a study's summary rows and
-runs, all or by status; a raw record file reads the same plain and gzipped,
-under either name, with its line numbers; and every missing or malformed file
-raises ResultsError naming it (and the line, for a record).
-usage: test_results_io.py SOURCE_DIR"""
+run's config.toml, best.json, generations.csv and seed_genome.json read
+through the quadevo package as a Config, Genomes (None without a seed genome)
+and quadevo.Run's rows, equal to what the package reads itself; a study's
+summary rows (quadevo.read_summary's) and runs, all or by status; a raw
+record file reads the same plain and gzipped, under either name, with its
+line numbers; every missing or malformed file raises ResultsError naming it
+and what was expected (the package's InputError message for a run or summary
+file; the line, for a record), and a script exits with status 2 on it;
+without the package, reading a run or summary says to build it and set
+PYTHONPATH=build/python (status 2 in a script), while records still read.
+usage: test_results_io.py SOURCE_DIR (with PYTHONPATH=build/python)"""
 import gzip
 import json
 import os
+import subprocess
 import sys
 import tempfile
 
 root = sys.argv[1]
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import quadevo  # noqa: E402  (PYTHONPATH=build/python: the test needs the package)
 import results_io  # noqa: E402
 from results_io import ResultsError  # noqa: E402
 
@@ -53,16 +60,24 @@ check(len(study.runs("finished")) == 2, "runs('finished'): expected both")
 check(study.runs("running") == [], "runs('running'): expected none")
 
 random_start, seeded = study.run("slope14-s1"), study.run("ode-long-20-oscillation-s1")
+check(rows[0]["seed"] == 1 and rows[0]["fell"] in (True, False) and isinstance(rows[0]["distance"], float),
+      f"summary row 0 typed: {rows[:1]}")
+check(rows == quadevo.read_summary(os.path.join(fixture, "summary.csv")), "summary: expected quadevo.read_summary's rows")
 config = seeded.config()
-check(config["episode"]["seconds"] == 10.0, f"config episode.seconds {config.get('episode', {}).get('seconds')}")
-check(config["bp"]["seed_genome"] == "seed_genome.json", "config bp.seed_genome")
+check(isinstance(config, quadevo.Config), f"config: a {type(config)}, expected a quadevo.Config")
+check(config["episode.seconds"] == 10.0, f"config episode.seconds {config['episode.seconds']}")
+check(config["bp.seed_genome"].endswith("seed_genome.json"), f"config bp.seed_genome {config['bp.seed_genome']}")
 check("engine = " in seeded.config_text(), "config_text: expected the file's text")
 best = random_start.best()
-check(best.get("format") and isinstance(best.get("joints"), list), f"best.json keys {sorted(best)}")
+check(best == quadevo.Genome.load(os.path.join(fixture, "runs", "slope14-s1", "best.json")), "best: expected best.json")
+check(best.joints > 0 and best.meta.get("result"), f"best.json: {best.joints} joints, meta {sorted(best.meta)}")
 gens = seeded.generations()
-check(len(gens) == 40 and gens[0]["generation"] == "0" and "best_fitness" in gens[0],
+check(gens == quadevo.Run(os.path.join(fixture, "runs", "ode-long-20-oscillation-s1")).generations,
+      "generations: expected quadevo.Run's rows")
+check(len(gens) == 40 and gens[0]["generation"] == 0 and isinstance(gens[0]["best"], float),
       f"generations: {len(gens)} rows, first {gens[:1]}")
-check(isinstance(seeded.seed_genome(), dict) and "joints" in seeded.seed_genome(), "seed_genome of a seeded run")
+seed = seeded.seed_genome()
+check(isinstance(seed, quadevo.Genome) and seed.joints > 0, "seed_genome of a seeded run")
 check(random_start.seed_genome() is None, "seed_genome of a run from random genomes: expected None")
 check(random_start.has("best.json") and not random_start.has("phenotypes.bin"), "has()")
 check(random_start.require("config.toml", "best.json") is random_start, "require() of present files")
@@ -79,17 +94,49 @@ with tempfile.TemporaryDirectory() as tmp:
         f.write("[episode\nseconds = 10\n")
     with open(os.path.join(broken, "best.json"), "w") as f:
         f.write("{not json")
-    raises("a config.toml that is not TOML", [os.path.join(broken, "config.toml"), "expected TOML"],
+    with open(os.path.join(broken, "generations.csv"), "w") as f:
+        f.write("when,what\n1,2\n")
+    with open(os.path.join(broken, "seed_genome.json"), "w") as f:
+        f.write("[]")
+    raises("a config.toml that is not TOML", [os.path.join(broken, "config.toml") + ":1:", "expected valid TOML"],
            results_io.Run(broken).config)
-    raises("a best.json that is not JSON", [os.path.join(broken, "best.json"), "expected JSON"],
+    raises("a best.json that is not JSON", [os.path.join(broken, "best.json"), "expected valid JSON"],
            results_io.Run(broken).best)
+    raises("a generations.csv without its columns", [os.path.join(broken, "generations.csv"), "best_fitness"],
+           results_io.Run(broken).generations)
+    raises("a seed_genome.json that is no genome", [os.path.join(broken, "seed_genome.json"), "expected"],
+           results_io.Run(broken).seed_genome)
 
     no_status = os.path.join(tmp, "study")
     os.makedirs(no_status)
     with open(os.path.join(no_status, "summary.csv"), "w") as f:
         f.write("group,run,seed\na,a-s1,1\n")
-    raises("a summary.csv without status", ["summary.csv", "'status'"], results_io.Study(no_status).summary)
-    raises("a study without summary.csv", [os.path.join(tmp, "summary.csv")], results_io.Study(tmp).summary)
+    raises("a summary.csv without status", [os.path.join(no_status, "summary.csv"), "header: expected the columns"],
+           results_io.Study(no_status).summary)
+    raises("a study without summary.csv", [os.path.join(tmp, "summary.csv"), "expected a study's summary.csv"],
+           results_io.Study(tmp).summary)
+    # a script prints it and exits with status 2
+    chain = os.path.join(root, "studies", "slopes", "chain_table.py")
+    done = subprocess.run([sys.executable, chain, os.path.join(no_status, "summary.csv"), os.path.join(tmp, "c.md"), "a"],
+                          capture_output=True, text=True)
+    check(done.returncode == 2 and "summary.csv: header: expected the columns" in done.stderr,
+          f"chain_table.py on a bad summary: status {done.returncode}, {done.stderr!r}")
+
+    # --- without the package (isolated: no PYTHONPATH, no site-packages) -------------
+    here = os.path.dirname(os.path.abspath(__file__))
+    probe = ("import sys; sys.path.insert(0, %r); import results_io\n"
+             "print(len(results_io.read_records(%r)))\n"
+             "try:\n    results_io.Study(%r).summary()\nexcept results_io.ResultsError as e:\n    print(e)\n"
+             % (here, os.path.join(root, "tests", "data", "scripts", "where_runs_end", "handover-s1-test", "raw.jsonl"),
+                fixture))
+    done = subprocess.run([sys.executable, "-I", "-S", "-c", probe], capture_output=True, text=True)
+    said = done.stdout.splitlines()
+    check(done.returncode == 0 and len(said) == 2 and int(said[0]) > 0 and "import quadevo" in said[1]
+          and "PYTHONPATH=build/python" in said[1], f"without the package: {done.returncode}, {done.stdout!r} {done.stderr!r}")
+    done = subprocess.run([sys.executable, "-I", "-S", chain, os.path.join(fixture, "summary.csv"),
+                           os.path.join(tmp, "c.md"), "slope14"], capture_output=True, text=True)
+    check(done.returncode == 2 and "PYTHONPATH=build/python" in done.stderr,
+          f"chain_table.py without the package: status {done.returncode}, {done.stderr!r}")
 
     # --- raw record files ---------------------------------------------------------
     records = [{"course": "D (rough, slope 20)", "seed": s, "controller": "adaptive", "result": {"fell": s % 2 == 0}}

@@ -1,10 +1,10 @@
 """quadevo from Python (docs/python.md): genomes, networks, episodes, configs,
 run and study directories, through the same C++ as the quadevo CLI."""
 from ._quadevo import (Config, Genome, InputError, Network, OutputError, Run, Study, __version__, evolve,
-                       open_loop, presets, resume, simulate)
+                       open_loop, presets, read_summary, resume, simulate)
 
 __all__ = ["Config", "Genome", "InputError", "Network", "OutputError", "Run", "Study", "__version__", "evolve",
-           "generations_frame", "open_loop", "presets", "resume", "simulate", "summary_frame"]
+           "generations_frame", "open_loop", "presets", "read_summary", "resume", "simulate", "summary_frame"]
 
 
 def _frame(rows):

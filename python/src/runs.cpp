@@ -98,6 +98,13 @@ struct PyStudy {
   Study study;
 };
 
+// A summary.csv, one dict a row, as `quadevo study summarize` reads it back.
+py::list summary_rows(const fs::path& file) {
+  py::list rows;
+  for (const SummaryRow& r : parse_summary_csv(read_file(file), file.string())) rows.append(summary_dict(r));
+  return rows;
+}
+
 // Cells, runs and the summary are a study directory's.
 const PyStudy& with_directory(const PyStudy& s) {
   if (s.dir.empty())
@@ -228,14 +235,13 @@ void bind_runs(py::module_& m) {
            },
            "The started cells' runs, as Run")
       .def("summary",
-           [](const PyStudy& s) {
-             const fs::path file = with_directory(s).dir / "summary.csv";
-             py::list rows;
-             for (const SummaryRow& r : parse_summary_csv(read_file(file), file.string())) rows.append(summary_dict(r));
-             return rows;
-           },
+           [](const PyStudy& s) { return summary_rows(with_directory(s).dir / "summary.csv"); },
            "summary.csv (`quadevo study summarize`), one dict per run")
       .def("__repr__", [](const PyStudy& s) { return "<quadevo.Study " + (s.dir.empty() ? s.file : s.dir.string()) + ">"; });
+
+  m.def("read_summary", [](const py::object& path) { return summary_rows(path_text(path)); }, py::arg("path"),
+        "A summary.csv file by itself (`quadevo study summarize`'s, e.g. a copy beside a table), one dict per run "
+        "as Study.summary() gives them; InputError names the file and the line");
 }
 
 }  // namespace quadevo::python

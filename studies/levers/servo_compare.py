@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
 """The same gaits under both MuJoCo servo formulations (episode.mujoco_servo).
 usage: servo_compare.py QUADEVO OUT.md RUN_DIR ...
-Replays each MuJoCo run's best.json in its own world (config.toml, whose
-servo is "rotor": every run so far) and again with episode.mujoco_servo =
-"joint", the formulation without rotors (docs/robot.md#mujoco), and tables
-distance, fall and fitness side by side. Runs in another engine are skipped
-and counted. Writes OUT.md aside, then renames it."""
+Replays each MuJoCo run's best.json in its own world (config.toml, whose servo
+is "rotor": every run so far) and again with episode.mujoco_servo = "joint",
+the formulation without rotors (docs/robot.md#mujoco): the run's config read
+and changed as a quadevo.Config (studies/results_io.py) and saved aside. It
+tables distance, fall and fitness side by side. Runs in another engine are
+skipped and counted. Writes OUT.md aside, then renames it."""
 import json
 import os
-import re
 import subprocess
 import sys
 import tempfile
@@ -30,29 +30,19 @@ def simulate(quadevo, genome, config):
     return json.loads(p.stdout)
 
 
-def with_servo(text, servo):
-    """config.toml's text with [episode] mujoco_servo = servo."""
-    line = 'mujoco_servo = "%s"' % servo
-    if re.search(r"^mujoco_servo = .*$", text, re.M):
-        return re.sub(r"^mujoco_servo = .*$", line, text, count=1, flags=re.M)
-    at = re.search(r"^\[episode\][^\n]*\n", text, re.M)
-    if not at:
-        fail("expected an [episode] section in the config")
-    return text[:at.end()] + line + "\n" + text[at.end():]
-
-
 def measure(quadevo, path, tmp):
     run = results_io.Run(path)
     try:
         run.require("best.json", "config.toml")
-        config, text = run.config(), run.config_text()
+        config = run.config().copy()
     except results_io.ResultsError as e:
         fail(str(e))
-    if config.get("episode", {}).get("engine") != "mujoco":
+    if config["episode.engine"] != "mujoco":
         return None
     rotor = simulate(quadevo, run.path / "best.json", run.path / "config.toml")
     joint_config = Path(tmp) / "joint.toml"
-    joint_config.write_text(with_servo(text, "joint"))
+    config["episode.mujoco_servo"] = "joint"
+    config.save(joint_config)
     joint = simulate(quadevo, run.path / "best.json", joint_config)
     return {"run": str(run), "rotor": rotor, "joint": joint}
 

@@ -38,7 +38,7 @@ def read_records(path):
 
 def episode_seconds(run):
     try:
-        return float(results_io.Run(run).config()["episode"]["seconds"])
+        return float(results_io.Run(run).config()["episode.seconds"])
     except results_io.ResultsError as e:
         fail("%s (expected a run's config)" % e)
     except (KeyError, TypeError, ValueError):

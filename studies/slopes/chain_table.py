@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """A curriculum chain of a study, seed by seed: one row per seed, one column per
 group (a step of the chain), each cell the distance up the slope (m) that the
-run's best covered in its own world and engine, from the study's summary.csv.
+run's best covered in its own world and engine, from the study's summary.csv
+(read by the quadevo package, studies/results_io.py).
 A cell is bold when the best climbs: at least MIN_SPEED m/s up without a fall
 (the bar of the slopes issue and of the study's findings table).
 usage: chain_table.py SUMMARY_CSV OUT.md GROUP ..."""
+import math
 import os
 import sys
 
@@ -20,17 +22,17 @@ def fail(message):
 
 
 def number(row, key, where):
-    try:
-        return float(row[key])
-    except (KeyError, TypeError, ValueError):
-        fail("%s: %s: expected a number, got %r" % (where, key, row.get(key)))
+    value = row.get(key)
+    if value is None or math.isnan(value):
+        fail("%s: %s: expected a number, got none" % (where, key))
+    return value
 
 
 if len(sys.argv) < 4:
     fail("usage: chain_table.py SUMMARY_CSV OUT.md GROUP ...")
 summary, out, groups = sys.argv[1], sys.argv[2], sys.argv[3:]
 try:
-    rows = results_io.read_csv(summary, ("group", "seed", "status", "distance", "fell", "episode_seconds"))
+    rows = results_io.read_summary(summary)
 except results_io.ResultsError as e:
     fail("%s (expected a study's summary.csv)" % e)
 
@@ -43,14 +45,14 @@ for i, row in enumerate(rows):
     if g not in climbed:
         continue
     where = "%s line %d" % (summary, i + 2)
-    seed = int(number(row, "seed", where))
+    seed = row["seed"]
     seeds.add(seed)
     if row["status"] != "finished":
         cells[(g, seed)] = "(%s)" % row["status"]
         continue
     finished[g] += 1
     distance = number(row, "distance", where)
-    fell = row["fell"] not in ("0", "")
+    fell = row["fell"]
     text = "%.2f" % distance + (" fell" if fell else "")
     if not fell and distance >= MIN_SPEED * number(row, "episode_seconds", where):
         climbed[g] += 1

@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
-"""chain_table.py: on a synthetic summary.csv, a climb, a fall, a creep
-below the bar and an unfinished run give the cells and counts the table states,
-and an unknown group is refused with status 2, as is a file without a column
-the table needs; the fixture's chain.md (tests/data/scripts/chain_table) is what
+"""chain_table.py: on a synthetic summary.csv (the fixture's header, every
+column the table does not read 0), a climb, a fall, a creep below the bar and
+an unfinished run give the cells and counts the table states, and an unknown
+group is refused with status 2, as is a file without the summary's columns
+(the package's reader names the file and its header) and a finished run
+without a distance; the fixture's chain.md (tests/data/scripts/chain_table) is what
 the script writes from the summary.csv beside it (seeds 1-5 of three groups of
 docs/results/slopes/summary.csv). (The committed docs table:
 test_docs_chain.py.)
 usage: test_chain_table.py SOURCE_DIR"""
+import csv
 import filecmp
 import os
 import subprocess
@@ -24,15 +27,31 @@ def run(*args):
     return subprocess.run([sys.executable, script, *args], capture_output=True, text=True)
 
 
+with open(os.path.join(fixture, "summary.csv")) as f:
+    HEADER = next(csv.reader(f))
+
+
+def write_summary(path, rows):
+    """A summary.csv of ROWS (dicts of the columns the table reads), every other column 0."""
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, HEADER, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({**{c: "0" for c in HEADER}, **r})
+
+
+def row(group, seed, status, distance, fell, seconds="10"):
+    return {"group": group, "run": "%s-s%d" % (group, seed), "seed": str(seed), "status": status,
+            "distance": distance, "fell": fell, "episode_seconds": seconds}
+
+
 with tempfile.TemporaryDirectory() as tmp:
     csv_path = os.path.join(tmp, "summary.csv")
-    with open(csv_path, "w") as f:
-        f.write("group,run,seed,status,distance,fell,episode_seconds\n"
-                "a-oscillation,a-s1,1,finished,0.5,0,10\n"     # 5 cm/s exactly: climbs
-                "a-oscillation,a-s2,2,finished,0.49,0,10\n"    # just below
-                "b,b-s1,1,finished,2.0,1,10\n"                 # fell
-                "b,b-s2,2,running,,,10\n"
-                "c,c-s1,1,finished,9.0,0,10\n")                # not asked for
+    write_summary(csv_path, [row("a-oscillation", 1, "finished", "0.5", "0"),    # 5 cm/s exactly: climbs
+                             row("a-oscillation", 2, "finished", "0.49", "0"),   # just below
+                             row("b", 1, "finished", "2.0", "1"),                # fell
+                             row("b", 2, "running", "", ""),
+                             row("c", 1, "finished", "9.0", "0")])               # not asked for
     out = os.path.join(tmp, "chain.md")
     done = run(csv_path, out, "a-oscillation", "b")
     if done.returncode != 0:
@@ -53,8 +72,18 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(no_fell, "w") as f:
         f.write("group,run,seed,status,distance,episode_seconds\na,a-s1,1,finished,0.5,10\n")
     bad = run(no_fell, out, "a")
-    if bad.returncode != 2 or "'fell'" not in bad.stderr:
+    if bad.returncode != 2 or "no-fell.csv: header: expected the columns" not in bad.stderr:
         failures.append("no fell column: status %d, stderr %r" % (bad.returncode, bad.stderr))
+
+    no_distance = os.path.join(tmp, "no-distance.csv")
+    write_summary(no_distance, [row("a", 1, "finished", "", "0")])
+    bad = run(no_distance, out, "a")
+    if bad.returncode != 2 or "no-distance.csv line 2: distance: expected a number" not in bad.stderr:
+        failures.append("no distance: status %d, stderr %r" % (bad.returncode, bad.stderr))
+
+    bad = run(os.path.join(tmp, "nosuch.csv"), out, "a")
+    if bad.returncode != 2 or "nosuch.csv: expected a study's summary.csv" not in bad.stderr:
+        failures.append("no summary: status %d, stderr %r" % (bad.returncode, bad.stderr))
 
     regenerated = os.path.join(tmp, "fixture-chain.md")
     done = run(os.path.join(fixture, "summary.csv"), regenerated, *CHAIN)

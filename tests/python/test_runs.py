@@ -96,6 +96,17 @@ class StudyTest(unittest.TestCase):
                 self.assertEqual(row["status"], "finished")
                 self.assertEqual(row["best_fitness"], run.best_result["fitness"])
                 self.assertEqual(row["best_fitness"], float(csv_row["best_fitness"]))
+            # The file by itself, as the analysis scripts read a copy of it.
+            summary = os.path.join(out, "summary.csv")
+            self.assertEqual(quadevo.read_summary(summary), rows)
+            with open(summary) as f:
+                header = f.readline()
+            with open(os.path.join(tmp, "short.csv"), "w") as f:
+                f.write(header.replace(",status,", ","))
+            with self.assertRaisesRegex(quadevo.InputError, "short.csv: header: expected the columns"):
+                quadevo.read_summary(os.path.join(tmp, "short.csv"))
+            with self.assertRaisesRegex(quadevo.InputError, "nosuch.csv"):
+                quadevo.read_summary(os.path.join(tmp, "nosuch.csv"))
         finally:
             shutil.rmtree(tmp)
 
