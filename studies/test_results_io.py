@@ -122,18 +122,18 @@ with tempfile.TemporaryDirectory() as tmp:
     check(done.returncode == 2 and "summary.csv: header: expected the columns" in done.stderr,
           f"chain_table.py on a bad summary: status {done.returncode}, {done.stderr!r}")
 
-    # --- without the package (isolated: no PYTHONPATH, no site-packages) -------------
+    # --- without the package (isolated: no PYTHONPATH, no site-packages; -B: no __pycache__) ---
     here = os.path.dirname(os.path.abspath(__file__))
     probe = ("import sys; sys.path.insert(0, %r); import results_io\n"
              "print(len(results_io.read_records(%r)))\n"
              "try:\n    results_io.Study(%r).summary()\nexcept results_io.ResultsError as e:\n    print(e)\n"
              % (here, os.path.join(root, "tests", "data", "scripts", "where_runs_end", "handover-s1-test", "raw.jsonl"),
                 fixture))
-    done = subprocess.run([sys.executable, "-I", "-S", "-c", probe], capture_output=True, text=True)
+    done = subprocess.run([sys.executable, "-I", "-S", "-B", "-c", probe], capture_output=True, text=True)
     said = done.stdout.splitlines()
     check(done.returncode == 0 and len(said) == 2 and int(said[0]) > 0 and "import quadevo" in said[1]
           and "PYTHONPATH=build/python" in said[1], f"without the package: {done.returncode}, {done.stdout!r} {done.stderr!r}")
-    done = subprocess.run([sys.executable, "-I", "-S", chain, os.path.join(fixture, "summary.csv"),
+    done = subprocess.run([sys.executable, "-I", "-S", "-B", chain, os.path.join(fixture, "summary.csv"),
                            os.path.join(tmp, "c.md"), "slope14"], capture_output=True, text=True)
     check(done.returncode == 2 and "PYTHONPATH=build/python" in done.stderr,
           f"chain_table.py without the package: status {done.returncode}, {done.stderr!r}")
