@@ -89,6 +89,11 @@ py::dict summary_dict(const SummaryRow& r) {
   d["slip_share"] = optional_value(r.slip_share);
   d["mujoco_distance"] = optional_value(r.mujoco_distance);
   d["mujoco_fell"] = optional_value(r.mujoco_fell);
+  for (std::size_t k = 0; k < kBatteryCases.size(); ++k) {  // the summary.csv names of the transfer cases
+    d[(std::string(kBatteryCases[k]) + "_distance").c_str()] = optional_value(r.battery_distance[k]);
+    d[(std::string(kBatteryCases[k]) + "_fell").c_str()] = optional_value(r.battery_fell[k]);
+  }
+  d["pitch_return_slope"] = optional_value(r.pitch_return_slope);
   return d;
 }
 

@@ -92,6 +92,8 @@ class StudyTest(unittest.TestCase):
             self.assertEqual([r["run"] for r in rows], ["flat-s1", "flat-s2"])
             with open(os.path.join(out, "summary.csv")) as f:
                 want = list(csv.DictReader(f))
+            for row in rows:  # every column of summary.csv, under its own name
+                self.assertEqual(sorted(set(want[0]) - set(row)), [])
             for row, run, csv_row in zip(rows, runs, want):
                 self.assertEqual(row["status"], "finished")
                 self.assertEqual(row["best_fitness"], run.best_result["fitness"])
