@@ -208,7 +208,8 @@ TEST(OptimiserRuns, FixedStructureTravelsWithTheRunAndIsDeterministic) {
   EXPECT_EQ(comparable(one), comparable(two));
   EXPECT_EQ(slurp(one / "bp_structure.json"), slurp(structure));
   EXPECT_NE(slurp(one / "config.toml").find("structure = \"bp_structure.json\""), std::string::npos);
-  for (const auto& b : nlohmann::json::parse(slurp(one / "checkpoint.json"))["population"]) {
+  const auto checkpoint = nlohmann::json::parse(slurp(one / "checkpoint.json"));  // outlives the loop below
+  for (const auto& b : checkpoint["population"]) {
     std::string shape;
     for (const auto& j : b["genome"]["joints"]) {
       for (const auto& n : j["neurons"]) shape += n["op"].get<std::string>();
