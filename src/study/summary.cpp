@@ -175,16 +175,21 @@ std::optional<std::int64_t> episodes_to_walk(const report::RunData& run, double 
 // ---- CSV -----------------------------------------------------------------------
 
 const std::vector<std::string>& columns() {
-  static const std::vector<std::string> c = {
-      "group", "run", "seed", "status", "generations_done", "terrain", "coupling", "engine", "individuals",
-      "generations", "episodes", "simulated", "wall_seconds", "best_fitness", "joints", "neurons_per_joint",
-      "total_neurons", "distance", "tilt", "fell", "cost_multiply_adds", "cost_neurons", "period", "phase_p1_p3",
-      "phase_p2_p4", "phase_p1_p2", "open_loop_oscillates", "open_loop_swing", "ode_distance", "ode_fell",
-      "algorithm", "budget", "episode_seconds", "episodes_to_walk", "description", "seed_from", "stride_hz",
-      "duty_factor", "cost_of_transport", "slip_share", "mujoco_distance", "mujoco_fell", "delay_20ms_distance",
-      "delay_20ms_fell", "weak_servos_distance", "weak_servos_fell", "slippery_distance", "slippery_fell",
-      "payload_25pct_distance", "payload_25pct_fell", "tilt_noise_3deg_distance", "tilt_noise_3deg_fell",
-      "pitch_return_slope"};
+  static const std::vector<std::string> c = [] {
+    std::vector<std::string> out = {
+        "group", "run", "seed", "status", "generations_done", "terrain", "coupling", "engine", "individuals",
+        "generations", "episodes", "simulated", "wall_seconds", "best_fitness", "joints", "neurons_per_joint",
+        "total_neurons", "distance", "tilt", "fell", "cost_multiply_adds", "cost_neurons", "period", "phase_p1_p3",
+        "phase_p2_p4", "phase_p1_p2", "open_loop_oscillates", "open_loop_swing", "ode_distance", "ode_fell",
+        "algorithm", "budget", "episode_seconds", "episodes_to_walk", "description", "seed_from", "stride_hz",
+        "duty_factor", "cost_of_transport", "slip_share", "mujoco_distance", "mujoco_fell"};
+    for (const char* name : kBatteryCases) {  // columns 42-51
+      out.push_back(std::string(name) + "_distance");
+      out.push_back(std::string(name) + "_fell");
+    }
+    out.push_back("pitch_return_slope");  // column 52
+    return out;
+  }();
   return c;
 }
 
@@ -312,7 +317,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
   }
   out += "\n";
   for (const auto& r : rows) {
-    const std::vector<std::string> cells = {
+    std::vector<std::string> cells = {
         r.group, r.run, std::to_string(r.seed), r.status, std::to_string(r.generations_done), r.terrain, r.coupling,
         r.engine, std::to_string(r.individuals), std::to_string(r.generations), std::to_string(r.episodes),
         std::to_string(r.simulated), format_number("%.3f", r.wall_seconds), num(r.best_fitness), std::to_string(r.joints),
@@ -323,15 +328,14 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
         r.episodes_to_walk ? std::to_string(*r.episodes_to_walk) : "", one_line(r.description), r.seed_from,
         opt(r.stride_hz), opt(r.duty_factor), opt(r.cost_of_transport), opt(r.slip_share), opt(r.mujoco_distance),
         r.mujoco_fell ? (*r.mujoco_fell ? "1" : "0") : ""};
-    std::vector<std::string> all = cells;
     for (std::size_t k = 0; k < kBatteryCases.size(); ++k) {
-      all.push_back(opt(r.battery_distance[k]));
-      all.push_back(r.battery_fell[k] ? (*r.battery_fell[k] ? "1" : "0") : "");
+      cells.push_back(opt(r.battery_distance[k]));
+      cells.push_back(r.battery_fell[k] ? (*r.battery_fell[k] ? "1" : "0") : "");
     }
-    all.push_back(opt(r.pitch_return_slope));
-    for (std::size_t i = 0; i < all.size(); ++i) {
+    cells.push_back(opt(r.pitch_return_slope));
+    for (std::size_t i = 0; i < cells.size(); ++i) {
       if (i) out += ',';
-      out += csv_field(all[i]);
+      out += csv_field(cells[i]);
     }
     out += "\n";
   }
