@@ -2,7 +2,8 @@
 
 A run directory (docs/formats.md) holds config.toml, best.json,
 generations.csv and, where its first generation started from one,
-seed_genome.json. A study directory holds summary.csv, one row a run, and
+seed_genome.json; where it was run here, also its phenotype cache
+(phenotypes.bin, every episode it simulated). A study directory holds summary.csv, one row a run, and
 runs/RUN/ for each. Both are read through the Python package quadevo
 (docs/python.md), the C++ readers of the CLI: Run gives its config as a
 quadevo.Config (cfg["episode.seconds"]), its best and seed genome as
@@ -222,6 +223,13 @@ class Run:
         if any(m.startswith("generations.csv") and "no complete generation" not in m for m in run.missing):
             raise self._unreadable("generations.csv")
         return run.generations
+
+    def phenotypes(self):
+        """phenotypes.bin, every episode the run simulated, as quadevo.Run.phenotypes' NumPy columns
+        (fitness, tilt, remaining, distance, sim_seconds, samples, fell, diverged). A committed run
+        keeps no cache; a resume rebuilds it."""
+        run = self.require("config.toml").package_run()
+        return through_package(self.path / "phenotypes.bin", lambda quadevo: run.phenotypes())
 
     def seed_genome(self):
         """seed_genome.json as a quadevo.Genome, or None for a run that started from random genomes."""

@@ -1,13 +1,16 @@
 // quadevo.Run and quadevo.Study: run and study directories read, never
 // written, through the readers the report and `quadevo study summarize` use
 // (report/run_data.hpp, rundir/run_directory.hpp, study/).
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "bp/run.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/result_json.hpp"
@@ -117,6 +120,37 @@ const PyStudy& with_directory(const PyStudy& s) {
   return s;
 }
 
+// A run's phenotypes.bin (bp/run.hpp's read_phenotypes) as NumPy columns,
+// one entry per simulated episode, in the order they were simulated.
+py::dict phenotype_columns(const fs::path& dir) {
+  const PhenotypeCache cache = read_phenotypes(dir);
+  const auto n = static_cast<py::ssize_t>(cache.size());
+  py::array_t<double> fitness(n), tilt(n), remaining(n), distance(n), sim_seconds(n);
+  py::array_t<std::int32_t> samples(n);
+  py::array_t<bool> fell(n), diverged(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const EpisodeResult& r = cache.entries()[static_cast<std::size_t>(i)].result;
+    fitness.mutable_at(i) = r.fitness;
+    tilt.mutable_at(i) = r.tilt;
+    remaining.mutable_at(i) = r.remaining;
+    distance.mutable_at(i) = r.distance;
+    sim_seconds.mutable_at(i) = r.sim_seconds;
+    samples.mutable_at(i) = r.samples;
+    fell.mutable_at(i) = r.fell;
+    diverged.mutable_at(i) = r.diverged;
+  }
+  py::dict d;
+  d["fitness"] = fitness;
+  d["tilt"] = tilt;
+  d["remaining"] = remaining;
+  d["distance"] = distance;
+  d["sim_seconds"] = sim_seconds;
+  d["samples"] = samples;
+  d["fell"] = fell;
+  d["diverged"] = diverged;
+  return d;
+}
+
 }  // namespace
 
 void bind_runs(py::module_& m) {
@@ -171,6 +205,11 @@ void bind_runs(py::module_& m) {
       .def_property_readonly("total_simulated", [](const report::RunData& r) { return r.total_simulated; })
       .def_property_readonly("wall_seconds", [](const report::RunData& r) { return r.wall_seconds; })
       .def_property_readonly("history_files", [](const report::RunData& r) { return r.history_files; })
+      .def("phenotypes", [](const report::RunData& r) { return phenotype_columns(r.dir); },
+           "Every episode the run simulated (its phenotypes.bin, docs/formats.md#phenotypesbin), in the order "
+           "they were simulated, as NumPy columns: fitness, tilt, remaining, distance (m), sim_seconds (s), "
+           "samples, fell, diverged. Raises InputError when the run has no cache (a committed run keeps none; "
+           "quadevo.resume rebuilds it) or the cache of another world.")
       .def_property_readonly("missing", [](const report::RunData& r) { return r.missing; })
       .def_property_readonly("notes", [](const report::RunData& r) { return r.notes; })
       .def("__repr__", [](const report::RunData& r) { return "<quadevo.Run " + r.dir.string() + ">"; });

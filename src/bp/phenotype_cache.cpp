@@ -162,6 +162,13 @@ PhenotypeCache PhenotypeCache::load_file(const fs::path& path, std::size_t count
   return cache;
 }
 
+std::size_t PhenotypeCache::records_in_file(const fs::path& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (ec || bytes < kHeaderBytes) return 0;
+  return static_cast<std::size_t>((bytes - kHeaderBytes) / kRecordBytes);
+}
+
 CachingEvaluator::CachingEvaluator(BatchEvaluator& inner, CouplingMode coupling, PhenotypeCache& cache, bool enabled)
     : inner_(inner), coupling_(coupling), enabled_(enabled), cache_(cache) {}
 

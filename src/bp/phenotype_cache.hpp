@@ -46,6 +46,8 @@ class PhenotypeCache {
   // another world.
   static PhenotypeCache load_file(const std::filesystem::path& path, std::size_t count,
                                   std::uint64_t world_fingerprint, bool cut_back = true);
+  // How many whole records `path` holds (0 when it holds no header).
+  static std::size_t records_in_file(const std::filesystem::path& path);
 
  private:
   std::vector<Entry> entries_;

@@ -461,6 +461,22 @@ CheckpointSnapshot read_checkpoint(const fs::path& dir) {
   return snap;
 }
 
+PhenotypeCache read_phenotypes(const fs::path& dir) {
+  if (!is_run_directory(dir))
+    throw InputError(dir.string() + ": expected a run directory made by `quadevo evolve` (with its config.toml), got none");
+  const fs::path path = RunDirectory(dir).phenotypes();
+  if (!fs::is_regular_file(path))
+    throw_input_error(path.string(), "", "the run's phenotype cache (a committed run keeps none; `quadevo resume` rebuilds it)",
+                      "no file");
+  std::size_t count = PhenotypeCache::records_in_file(path);
+  if (fs::exists(RunDirectory(dir).checkpoint())) {
+    const RunConfig config = load_config_file(RunDirectory(dir).config().string());
+    count = checkpoint_from_text(read_file(RunDirectory(dir).checkpoint()), RunDirectory(dir).checkpoint().string(), config)
+                .phenotype_cache_records;
+  }
+  return PhenotypeCache::load_file(path, count, world_fingerprint(dir), false);
+}
+
 FinishedRecord read_finished(const fs::path& dir) {
   const fs::path path = RunDirectory(dir).finished();
   return finished_from_text(read_file(path), path.string());

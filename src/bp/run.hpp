@@ -94,4 +94,11 @@ struct CheckpointSnapshot {
 // Throws InputError when `dir` holds no run or no checkpoint yet.
 CheckpointSnapshot read_checkpoint(const std::filesystem::path& dir);
 
+// Every episode the run in `dir` simulated, from its phenotypes.bin, in the
+// order they were simulated, without changing the file: the records its
+// checkpoint counts, or every whole record when it has no checkpoint. Throws
+// InputError when `dir` holds no run, no cache (a committed run keeps none;
+// a resume rebuilds it), or the cache of another world.
+PhenotypeCache read_phenotypes(const std::filesystem::path& dir);
+
 }  // namespace quadevo

@@ -1,13 +1,12 @@
-#!/usr/bin/env python3
 """How much an opt-in "stop a robot that stands still" rule could save (issue 12).
 usage: still_share.py OUT.md RUN_DIR ...
-Reads each run's phenotypes.bin (docs/formats.md#phenotypesbin): every episode
-the run simulated, with its distance, sim_seconds and flags. An episode that did
-not fall and ended within STILL_M of its start is one such a rule targets; a
-rule that waits WAIT_S of stillness before it stops can save at most
-(T - WAIT_S) / T of that episode's simulated seconds."""
+Reads each run's phenotype cache through quadevo.Run.phenotypes()
+(docs/formats.md#phenotypesbin): every episode the run simulated, with its
+distance, sim_seconds and flags. An episode that did not fall and ended within
+STILL_M of its start is one such a rule targets; a rule that waits WAIT_S of
+stillness before it stops can save at most (T - WAIT_S) / T of that episode's
+simulated seconds."""
 import os
-import struct
 import sys
 from pathlib import Path
 
@@ -16,7 +15,6 @@ import results_io  # noqa: E402
 
 STILL_M = 0.05      # m, |distance| at the end of the episode
 WAIT_S = 3.0        # s of stillness before the rule would stop
-HEADER, RECORD = 32, 64
 
 
 def fail(message):
@@ -24,16 +22,12 @@ def fail(message):
     sys.exit(2)
 
 
-def read_records(path):
+def read_records(run):
     try:
-        data = path.read_bytes()
-    except OSError as e:
-        fail("%s: expected a run's phenotypes.bin (%s)" % (path, e.strerror))
-    if data[:18] != b"quadevo-phenotypes":
-        fail("%s: not a phenotypes.bin (expected the magic 'quadevo-phenotypes')" % path)
-    for off in range(HEADER, len(data) - RECORD + 1, RECORD):
-        _k1, _k2, _fit, _tilt, _rem, distance, sim_seconds, _samples, flags = struct.unpack_from("<QQdddddii", data, off)
-        yield distance, sim_seconds, flags
+        columns = results_io.Run(run).phenotypes()
+    except results_io.ResultsError as e:
+        fail(str(e))
+    return zip(columns["distance"], columns["sim_seconds"], columns["fell"], columns["diverged"])
 
 
 def episode_seconds(run):
@@ -61,12 +55,12 @@ for run in runs:
     T = episode_seconds(run)
     total = fell = still = 0.0
     n = n_still = 0
-    for distance, sim_seconds, flags in read_records(run / "phenotypes.bin"):
+    for distance, sim_seconds, fell_episode, diverged in read_records(run):
         n += 1
         total += sim_seconds
-        if flags & 1:
+        if fell_episode:
             fell += sim_seconds
-        elif not flags & 2 and abs(distance) < STILL_M:
+        elif not diverged and abs(distance) < STILL_M:
             still += sim_seconds
             n_still += 1
     if total <= 0:

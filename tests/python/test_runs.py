@@ -42,6 +42,45 @@ class RunTest(unittest.TestCase):
         frame = quadevo.generations_frame(RUN)
         self.assertEqual(len(frame), len(quadevo.Run(RUN).generations))
 
+    def test_the_phenotype_cache(self):
+        run = quadevo.Run(RUN)
+        episodes = run.phenotypes()
+        n = len(episodes["fitness"])
+        # One record per simulated episode whose oscillator stayed bounded (only those are cached).
+        self.assertEqual(run.total_simulated, sum(g["simulated"] for g in run.generations))
+        self.assertLessEqual(n, run.total_simulated)
+        self.assertGreater(n, run.total_simulated * 0.9)
+        self.assertEqual(sorted(episodes), ["distance", "diverged", "fell", "fitness", "remaining", "samples",
+                                            "sim_seconds", "tilt"])
+        self.assertTrue(all(len(column) == n for column in episodes.values()))
+        seconds = run.config["episode.seconds"]
+        self.assertTrue(((episodes["sim_seconds"] > 0) & (episodes["sim_seconds"] <= seconds + 1e-9)).all())
+        # A robot that did not fall ran the whole episode.
+        standing = ~episodes["fell"] & ~episodes["diverged"]
+        self.assertTrue((abs(episodes["sim_seconds"][standing] - seconds) < 1e-9).all())
+        # The best's episode is among them, with its recorded score.
+        at = list(episodes["fitness"]).index(run.best_result["fitness"])
+        self.assertEqual(episodes["distance"][at], run.best_result["distance"])
+        self.assertEqual(int(episodes["samples"][at]), run.best_result["samples"])
+
+    def test_a_phenotype_cache_that_is_not_the_runs(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            run = os.path.join(tmp, "run")
+            shutil.copytree(RUN, run)
+            os.remove(os.path.join(run, "phenotypes.bin"))
+            with self.assertRaisesRegex(quadevo.InputError, "phenotypes.bin.*rebuilds it"):
+                quadevo.Run(run).phenotypes()
+            # Another world's cache: the same file under a config with one key changed.
+            shutil.copy(os.path.join(RUN, "phenotypes.bin"), run)
+            with open(os.path.join(run, "config.toml"), "a") as f:
+                f.write("\n")
+            with self.assertRaisesRegex(quadevo.InputError, "phenotypes.bin: header.*another world"):
+                quadevo.Run(run).phenotypes()
+            with open(os.path.join(run, "phenotypes.bin"), "wb") as f:
+                f.write(b"not a cache")
+            with self.assertRaisesRegex(quadevo.InputError, "phenotypes.bin: header"):
+                quadevo.Run(run).phenotypes()
+
     def test_no_run_raises_input_error(self):
         with tempfile.TemporaryDirectory() as tmp:
             with self.assertRaises(quadevo.InputError):
