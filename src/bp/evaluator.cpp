@@ -17,6 +17,7 @@
 #include <thread>
 #include <utility>
 
+#include "core/fd_io.hpp"
 #include "genome/expand.hpp"
 #include "genome/json.hpp"
 
@@ -59,33 +60,6 @@ class SerialEvaluator final : public BatchEvaluator {
  private:
   std::unique_ptr<GenomeEpisode> episode_;
 };
-
-// Whole-buffer I/O; false on EOF or error. `socket`: fd is a socket, written
-// with MSG_NOSIGNAL, so that a dead reader is an error (EPIPE) here instead of
-// a SIGPIPE that ends the whole process.
-bool write_all(int fd, const void* data, std::size_t n, bool socket = false) {
-  const char* p = static_cast<const char*>(data);
-  while (n > 0) {
-    const ssize_t k = socket ? ::send(fd, p, n, MSG_NOSIGNAL) : ::write(fd, p, n);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    p += k;
-    n -= static_cast<std::size_t>(k);
-  }
-  return true;
-}
-
-bool read_all(int fd, void* data, std::size_t n) {
-  char* p = static_cast<char*>(data);
-  while (n > 0) {
-    const ssize_t k = ::read(fd, p, n);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    p += k;
-    n -= static_cast<std::size_t>(k);
-  }
-  return true;
-}
 
 // Test hook: with $QUADEVO_TEST_WORKER_STOP=FIFO, the one worker that first
 // creates FIFO.taken writes its pid into FIFO (the test blocks reading it)

@@ -2,7 +2,8 @@
 // [--html OUT.html]`: one episode of the adaptive controller, which switches
 // between the library's genomes as its estimator reads the ground
 // (docs/adaptive.md). Prints one JSON object; --html writes the 3D replay with
-// the switches marked on its timeline.
+// the switches marked on its timeline. `--courses FILE[#SET]` instead walks
+// every course and seed of a course set and prints one summary over them.
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -13,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "adapt/course_run.hpp"
+#include "adapt/course_set.hpp"
+#include "adapt/course_set_run.hpp"
 #include "adapt/library.hpp"
 #include "adapt/timeline.hpp"
 #include "cli/commands.hpp"
@@ -21,6 +24,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/fitness.hpp"
+#include "bp/evaluator.hpp"
 #include "eval/world.hpp"
 #include "report/replay.hpp"
 
@@ -44,6 +48,8 @@ struct AdaptCliOptions {
   std::string only;   // a label: that entry alone
   std::string start;  // a label: the entry at t = 0
   std::string adapt_config;  // a run config whose [adapt] estimator and switching keys replace the flags
+  std::string courses;       // FILE[#SET]: a course set instead of --terrain
+  int workers = 0;           // --courses: worker processes (0: one per core)
   AdaptOptions adapt;
 };
 
@@ -58,6 +64,30 @@ int entry_index(const ControllerLibrary& lib, const std::string& label, const st
   return i;
 }
 
+// Every estimator and switching parameter used.
+nlohmann::ordered_json params_json(const AdaptCliOptions& o) {
+  const EstimatorParams& ep = o.adapt.estimator;
+  const SwitchParams& sp = o.adapt.switching;
+  return {{"incline_window_seconds", ep.incline_window_seconds}, {"rough_window_seconds", ep.rough_window_seconds},
+                 {"dwell_seconds", ep.dwell_seconds}, {"rough_exit_dwell_seconds", ep.rough_exit_dwell_seconds},
+                 {"slope_from_rough_dwell_seconds", ep.slope_from_rough_dwell_seconds},
+                 {"slope_enter_deg", ep.slope_enter_deg}, {"slope_exit_deg", ep.slope_exit_deg},
+                 {"rough_enter_factor", ep.rough_enter_factor}, {"rough_exit_factor", ep.rough_exit_factor},
+                 {"rough_floor_deg", ep.rough_floor_deg},
+                 {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
+                 {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg},
+                 {"hold_steeper_slope", sp.hold_steeper_slope}, {"crest_to_gentler_slope", sp.crest_to_gentler_slope},
+                 {"crest_hold_seconds", sp.crest_hold_seconds},
+                 {"stand_before_steeper_seconds", sp.stand_before_steeper_seconds},
+                 {"stand_on_pitch_deg", sp.stand_on_pitch_deg}, {"stand_crouch_rad", sp.stand_crouch_rad},
+                 {"handover", to_string(sp.handover)}};
+}
+
+nlohmann::ordered_json reality_gap_json(const World& w) {
+  return {{"sensor_noise_deg", w.episode.sensor_noise_deg}, {"contact_error", w.episode.contact_error},
+          {"control_delay_samples", w.episode.control_delay_samples}};
+}
+
 nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, const ControllerLibrary& lib,
                                    const AdaptResult& r, const std::vector<double>& baselines) {
   const auto label = [&](int i) { return lib.entries[static_cast<std::size_t>(i)].label; };
@@ -70,8 +100,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   j["seed"] = w.episode.seed;
   j["engine"] = to_string(w.episode.engine);
   j["solver"] = to_string(w.episode.solver);
-  j["reality_gap"] = {{"sensor_noise_deg", w.episode.sensor_noise_deg}, {"contact_error", w.episode.contact_error},
-                      {"control_delay_samples", w.episode.control_delay_samples}};
+  j["reality_gap"] = reality_gap_json(w);
   j["distance"] = r.episode.distance;
   j["tilt"] = r.episode.tilt;
   j["fell"] = r.episode.fell;
@@ -131,22 +160,8 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
                    {"rough_exit_deg", th[1]}});
   }
   j["estimator"]["calibration"] = cal;
-  const EstimatorParams& ep = o.adapt.estimator;
-  const SwitchParams& sp = o.adapt.switching;
   if (!o.adapt_config.empty()) j["adapt_config"] = o.adapt_config;
-  j["params"] = {{"incline_window_seconds", ep.incline_window_seconds}, {"rough_window_seconds", ep.rough_window_seconds},
-                 {"dwell_seconds", ep.dwell_seconds}, {"rough_exit_dwell_seconds", ep.rough_exit_dwell_seconds},
-                 {"slope_from_rough_dwell_seconds", ep.slope_from_rough_dwell_seconds},
-                 {"slope_enter_deg", ep.slope_enter_deg}, {"slope_exit_deg", ep.slope_exit_deg},
-                 {"rough_enter_factor", ep.rough_enter_factor}, {"rough_exit_factor", ep.rough_exit_factor},
-                 {"rough_floor_deg", ep.rough_floor_deg},
-                 {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
-                 {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg},
-                 {"hold_steeper_slope", sp.hold_steeper_slope}, {"crest_to_gentler_slope", sp.crest_to_gentler_slope},
-                 {"crest_hold_seconds", sp.crest_hold_seconds},
-                 {"stand_before_steeper_seconds", sp.stand_before_steeper_seconds},
-                 {"stand_on_pitch_deg", sp.stand_on_pitch_deg}, {"stand_crouch_rad", sp.stand_crouch_rad},
-                 {"handover", to_string(sp.handover)}};
+  j["params"] = params_json(o);
   return j;
 }
 
@@ -185,14 +200,13 @@ void write_adapt_replay(const AdaptCliOptions& o, const World& w, const Controll
   write_file_atomic(o.html_file, report::replay_page_html("quadevo adapt: " + mode + " on " + terrain, h, data, assets));
 }
 
-void run_adapt(AdaptCliOptions& o) {
-  const ControllerLibrary lib = load_library_file(o.library_file);
-  if (lib.entries.empty()) throw_input_error(o.library_file, "entries", "at least one entry (quadevo library add)", "none");
+// The episode's world from the flags, on `terrain` with episode seed `seed`.
+World adapt_world(const AdaptCliOptions& o, const std::string& terrain, std::uint64_t seed, double seconds) {
   WorldFlags flags;  // adapt's --seconds has its own default (60 s), so it is always given
-  flags.terrain = o.terrain;
+  flags.terrain = terrain;
   if (!o.robot_file.empty()) flags.robot_file = o.robot_file;
-  flags.seconds = o.seconds;
-  flags.seed = o.seed;
+  flags.seconds = seconds;
+  flags.seed = seed;
   if (!o.solver.empty()) flags.solver = o.solver;
   if (!o.engine.empty()) flags.engine = o.engine;
   World w = resolve_world(flags, "adapt").world;
@@ -200,6 +214,13 @@ void run_adapt(AdaptCliOptions& o) {
   w.episode.contact_error = o.contact_error;
   w.episode.control_delay_samples = o.control_delay_samples;
   validate_world(w, "adapt");
+  return w;
+}
+
+// The library, with the controller's settings and entries resolved from the flags.
+ControllerLibrary load_adapt_setup(AdaptCliOptions& o) {
+  ControllerLibrary lib = load_library_file(o.library_file);
+  if (lib.entries.empty()) throw_input_error(o.library_file, "entries", "at least one entry (quadevo library add)", "none");
   if (!o.adapt_config.empty()) {
     // Every key is checked by the run config's reader (status 2 naming the file and key).
     const RunConfig c = load_config_file(o.adapt_config);
@@ -210,6 +231,58 @@ void run_adapt(AdaptCliOptions& o) {
   validate_switch_params(o.adapt.switching, "adapt");
   if (!o.only.empty()) o.adapt.fixed_entry = entry_index(lib, o.only, "--only", o.library_file);
   if (!o.start.empty()) o.adapt.start_entry = entry_index(lib, o.start, "--start", o.library_file);
+  return lib;
+}
+
+// --courses: every episode of the set, one summary (docs/adaptive.md#course-sets).
+void run_adapt_courses(AdaptCliOptions& o) {
+  const CourseSet set = load_course_set(o.courses);
+  const ControllerLibrary lib = load_adapt_setup(o);
+  // Checked before any episode: the flags' world on the first course.
+  const World first = adapt_world(o, set.episodes().front().terrain, set.episodes().front().seed, set.seconds);
+  const auto make_world = [&o, &set](const CourseEpisode& e) { return adapt_world(o, e.terrain, e.seed, set.seconds); };
+  const int workers = o.workers > 0 ? o.workers : default_worker_count();
+  const std::vector<CourseEpisodeScore> scores = run_course_set(set, lib, o.adapt, make_world, workers);
+  nlohmann::ordered_json j;
+  j["library"] = o.library_file;
+  j["courses"] = set.file;
+  j["set"] = set.name;
+  j["mode"] = o.adapt.fixed_entry >= 0 ? "single" : "adaptive";
+  if (o.adapt.fixed_entry >= 0) j["only"] = lib.entries[static_cast<std::size_t>(o.adapt.fixed_entry)].label;
+  j["seconds"] = set.seconds;
+  j["engine"] = to_string(first.episode.engine);
+  j["solver"] = to_string(first.episode.solver);
+  j["reality_gap"] = reality_gap_json(first);
+  auto summary = nlohmann::ordered_json::array();
+  for (const CourseSummary& c : summarize_course_set(set, scores)) {
+    const auto terrain = [&]() -> nlohmann::ordered_json {
+      for (const Course& course : set.courses)
+        if (course.name == c.name) return course.terrain;
+      return nullptr;
+    };
+    summary.push_back({{"course", c.name}, {"terrain", terrain()}, {"episodes", c.episodes}, {"crossed", c.crossed},
+                       {"fell", c.fell}, {"mean_distance", c.mean_distance}, {"sd_distance", c.sd_distance},
+                       {"mean_switches", c.mean_switches}, {"mean_accuracy", c.mean_accuracy}});
+  }
+  j["summary"] = summary;
+  auto episodes = nlohmann::ordered_json::array();
+  const std::vector<CourseEpisode> eps = set.episodes();
+  for (std::size_t i = 0; i < eps.size(); ++i) {
+    const CourseEpisodeScore& s = scores[i];
+    episodes.push_back({{"course", set.courses[static_cast<std::size_t>(eps[i].course)].name}, {"seed", eps[i].seed},
+                        {"terrain", eps[i].terrain}, {"crossed", s.crossed}, {"fell", s.fell}, {"diverged", s.diverged},
+                        {"distance", s.distance}, {"tilt", s.tilt}, {"fitness", s.fitness}, {"switches", s.switches},
+                        {"accuracy", s.accuracy}, {"mean_neurons", s.mean_neurons}, {"samples", s.samples}});
+  }
+  j["episodes"] = episodes;
+  if (!o.adapt_config.empty()) j["adapt_config"] = o.adapt_config;
+  j["params"] = params_json(o);
+  std::cout << j.dump() << "\n";
+}
+
+void run_adapt(AdaptCliOptions& o) {
+  const ControllerLibrary lib = load_adapt_setup(o);
+  World w = adapt_world(o, o.terrain, o.seed, o.seconds);
   // Before the episode: a missing viewer is an input error, not a lost run.
   report::ViewerAssets assets;
   if (!o.html_file.empty()) assets = report::load_viewer_assets(viewer_dir(o.viewer));
@@ -235,11 +308,16 @@ void add_adapt_command(CLI::App& app, int& status) {
       "own sensors and switches between the library's genomes. Prints one JSON object: distance, tilt, fell,\n"
       "switches, estimator accuracy (scored against the true segment), active neurons (docs/adaptive.md)");
   cmd->add_option("library", o->library_file, "Controller library JSON (quadevo library add)")->required();
-  cmd->add_option("--terrain", o->terrain,
-                  "Terrain, e.g. course:flat(3m),rough(3m),slope:14(3m),flat(3m) or any quadevo simulate spec")
-      ->required();
-  cmd->add_option("--seconds", o->seconds, "Episode length (s)")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the physics solver's randomness")->capture_default_str();
+  CLI::Option* terrain = cmd->add_option(
+      "--terrain", o->terrain, "Terrain, e.g. course:flat(3m),rough(3m),slope:14(3m),flat(3m) or any quadevo simulate spec");
+  CLI::Option* courses = cmd->add_option(
+      "--courses", o->courses,
+      "A course set FILE[#SET] (e.g. courses/validation.toml) instead of --terrain: one episode per course and seed, "
+      "one summary (docs/adaptive.md#course-sets)");
+  CLI::Option* workers = cmd->add_option("--workers", o->workers, "With --courses: worker processes (0 = one per core)")
+                             ->capture_default_str();
+  CLI::Option* seconds = cmd->add_option("--seconds", o->seconds, "Episode length (s)")->capture_default_str();
+  CLI::Option* seed = cmd->add_option("--seed", o->seed, "Seed of the physics solver's randomness")->capture_default_str();
   cmd->add_option("--engine", o->engine, "Physics engine: ode (default, the paper's) or mujoco");
   cmd->add_option("--solver", o->solver, "ODE's solver: quickstep or dantzig (default: the built-in default)");
   cmd->add_option("--robot", o->robot_file, "Robot TOML file (default: the built-in paper quadruped)");
@@ -249,8 +327,8 @@ void add_adapt_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--delay", o->control_delay_samples, "Reality gap: control samples before the servos get the targets")
       ->capture_default_str();
-  cmd->add_option("--trace", o->trace_file, "Write a per-sample CSV trace (columns: docs/adaptive.md)");
-  cmd->add_option("--html", o->html_file,
+  CLI::Option* trace = cmd->add_option("--trace", o->trace_file, "Write a per-sample CSV trace (columns: docs/adaptive.md)");
+  CLI::Option* html = cmd->add_option("--html", o->html_file,
                   "Write a self-contained HTML page with the 3D replay, the switches marked on its timeline");
   cmd->add_option("--viewer", o->viewer, "Directory with replay.js and node_modules/three (default: the source tree's viewer/)");
   cmd->add_option("--only", o->only, "Use this library entry alone for the whole episode (the estimator still runs)");
@@ -303,13 +381,25 @@ void add_adapt_command(CLI::App& app, int& status) {
   // The file or the flags, not both: which one wins would be a guess.
   const std::vector<CLI::Option*> all = cmd->get_options();
   const std::vector<CLI::Option*> tuning(all.begin() + static_cast<std::ptrdiff_t>(first_tuning), all.end());
-  cmd->callback([o, tuning, &status] {
+  cmd->callback([o, tuning, terrain, courses, workers, seconds, seed, trace, html, &status] {
+    if ((terrain->count() > 0) == (courses->count() > 0))
+      throw_input_error("--terrain", "", "exactly one of --terrain SPEC and --courses FILE[#SET]",
+                        terrain->count() > 0 ? "both" : "neither");
+    // A set fixes its seeds and length, and its summary has no single episode to trace.
+    for (const CLI::Option* opt : {seconds, seed, trace, html})
+      if (courses->count() > 0 && opt->count() > 0)
+        throw_input_error("--courses", "", "no " + opt->get_name() + " beside it (the set gives its seeds and length)",
+                          opt->get_name());
+    if (courses->count() == 0 && workers->count() > 0)
+      throw_input_error("--workers", "", "--courses beside it (one episode runs in this process)", "no --courses");
+    if (o->workers < 0) throw_input_error("--workers", "", "a worker count >= 0 (0: one per core)", std::to_string(o->workers));
     if (!o->adapt_config.empty()) {
       for (const CLI::Option* opt : tuning)
         if (opt->count() > 0)
           throw_input_error("--adapt-config", "", "no flag that sets the same keys beside it", opt->get_name());
     }
-    run_adapt(*o);
+    if (courses->count() > 0) run_adapt_courses(*o);
+    else run_adapt(*o);
     status = 0;
   });
 }

@@ -322,15 +322,7 @@ void resolve_robot_and_terrain(RunConfig& c, const std::string& source_name) {
 }
 
 RunConfig parse_config(const std::string& text, const std::string& source_name) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column
-        << ": expected valid TOML: " << e.description();
-    throw InputError(msg.str());
-  }
+  toml::table root = parse_toml(text, source_name);
   RunConfig c;
   // [robot]: an embedded robot (a run's config.toml). Its keys are the robot
   // file's (docs/robot.md), checked by the robot's own reader.

@@ -9,6 +9,27 @@
 
 namespace quadevo {
 
+toml::table parse_toml(const std::string& text, const std::string& file) {
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column) +
+                     ": expected valid TOML: " + std::string(e.description()));
+  }
+}
+
+void check_toml_keys(const toml::table& table, const std::set<std::string>& known, const std::string& file,
+                     const std::string& where) {
+  for (auto&& [k, unused] : table) {
+    (void)unused;
+    const std::string key(k.str());
+    if (known.count(key)) continue;
+    std::string list;
+    for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
+    throw_input_error(file, where + key, "a known key (" + list + ")", "an unknown key");
+  }
+}
+
 std::string describe_toml_node(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::string: return "the string \"" + std::string(*n.value<std::string_view>()) + "\"";

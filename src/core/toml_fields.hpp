@@ -19,6 +19,14 @@ namespace quadevo {
 // What a TOML value is, for an error message: `the string "x"`, `4`, `a table`.
 std::string describe_toml_node(const toml::node& node);
 
+// `text` parsed, or InputError "<file>:<line>:<column>: expected valid TOML: ...".
+toml::table parse_toml(const std::string& text, const std::string& file);
+
+// InputError "<file>: <where><key>: expected a known key (...)" for a key of
+// `table` not in `known`: a typo must not be ignored.
+void check_toml_keys(const toml::table& table, const std::set<std::string>& known, const std::string& file,
+                     const std::string& where);
+
 // Reads a parsed TOML table. Every method takes the key's destination and
 // leaves it as it is when the key is absent (the struct holds the defaults).
 // Errors are InputError "<file>: <section.key>: expected ..., got ...".

@@ -141,14 +141,7 @@ void validate_robot(const Robot& r, const std::string& where) {
 }
 
 Robot parse_robot_toml(const std::string& text, const std::string& where) {
-  toml::table root;
-  try {
-    root = toml::parse(text, where);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream ss;
-    ss << where << ":" << e.source().begin.line << ":" << e.source().begin.column << ": expected valid TOML: " << e.description();
-    throw InputError(ss.str());
-  }
+  const toml::table root = parse_toml(text, where);
   Robot r = default_robot();
   TomlFieldReader reader(root, where, "docs/robot.md");
   visit_robot(r, reader);

@@ -23,19 +23,6 @@ constexpr const char* kStudyFile = "study.toml";
 constexpr const char* kStudyMeta = "study.json";
 constexpr const char* kRunsDir = "runs";
 
-void check_keys(const toml::table& t, const std::set<std::string>& known, const std::string& file,
-                const std::string& where) {
-  for (auto&& [k, unused] : t) {
-    (void)unused;
-    const std::string key(k.str());
-    if (!known.count(key)) {
-      std::string list;
-      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
-      throw_input_error(file, where + key, "a known key (" + list + ")", "an unknown key");
-    }
-  }
-}
-
 std::string string_of(const toml::table& t, const char* key, const std::string& file, const std::string& where) {
   const toml::node* n = t.get(key);
   if (!n) return "";
@@ -107,7 +94,7 @@ bool valid_name(const std::string& s) {
 StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::uint64_t>& default_seeds,
                        const std::string& file, const fs::path& base_dir) {
   const std::string where = "group[" + std::to_string(index) + "].";
-  check_keys(g, {"name", "description", "preset", "config", "seeds", "seed_from", "stage", "set"}, file, where);
+  check_toml_keys(g, {"name", "description", "preset", "config", "seeds", "seed_from", "stage", "set"}, file, where);
   StudyGroup out;
   out.name = string_of(g, "name", file, where);
   if (!valid_name(out.name))
@@ -260,14 +247,8 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
 }  // namespace
 
 Study parse_study(const std::string& text, const std::string& file, const fs::path& base_dir) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column) +
-                     ": expected valid TOML: " + std::string(e.description()));
-  }
-  check_keys(root, {"name", "description", "seeds", "workers", "battery", "group"}, file, "");
+  const toml::table root = parse_toml(text, file);
+  check_toml_keys(root, {"name", "description", "seeds", "workers", "battery", "group"}, file, "");
   Study study;
   study.name = string_of(root, "name", file, "");
   study.description = string_of(root, "description", file, "");

@@ -263,3 +263,130 @@ TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
 }
 
 }  // namespace quadevo::test
+
+namespace quadevo::test {
+namespace {
+
+// Two courses of two seeds each, 3 s episodes: the smallest set with every form of seeds.
+const char* kTinySet =
+    "set = \"tiny\"\nseconds = 3.0\n"
+    "[[course]]\nname = \"A\"\nterrain = \"course:flat(0.5m),rough:seed={seed}(0.5m),flat(0.5m),rough:seed={seed+5000}(0.5m)\"\n"
+    "seeds = [11, 12]\n"
+    "[[course]]\nname = \"C\"\nterrain = \"course:flat(0.5m),rough:seed={seed}(0.5m),slope:14(0.5m)\"\n"
+    "seeds = { first = 21, count = 2 }\n";
+
+}  // namespace
+
+TEST(AdaptCourses, EachEpisodeIsTheSingleEpisodeAndTheSummaryCountsThem) {
+  const fs::path dir = scratch_dir("adapt_courses");
+  const fs::path run = tiny_run(dir);
+  const std::string lib = (dir / "lib.json").string();
+  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label flat").status, 0);
+  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label rough").status, 0);
+  const std::string set = (dir / "tiny.toml").string();
+  write_text(set, kTinySet);
+  const auto two = run_quadevo("adapt " + lib + " --courses " + set + " --workers 2");
+  ASSERT_EQ(two.status, 0) << two.err;
+  // The same bytes on one worker.
+  const auto one = run_quadevo("adapt " + lib + " --courses " + set + " --workers 1");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  const auto j = nlohmann::json::parse(two.out);
+  EXPECT_EQ(j["set"], "tiny");
+  EXPECT_EQ(j["mode"], "adaptive");
+  ASSERT_EQ(j["episodes"].size(), 4u);
+  const std::vector<std::pair<std::string, int>> expect = {{"A", 11}, {"A", 12}, {"C", 21}, {"C", 22}};
+  for (std::size_t i = 0; i < expect.size(); ++i) {
+    const auto& e = j["episodes"][i];
+    EXPECT_EQ(e["course"], expect[i].first);
+    EXPECT_EQ(e["seed"], expect[i].second);
+    // Each is `quadevo adapt --terrain T --seed S --seconds 3`, bit for bit.
+    const auto single = run_quadevo("adapt " + lib + " --terrain '" + e["terrain"].get<std::string>() + "' --seed " +
+                                    std::to_string(expect[i].second) + " --seconds 3");
+    ASSERT_EQ(single.status, 0) << single.err;
+    const auto s = nlohmann::json::parse(single.out);
+    EXPECT_EQ(e["distance"], s["distance"]) << i;
+    EXPECT_EQ(e["fitness"], s["fitness"]) << i;
+    EXPECT_EQ(e["crossed"], s["crossed"]) << i;
+    EXPECT_EQ(e["fell"], s["fell"]) << i;
+    EXPECT_EQ(e["switches"].get<std::size_t>(), s["switches"].size()) << i;
+    EXPECT_EQ(e["accuracy"], s["estimator"]["accuracy"]) << i;
+  }
+  EXPECT_NE(j["episodes"][0]["terrain"].get<std::string>().find("seed=5011"), std::string::npos) << "{seed+5000}";
+  // The summary: per course, then "all", counted from the episodes.
+  ASSERT_EQ(j["summary"].size(), 3u);
+  EXPECT_EQ(j["summary"][2]["course"], "all");
+  for (std::size_t c = 0; c < 2; ++c) {
+    const auto& s = j["summary"][c];
+    int crossed = 0, fell = 0;
+    double distance = 0.0;
+    for (std::size_t i = 2 * c; i < 2 * c + 2; ++i) {
+      crossed += j["episodes"][i]["crossed"].get<bool>();
+      fell += j["episodes"][i]["fell"].get<bool>();
+      distance += j["episodes"][i]["distance"].get<double>();
+    }
+    EXPECT_EQ(s["episodes"], 2);
+    EXPECT_EQ(s["crossed"], crossed);
+    EXPECT_EQ(s["fell"], fell);
+    EXPECT_NEAR(s["mean_distance"].get<double>(), distance / 2, 1e-12);
+  }
+  // --only: the single-gait baseline over the same set.
+  const auto only = run_quadevo("adapt " + lib + " --courses " + set + " --only rough --workers 2");
+  ASSERT_EQ(only.status, 0) << only.err;
+  EXPECT_EQ(nlohmann::json::parse(only.out)["mode"], "single");
+  EXPECT_EQ(nlohmann::json::parse(only.out)["only"], "rough");
+  fs::remove_all(dir);
+}
+
+TEST(AdaptCourses, BadSetsAndFlagsExitWithStatus2) {
+  const fs::path dir = scratch_dir("adapt_courses_bad");
+  const fs::path run = tiny_run(dir);
+  const std::string lib = (dir / "lib.json").string();
+  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label flat").status, 0);
+  const std::string set = (dir / "tiny.toml").string();
+  write_text(set, kTinySet);
+  const std::string multi = (dir / "sets.toml").string();
+  write_text(multi, "[train]\nseconds = 1.0\n[[train.course]]\nname = \"A\"\nterrain = \"rough:seed={seed}\"\nseeds = [5]\n"
+                    "[test]\n[[test.course]]\nname = \"A\"\nterrain = \"rough:seed={seed}\"\nseeds = [6]\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--courses " + set + " --terrain flat", "--terrain: expected exactly one of --terrain SPEC and --courses"},
+      {"", "--terrain: expected exactly one of --terrain SPEC and --courses FILE[#SET], got neither"},
+      {"--courses " + set + " --seed 3", "--courses: expected no --seed beside it"},
+      {"--courses " + set + " --seconds 3", "--courses: expected no --seconds beside it"},
+      {"--terrain flat --workers 2", "--workers: expected --courses beside it"},
+      {"--courses " + set + "#other", set + ": set: expected \"other\""},
+      {"--courses " + multi, multi + ": expected FILE#SET naming one of the file's sets (test, train), got no #SET"},
+      {"--courses " + multi + "#nope", multi + ": nope: expected one of the file's sets (test, train), got no such set"},
+      {"--courses " + (dir / "missing.toml").string(), "missing.toml"},
+  };
+  for (const auto& [flags, message] : cases) {
+    const auto r = run_quadevo("adapt " + lib + " " + flags);
+    EXPECT_EQ(r.status, 2) << flags << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << flags << ": " << r.err;
+  }
+  const auto picked = run_quadevo("adapt " + lib + " --courses " + multi + "#train --workers 1");
+  ASSERT_EQ(picked.status, 0) << picked.err;
+  EXPECT_EQ(nlohmann::json::parse(picked.out)["episodes"][0]["seed"], 5);
+  // Bad files: each names the file and the field.
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"[[course]]\nname = \"A\"\nterrain = \"rough:seed={sed}\"\nseeds = [1]\n",
+       ": course[0].terrain: expected {seed} or {seed+N} in \"rough:seed={sed}\", got {sed}"},
+      {"[[course]]\nname = \"A\"\nterrain = \"hills\"\nseeds = [1]\n", ": course[0].terrain"},
+      {"[[course]]\nname = \"A\"\nterrain = \"flat\"\nseeds = [1, 1]\n", ": course[0].seeds: expected"},
+      {"[[course]]\nname = \"A\"\nterrain = \"flat\"\nseeds = { first = 1 }\n", ": course[0].seeds.count: expected"},
+      {"[[course]]\nname = \"A\"\nterrain = \"flat\"\nseeds = [1]\n[[course]]\nname = \"A\"\nterrain = \"flat\"\nseeds = [2]\n",
+       ": course[1].name: expected a name no other course of the set has"},
+      {"seconds = -1\n[[course]]\nname = \"A\"\nterrain = \"flat\"\nseeds = [1]\n", ": seconds: expected"},
+      {"[[course]]\nname = \"A\"\nterrain = \"flat\"\nseed = [1]\n", ": course[0].seed: expected a known key"},
+  };
+  const std::string bad = (dir / "bad.toml").string();
+  for (const auto& [text, message] : files) {
+    write_text(bad, text);
+    const auto r = run_quadevo("adapt " + lib + " --courses " + bad);
+    EXPECT_EQ(r.status, 2) << text << r.err;
+    EXPECT_NE(r.err.find(bad + message), std::string::npos) << text << r.err;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace quadevo::test
