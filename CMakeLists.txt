@@ -115,6 +115,8 @@ quadevo_module(quadevo_bp bp quadevo_config quadevo_rundir Threads::Threads Pagm
 quadevo_module(quadevo_report report quadevo_config quadevo_rundir quadevo_adapt)
 quadevo_module(quadevo_adapt adapt quadevo_config quadevo_rundir)
 quadevo_module(quadevo_deploy deploy quadevo_body quadevo_eval)
+# `quadevo adapt tune`: the adaptive controller's settings searched by CMA-ES.
+quadevo_module(quadevo_tune tune quadevo_adapt quadevo_bp)
 # `quadevo bench`, the measuring tool (its micro-benchmarks are bench/, target quadevo_bench).
 quadevo_module(quadevo_benchmark bench quadevo_bp)
 quadevo_module(quadevo_study study quadevo_report quadevo_bp quadevo_adapt quadevo_deploy)
@@ -132,7 +134,7 @@ endif()
 file(GLOB cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(quadevo ${cli_srcs})
 target_compile_options(quadevo PRIVATE ${QUADEVO_WARNINGS})
-target_link_libraries(quadevo PRIVATE quadevo_simulate quadevo_bp quadevo_benchmark quadevo_report quadevo_adapt quadevo_deploy quadevo_study quadevo_distributed CLI11::CLI11)
+target_link_libraries(quadevo PRIVATE quadevo_simulate quadevo_bp quadevo_benchmark quadevo_report quadevo_adapt quadevo_tune quadevo_deploy quadevo_study quadevo_distributed CLI11::CLI11)
 target_compile_definitions(quadevo PRIVATE QUADEVO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # `cmake --install build --prefix P`: P/bin/quadevo and what it reads at run
@@ -199,7 +201,7 @@ if(QUADEVO_BUILD_TESTS)
          "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
     set(QUADEVO_TEST_TIMEOUT 900)
   endif()
-  foreach(mod core body cpg genome sim eval config rundir bp report adapt deploy study cli docs)
+  foreach(mod core body cpg genome sim eval config rundir bp report adapt tune deploy study cli docs)
     file(GLOB tsrcs CONFIGURE_DEPENDS tests/${mod}/*.cpp)
     if(tsrcs)
       # tests/common: the one counting allocator (operator new) and the CI rule for skips.

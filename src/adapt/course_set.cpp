@@ -127,7 +127,8 @@ std::vector<CourseEpisode> CourseSet::episodes() const {
   for (std::size_t c = 0; c < courses.size(); ++c)
     for (std::uint64_t seed : courses[c].seeds) {
       const std::string where = file + ": course[" + std::to_string(c) + "].terrain";
-      out.push_back({static_cast<int>(c), seed, to_string(parse_terrain(fill_course_seed(courses[c].terrain, seed, where), where))});
+      out.push_back({static_cast<int>(c), seed, to_string(parse_terrain(fill_course_seed(courses[c].terrain, seed, where), where)),
+                     seconds});
     }
   return out;
 }

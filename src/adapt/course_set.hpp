@@ -22,6 +22,7 @@ struct CourseEpisode {
   int course = 0;         // index into CourseSet::courses
   std::uint64_t seed = 0; // the terrain seed, also the episode's seed (solver and sensor noise)
   std::string terrain;    // the filled-in, canonical spec
+  double seconds = 60.0;  // s, the set's episode length
 };
 
 struct CourseSet {

@@ -45,9 +45,8 @@ struct Child {
   int fd = -1;  // its results: (std::int64_t index, CourseEpisodeScore) records
 };
 
-// Forks a process that scores the episodes `jobs` (indices into `episodes`) and exits.
-Child fork_child(const std::vector<CourseEpisode>& episodes, const std::vector<std::size_t>& jobs,
-                 const ControllerLibrary& library, const AdaptOptions& options,
+// Forks a process that scores the jobs `picked` (indices into `jobs`) and exits.
+Child fork_child(const std::vector<CourseJob>& jobs, const std::vector<std::size_t>& picked, const ControllerLibrary& library,
                  const std::function<World(const CourseEpisode&)>& make_world, const std::vector<Child>& siblings) {
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error(std::string("adapt: pipe failed: ") + std::strerror(errno));
@@ -57,8 +56,8 @@ Child fork_child(const std::vector<CourseEpisode>& episodes, const std::vector<s
     ::close(fds[0]);
     for (const Child& c : siblings)
       if (c.fd >= 0) ::close(c.fd);
-    for (std::size_t i : jobs) {
-      const CourseEpisodeScore s = score_episode(episodes[i], library, options, make_world);
+    for (std::size_t i : picked) {
+      const CourseEpisodeScore s = score_episode(*jobs[i].episode, library, *jobs[i].options, make_world);
       const auto index = static_cast<std::int64_t>(i);
       if (!write_all(fds[1], &index, sizeof index) || !write_all(fds[1], &s, sizeof s)) ::_exit(1);
     }
@@ -106,29 +105,26 @@ void collect(std::vector<Child>& children, std::vector<CourseEpisodeScore>& out,
 
 }  // namespace
 
-std::vector<CourseEpisodeScore> run_course_set(const CourseSet& set, const ControllerLibrary& library,
-                                               const AdaptOptions& options,
-                                               const std::function<World(const CourseEpisode&)>& make_world,
-                                               int workers) {
-  const std::vector<CourseEpisode> episodes = set.episodes();
-  std::vector<CourseEpisodeScore> out(episodes.size());
+std::vector<CourseEpisodeScore> run_course_jobs(const std::vector<CourseJob>& jobs, const ControllerLibrary& library,
+                                                const std::function<World(const CourseEpisode&)>& make_world, int workers) {
+  std::vector<CourseEpisodeScore> out(jobs.size());
   if (workers <= 1) {
-    for (std::size_t i = 0; i < episodes.size(); ++i) out[i] = score_episode(episodes[i], library, options, make_world);
+    for (std::size_t i = 0; i < jobs.size(); ++i) out[i] = score_episode(*jobs[i].episode, library, *jobs[i].options, make_world);
     return out;
   }
-  std::vector<bool> done(episodes.size(), false);
+  std::vector<bool> done(jobs.size(), false);
   std::vector<Child> children;
-  for (int k = 0; k < workers && static_cast<std::size_t>(k) < episodes.size(); ++k) {
-    std::vector<std::size_t> jobs;
-    for (std::size_t i = static_cast<std::size_t>(k); i < episodes.size(); i += static_cast<std::size_t>(workers)) jobs.push_back(i);
-    children.push_back(fork_child(episodes, jobs, library, options, make_world, children));
+  for (int k = 0; k < workers && static_cast<std::size_t>(k) < jobs.size(); ++k) {
+    std::vector<std::size_t> picked;
+    for (std::size_t i = static_cast<std::size_t>(k); i < jobs.size(); i += static_cast<std::size_t>(workers)) picked.push_back(i);
+    children.push_back(fork_child(jobs, picked, library, make_world, children));
   }
   collect(children, out, done);
   // A worker that died left episodes unscored: each runs once more in a
   // process of its own; one that kills that one too scores as diverged.
-  for (std::size_t i = 0; i < episodes.size(); ++i) {
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (done[i]) continue;
-    std::vector<Child> again{fork_child(episodes, {i}, library, options, make_world, {})};
+    std::vector<Child> again{fork_child(jobs, {i}, library, make_world, {})};
     collect(again, out, done);
     if (!done[i]) {
       out[i] = CourseEpisodeScore{};
@@ -137,6 +133,16 @@ std::vector<CourseEpisodeScore> run_course_set(const CourseSet& set, const Contr
     }
   }
   return out;
+}
+
+std::vector<CourseEpisodeScore> run_course_set(const CourseSet& set, const ControllerLibrary& library,
+                                               const AdaptOptions& options,
+                                               const std::function<World(const CourseEpisode&)>& make_world,
+                                               int workers) {
+  const std::vector<CourseEpisode> episodes = set.episodes();
+  std::vector<CourseJob> jobs;
+  for (const CourseEpisode& e : episodes) jobs.push_back({&options, &e});
+  return run_course_jobs(jobs, library, make_world, workers);
 }
 
 std::vector<CourseSummary> summarize_course_set(const CourseSet& set, const std::vector<CourseEpisodeScore>& scores) {

@@ -31,6 +31,18 @@ struct CourseEpisodeScore {
   bool crossed = false;   // eval/fitness.hpp's crossed_course
 };
 
+// One episode to run: a controller's settings on one episode of a set.
+struct CourseJob {
+  const AdaptOptions* options = nullptr;
+  const CourseEpisode* episode = nullptr;
+};
+
+// Runs every job, in that order in the result. The world of an episode is
+// make_world(episode) (its terrain, seed and length set); `workers` <= 1 runs
+// them here, more forks that many processes (the result does not depend on it).
+std::vector<CourseEpisodeScore> run_course_jobs(const std::vector<CourseJob>& jobs, const ControllerLibrary& library,
+                                                const std::function<World(const CourseEpisode&)>& make_world, int workers);
+
 // Runs every episode of set.episodes(), in that order in the result. The
 // world of an episode is make_world(episode) (its terrain, seed and length
 // set); `workers` <= 1 runs them here, more forks that many processes.

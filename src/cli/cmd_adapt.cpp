@@ -27,6 +27,7 @@
 #include "bp/evaluator.hpp"
 #include "eval/world.hpp"
 #include "report/replay.hpp"
+#include "tune/tune.hpp"
 
 namespace quadevo::cli {
 
@@ -240,7 +241,7 @@ void run_adapt_courses(AdaptCliOptions& o) {
   const ControllerLibrary lib = load_adapt_setup(o);
   // Checked before any episode: the flags' world on the first course.
   const World first = adapt_world(o, set.episodes().front().terrain, set.episodes().front().seed, set.seconds);
-  const auto make_world = [&o, &set](const CourseEpisode& e) { return adapt_world(o, e.terrain, e.seed, set.seconds); };
+  const auto make_world = [&o](const CourseEpisode& e) { return adapt_world(o, e.terrain, e.seed, e.seconds); };
   const int workers = o.workers > 0 ? o.workers : default_worker_count();
   const std::vector<CourseEpisodeScore> scores = run_course_set(set, lib, o.adapt, make_world, workers);
   nlohmann::ordered_json j;
@@ -298,6 +299,72 @@ void run_adapt(AdaptCliOptions& o) {
   std::cout << j.dump() << "\n";
 }
 
+struct TuneCliOptions {
+  AdaptCliOptions world;  // library_file, robot_file, engine, solver, adapt_config; the reality gap
+  TuneSettings settings;
+  std::string out;
+};
+
+void run_adapt_tune(TuneCliOptions& t) {
+  AdaptCliOptions& o = t.world;
+  t.settings.library_file = o.library_file;
+  load_adapt_setup(o);  // the library and --adapt-config, checked as adapt checks them
+  t.settings.start = o.adapt;
+  t.settings.start_file = o.adapt_config;
+  t.settings.world = {{"engine", o.engine.empty() ? "default" : o.engine}, {"solver", o.solver.empty() ? "default" : o.solver},
+                      {"robot", o.robot_file.empty() ? "built-in" : o.robot_file},
+                      {"sensor_noise_deg", o.sensor_noise_deg}, {"contact_error", o.contact_error},
+                      {"control_delay_samples", o.control_delay_samples}};
+  const CourseSet train = load_course_set(t.settings.train);
+  adapt_world(o, train.episodes().front().terrain, train.episodes().front().seed, train.seconds);  // the flags, checked
+  const auto make_world = [&o](const CourseEpisode& e) {
+    return adapt_world(o, e.terrain, e.seed, e.seconds);
+  };
+  const int workers = o.workers > 0 ? o.workers : default_worker_count();
+  const auto j = run_tune(t.settings, t.out, make_world, workers, [](const TuneProgress& p) {
+    std::fprintf(stderr, "adapt tune: generation %d/%d: best so far crosses %d of %d training episodes, mean %.2f m\n",
+                 p.generation, p.generations, p.best_crossed, p.episodes, p.best_mean_distance);
+  });
+  std::cout << j.dump() << "\n";
+}
+
+// `quadevo adapt tune LIB.json --courses TRAIN --validate VALIDATION --out DIR`.
+CLI::App* add_tune_command(CLI::App* adapt, int& status) {
+  auto t = std::make_shared<TuneCliOptions>();
+  CLI::App* cmd = adapt->add_subcommand(
+      "tune",
+      "Search the adaptive controller's estimator and switching settings with CMA-ES (pagmo) on a training course\n"
+      "set, scored by crossings, then distance; walk the best candidates and the starting settings on a validation\n"
+      "set and write the best there as DIR/adapt.toml (docs/adaptive.md#tuning-the-controller). The same command\n"
+      "again resumes DIR to the same bytes");
+  cmd->add_option("library", t->world.library_file, "Controller library JSON (quadevo library add)")->required();
+  cmd->add_option("--courses", t->settings.train, "Training course set FILE[#SET], e.g. courses/train.toml")->required();
+  cmd->add_option("--validate", t->settings.validation, "Validation course set FILE[#SET], e.g. courses/validation.toml")
+      ->required();
+  cmd->add_option("--out", t->out, "Search directory (created; the same command resumes it)")->required();
+  cmd->add_option("--generations", t->settings.generations, "CMA-ES generations after generation 0")->capture_default_str();
+  cmd->add_option("--population", t->settings.population, "Candidates a generation (CMA-ES's lambda, at least 5)")
+      ->capture_default_str();
+  cmd->add_option("--finalists", t->settings.finalists, "Best distinct candidates of the search that walk the validation set")
+      ->capture_default_str();
+  cmd->add_option("--sigma0", t->settings.sigma0, "CMA-ES's initial step, of the unit box")->capture_default_str();
+  cmd->add_option("--seed", t->settings.seed, "Seed of the search's random streams")->capture_default_str();
+  cmd->add_option("--workers", t->world.workers, "Worker processes (0 = one per core; the files do not depend on it)")
+      ->capture_default_str();
+  cmd->add_option("--adapt-config", t->world.adapt_config,
+                  "Run config TOML whose [adapt] keys are the starting settings (candidate 0, and the baseline on "
+                  "validation); default: the built-in defaults");
+  cmd->add_option("--engine", t->world.engine, "Physics engine: ode (default, the paper's) or mujoco");
+  cmd->add_option("--solver", t->world.solver, "ODE's solver: quickstep or dantzig (default: the built-in default)");
+  cmd->add_option("--robot", t->world.robot_file, "Robot TOML file (default: the built-in paper quadruped)");
+  cmd->callback([t, &status] {
+    if (t->world.workers < 0) throw_input_error("--workers", "", "a worker count >= 0 (0: one per core)", std::to_string(t->world.workers));
+    run_adapt_tune(*t);
+    status = 0;
+  });
+  return cmd;
+}
+
 }  // namespace
 
 void add_adapt_command(CLI::App& app, int& status) {
@@ -307,7 +374,8 @@ void add_adapt_command(CLI::App& app, int& status) {
       "Walk a terrain (usually a course) with the adaptive controller: it estimates the ground from the robot's\n"
       "own sensors and switches between the library's genomes. Prints one JSON object: distance, tilt, fell,\n"
       "switches, estimator accuracy (scored against the true segment), active neurons (docs/adaptive.md)");
-  cmd->add_option("library", o->library_file, "Controller library JSON (quadevo library add)")->required();
+  cmd->add_option("library", o->library_file, "Controller library JSON (quadevo library add)");
+  CLI::App* tune = add_tune_command(cmd, status);
   CLI::Option* terrain = cmd->add_option(
       "--terrain", o->terrain, "Terrain, e.g. course:flat(3m),rough(3m),slope:14(3m),flat(3m) or any quadevo simulate spec");
   CLI::Option* courses = cmd->add_option(
@@ -381,7 +449,9 @@ void add_adapt_command(CLI::App& app, int& status) {
   // The file or the flags, not both: which one wins would be a guess.
   const std::vector<CLI::Option*> all = cmd->get_options();
   const std::vector<CLI::Option*> tuning(all.begin() + static_cast<std::ptrdiff_t>(first_tuning), all.end());
-  cmd->callback([o, tuning, terrain, courses, workers, seconds, seed, trace, html, &status] {
+  cmd->callback([o, tuning, terrain, courses, workers, seconds, seed, trace, html, tune, &status] {
+    if (tune->parsed()) return;
+    if (o->library_file.empty()) throw_input_error("adapt", "LIB.json", "a controller library (quadevo adapt LIB.json --terrain T)");
     if ((terrain->count() > 0) == (courses->count() > 0))
       throw_input_error("--terrain", "", "exactly one of --terrain SPEC and --courses FILE[#SET]",
                         terrain->count() > 0 ? "both" : "neither");

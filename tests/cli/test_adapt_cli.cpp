@@ -1,6 +1,7 @@
 // quadevo library add|show and quadevo adapt, run as a user would.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -386,6 +387,56 @@ TEST(AdaptCourses, BadSetsAndFlagsExitWithStatus2) {
     EXPECT_EQ(r.status, 2) << text << r.err;
     EXPECT_NE(r.err.find(bad + message), std::string::npos) << text << r.err;
   }
+  fs::remove_all(dir);
+}
+
+}  // namespace quadevo::test
+
+namespace quadevo::test {
+
+TEST(AdaptTune, ResumesAfterAKillToTheSameBytesOnAnyWorkersAndItsChoiceLoads) {
+  const fs::path dir = scratch_dir("adapt_tune");
+  const fs::path run = tiny_run(dir);
+  const std::string lib = (dir / "lib.json").string();
+  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label flat").status, 0);
+  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label rough").status, 0);
+  const std::string train = (dir / "train.toml").string(), validation = (dir / "validation.toml").string();
+  write_text(train, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
+                    "seeds = [11, 12]\n");
+  write_text(validation, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
+                         "seeds = [31]\n");
+  const std::string search = "adapt tune " + lib + " --courses " + train + " --validate " + validation +
+                             " --generations 2 --population 5 --finalists 2 --out ";
+  const fs::path a = dir / "a", b = dir / "b";
+  const auto whole = run_quadevo(search + a.string() + " --workers 2");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  // Killed right after generation 0 was saved, then the same command again, on another worker count.
+  const auto killed = run_shell("QUADEVO_TEST_TUNE_EXIT_AFTER=0 " + std::string(QUADEVO_BINARY) + " " + search + b.string() + " --workers 1");
+  EXPECT_EQ(killed.status, 137) << killed.err;
+  EXPECT_FALSE(fs::exists(b / "finished.json"));
+  const auto resumed = run_quadevo(search + b.string() + " --workers 2");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  for (const char* file : {"tune.json", "checkpoint.json", "candidates.csv", "validation.csv", "adapt.toml", "finished.json"})
+    EXPECT_EQ(slurp(a / file), slurp(b / file)) << file;
+  const auto out = nlohmann::json::parse(whole.out);
+  EXPECT_EQ(out["candidates"], 15);  // generations 0, 1 and 2 of 5
+  // candidates.csv: a header and a row per candidate; validation.csv: the finalists and the start.
+  const std::string csv = slurp(a / "candidates.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 16);
+  EXPECT_NE(slurp(a / "validation.csv").find("\nstart,"), std::string::npos);
+  // The chosen settings load as adapt's --adapt-config, to the same values.
+  const auto replay = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --adapt-config " + (a / "adapt.toml").string());
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const auto params = nlohmann::json::parse(replay.out)["params"];
+  for (const auto& [key, value] : out["settings"].items()) EXPECT_EQ(params[key], value) << key;
+  // Another search in the same directory is refused, naming its record.
+  const auto other = run_quadevo(search + a.string() + " --seed 2");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find((a / "tune.json").string() + ": expected the same search"), std::string::npos) << other.err;
+  const auto small = run_quadevo("adapt tune " + lib + " --courses " + train + " --validate " + validation +
+                                 " --population 4 --out " + (dir / "c").string());
+  EXPECT_EQ(small.status, 2);
+  EXPECT_NE(small.err.find("--population: expected at least 5"), std::string::npos) << small.err;
   fs::remove_all(dir);
 }
 
