@@ -260,7 +260,9 @@ void AdaptiveController::step(const SensorInputs& inputs, const JointAngles& mea
 void AdaptiveController::step(const SensorInputs& inputs, double pitch, double roll,
                               const std::array<bool, kLegs>& contact, const JointAngles& measured,
                               JointAngles& targets) {
-  const Condition& estimate = estimator_.update(pitch, roll, contact, measured);
+  const Condition& estimated = estimator_.update(pitch, roll, contact, measured);
+  // The oracle baseline chooses on the true ground; the estimator still runs, to be scored.
+  const Condition& estimate = oracle_ ? *oracle_ : estimated;
   // The pitch reflex: a gait for level ground that pitches beyond the
   // threshold stops in the stance before the estimator has called the slope.
   if (reflex_pitch_rad_ > 0.0 && fixed_ < 0 && previous_ < 0 && !from_stance_ &&

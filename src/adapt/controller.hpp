@@ -74,6 +74,12 @@ class AdaptiveController final : public Controller {
   // (the values the oscillators get, after the reality gap).
   void step(const SensorInputs& inputs, const JointAngles& measured, JointAngles& targets) override;
 
+  // The oracle baseline (docs/adaptive.md#baselines): step() chooses entries
+  // on *truth, the ground really under the torso, which its owner keeps
+  // current, instead of the estimate (null: the estimate). The estimator
+  // still runs and is scored.
+  void set_oracle(const Condition* truth) { oracle_ = truth; }
+
   // Begin a switch to `entry` now (as step() does when the estimate calls for
   // it). Ignored if it is the active entry. Public for tests.
   void begin_switch(int entry);
@@ -135,6 +141,7 @@ class AdaptiveController final : public Controller {
   double blend_weight_ = 1.0;
   int switches_ = 0;
   int stepped_neurons_ = 0;  // neurons integrated in the last step
+  const Condition* oracle_ = nullptr;
 };
 
 }  // namespace quadevo

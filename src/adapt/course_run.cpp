@@ -32,11 +32,14 @@ class CourseScorer final : public EpisodeObserver, public TraceColumns {
     // The true class of every segment, once: condition_of() builds a
     // TerrainSpec, which the loop must not.
     if (is_course(terrain_)) {
-      for (const CourseSegment& seg : terrain_.course) truth_of_segment_.push_back(condition_of(seg).cls);
+      for (const CourseSegment& seg : terrain_.course) truth_of_segment_.push_back(condition_of(seg));
     } else {
-      truth_of_segment_.push_back(condition_of(terrain_).cls);
+      truth_of_segment_.push_back(condition_of(terrain_));
     }
+    truth_condition_ = truth_of_segment_.front();
   }
+  // The ground under the torso at the last sample (the oracle baseline's choice).
+  const Condition* truth() const { return &truth_condition_; }
 
   void begin(const Engine&, int samples) override {
     const int segments = is_course(terrain_) ? static_cast<int>(terrain_.course.size()) : 1;
@@ -57,7 +60,8 @@ class CourseScorer final : public EpisodeObserver, public TraceColumns {
     active_before_ = controller_.active();
 
     segment_ = segment_at(v.sensors.position[0]);
-    truth_ = truth_of_segment_[static_cast<std::size_t>(segment_)];
+    truth_condition_ = truth_of_segment_[static_cast<std::size_t>(segment_)];
+    truth_ = truth_condition_.cls;
     const GroundClass said = controller_.estimator().estimate().cls;
     const int t = static_cast<int>(truth_), e = static_cast<int>(said);
     since_change_ = (t == last_truth_) ? since_change_ + 1 : 0;
@@ -122,7 +126,8 @@ class CourseScorer final : public EpisodeObserver, public TraceColumns {
   AdaptResult& out_;
   int settle_ = 0, per_second_ = 1;
   int switches_seen_ = 0, active_before_ = 0;
-  std::vector<GroundClass> truth_of_segment_;
+  std::vector<Condition> truth_of_segment_;
+  Condition truth_condition_{};
   int segment_ = 0;
   GroundClass truth_{};
   int last_truth_ = -1, since_change_ = 0;
@@ -155,6 +160,7 @@ struct AdaptRunner::Impl {
   AdaptResult run(Trace* trace, BodyTrajectory* bodies, std::span<EpisodeObserver* const> extra) {
     AdaptResult out;
     CourseScorer scorer(world, options, controller, out);
+    controller.set_oracle(options.oracle ? scorer.truth() : nullptr);
     std::optional<TraceRecorder> trace_recorder;
     std::optional<BodyRecorder> body_recorder;
     std::array<EpisodeObserver*, 8> observers{&scorer};  // the scorer first: the trace records its values
@@ -166,6 +172,7 @@ struct AdaptRunner::Impl {
       observers[n++] = o;
     }
     out.episode = runner.run(controller, std::span<EpisodeObserver* const>(observers.data(), n));
+    controller.set_oracle(nullptr);  // the scorer ends with this episode
     return out;
   }
 };

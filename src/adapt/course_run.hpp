@@ -22,6 +22,9 @@ struct AdaptOptions {
   SwitchParams switching;
   int fixed_entry = -1;  // >= 0: that entry alone for the whole episode (no switching)
   int start_entry = -1;  // entry at t = 0; -1: the one select_entry() gives for flat ground
+  // The oracle baseline: entries are chosen on the true ground under the
+  // torso (its segment's class and slope, from the sample before), not on the estimate.
+  bool oracle = false;
   // Samples within this long after the class under the torso changed are
   // left out of the "settled" accuracy (s); < 0: the estimator's longer window + its dwell.
   double settle_seconds = -1.0;

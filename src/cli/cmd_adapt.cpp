@@ -65,6 +65,11 @@ int entry_index(const ControllerLibrary& lib, const std::string& label, const st
   return i;
 }
 
+// "single" (--only), "oracle" (--oracle) or "adaptive".
+const char* mode_name(const AdaptCliOptions& o) {
+  return o.adapt.fixed_entry >= 0 ? "single" : o.adapt.oracle ? "oracle" : "adaptive";
+}
+
 // Every estimator and switching parameter used.
 nlohmann::ordered_json params_json(const AdaptCliOptions& o) {
   const EstimatorParams& ep = o.adapt.estimator;
@@ -95,7 +100,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
   nlohmann::ordered_json j;
   j["library"] = o.library_file;
   j["terrain"] = to_string(w.terrain);
-  j["mode"] = o.adapt.fixed_entry >= 0 ? "single" : "adaptive";
+  j["mode"] = mode_name(o);
   if (o.adapt.fixed_entry >= 0) j["only"] = label(o.adapt.fixed_entry);
   j["seconds"] = w.episode.seconds;
   j["seed"] = w.episode.seed;
@@ -175,7 +180,7 @@ void write_adapt_replay(const AdaptCliOptions& o, const World& w, const Controll
   const double end = bodies.times.empty() ? 0.0 : bodies.times.back();
   const std::string terrain = to_string(w.terrain);
   const std::string mode = o.adapt.fixed_entry >= 0 ? lib.entries[static_cast<std::size_t>(o.adapt.fixed_entry)].label + " alone"
-                                                    : "adaptive";
+                                                    : mode_name(o);
   std::string sum = std::string("distance ") + format_number("%.2f m", r.episode.distance) + ", tilt " +
                     format_number("%.2f deg", r.episode.tilt) + (r.episode.fell ? std::string(", fell at ") + format_number("%.2f s", r.fall_time) : "") +
                     ", " + std::to_string(r.switches.size()) + " switches, " + format_number("%.1f", r.mean_neurons) +
@@ -248,7 +253,7 @@ void run_adapt_courses(AdaptCliOptions& o) {
   j["library"] = o.library_file;
   j["courses"] = set.file;
   j["set"] = set.name;
-  j["mode"] = o.adapt.fixed_entry >= 0 ? "single" : "adaptive";
+  j["mode"] = mode_name(o);
   if (o.adapt.fixed_entry >= 0) j["only"] = lib.entries[static_cast<std::size_t>(o.adapt.fixed_entry)].label;
   j["seconds"] = set.seconds;
   j["engine"] = to_string(first.episode.engine);
@@ -401,6 +406,9 @@ void add_adapt_command(CLI::App& app, int& status) {
   cmd->add_option("--viewer", o->viewer, "Directory with replay.js and node_modules/three (default: the source tree's viewer/)");
   cmd->add_option("--only", o->only, "Use this library entry alone for the whole episode (the estimator still runs)");
   cmd->add_option("--start", o->start, "Entry at t = 0 (default: the library's flat entry)");
+  CLI::Option* oracle = cmd->add_flag("--oracle", o->adapt.oracle,
+                                      "The oracle baseline: choose entries on the true ground under the torso instead of the "
+                                      "estimate (the estimator still runs and is scored)");
   cmd->add_option("--adapt-config", o->adapt_config,
                   "Run config TOML whose [adapt] estimator and switching keys set the controller (docs/config.md), "
                   "e.g. configs/adapt/slope-courses.toml; not with the flags that set them");
@@ -449,8 +457,10 @@ void add_adapt_command(CLI::App& app, int& status) {
   // The file or the flags, not both: which one wins would be a guess.
   const std::vector<CLI::Option*> all = cmd->get_options();
   const std::vector<CLI::Option*> tuning(all.begin() + static_cast<std::ptrdiff_t>(first_tuning), all.end());
-  cmd->callback([o, tuning, terrain, courses, workers, seconds, seed, trace, html, tune, &status] {
+  cmd->callback([o, tuning, terrain, courses, workers, seconds, seed, trace, html, tune, oracle, &status] {
     if (tune->parsed()) return;
+    if (oracle->count() > 0 && !o->only.empty())
+      throw_input_error("--oracle", "", "no --only beside it (a pinned entry never switches)", "--only " + o->only);
     if (o->library_file.empty()) throw_input_error("adapt", "LIB.json", "a controller library (quadevo adapt LIB.json --terrain T)");
     if ((terrain->count() > 0) == (courses->count() > 0))
       throw_input_error("--terrain", "", "exactly one of --terrain SPEC and --courses FILE[#SET]",

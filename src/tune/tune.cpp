@@ -328,6 +328,15 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
     write_file_atomic(record_file, record_text);
   }
 
+  // A finished search keeps finished.json, not its checkpoint (as a finished run does): nothing is left to do.
+  if (fs::exists(dir / "finished.json")) {
+    nlohmann::ordered_json done = nlohmann::ordered_json::parse(read_file(dir / "finished.json"), nullptr, false);
+    if (done.is_discarded() || !done.is_object())
+      throw_input_error((dir / "finished.json").string(), "", "the JSON record of the finished search", "other text");
+    done["dir"] = dir.string();
+    return done;
+  }
+
   BatchCmaes cmaes(dim, static_cast<std::size_t>(settings.population), settings.sigma0,
                    static_cast<unsigned>(mix64(settings.seed ^ kTunePhase) & 0xffffffffu));
   // Generation 0: the starting settings, then uniform points from our own streams.
@@ -466,6 +475,7 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   out["settings"] = tuned_json(options[chosen]);
   out["finalists"] = rows;
   write_file_atomic(dir / "finished.json", out.dump(2) + "\n");
+  fs::remove(checkpoint);  // candidates.csv keeps every candidate
   out["dir"] = dir.string();
   return out;
 }

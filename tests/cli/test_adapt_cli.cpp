@@ -414,10 +414,16 @@ TEST(AdaptTune, ResumesAfterAKillToTheSameBytesOnAnyWorkersAndItsChoiceLoads) {
   const auto killed = run_shell("QUADEVO_TEST_TUNE_EXIT_AFTER=0 " + std::string(QUADEVO_BINARY) + " " + search + b.string() + " --workers 1");
   EXPECT_EQ(killed.status, 137) << killed.err;
   EXPECT_FALSE(fs::exists(b / "finished.json"));
+  EXPECT_TRUE(fs::exists(b / "checkpoint.json"));
   const auto resumed = run_quadevo(search + b.string() + " --workers 2");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
-  for (const char* file : {"tune.json", "checkpoint.json", "candidates.csv", "validation.csv", "adapt.toml", "finished.json"})
+  for (const char* file : {"tune.json", "candidates.csv", "validation.csv", "adapt.toml", "finished.json"})
     EXPECT_EQ(slurp(a / file), slurp(b / file)) << file;
+  // Finished, it keeps finished.json, not its checkpoint; the command again only prints the record.
+  EXPECT_FALSE(fs::exists(a / "checkpoint.json"));
+  const auto again = run_quadevo(search + a.string() + " --workers 2");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out), nlohmann::json::parse(whole.out));
   const auto out = nlohmann::json::parse(whole.out);
   EXPECT_EQ(out["candidates"], 15);  // generations 0, 1 and 2 of 5
   // candidates.csv: a header and a row per candidate; validation.csv: the finalists and the start.
@@ -438,6 +444,30 @@ TEST(AdaptTune, ResumesAfterAKillToTheSameBytesOnAnyWorkersAndItsChoiceLoads) {
   EXPECT_EQ(small.status, 2);
   EXPECT_NE(small.err.find("--population: expected at least 5"), std::string::npos) << small.err;
   fs::remove_all(dir);
+}
+
+}  // namespace quadevo::test
+
+namespace quadevo::test {
+
+// The oracle baseline switches where the torso passes onto the next segment,
+// on the true ground, not the estimate; it is refused beside --only.
+TEST(AdaptOracle, SwitchesAtTheSegmentBoundary) {
+  const std::string lib = std::string(QUADEVO_SOURCE_DIR) + "/configs/library/library.json";
+  const auto r = run_quadevo("adapt " + lib + " --terrain 'course:flat(1m),rough(2m)' --seconds 4 --oracle");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mode"], "oracle");
+  ASSERT_GE(j["switches"].size(), 1u) << r.out;
+  EXPECT_EQ(j["switches"][0]["to"], "rough");
+  // One control sample (10 ms) after the torso passed x = 1 m, at well under 1 m/s.
+  EXPECT_GE(j["switches"][0]["x"].get<double>(), 1.0);
+  EXPECT_LT(j["switches"][0]["x"].get<double>(), 1.02);
+  const auto estimated = nlohmann::json::parse(run_quadevo("adapt " + lib + " --terrain 'course:flat(1m),rough(2m)' --seconds 4").out);
+  EXPECT_GT(estimated["switches"][0]["x"].get<double>(), j["switches"][0]["x"].get<double>()) << "the estimate needs its windows";
+  const auto bad = run_quadevo("adapt " + lib + " --terrain flat --oracle --only flat");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--oracle: expected no --only beside it"), std::string::npos) << bad.err;
 }
 
 }  // namespace quadevo::test
