@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""test_table.py on a tiny course set walked by the binary (the adaptive
+controller and one gait alone): each cell states that result's summary, a
+result of another set is refused with status 2, and the committed test
+table (docs/results/adapt-tune/test.md, once there) regenerates byte for
+byte from its committed results.
+usage: test_test_table.py SOURCE_DIR"""
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+root = sys.argv[1]
+binary = os.environ["QUADEVO_BINARY"]
+here = os.path.dirname(os.path.abspath(__file__))
+script = os.path.join(here, "test_table.py")
+library = os.path.join(root, "configs", "library", "library.json")
+failures = []
+
+
+def adapt(*args):
+    p = subprocess.run([binary, "adapt", library, *args], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit("quadevo adapt %s: %s" % (" ".join(args), p.stderr))
+    return p.stdout
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    sets = {}
+    for name, seeds in (("tiny", "[3, 4]"), ("other", "[5, 6]")):
+        sets[name] = os.path.join(tmp, name + ".toml")
+        with open(sets[name], "w") as f:
+            f.write('seconds = 2.0\n[[course]]\nname = "A"\nterrain = "course:flat(0.4m),rough:seed={seed}(1m)"\n'
+                    "seeds = %s\n" % seeds)
+    files = {}
+    for key, args in (("adaptive", ["--courses", sets["tiny"]]), ("flat", ["--courses", sets["tiny"], "--only", "flat"]),
+                      ("other", ["--courses", sets["other"]])):
+        files[key] = os.path.join(tmp, key + ".json")
+        with open(files[key], "w") as f:
+            f.write(adapt(*args, "--workers", "2"))
+    out = os.path.join(tmp, "table.md")
+    done = subprocess.run([sys.executable, script, out, files["adaptive"], files["flat"]], capture_output=True, text=True)
+    if done.returncode != 0:
+        failures.append("script failed: " + done.stderr)
+    else:
+        rows = [line for line in open(out) if line.startswith("| ") and not line.startswith("| controller")]
+        for row, key in zip(rows, ("adaptive", "flat")):
+            summary = json.load(open(files[key]))["summary"]
+            cells = [c.strip() for c in row.strip().strip("|").split("|")][1:]
+            want = ["%d/%d, %d fell, %.2f ± %.2f" % (s["crossed"], s["episodes"], s["fell"], s["mean_distance"], s["sd_distance"])
+                    for s in summary]
+            if cells != want:
+                failures.append("%s: cells %s, expected %s" % (key, cells, want))
+        if "`flat` alone" not in rows[1] or not rows[0].startswith("| adaptive"):
+            failures.append("row names: %s" % rows)
+    bad = subprocess.run([sys.executable, script, out, files["adaptive"], files["other"]], capture_output=True, text=True)
+    if bad.returncode != 2 or "expected the courses and seeds" not in bad.stderr:
+        failures.append("another set: status %d, %r" % (bad.returncode, bad.stderr))
+
+# The committed table, from its committed results.
+committed = os.path.join(root, "docs", "results", "adapt-tune", "test.md")
+if os.path.exists(committed):
+    text = open(committed).read()
+    first = text.split("\n", 1)[0]
+    names = [n.strip("`") for n in first.split(" from ", 1)[1].split(". Set ", 1)[0].split(", ")]
+    paths = [os.path.join(root, "docs", "results", "adapt-tune", "test", n) for n in names]
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "test.md")
+        p = subprocess.run([sys.executable, script, out, *paths], capture_output=True, text=True, cwd=root)
+        if p.returncode != 0:
+            failures.append("committed table: " + p.stderr)
+        elif open(out).read() != text:
+            failures.append("docs/results/adapt-tune/test.md does not regenerate byte for byte from its results")
+
+for f in failures:
+    print("FAIL:", f)
+sys.exit(1 if failures else 0)
