@@ -106,6 +106,8 @@ TEST(CommittedResults, EveryCommittedCheckpointStillLoads) {
   int n = 0;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(QUADEVO_SOURCE_DIR) / "docs" / "results")) {
     if (e.path().filename() != "checkpoint.json") continue;
+    // A tune search's checkpoint (docs/formats.md#tune-directory) is not a run's; its resume has its own test.
+    if (fs::exists(e.path().parent_path() / "tune.json")) continue;
     SCOPED_TRACE(e.path().string());
     const CheckpointSnapshot snap = read_checkpoint(e.path().parent_path());
     EXPECT_GE(snap.generation, 0);
