@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <set>
 
 #include <toml++/toml.h>
@@ -84,11 +83,13 @@ CourseSet read_set(const toml::table& t, const std::string& file, const std::str
     course.seeds = read_seeds(*sn, file, where + "seeds");
     set.courses.push_back(std::move(course));
   }
-  // Every episode's terrain is checked now, so a bad template is an input error before any episode runs.
+  // Every episode now, so a bad template is an input error before any episode runs.
   for (std::size_t c = 0; c < set.courses.size(); ++c)
     for (std::uint64_t seed : set.courses[c].seeds) {
       const std::string where = file + ": " + prefix + "course[" + std::to_string(c) + "].terrain";
-      parse_terrain(fill_course_seed(set.courses[c].terrain, seed, where), where);
+      set.episodes.push_back({static_cast<int>(c), seed,
+                              to_string(parse_terrain(fill_course_seed(set.courses[c].terrain, seed, where), where)),
+                              set.seconds});
     }
   return set;
 }
@@ -119,17 +120,6 @@ std::string fill_course_seed(const std::string& text, std::uint64_t seed, const 
     out += std::to_string(value);
     at = close + 1;
   }
-  return out;
-}
-
-std::vector<CourseEpisode> CourseSet::episodes() const {
-  std::vector<CourseEpisode> out;
-  for (std::size_t c = 0; c < courses.size(); ++c)
-    for (std::uint64_t seed : courses[c].seeds) {
-      const std::string where = file + ": course[" + std::to_string(c) + "].terrain";
-      out.push_back({static_cast<int>(c), seed, to_string(parse_terrain(fill_course_seed(courses[c].terrain, seed, where), where)),
-                     seconds});
-    }
   return out;
 }
 

@@ -30,7 +30,7 @@ struct CourseSet {
   std::string name;      // the set's name ("train", ...)
   double seconds = 60.0; // s, every episode's length
   std::vector<Course> courses;
-  std::vector<CourseEpisode> episodes() const;  // course-major, seeds in the file's order
+  std::vector<CourseEpisode> episodes;  // every (course, seed), course-major, seeds in the file's order
 };
 
 // `template_text` with every {seed} replaced by `seed` and every {seed+N} by
@@ -40,8 +40,8 @@ std::string fill_course_seed(const std::string& template_text, std::uint64_t see
 
 // Reads "FILE" or "FILE#SET". A file holds one set (top-level `set`,
 // `seconds` and [[course]] tables) or several ([NAME] tables of those keys,
-// one picked by #SET). Every course's terrain is parsed for every seed, so a
-// bad template stops here. Throws InputError naming the file and the field.
+// one picked by #SET). Every course's terrain is filled in and parsed for
+// every seed here (CourseSet::episodes), so a bad template stops here. Throws InputError naming the file and the field.
 CourseSet load_course_set(const std::string& file_and_set);
 
 }  // namespace quadevo

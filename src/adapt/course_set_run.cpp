@@ -139,14 +139,13 @@ std::vector<CourseEpisodeScore> run_course_set(const CourseSet& set, const Contr
                                                const AdaptOptions& options,
                                                const std::function<World(const CourseEpisode&)>& make_world,
                                                int workers) {
-  const std::vector<CourseEpisode> episodes = set.episodes();
   std::vector<CourseJob> jobs;
-  for (const CourseEpisode& e : episodes) jobs.push_back({&options, &e});
+  for (const CourseEpisode& e : set.episodes) jobs.push_back({&options, &e});
   return run_course_jobs(jobs, library, make_world, workers);
 }
 
 std::vector<CourseSummary> summarize_course_set(const CourseSet& set, const std::vector<CourseEpisodeScore>& scores) {
-  const std::vector<CourseEpisode> episodes = set.episodes();
+  const std::vector<CourseEpisode>& episodes = set.episodes;
   if (episodes.size() != scores.size()) throw std::logic_error("summarize_course_set: one score per episode expected");
   std::vector<CourseSummary> out(set.courses.size() + 1);
   for (std::size_t c = 0; c < set.courses.size(); ++c) out[c].name = set.courses[c].name;

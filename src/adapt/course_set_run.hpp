@@ -43,7 +43,7 @@ struct CourseJob {
 std::vector<CourseEpisodeScore> run_course_jobs(const std::vector<CourseJob>& jobs, const ControllerLibrary& library,
                                                 const std::function<World(const CourseEpisode&)>& make_world, int workers);
 
-// Runs every episode of set.episodes(), in that order in the result. The
+// Runs every episode of set.episodes, in that order in the result. The
 // world of an episode is make_world(episode) (its terrain, seed and length
 // set); `workers` <= 1 runs them here, more forks that many processes.
 std::vector<CourseEpisodeScore> run_course_set(const CourseSet& set, const ControllerLibrary& library,

@@ -18,13 +18,13 @@
 #include "adapt/course_set_run.hpp"
 #include "adapt/library.hpp"
 #include "adapt/timeline.hpp"
+#include "bp/evaluator.hpp"
 #include "cli/commands.hpp"
 #include "config/run_config.hpp"
 #include "config/world_flags.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "eval/fitness.hpp"
-#include "bp/evaluator.hpp"
 #include "eval/world.hpp"
 #include "report/replay.hpp"
 #include "tune/tune.hpp"
@@ -245,7 +245,7 @@ void run_adapt_courses(AdaptCliOptions& o) {
   const CourseSet set = load_course_set(o.courses);
   const ControllerLibrary lib = load_adapt_setup(o);
   // Checked before any episode: the flags' world on the first course.
-  const World first = adapt_world(o, set.episodes().front().terrain, set.episodes().front().seed, set.seconds);
+  const World first = adapt_world(o, set.episodes.front().terrain, set.episodes.front().seed, set.seconds);
   const auto make_world = [&o](const CourseEpisode& e) { return adapt_world(o, e.terrain, e.seed, e.seconds); };
   const int workers = o.workers > 0 ? o.workers : default_worker_count();
   const std::vector<CourseEpisodeScore> scores = run_course_set(set, lib, o.adapt, make_world, workers);
@@ -272,7 +272,7 @@ void run_adapt_courses(AdaptCliOptions& o) {
   }
   j["summary"] = summary;
   auto episodes = nlohmann::ordered_json::array();
-  const std::vector<CourseEpisode> eps = set.episodes();
+  const std::vector<CourseEpisode>& eps = set.episodes;
   for (std::size_t i = 0; i < eps.size(); ++i) {
     const CourseEpisodeScore& s = scores[i];
     episodes.push_back({{"course", set.courses[static_cast<std::size_t>(eps[i].course)].name}, {"seed", eps[i].seed},
@@ -321,7 +321,7 @@ void run_adapt_tune(TuneCliOptions& t) {
                       {"sensor_noise_deg", o.sensor_noise_deg}, {"contact_error", o.contact_error},
                       {"control_delay_samples", o.control_delay_samples}};
   const CourseSet train = load_course_set(t.settings.train);
-  adapt_world(o, train.episodes().front().terrain, train.episodes().front().seed, train.seconds);  // the flags, checked
+  adapt_world(o, train.episodes.front().terrain, train.episodes.front().seed, train.seconds);  // the flags, checked
   const auto make_world = [&o](const CourseEpisode& e) {
     return adapt_world(o, e.terrain, e.seed, e.seconds);
   };

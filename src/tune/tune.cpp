@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -105,22 +104,20 @@ Candidate candidate_from_json(const nlohmann::json& j, const std::string& file, 
   return c;
 }
 
-// The jobs of several settings on every episode of a set, scored per settings.
-struct SetScores {
-  std::vector<std::vector<CourseSummary>> summaries;  // per settings: per course, then "all"
-};
-SetScores walk_set(const CourseSet& set, const std::vector<AdaptOptions>& settings, const ControllerLibrary& library,
+// Several settings on every episode of a set, as one batch: per settings, its
+// summary (per course, then "all").
+std::vector<std::vector<CourseSummary>> walk_set(const CourseSet& set, const std::vector<AdaptOptions>& settings, const ControllerLibrary& library,
                    const std::function<World(const CourseEpisode&)>& make_world, int workers) {
-  const std::vector<CourseEpisode> episodes = set.episodes();
+  const std::vector<CourseEpisode>& episodes = set.episodes;
   std::vector<CourseJob> jobs;
   for (const AdaptOptions& o : settings)
     for (const CourseEpisode& e : episodes) jobs.push_back({&o, &e});
   const std::vector<CourseEpisodeScore> scores = run_course_jobs(jobs, library, make_world, workers);
-  SetScores out;
+  std::vector<std::vector<CourseSummary>> out;
   for (std::size_t k = 0; k < settings.size(); ++k) {
     const std::vector<CourseEpisodeScore> mine(scores.begin() + static_cast<long>(k * episodes.size()),
                                                scores.begin() + static_cast<long>((k + 1) * episodes.size()));
-    out.summaries.push_back(summarize_course_set(set, mine));
+    out.push_back(summarize_course_set(set, mine));
   }
   return out;
 }
@@ -393,10 +390,10 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
     const std::vector<BatchCmaes::Point> points = g == 0 ? initial : cmaes.ask();
     std::vector<AdaptOptions> options;
     for (const auto& p : points) options.push_back(decode_tuned(p, settings.start));
-    const SetScores scores = walk_set(train, options, library, make_world, workers);
+    const auto scores = walk_set(train, options, library, make_world, workers);
     std::vector<double> f;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const std::vector<CourseSummary>& s = scores.summaries[i];
+      const std::vector<CourseSummary>& s = scores[i];
       Candidate c;
       c.generation = g;
       c.index = static_cast<int>(i);
@@ -432,23 +429,23 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   std::vector<AdaptOptions> options;
   for (const Candidate* c : finalists) options.push_back(decode_tuned(c->u, settings.start));
   options.push_back(settings.start);  // exactly the starting settings, the baseline
-  const SetScores val = walk_set(validation, options, library, make_world, workers);
+  const auto val = walk_set(validation, options, library, make_world, workers);
   std::size_t chosen = 0;
-  const auto val_score = [&](std::size_t k) { return course_set_score(val.summaries[k].back().crossed, val.summaries[k].back().mean_distance); };
+  const auto val_score = [&](std::size_t k) { return course_set_score(val[k].back().crossed, val[k].back().mean_distance); };
   for (std::size_t k = 1; k < options.size(); ++k)
     if (val_score(k) < val_score(chosen)) chosen = k;
 
   std::string csv = csv_header("finalist,train_generation,train_index,train_score");
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < options.size(); ++k) {
-    const CourseSummary& all = val.summaries[k].back();
+    const CourseSummary& all = val[k].back();
     const bool start = k == finalists.size();
     csv += (start ? std::string("start,,,") : std::to_string(k) + "," + std::to_string(finalists[k]->generation) + "," +
                                                  std::to_string(finalists[k]->index) + "," + format_double(finalists[k]->score)) +
            "," + format_double(val_score(k)) + "," + std::to_string(all.crossed) + "," + std::to_string(all.episodes) + "," +
            format_double(all.mean_distance) + settings_cells(options[k]) + "\n";
     nlohmann::ordered_json per = nlohmann::ordered_json::array();
-    for (const CourseSummary& s : val.summaries[k])
+    for (const CourseSummary& s : val[k])
       per.push_back({{"course", s.name}, {"crossed", s.crossed}, {"episodes", s.episodes}, {"fell", s.fell},
                      {"mean_distance", s.mean_distance}});
     rows.push_back({{"finalist", start ? nlohmann::ordered_json("start") : nlohmann::ordered_json(k)},
@@ -467,8 +464,8 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   nlohmann::ordered_json out;  // no path in it: the files are the same bytes wherever DIR is
   out["generations"] = settings.generations;
   out["candidates"] = candidates.size();
-  out["train_episodes_each"] = train.episodes().size();
-  out["validation_episodes_each"] = validation.episodes().size();
+  out["train_episodes_each"] = train.episodes.size();
+  out["validation_episodes_each"] = validation.episodes.size();
   out["chosen"] = start_chosen ? nlohmann::ordered_json("start") : nlohmann::ordered_json(chosen);
   out["why"] = why;
   out["adapt_toml"] = "adapt.toml";

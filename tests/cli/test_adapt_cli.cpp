@@ -25,6 +25,15 @@ fs::path tiny_run(const fs::path& dir) {
   return dir / "run";
 }
 
+// A library in `dir` of the tiny run's best under each of `labels`; its path.
+std::string tiny_library(const fs::path& dir, std::initializer_list<const char*> labels) {
+  const fs::path run = tiny_run(dir);
+  const std::string lib = (dir / "lib.json").string();
+  for (const char* label : labels)
+    EXPECT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label " + label).status, 0) << label;
+  return lib;
+}
+
 const char* kCourse = "'course:flat(0.5m),rough(0.5m),slope:14(0.5m)'";
 
 }  // namespace
@@ -121,9 +130,7 @@ TEST(LibraryCli, BadLibrariesExitWithStatus2AndTheirMessage) {
 
 TEST(LibraryCli, AdaptRejectsBadFlags) {
   const fs::path dir = scratch_dir("adapt_flags");
-  const fs::path run = tiny_run(dir);
-  const std::string lib = (dir / "lib.json").string();
-  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label flat").status, 0);
+  const std::string lib = tiny_library(dir, {"flat"});
   auto r = run_quadevo("adapt " + lib + " --terrain 'course:flat(3m),hills(2m)'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--terrain: course segment 2: expected"), std::string::npos) << r.err;
@@ -280,10 +287,7 @@ const char* kTinySet =
 
 TEST(AdaptCourses, EachEpisodeIsTheSingleEpisodeAndTheSummaryCountsThem) {
   const fs::path dir = scratch_dir("adapt_courses");
-  const fs::path run = tiny_run(dir);
-  const std::string lib = (dir / "lib.json").string();
-  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label flat").status, 0);
-  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label rough").status, 0);
+  const std::string lib = tiny_library(dir, {"flat", "rough"});
   const std::string set = (dir / "tiny.toml").string();
   write_text(set, kTinySet);
   const auto two = run_quadevo("adapt " + lib + " --courses " + set + " --workers 2");
@@ -341,9 +345,7 @@ TEST(AdaptCourses, EachEpisodeIsTheSingleEpisodeAndTheSummaryCountsThem) {
 
 TEST(AdaptCourses, BadSetsAndFlagsExitWithStatus2) {
   const fs::path dir = scratch_dir("adapt_courses_bad");
-  const fs::path run = tiny_run(dir);
-  const std::string lib = (dir / "lib.json").string();
-  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label flat").status, 0);
+  const std::string lib = tiny_library(dir, {"flat"});
   const std::string set = (dir / "tiny.toml").string();
   write_text(set, kTinySet);
   const std::string multi = (dir / "sets.toml").string();
@@ -396,10 +398,7 @@ namespace quadevo::test {
 
 TEST(AdaptTune, ResumesAfterAKillToTheSameBytesOnAnyWorkersAndItsChoiceLoads) {
   const fs::path dir = scratch_dir("adapt_tune");
-  const fs::path run = tiny_run(dir);
-  const std::string lib = (dir / "lib.json").string();
-  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label flat").status, 0);
-  ASSERT_EQ(run_quadevo("library add " + lib + " " + run.string() + " --label rough").status, 0);
+  const std::string lib = tiny_library(dir, {"flat", "rough"});
   const std::string train = (dir / "train.toml").string(), validation = (dir / "validation.toml").string();
   write_text(train, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
                     "seeds = [11, 12]\n");

@@ -57,12 +57,12 @@ TEST(CourseSets, DisjointAndOnGroundNoEvolutionWalked) {
     const CourseSet set = load_course_set((kRoot / name).string());
     EXPECT_EQ(set.courses.size(), 4u) << name << ": courses A-D";
     std::set<std::uint64_t> seeds;
-    for (const CourseEpisode& ep : set.episodes()) {
+    for (const CourseEpisode& ep : set.episodes) {
       add_rough_seeds(parse_terrain(ep.terrain, name), seeds);
       EXPECT_EQ(seeds.count(ep.seed), 1u) << name << ": the episode seed is the terrain's";
     }
     // 40 seeds a course to choose and to report on; the search's training set has 20 (it walks it for every candidate).
-    EXPECT_GE(set.episodes().size(), 4u * (std::string(name) == "courses/train.toml" ? 20u : 40u)) << name;
+    EXPECT_GE(set.episodes.size(), 4u * (std::string(name) == "courses/train.toml" ? 20u : 40u)) << name;
     for (std::uint64_t s : seeds) {
       const auto ev = evolved.find(s);
       EXPECT_TRUE(ev == evolved.end()) << name << ": rough seed " << s << " is the ground of " << ev->second;
