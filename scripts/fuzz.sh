@@ -35,7 +35,7 @@ mapfile -t checkpoints < <(find docs/results -name checkpoint.json | head -10)
 seed genome "${genomes[@]}" tests/data/bad/fixtures/good_genome.json
 seed config "${configs[@]}"
 seed robot robots/*.toml
-seed library configs/library/library.json tests/data/bad/fixtures/good_library.json
+seed library tests/data/library/library.json tests/data/bad/fixtures/good_library.json
 seed checkpoint "${checkpoints[@]}" tests/data/bad/fixtures/valid_checkpoint.json
 seed study studies/*.toml
 mkdir -p build-fuzz/seeds/terrain

@@ -188,7 +188,7 @@ double calibrate_entry_roughness(const World& world, const ControllerLibrary& li
        options.estimator.dwell_seconds) / dt));  // the windows are full
   AdaptOptions o = options;
   o.fixed_entry = entry;
-  o.rough_baselines.assign(library.entries.size(), options.estimator.default_baseline_deg);
+  o.rough_baselines.assign(library.entries.size(), kUncalibratedRoughBaselineDeg);
   AdaptRunner runner(flat, library, o);
   Trace trace;
   runner.run(&trace);
@@ -197,7 +197,7 @@ double calibrate_entry_roughness(const World& world, const ControllerLibrary& li
     if (trace.columns[c] == "roughness_deg") col = c;
   std::vector<double> r;
   for (std::size_t k = first; k < trace.rows.size(); ++k) r.push_back(trace.rows[k][col]);
-  if (r.empty()) return options.estimator.default_baseline_deg;
+  if (r.empty()) return kUncalibratedRoughBaselineDeg;
   std::sort(r.begin(), r.end());
   return r[std::min(r.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(r.size())))];
 }

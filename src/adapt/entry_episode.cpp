@@ -47,7 +47,7 @@ EntryEpisodeSpec entry_episode_spec(const RunConfig& config, const std::string& 
     e.condition = parse_label(a.entry, where + ": adapt.entry");
     lib.entries.push_back(e);
     spec.slot = static_cast<int>(lib.entries.size()) - 1;
-    spec.options.rough_baselines.push_back(a.estimator.default_baseline_deg);
+    spec.options.rough_baselines.push_back(kUncalibratedRoughBaselineDeg);
   }
   spec.library = std::move(lib);
   for (std::size_t i = 0; i < a.extra_terrains.size(); ++i)

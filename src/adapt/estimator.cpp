@@ -17,8 +17,7 @@ constexpr double kMinSupport = 0.1;
 }  // namespace
 
 std::array<double, 2> rough_thresholds(const EstimatorParams& p, double baseline) {
-  const double enter = std::max(p.rough_floor_deg, p.rough_enter_factor * baseline);
-  return {enter, enter * p.rough_exit_factor / p.rough_enter_factor};
+  return {p.rough_enter_factor * baseline, p.rough_exit_factor * baseline};
 }
 
 Condition classify_features(const EstimatorFeatures& f, const Condition& current, const EstimatorParams& p,
@@ -135,7 +134,7 @@ ConditionEstimator::ConditionEstimator(const EstimatorParams& params, const Robo
   rough_exit_dwell_ = std::max(0, static_cast<int>(std::lround(params_.rough_exit_dwell_seconds / control_dt)));
   slope_from_rough_dwell_ =
       std::max(0, static_cast<int>(std::lround(params_.slope_from_rough_dwell_seconds / control_dt)));
-  rough_baseline_ = params_.default_baseline_deg;
+  rough_baseline_ = kUncalibratedRoughBaselineDeg;
   reset(Condition{});
 }
 

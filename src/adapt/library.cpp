@@ -119,7 +119,7 @@ class Reader : public JsonFieldReader {
 
   ControllerLibrary library(const json& j) const {
     if (!j.is_object()) fail("", "an object", describe_json_value(j));
-    only_keys(j, "", {"format", "version", "entries"});
+    only_keys(j, "", {"format", "version", "controller", "entries"});
     const std::string quoted_format = json(kFormat).dump();
     const json& format = require(j, "", "format", quoted_format);
     if (format != kFormat) fail("format", quoted_format, describe_json_value(format));
@@ -128,6 +128,7 @@ class Reader : public JsonFieldReader {
     const json& entries = require(j, "", "entries", "an array of entries");
     if (!entries.is_array()) fail("entries", "an array of entries", describe_json_value(entries));
     ControllerLibrary lib;
+    if (j.contains("controller")) lib.controller = controller_settings_from_json(j.at("controller"), file(), "controller");
     for (std::size_t i = 0; i < entries.size(); ++i) {
       std::string path = "entries[";
       path += std::to_string(i);
@@ -225,7 +226,9 @@ std::string library_to_text(const ControllerLibrary& lib) {
   // Entries one after another; an embedded genome keeps the genome file's
   // own layout (one synapse per line), indented under its entry.
   std::string out = "{\n  \"format\": \"" + std::string(kFormat) + "\",\n  \"version\": " + std::to_string(kVersion) +
-                    ",\n  \"entries\": [";
+                    ",\n";
+  if (lib.controller) out += "  \"controller\": " + controller_settings_json(*lib.controller).dump() + ",\n";
+  out += "  \"entries\": [";
   for (std::size_t i = 0; i < lib.entries.size(); ++i) {
     const LibraryEntry& e = lib.entries[i];
     out += i ? ",\n    {\n" : "\n    {\n";

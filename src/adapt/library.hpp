@@ -3,11 +3,13 @@
 // genomes, each labelled with the ground condition it was evolved for. The
 // adaptive controller (adapt/controller.hpp) switches between them.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "config/controller_settings.hpp"
 #include "cpg/params.hpp"
 #include "genome/genome.hpp"
 #include "sim/terrain.hpp"
@@ -43,6 +45,9 @@ struct LibraryEntry {
 
 struct ControllerLibrary {
   std::vector<LibraryEntry> entries;
+  // The controller's settings that go with these entries (what `quadevo adapt
+  // tune` chose for them); `quadevo adapt` uses them unless told otherwise.
+  std::optional<ControllerSettings> controller;
   int find(const std::string& label) const;  // index, or -1
 };
 

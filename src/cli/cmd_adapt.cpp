@@ -52,6 +52,8 @@ struct AdaptCliOptions {
   std::string courses;       // FILE[#SET]: a course set instead of --terrain
   int workers = 0;           // --courses: worker processes (0: one per core)
   AdaptOptions adapt;
+  std::vector<CLI::Option*> tuning_given;  // the flags of the controller's settings on the command line
+  std::string settings_from;               // where the settings came from (the output's "settings")
 };
 
 int entry_index(const ControllerLibrary& lib, const std::string& label, const std::string& flag,
@@ -72,21 +74,7 @@ const char* mode_name(const AdaptCliOptions& o) {
 
 // Every estimator and switching parameter used.
 nlohmann::ordered_json params_json(const AdaptCliOptions& o) {
-  const EstimatorParams& ep = o.adapt.estimator;
-  const SwitchParams& sp = o.adapt.switching;
-  return {{"incline_window_seconds", ep.incline_window_seconds}, {"rough_window_seconds", ep.rough_window_seconds},
-                 {"dwell_seconds", ep.dwell_seconds}, {"rough_exit_dwell_seconds", ep.rough_exit_dwell_seconds},
-                 {"slope_from_rough_dwell_seconds", ep.slope_from_rough_dwell_seconds},
-                 {"slope_enter_deg", ep.slope_enter_deg}, {"slope_exit_deg", ep.slope_exit_deg},
-                 {"rough_enter_factor", ep.rough_enter_factor}, {"rough_exit_factor", ep.rough_exit_factor},
-                 {"rough_floor_deg", ep.rough_floor_deg},
-                 {"blend_seconds", sp.blend_seconds}, {"min_hold_seconds", sp.min_hold_seconds},
-                 {"slope_margin_deg", sp.slope_margin_deg}, {"slope_tolerance_deg", sp.slope_tolerance_deg},
-                 {"hold_steeper_slope", sp.hold_steeper_slope}, {"crest_to_gentler_slope", sp.crest_to_gentler_slope},
-                 {"crest_hold_seconds", sp.crest_hold_seconds},
-                 {"stand_before_steeper_seconds", sp.stand_before_steeper_seconds},
-                 {"stand_on_pitch_deg", sp.stand_on_pitch_deg}, {"stand_crouch_rad", sp.stand_crouch_rad},
-                 {"handover", to_string(sp.handover)}};
+  return controller_settings_json({o.adapt.estimator, o.adapt.switching});
 }
 
 nlohmann::ordered_json reality_gap_json(const World& w) {
@@ -166,6 +154,7 @@ nlohmann::ordered_json result_json(const AdaptCliOptions& o, const World& w, con
                    {"rough_exit_deg", th[1]}});
   }
   j["estimator"]["calibration"] = cal;
+  j["settings"] = o.settings_from;
   if (!o.adapt_config.empty()) j["adapt_config"] = o.adapt_config;
   j["params"] = params_json(o);
   return j;
@@ -230,8 +219,18 @@ ControllerLibrary load_adapt_setup(AdaptCliOptions& o) {
   if (!o.adapt_config.empty()) {
     // Every key is checked by the run config's reader (status 2 naming the file and key).
     const RunConfig c = load_config_file(o.adapt_config);
+    check_removed_adapt_keys(c.adapt, o.adapt_config);
     o.adapt.estimator = c.adapt.estimator;
     o.adapt.switching = c.adapt.switching;
+    o.settings_from = "--adapt-config";
+  } else if (lib.controller) {
+    // The library's settings, then each flag given on top (its value again).
+    o.adapt.estimator = lib.controller->estimator;
+    o.adapt.switching = lib.controller->switching;
+    for (CLI::Option* opt : o.tuning_given) opt->run_callback();
+    o.settings_from = o.tuning_given.empty() ? "library" : "library and flags";
+  } else {
+    o.settings_from = o.tuning_given.empty() ? "built-in" : "flags";
   }
   validate_estimator_params(o.adapt.estimator, "adapt");
   validate_switch_params(o.adapt.switching, "adapt");
@@ -281,6 +280,7 @@ void run_adapt_courses(AdaptCliOptions& o) {
                         {"accuracy", s.accuracy}, {"mean_neurons", s.mean_neurons}, {"samples", s.samples}});
   }
   j["episodes"] = episodes;
+  j["settings"] = o.settings_from;
   if (!o.adapt_config.empty()) j["adapt_config"] = o.adapt_config;
   j["params"] = params_json(o);
   std::cout << j.dump() << "\n";
@@ -313,9 +313,11 @@ struct TuneCliOptions {
 void run_adapt_tune(TuneCliOptions& t) {
   AdaptCliOptions& o = t.world;
   t.settings.library_file = o.library_file;
-  load_adapt_setup(o);  // the library and --adapt-config, checked as adapt checks them
+  const ControllerLibrary lib = load_adapt_setup(o);  // the library and --adapt-config, checked as adapt checks them
   t.settings.start = o.adapt;
-  t.settings.start_file = o.adapt_config;
+  t.settings.start_file = !o.adapt_config.empty() ? o.adapt_config
+                          : lib.controller        ? o.library_file + " (its controller settings)"
+                                                  : "";
   t.settings.world = {{"engine", o.engine.empty() ? "default" : o.engine}, {"solver", o.solver.empty() ? "default" : o.solver},
                       {"robot", o.robot_file.empty() ? "built-in" : o.robot_file},
                       {"sensor_noise_deg", o.sensor_noise_deg}, {"contact_error", o.contact_error},
@@ -430,7 +432,6 @@ void add_adapt_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--rough-exit-factor", e.rough_exit_factor, "Not rough any more below this times the baseline")
       ->capture_default_str();
-  cmd->add_option("--rough-floor", e.rough_floor_deg, "The rough threshold is never below this (deg)")->capture_default_str();
   cmd->add_option("--blend", s.blend_seconds, "Joint-target cross-fade after a switch (s)")->capture_default_str();
   cmd->add_option("--hold", s.min_hold_seconds, "Minimum time between switches (s)")->capture_default_str();
   cmd->add_flag("--hold-steeper", s.hold_steeper_slope,
@@ -473,11 +474,10 @@ void add_adapt_command(CLI::App& app, int& status) {
     if (courses->count() == 0 && workers->count() > 0)
       throw_input_error("--workers", "", "--courses beside it (one episode runs in this process)", "no --courses");
     if (o->workers < 0) throw_input_error("--workers", "", "a worker count >= 0 (0: one per core)", std::to_string(o->workers));
-    if (!o->adapt_config.empty()) {
-      for (const CLI::Option* opt : tuning)
-        if (opt->count() > 0)
-          throw_input_error("--adapt-config", "", "no flag that sets the same keys beside it", opt->get_name());
-    }
+    for (CLI::Option* opt : tuning)
+      if (opt->count() > 0) o->tuning_given.push_back(opt);
+    if (!o->adapt_config.empty() && !o->tuning_given.empty())
+      throw_input_error("--adapt-config", "", "no flag that sets the same keys beside it", o->tuning_given.front()->get_name());
     if (courses->count() > 0) run_adapt_courses(*o);
     else run_adapt(*o);
     status = 0;

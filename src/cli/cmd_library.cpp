@@ -1,4 +1,4 @@
-// quadevo library add|show: the controller library of labelled genomes that
+// quadevo library add|show|controller: the controller library of labelled genomes that
 // `quadevo adapt` switches between (docs/formats.md#controller-library).
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +10,7 @@
 
 #include "adapt/library.hpp"
 #include "cli/commands.hpp"
+#include "config/run_config.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "cpg/network.hpp"
@@ -24,6 +25,13 @@ struct LibraryAddOptions {
   std::string run_dir;
   std::string label;
   bool replace = false;
+};
+
+struct LibraryControllerOptions {
+  std::string library_file;
+  std::string adapt_config;  // a run config whose [adapt] controller keys go into the library
+  std::string out;           // "" = the library file itself
+  bool clear = false;
 };
 
 struct LibraryShowOptions {
@@ -56,10 +64,14 @@ void show(const ControllerLibrary& lib, const std::string& file, bool as_json) {
     out["file"] = file;
     out["entries"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < lib.entries.size(); ++i) out["entries"].push_back(entry_summary(lib.entries[i], static_cast<int>(i)));
+    if (lib.controller) out["controller"] = controller_settings_json(*lib.controller);
     std::cout << out.dump() << "\n";
     return;
   }
-  std::cout << file << ": " << lib.entries.size() << (lib.entries.size() == 1 ? " entry\n" : " entries\n");
+  std::cout << file << ": " << lib.entries.size() << (lib.entries.size() == 1 ? " entry" : " entries")
+            << (lib.controller ? ", with the controller's settings (quadevo adapt uses them):\n  " +
+                                     controller_settings_json(*lib.controller).dump() + "\n"
+                               : ", no controller settings (quadevo adapt uses the built-in ones)\n");
   std::printf("%-3s %-14s %-6s %6s %-10s %7s %8s %9s  %s\n", "#", "label", "class", "joints", "neurons/j", "neurons",
               "synapses", "mult-add", "source");
   for (std::size_t i = 0; i < lib.entries.size(); ++i) {
@@ -101,6 +113,20 @@ void run_add(const LibraryAddOptions& o) {
   show(load_library_file(path), o.library_file, false);
 }
 
+void run_controller(const LibraryControllerOptions& o) {
+  ControllerLibrary lib = load_library_file(o.library_file);
+  if (o.clear) {
+    lib.controller.reset();
+  } else {
+    const RunConfig c = load_config_file(o.adapt_config);
+    check_removed_adapt_keys(c.adapt, o.adapt_config);
+    lib.controller = ControllerSettings{c.adapt.estimator, c.adapt.switching};
+  }
+  const std::string out = o.out.empty() ? o.library_file : o.out;
+  write_file_atomic(out, library_to_text(lib));
+  show(load_library_file(out), out, false);
+}
+
 }  // namespace
 
 void add_library_command(CLI::App& app, int& status) {
@@ -118,6 +144,23 @@ void add_library_command(CLI::App& app, int& status) {
   add->add_flag("--replace", add_opts->replace, "Replace an entry with the same label");
   add->callback([add_opts, &status] {
     run_add(*add_opts);
+    status = 0;
+  });
+
+  auto ctl = std::make_shared<LibraryControllerOptions>();
+  CLI::App* controller = library->add_subcommand(
+      "controller", "Set the controller's settings a library carries (quadevo adapt LIB uses them unless given others)");
+  controller->add_option("library", ctl->library_file, "Library JSON file")->required();
+  CLI::Option* from = controller->add_option("--adapt-config", ctl->adapt_config,
+                                             "Run config TOML whose [adapt] estimator and switching keys the library takes, "
+                                             "e.g. the adapt.toml of quadevo adapt tune");
+  CLI::Option* clear = controller->add_flag("--clear", ctl->clear, "Remove the library's settings (back to the built-in ones)");
+  from->excludes(clear);
+  controller->add_option("--out", ctl->out, "Write the result here instead of over the library");
+  controller->callback([ctl, from, clear, &status] {
+    if (from->count() == 0 && clear->count() == 0)
+      throw_input_error("library controller", "--adapt-config", "a settings file, or --clear", "neither");
+    run_controller(*ctl);
     status = 0;
   });
 

@@ -32,10 +32,16 @@ void validate_estimator_params(const EstimatorParams& p, const std::string& wher
   if (!(p.rough_exit_factor > 0.0 && p.rough_exit_factor <= p.rough_enter_factor)) {
     fail("rough_exit_factor", "a factor in (0, rough_enter_factor]", p.rough_exit_factor);
   }
-  if (!(p.rough_floor_deg >= 0.0 && p.rough_floor_deg < 45.0)) fail("rough_floor_deg", "an angle in [0, 45) deg", p.rough_floor_deg);
-  if (!(p.default_baseline_deg > 0.0 && p.default_baseline_deg < 45.0)) {
-    fail("default_baseline_deg", "an angle in (0, 45) deg", p.default_baseline_deg);
-  }
+}
+
+void check_removed_adapt_keys(const AdaptEpisodeParams& params, const std::string& file) {
+  if (params.removed_keys_set.empty()) return;
+  const std::string& first = params.removed_keys_set.front();
+  const std::string key = first.substr(0, first.find(' '));
+  throw_input_error(file, "adapt." + key,
+                    "no such key: it was removed from the controller (docs/adaptive.md#removed-keys); a file from before "
+                    "may keep it only at the value now built in",
+                    first);
 }
 
 const char* to_string(Handover handover) {

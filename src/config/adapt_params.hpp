@@ -9,20 +9,21 @@
 
 namespace quadevo {
 
+// The roughness baseline of a gait that was not calibrated on flat ground (deg).
+constexpr double kUncalibratedRoughBaselineDeg = 0.7;
+
 struct EstimatorParams {
   double incline_window_seconds = 1.0;  // window of the mean incline (s)
   double rough_window_seconds = 2.0;    // window of the roughness (s)
   // Slope when |incline| rises to slope_enter_deg; no longer below slope_exit_deg.
   double slope_enter_deg = 3.5;
   double slope_exit_deg = 2.5;
-  // Rough when the roughness rises to rough_enter = max(rough_floor_deg,
-  // rough_enter_factor * baseline); no longer below rough_exit =
-  // rough_enter * rough_exit_factor / rough_enter_factor. The baseline is the
-  // active gait's 98th percentile of roughness on flat ground.
+  // Rough when the roughness rises to rough_enter = rough_enter_factor *
+  // baseline; no longer below rough_exit = rough_exit_factor * baseline. The
+  // baseline is the active gait's 98th percentile of roughness on flat ground
+  // (kUncalibratedRoughBaselineDeg for a gait that was not calibrated).
   double rough_enter_factor = 1.4;
   double rough_exit_factor = 1.1;
-  double rough_floor_deg = 0.3;
-  double default_baseline_deg = 0.7;  // the baseline of a gait that was not calibrated
   // A new class must be what the rule says for this long, without a break,
   // before it becomes the estimate (s); leaving the rough class for flat
   // ground takes rough_exit_dwell_seconds instead (taking rough ground for
@@ -99,6 +100,8 @@ struct SwitchParams {
   // this much (rad): hip_x and ankle + c, knee + 2c (with equal thigh and
   // shank the foot stays under the hip and the sole's pitch is kept; the
   // hips come lower, and so the centre of mass), within the joint limits.
+  // The search sets it to 0, but two committed 20 deg entries were evolved
+  // in the loop with 0.2 and fall without it (docs/adaptive.md#removed-keys).
   double stand_crouch_rad = 0.0;
   Handover handover = Handover::kShared;
 };
@@ -124,6 +127,15 @@ struct AdaptEpisodeParams {
   std::string score = "mean";
   EstimatorParams estimator;
   SwitchParams switching;
+  // Removed keys (docs/adaptive.md#removed-keys) that a file set to another
+  // value than the one now built in, "key = value" each. A plain run ignores
+  // [adapt]'s controller keys, so its config loads; a controller that would
+  // use them refuses (check_removed_adapt_keys).
+  std::vector<std::string> removed_keys_set;
 };
+
+// Throws InputError naming `file` and the first of removed_keys_set, if any:
+// for configs whose [adapt] settings drive a controller.
+void check_removed_adapt_keys(const AdaptEpisodeParams& params, const std::string& file);
 
 }  // namespace quadevo

@@ -174,6 +174,15 @@ void TomlFieldReader::choice(const char* key, std::string& out, const std::vecto
   out = text;
 }
 
+void TomlFieldReader::retired(const char* key, double built_in, std::vector<std::string>& set_otherwise) {
+  const toml::node* n = find(key);
+  if (!n) return;
+  if (!n->is_number())
+    throw_input_error(file_, path(key), "no such key (it was removed), or the number it had", describe_toml_node(*n));
+  const double x = as_double(*n);
+  if (x != built_in) set_otherwise.push_back(std::string(key) + " = " + format_double(x));
+}
+
 void TomlFieldReader::finish() {
   for (auto&& [k, node] : root_) {
     const std::string key(k.str());

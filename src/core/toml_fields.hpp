@@ -57,6 +57,12 @@ class TomlFieldReader {
     if (!text.empty()) out = parse(text, file_ + ": " + path(key));
   }
 
+  // A key removed from quadevo whose behaviour is now fixed at `built_in`:
+  // files written before its removal still load. A number other than
+  // `built_in` is appended to `set_otherwise` as "key = value", for the
+  // caller to refuse where the key would have mattered; a non-number is an error.
+  void retired(const char* key, double built_in, std::vector<std::string>& set_otherwise);
+
   // Unknown sections and keys are errors: a typo must not be ignored.
   void finish();
 
@@ -91,6 +97,7 @@ class TomlFieldWriter {
   void string(const char* key, std::string& v, const char* doc);
   void strings(const char* key, std::vector<std::string>& v, const char* doc);
   void choice(const char* key, std::string& v, const std::vector<std::string>& choices, const char* doc);
+  void retired(const char*, double, std::vector<std::string>&) {}  // not written: the key is gone
   template <class E, class Parse, class Name>
   void named(const char* key, E& v, Parse, Name name, const char* doc) {
     line(key, quoted(name(v)), doc);

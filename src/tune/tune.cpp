@@ -33,7 +33,7 @@ std::vector<Field> fields_of(AdaptOptions& o) {
   EstimatorParams& e = o.estimator;
   SwitchParams& s = o.switching;
   return {{&e.incline_window_seconds}, {&e.rough_window_seconds}, {&e.slope_enter_deg}, {&e.slope_exit_deg},
-          {&e.rough_enter_factor},     {&e.rough_exit_factor},    {&e.rough_floor_deg},  {&e.dwell_seconds},
+          {&e.rough_enter_factor},     {&e.rough_exit_factor},    {&e.dwell_seconds},
           {&e.rough_exit_dwell_seconds}, {&e.slope_from_rough_dwell_seconds},
           {&s.blend_seconds},          {&s.min_hold_seconds},     {&s.slope_margin_deg}, {&s.slope_tolerance_deg},
           {nullptr, &s.hold_steeper_slope}, {nullptr, &s.crest_to_gentler_slope}, {&s.crest_hold_seconds},
@@ -152,15 +152,14 @@ void exit_if_test_hook(int generation) {
 
 const std::vector<TunedKey>& tuned_keys() {
   static const std::vector<TunedKey> keys = {
-      {"incline_window_seconds", TunedKind::kReal, 0.2, 3.0},
+      {"incline_window_seconds", TunedKind::kReal, 0.05, 3.0},
       {"rough_window_seconds", TunedKind::kReal, 0.5, 4.0},
-      {"slope_enter_deg", TunedKind::kReal, 1.5, 8.0},
+      {"slope_enter_deg", TunedKind::kReal, 0.5, 8.0},
       {"slope_exit_deg", TunedKind::kFraction, 0.3, 1.0},
       {"rough_enter_factor", TunedKind::kReal, 1.05, 3.0},
       {"rough_exit_factor", TunedKind::kFraction, 0.5, 1.0},
-      {"rough_floor_deg", TunedKind::kReal, 0.0, 1.5},
       {"dwell_seconds", TunedKind::kReal, 0.0, 1.5},
-      {"rough_exit_dwell_seconds", TunedKind::kReal, 0.0, 4.0},
+      {"rough_exit_dwell_seconds", TunedKind::kReal, 0.0, 8.0},
       {"slope_from_rough_dwell_seconds", TunedKind::kReal, 0.0, 4.0},
       {"blend_seconds", TunedKind::kReal, 0.05, 1.5},
       {"min_hold_seconds", TunedKind::kReal, 0.2, 3.0},
@@ -460,7 +459,12 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   write_file_atomic(dir / "adapt.toml",
                     tuned_adapt_toml(options[chosen], "The adaptive controller's settings that `quadevo adapt tune` chose:\n" + why +
                                                           " (validation.csv beside this file).\n"
-                                                          "Use: quadevo adapt LIB.json --terrain T --adapt-config DIR/adapt.toml"));
+                                                          "Use: quadevo adapt LIB.json --terrain T --adapt-config DIR/adapt.toml,\n"
+                                                          "or DIR/library.json, the library with these settings in it, with no flag."));
+  // The library with the chosen settings: `quadevo adapt DIR/library.json` uses them by default.
+  ControllerLibrary tuned = library;
+  tuned.controller = ControllerSettings{options[chosen].estimator, options[chosen].switching};
+  write_file_atomic(dir / "library.json", library_to_text(tuned));
   nlohmann::ordered_json out;  // no path in it: the files are the same bytes wherever DIR is
   out["generations"] = settings.generations;
   out["candidates"] = candidates.size();
@@ -469,6 +473,7 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   out["chosen"] = start_chosen ? nlohmann::ordered_json("start") : nlohmann::ordered_json(chosen);
   out["why"] = why;
   out["adapt_toml"] = "adapt.toml";
+  out["library"] = "library.json";
   out["settings"] = tuned_json(options[chosen]);
   out["finalists"] = rows;
   write_file_atomic(dir / "finished.json", out.dump(2) + "\n");

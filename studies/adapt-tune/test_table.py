@@ -40,7 +40,10 @@ def controller(result):
         return "`%s` alone" % result["only"]
     if result["mode"] == "oracle":
         return "oracle (true ground)"
-    return "adaptive" + (" (`%s`)" % result["adapt_config"] if result.get("adapt_config") else " (built-in defaults)")
+    if result.get("adapt_config"):
+        return "adaptive (`%s`)" % result["adapt_config"]
+    settings = result.get("settings", "built-in")
+    return "adaptive (%s)" % {"built-in": "built-in defaults", "library": "the library's settings"}.get(settings, settings)
 
 
 def main():
@@ -63,10 +66,14 @@ def main():
              "",
              "| controller | " + " | ".join("course %s" % c if c != "all" else "all" for c in courses) + " |",
              "|---|" + "---:|" * len(courses)]
-    for r in results:
+    names = [controller(r) for r in results]
+    for path, r in zip(paths, results):
+        name = controller(r)
+        if names.count(name) > 1:  # two rows of the same controller: the file tells them apart
+            name += ", `%s`" % os.path.basename(path)
         cells = ["%d/%d, %d fell, %.2f ± %.2f" % (s["crossed"], s["episodes"], s["fell"], s["mean_distance"], s["sd_distance"])
                  for s in r["summary"]]
-        lines.append("| %s | %s |" % (controller(r), " | ".join(cells)))
+        lines.append("| %s | %s |" % (name, " | ".join(cells)))
     write_atomic(out, "\n".join(lines) + "\n")
 
 

@@ -3,7 +3,8 @@
 controller and one gait alone): each cell states that result's summary, a
 result of another set is refused with status 2, and the committed test
 table (docs/results/adapt-tune/test.md, once there) regenerates byte for
-byte from its committed results.
+byte from its committed results, as does the settings table
+(settings_table.py).
 usage: test_test_table.py SOURCE_DIR"""
 import glob
 import json
@@ -59,20 +60,40 @@ with tempfile.TemporaryDirectory() as tmp:
     if bad.returncode != 2 or "expected the courses and seeds" not in bad.stderr:
         failures.append("another set: status %d, %r" % (bad.returncode, bad.stderr))
 
-# The committed table, from its committed results.
-committed = os.path.join(root, "docs", "results", "adapt-tune", "test.md")
-if os.path.exists(committed):
+# The committed tables, from their committed results (each table's files are
+# in the folder named beside it).
+results = os.path.join(root, "docs", "results", "adapt-tune")
+for table, folder in (("test.md", "test"), ("test-first.md", "test-first"), (os.path.join("validation-same-gait", "table.md"), "validation-same-gait")):
+    committed = os.path.join(results, table)
+    if not os.path.exists(committed):
+        continue
     text = open(committed).read()
     first = text.split("\n", 1)[0]
     names = [n.strip("`") for n in first.split(" from ", 1)[1].split(". Set ", 1)[0].split(", ")]
-    paths = [os.path.join(root, "docs", "results", "adapt-tune", "test", n) for n in names]
+    paths = [os.path.join(results, folder, n) for n in names]
     with tempfile.TemporaryDirectory() as tmp:
-        out = os.path.join(tmp, "test.md")
+        out = os.path.join(tmp, "table.md")
         p = subprocess.run([sys.executable, script, out, *paths], capture_output=True, text=True, cwd=root)
         if p.returncode != 0:
-            failures.append("committed table: " + p.stderr)
+            failures.append("committed table %s: %s" % (table, p.stderr))
         elif open(out).read() != text:
-            failures.append("docs/results/adapt-tune/test.md does not regenerate byte for byte from its results")
+            failures.append("docs/results/adapt-tune/%s does not regenerate byte for byte from its results" % table)
+
+# The committed settings table, from the search's files and the shipped library.
+settings = os.path.join(results, "settings.md")
+if os.path.exists(settings):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "settings.md")
+        p = subprocess.run([sys.executable, os.path.join(here, "settings_table.py"), "docs/results/adapt-tune",
+                            "configs/library/library.json", out], capture_output=True, text=True, cwd=root)
+        if p.returncode != 0:
+            failures.append("settings table: " + p.stderr)
+        elif open(out).read() != open(settings).read():
+            failures.append("docs/results/adapt-tune/settings.md does not regenerate byte for byte")
+    bad = subprocess.run([sys.executable, os.path.join(here, "settings_table.py"), os.path.join(root, "docs"),
+                          library, os.path.join(root, "no-such-dir", "x.md")], capture_output=True, text=True)
+    if bad.returncode != 2 or "tune.json" not in bad.stderr:
+        failures.append("settings table on a folder without a search: status %d, %r" % (bad.returncode, bad.stderr))
 
 for f in failures:
     print("FAIL:", f)

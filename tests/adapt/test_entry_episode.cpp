@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kLibrary = QUADEVO_SOURCE_DIR "/configs/library/library.json";
+const char* const kLibrary = QUADEVO_SOURCE_DIR "/tests/data/library/library.json";
 
 // The shipped library's flat gait walks onto the slope in about 2 s, where
 // the candidate takes over.

@@ -27,9 +27,9 @@ const Condition kFlat{GroundClass::kFlat, 0.0};
 const Condition kRough{GroundClass::kRough, 0.0};
 const Condition kSlope{GroundClass::kSlope, 5.0};
 
-// The committed library (configs/library/library.json).
+// The committed library (tests/data/library/library.json).
 const ControllerLibrary& committed_library() {
-  static const ControllerLibrary lib = load_library_file(QUADEVO_SOURCE_DIR "/configs/library/library.json");
+  static const ControllerLibrary lib = load_library_file(QUADEVO_SOURCE_DIR "/tests/data/library/library.json");
   return lib;
 }
 
@@ -64,17 +64,19 @@ double pure_terrain_accuracy(const std::string& label, const std::string& terrai
 }  // namespace
 
 TEST(Estimator, RuleHasHysteresisOnBothFeatures) {
-  const EstimatorParams p;  // slope 3.5 / 2.5 deg; rough 1.4 / 1.1 x the baseline, at least 0.3 deg
+  const EstimatorParams p;  // slope 3.5 / 2.5 deg; rough 1.4 / 1.1 x the baseline
   const double b = 0.7;     // a baseline: rough above 0.98 deg, not below 0.77 deg
   EXPECT_EQ(classify_features(features(0.0, 0.2), kFlat, p, b).cls, GroundClass::kFlat);
   EXPECT_EQ(classify_features(features(0.0, 1.2), kFlat, p, b).cls, GroundClass::kRough);
   EXPECT_EQ(classify_features(features(0.0, 0.9), kFlat, p, b).cls, GroundClass::kFlat);   // below enter
   EXPECT_EQ(classify_features(features(0.0, 0.9), kRough, p, b).cls, GroundClass::kRough); // above exit
   EXPECT_EQ(classify_features(features(0.0, 0.7), kRough, p, b).cls, GroundClass::kFlat);
-  // The thresholds scale with the gait's baseline, down to the floor.
+  // The thresholds scale with the gait's baseline, with no floor (docs/adaptive.md#removed-keys).
   EXPECT_EQ(classify_features(features(0.0, 0.5), kFlat, p, 0.3).cls, GroundClass::kRough);
-  EXPECT_EQ(classify_features(features(0.0, 0.25), kFlat, p, 0.05).cls, GroundClass::kFlat);
-  EXPECT_DOUBLE_EQ(rough_thresholds(p, 0.05)[0], 0.3);
+  EXPECT_EQ(classify_features(features(0.0, 0.08), kFlat, p, 0.05).cls, GroundClass::kRough);
+  EXPECT_EQ(classify_features(features(0.0, 0.06), kFlat, p, 0.05).cls, GroundClass::kFlat);
+  EXPECT_DOUBLE_EQ(rough_thresholds(p, 0.05)[0], 1.4 * 0.05);
+  EXPECT_DOUBLE_EQ(rough_thresholds(p, 0.05)[1], 1.1 * 0.05);
   const Condition up = classify_features(features(4.2, 0.3), kFlat, p, b);
   EXPECT_EQ(up.cls, GroundClass::kSlope);
   EXPECT_DOUBLE_EQ(up.slope_deg, 4.2);

@@ -86,6 +86,35 @@ TEST(Library, RoundTripsThroughText) {
   EXPECT_EQ(back.find("slippery"), -1);
 }
 
+// The controller's settings a library may carry: any subset of the [adapt]
+// controller keys, the rest the built-in defaults; they round-trip exactly,
+// and a bad or unknown key names the file and controller.KEY.
+TEST(Library, CarriesTheControllersSettings) {
+  const std::string text = R"({"format": "quadevo-controller-library", "version": 1,
+    "controller": {"incline_window_seconds": 0.2, "hold_steeper_slope": true, "handover": "fresh", "crest_hold_seconds": 3.6675344432896537},
+    "entries": []})";
+  const ControllerLibrary lib = library_from_text(text, "lib.json", ".");
+  ASSERT_TRUE(lib.controller.has_value());
+  EXPECT_EQ(lib.controller->estimator.incline_window_seconds, 0.2);
+  EXPECT_EQ(lib.controller->estimator.rough_window_seconds, EstimatorParams{}.rough_window_seconds) << "the default";
+  EXPECT_TRUE(lib.controller->switching.hold_steeper_slope);
+  EXPECT_EQ(lib.controller->switching.handover, Handover::kFresh);
+  const ControllerLibrary back = library_from_text(library_to_text(lib), "back.json", ".");
+  ASSERT_TRUE(back.controller.has_value());
+  EXPECT_EQ(controller_settings_json(*back.controller), controller_settings_json(*lib.controller));
+  EXPECT_EQ(back.controller->switching.crest_hold_seconds, 3.6675344432896537);
+  EXPECT_FALSE(library_from_text(with_entries(""), "lib.json", ".").controller.has_value());
+  const auto bad = [](const std::string& controller) {
+    return error_of(R"({"format": "quadevo-controller-library", "version": 1, "controller": )" + controller + R"(, "entries": []})");
+  };
+  EXPECT_NE(bad(R"({"blend": 1})").find("lib.json: controller.blend: expected a key of the controller's settings"), std::string::npos);
+  EXPECT_NE(bad(R"({"blend_seconds": "long"})").find("lib.json: controller.blend_seconds: expected a number in [0, 10]"), std::string::npos);
+  EXPECT_NE(bad(R"({"handover": "warm"})").find("controller.handover"), std::string::npos);
+  EXPECT_NE(bad(R"({"crest_to_gentler_slope": true})").find("crest_to_gentler_slope: expected false without hold_steeper_slope"),
+            std::string::npos) << "checked as the controller checks it";
+  EXPECT_NE(bad("3").find("lib.json: controller: expected an object"), std::string::npos);
+}
+
 TEST(Library, LabelsAreTerrainSpecsWithAClass) {
   EXPECT_EQ(parse_label("flat", "t").cls, GroundClass::kFlat);
   EXPECT_EQ(parse_label("friction=0.3", "t").cls, GroundClass::kFlat);  // friction is not sensed
@@ -116,7 +145,7 @@ TEST(Library, MalformedFilesNameTheFileAndField) {
   EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 1})"),
             "lib.json: entries: expected an array of entries, got nothing (the key is missing)");
   EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "version": 1, "entries": [], "x": 1})"),
-            "lib.json: x: expected one of the keys format, version, entries, got an unknown key");
+            "lib.json: x: expected one of the keys format, version, controller, entries, got an unknown key");
   EXPECT_EQ(error_of(R"({"format": "quadevo-controller-library", "format": "x", "version": 1, "entries": []})"),
             "lib.json: format: expected each key once per object, got a repeated key");
   EXPECT_EQ(error_of(with_entries(R"({"genome_file": "g.json"})")),

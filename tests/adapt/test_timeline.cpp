@@ -25,7 +25,7 @@ struct Recorded {
 const Recorded& recorded() {
   static const Recorded r = [] {
     Recorded x;
-    x.lib = load_library_file(QUADEVO_SOURCE_DIR "/configs/library/library.json");
+    x.lib = load_library_file(QUADEVO_SOURCE_DIR "/tests/data/library/library.json");
     x.world = default_world(parse_terrain(kCourse, "test"));
     x.world.episode.seconds = 36.0;
     AdaptRunner runner(x.world, x.lib, AdaptOptions{});

@@ -184,6 +184,8 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   EXPECT_NE(r.err.find("stand_before_steeper_seconds"), std::string::npos) << r.err;
   EXPECT_EQ(ideal["params"]["stand_on_pitch_deg"], 0.0) << "the default: off";
   EXPECT_EQ(ideal["params"]["stand_crouch_rad"], 0.0);
+  EXPECT_FALSE(ideal["params"].contains("rough_floor_deg")) << "removed (docs/adaptive.md#removed-keys)";
+  EXPECT_EQ(ideal["settings"], "built-in");
   EXPECT_EQ(ideal["pitch_reflexes"], 0);
   r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --stand-on-pitch 10");
   EXPECT_EQ(r.status, 2);
@@ -204,6 +206,8 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
   r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --stand-crouch 1.5");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("stand_crouch_rad"), std::string::npos) << r.err;
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 1 --rough-floor 0.3");
+  EXPECT_EQ(r.status, 2) << "--rough-floor was removed";
   r = run_quadevo("adapt " + lib + " --terrain flat --rough-enter-factor 1.2 --rough-exit-factor 1.5");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("rough_exit_factor"), std::string::npos) << r.err;
@@ -212,17 +216,19 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
 
 // --adapt-config FILE sets the controller from a run config's [adapt]
 // section: the same params as the flags it stands for, exclusive with them,
-// every key checked; and configs/adapt/slope-courses.toml replays a committed
-// committed course-D run (tests/data/golden/README.md) bit for bit.
+// every key checked; and configs/adapt/slope-courses.toml replays a course D
+// of docs/results/adapt-tune/test/start.json bit for bit.
 TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
   const fs::path src(QUADEVO_SOURCE_DIR);
-  const std::string lib = (src / "tests/data/golden/adapt-crest-hold-s1/library.json").string();
+  const std::string lib = (src / "configs/library/library.json").string();
   const std::string file = (src / "configs/adapt/slope-courses.toml").string();
   const std::string flags = " --incline-window 0.5 --slope-from-rough-dwell 0.3 --hold-steeper --crest-to-gentler "
                             "--crest-hold 8 --handover fresh --stand-before-steeper 1.5 --stand-on-pitch 10 --stand-crouch 0.2";
-  auto by_flags = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5" + flags);
+  // Flags over the built-in defaults: a library that carries no settings.
+  const std::string bare = (src / "tests/data/library/library.json").string();
+  auto by_flags = run_quadevo("adapt " + bare + " --terrain flat --seconds 0.5" + flags);
   ASSERT_EQ(by_flags.status, 0) << by_flags.err;
-  auto by_file = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5 --adapt-config " + file);
+  auto by_file = run_quadevo("adapt " + bare + " --terrain flat --seconds 0.5 --adapt-config " + file);
   ASSERT_EQ(by_file.status, 0) << by_file.err;
   const auto jf = nlohmann::json::parse(by_file.out);
   EXPECT_EQ(jf["params"], nlohmann::json::parse(by_flags.out)["params"]);
@@ -247,27 +253,106 @@ TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("none.toml"), std::string::npos) << bad.err;
 
-  // Test seed 1 of course D, as scripts/adapt_compare.py ran it with the flags.
+  // A crossed course D of the committed test walk with these settings.
+  const nlohmann::json start = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune/test/start.json"));
+  ASSERT_EQ(start["adapt_config"], "configs/adapt/slope-courses.toml");
   nlohmann::json committed;
-  {
-    std::ifstream in(src / "tests/data/golden/adapt-crest-hold-s1/course-D-seed-1.jsonl");
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto rec = nlohmann::json::parse(line);
-      if (rec["controller"] == "adaptive" && rec["seed"] == 1 && rec["course"].get<std::string>()[0] == 'D')
-        committed = rec["result"];
-    }
-  }
+  for (const auto& e : start["episodes"])
+    if (e["course"] == "D" && e["crossed"] == true) { committed = e; break; }
   ASSERT_FALSE(committed.is_null());
   auto replay = run_quadevo("adapt " + lib + " --terrain '" + committed["terrain"].get<std::string>() +
-                            "' --seconds 60 --seed 1 --adapt-config " + file);
+                            "' --seconds 60 --seed " + std::to_string(committed["seed"].get<int>()) + " --adapt-config " + file);
   ASSERT_EQ(replay.status, 0) << replay.err;
   const auto jr = nlohmann::json::parse(replay.out);
   EXPECT_EQ(jr["distance"].get<double>(), committed["distance"].get<double>());
   EXPECT_EQ(jr["tilt"].get<double>(), committed["tilt"].get<double>());
-  EXPECT_EQ(jr["crossed"], committed["crossed"]);
-  EXPECT_EQ(jr["switches"], committed["switches"]);
-  EXPECT_EQ(jr["params"], committed["params"]);
+  EXPECT_EQ(jr["crossed"], true);
+  EXPECT_EQ(jr["switches"].size(), committed["switches"].get<std::size_t>());
+  EXPECT_EQ(jr["params"], start["params"]);
+}
+
+// The shipped library carries the settings the search chose
+// (docs/results/adapt-tune): `quadevo adapt configs/library/library.json`
+// with no flag uses them and walks a committed test course of
+// docs/results/adapt-tune/test/tuned.json bit for bit; a flag given
+// replaces its key alone; --adapt-config replaces them all.
+TEST(LibraryCli, TheShippedLibraryCarriesTheTunedSettingsAndWalksTheReportedCourse) {
+  const fs::path src(QUADEVO_SOURCE_DIR);
+  const std::string lib = (src / "configs/library/library.json").string();
+  const nlohmann::json tuned = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune/test/tuned.json"));
+  nlohmann::json want = tuned["params"];
+  want.erase("rough_floor_deg");  // removed at the value the search chose, 0
+  const nlohmann::json shipped = nlohmann::json::parse(slurp(lib));
+  EXPECT_EQ(shipped["controller"], want) << "the library holds the search's choice";
+
+  nlohmann::json episode;
+  for (const auto& e : tuned["episodes"])
+    if (e["course"] == "D" && e["crossed"] == true) { episode = e; break; }
+  ASSERT_FALSE(episode.is_null());
+  auto r = run_quadevo("adapt " + lib + " --terrain '" + episode["terrain"].get<std::string>() + "' --seconds 60 --seed " +
+                       std::to_string(episode["seed"].get<int>()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["settings"], "library");
+  EXPECT_EQ(j["params"], want);
+  EXPECT_EQ(j["distance"].get<double>(), episode["distance"].get<double>());
+  EXPECT_EQ(j["tilt"].get<double>(), episode["tilt"].get<double>());
+  EXPECT_EQ(j["crossed"], true);
+  EXPECT_EQ(j["switches"].size(), episode["switches"].get<std::size_t>());
+
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5 --blend 0.25");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto flagged = nlohmann::json::parse(r.out);
+  EXPECT_EQ(flagged["settings"], "library and flags");
+  nlohmann::json one = want;
+  one["blend_seconds"] = 0.25;
+  EXPECT_EQ(flagged["params"], one) << "the flag replaces its key, the rest are the library's";
+
+  r = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5 --adapt-config " + (src / "configs/adapt/slope-courses.toml").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["settings"], "--adapt-config");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["crest_hold_seconds"], 8.0);
+}
+
+// quadevo library controller: puts a settings file's [adapt] keys into a
+// library (written aside, then renamed) and --clear takes them out; bad
+// settings exit 2 naming the file and key.
+TEST(LibraryCli, LibraryControllerSetsAndClearsTheSettings) {
+  const fs::path src(QUADEVO_SOURCE_DIR);
+  const fs::path dir = scratch_dir("library-controller");
+  const std::string lib = (dir / "lib.json").string();
+  fs::copy_file(src / "tests/data/library/library.json", lib);
+  auto r = run_quadevo("library controller " + lib + " --adapt-config " + (src / "configs/adapt/slope-courses.toml").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("with the controller's settings"), std::string::npos) << r.out;
+  auto a = run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5");
+  ASSERT_EQ(a.status, 0) << a.err;
+  auto b = run_quadevo("adapt " + (src / "tests/data/library/library.json").string() + " --terrain flat --seconds 0.5 --adapt-config " +
+                       (src / "configs/adapt/slope-courses.toml").string());
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(nlohmann::json::parse(a.out)["params"], nlohmann::json::parse(b.out)["params"]);
+  EXPECT_EQ(nlohmann::json::parse(a.out)["distance"], nlohmann::json::parse(b.out)["distance"]);
+  r = run_quadevo("library controller " + lib + " --clear");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(slurp(lib)).contains("controller"));
+  EXPECT_EQ(nlohmann::json::parse(run_quadevo("adapt " + lib + " --terrain flat --seconds 0.5").out)["settings"], "built-in");
+
+  write_text(dir / "bad.json", slurp(src / "configs/library/library.json"));
+  nlohmann::json j = nlohmann::json::parse(slurp(dir / "bad.json"));
+  j["controller"]["dwell_seconds"] = -1.0;
+  write_text(dir / "bad.json", j.dump());
+  r = run_quadevo("adapt " + (dir / "bad.json").string() + " --terrain flat --seconds 0.5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad.json: controller.dwell_seconds: expected a number in [0, 60]"), std::string::npos) << r.err;
+  j["controller"].erase("dwell_seconds");
+  j["controller"]["rough_floor_deg"] = 0.0;
+  write_text(dir / "bad.json", j.dump());
+  r = run_quadevo("adapt " + (dir / "bad.json").string() + " --terrain flat --seconds 0.5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad.json: controller.rough_floor_deg: expected a key of the controller's settings"), std::string::npos) << r.err;
+  r = run_quadevo("library controller " + lib);
+  EXPECT_EQ(r.status, 2);
+  fs::remove_all(dir);
 }
 
 }  // namespace quadevo::test
@@ -452,7 +537,7 @@ namespace quadevo::test {
 // The oracle baseline switches where the torso passes onto the next segment,
 // on the true ground, not the estimate; it is refused beside --only.
 TEST(AdaptOracle, SwitchesAtTheSegmentBoundary) {
-  const std::string lib = std::string(QUADEVO_SOURCE_DIR) + "/configs/library/library.json";
+  const std::string lib = std::string(QUADEVO_SOURCE_DIR) + "/tests/data/library/library.json";
   const auto r = run_quadevo("adapt " + lib + " --terrain 'course:flat(1m),rough(2m)' --seconds 4 --oracle");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

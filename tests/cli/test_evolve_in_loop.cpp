@@ -22,7 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kLibrary = QUADEVO_SOURCE_DIR "/configs/library/library.json";
+const std::string kLibrary = QUADEVO_SOURCE_DIR "/tests/data/library/library.json";
 
 fs::path loop_config(const fs::path& dir) {
   write_text(dir / "loop.toml",

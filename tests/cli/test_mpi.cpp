@@ -211,7 +211,7 @@ TEST(Mpi, BadLaunchesAreClearErrorsAndWriteNothing) {
   EXPECT_NE(workers.err.find("no --workers with --evaluator mpi"), std::string::npos) << workers.err;
   // An adaptive-loop episode runs on local worker processes only.
   write_text(dir / "loop.toml", std::string(kTinyConfig) + "\n[adapt]\nlibrary = \"" QUADEVO_SOURCE_DIR
-                                    "/configs/library/library.json\"\nentry = \"slope:5\"\n");
+                                    "/tests/data/library/library.json\"\nentry = \"slope:5\"\n");
   const auto loop = run_mpi(3, "evolve --config " + (dir / "loop.toml").string() + " --evaluator mpi --out " + out);
   EXPECT_EQ(loop.status, 2);
   EXPECT_NE(loop.err.find("adapt.library: expected \"\" with another evaluator than local worker processes"),

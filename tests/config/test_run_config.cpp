@@ -281,6 +281,29 @@ TEST(Config, CrossedScoreNeedsALibraryAndCourses) {
   EXPECT_NE(e.find("crossed"), std::string::npos) << e << " (the choices)";
 }
 
+// Keys removed from [adapt] (docs/adaptive.md#removed-keys): a file from
+// before loads; where a controller would use them (a run in the adaptive
+// loop), another value than the one now built in is refused, naming the key;
+// a run config written now has none.
+TEST(Config, RemovedAdaptKeysLoadButOnlyAtTheirBuiltInValueWhereTheyWouldAct) {
+  const RunConfig old = parse_config("[adapt]\nrough_floor_deg = 0.0\ndefault_baseline_deg = 0.7\n", "old.toml");
+  EXPECT_TRUE(old.adapt.removed_keys_set.empty());
+  const std::string text = config_to_toml(old);
+  const std::string loop = "[world]\nterrain = \"slope:20\"\n[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\n";
+  for (const char* key : {"rough_floor_deg", "default_baseline_deg"}) {
+    EXPECT_EQ(text.find(key), std::string::npos) << key << " is no longer written";
+    const std::string set = std::string(key) + " = 0.2\n";
+    const RunConfig plain = parse_config("[adapt]\n" + set, "plain.toml");  // a plain run: [adapt] does nothing
+    ASSERT_EQ(plain.adapt.removed_keys_set.size(), 1u);
+    EXPECT_EQ(plain.adapt.removed_keys_set[0], std::string(key) + " = 0.2");
+    const std::string e = error_of(loop + set);
+    EXPECT_NE(e.find(std::string("test.toml: adapt.") + key + ": expected no such key: it was removed"), std::string::npos) << e;
+    EXPECT_NE(e.find("docs/adaptive.md#removed-keys"), std::string::npos) << e;
+    EXPECT_NE(e.find(std::string("got ") + key + " = 0.2"), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of("[adapt]\nrough_floor_deg = \"none\"\n").find("adapt.rough_floor_deg"), std::string::npos);
+}
+
 TEST(Config, BadAdaptSectionNamesTheKey) {
   std::string e = error_of("[adapt]\nlibrary = \"lib.json\"\n");
   EXPECT_NE(e.find("test.toml: adapt.entry: expected the candidate's label"), std::string::npos) << e;

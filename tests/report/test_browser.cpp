@@ -136,7 +136,7 @@ TEST(Browser, AdaptReplayMarksTheSwitchesOnItsTimeline) {
   const fs::path html = dir / "adapt.html";
   fs::remove(html);
   // Course B of the adaptive study (quadevo adapt): the committed library switches on it.
-  const CommandResult c = run_quadevo("adapt " + (fs::path(QUADEVO_SOURCE_DIR) / "configs/library/library.json").string() +
+  const CommandResult c = run_quadevo("adapt " + (fs::path(QUADEVO_SOURCE_DIR) / "tests/data/library/library.json").string() +
                                       " --terrain 'course:flat(3m),rough:seed=1(3m),slope:5(3m),flat(3m)' --seconds 36 --html " +
                                       html.string());
   ASSERT_EQ(c.status, 0) << c.err;
