@@ -154,13 +154,6 @@ AdaptiveController::AdaptiveController(const ControllerLibrary& library, const E
       }
     }
   }
-  same_gait_.assign(n * n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < n; ++k) {
-      const LibraryEntry& a = library_.entries[i];
-      const LibraryEntry& b = library_.entries[k];
-      same_gait_[i * n + k] = a.genome == b.genome && a.cpg == b.cpg && a.joint_map == b.joint_map;
-    }
   blend_samples_ = std::max(1, static_cast<int>(std::lround(switching_.blend_seconds / dt_)));
   hold_samples_ = static_cast<int>(std::lround(switching_.min_hold_seconds / dt_));
   stand_samples_ = static_cast<int>(std::lround(switching_.stand_before_steeper_seconds / dt_));
@@ -204,18 +197,6 @@ void AdaptiveController::begin_switch(int entry) {
   const auto from = static_cast<std::size_t>(active_);
   OscillatorState& dst = states_[to];
   const OscillatorState& src = states_[from];
-  if (same_gait_[from * library_.entries.size() + to]) {
-    // The same gait under another label: only the label changes. The
-    // oscillator runs on (equal sizes: the copy allocates nothing), with no
-    // blend and no stance; a blend or stance under way goes on.
-    dst = src;
-    active_ = entry;
-    estimator_.set_rough_baseline(baselines_[to]);
-    since_switch_ = 0;
-    held_samples_ = 0;
-    ++switches_;
-    return;
-  }
   if (switching_.handover != Handover::kRunning) {
     // The new structure starts from its initial state (same sizes: no
     // allocation); under kShared it then takes over the shared neurons' (u, v).

@@ -124,7 +124,6 @@ class AdaptiveController final : public Controller {
   std::vector<Network> nets_;
   std::vector<OscillatorState> states_;
   std::vector<std::vector<std::pair<int, int>>> shared_;  // [from * n + to]
-  std::vector<char> same_gait_;  // [from * n + to]: the same genome, oscillator constants and joint map
   JointSignals theta_{};
   JointAngles scratch_{};
   int active_ = 0, previous_ = -1;

@@ -23,13 +23,11 @@ struct CpgParams {
   double tau_f = 1.0;       // frequency factor; multiplies both right-hand sides
   int substeps = 4;         // RK4 sub-steps per control sample (0.01 s -> 2.5 ms)
   CouplingMode coupling = CouplingMode::kPaper;
-  bool operator==(const CpgParams&) const = default;
 };
 
 struct JointMapParams {
   double gain = 0.5;               // rad of joint angle per unit of Theta (eq. 4)
   double hip_y_fallback_gain = 0.5;  // scale of eq. 5's left-right difference (rad/rad)
-  bool operator==(const JointMapParams&) const = default;
 };
 
 }  // namespace quadevo

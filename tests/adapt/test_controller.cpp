@@ -532,41 +532,6 @@ TEST(Controller, StandsBeforeASteeperSlopeEntryThenFadesInFromTheStance) {
   }
 }
 
-// Entries that run the same gait (genome, oscillator constants and joint
-// map) under two labels: a switch between them changes the label alone. The
-// oscillator runs on, so the targets are those of the gait never switched,
-// sample for sample, with no blend and no stance, under every handover; a
-// switch to another gait still blends.
-TEST(Controller, ASwitchBetweenEntriesOfTheSameGaitChangesOnlyTheLabel) {
-  ControllerLibrary lib = two_structures();
-  lib.entries.push_back(lib.entries[0]);
-  lib.entries[2].label = "slope:20";  // steeper: another gait would stand first
-  lib.entries[2].condition = Condition{GroundClass::kSlope, 20.0};
-  for (Handover h : {Handover::kShared, Handover::kFresh, Handover::kRunning}) {
-    SwitchParams sp;
-    sp.handover = h;
-    sp.stand_before_steeper_seconds = 1.0;
-    AdaptiveController alone(lib, EstimatorParams{}, sp, default_robot(), kDt, 0);
-    AdaptiveController c(lib, EstimatorParams{}, sp, default_robot(), kDt);
-    Level s;
-    JointAngles a{}, t{};
-    for (int k = 0; k < 150; ++k) {
-      if (k == 70) c.begin_switch(2);
-      alone.step(s.inputs, 0.0, 0.0, s.contact, s.angles, a);
-      c.step(s.inputs, 0.0, 0.0, s.contact, s.angles, t);
-      if (k >= 70) {
-        ASSERT_EQ(c.active(), 2);
-        ASSERT_FALSE(c.blending()) << to_string(h) << " sample " << k;
-        ASSERT_FALSE(c.standing()) << to_string(h) << " sample " << k;
-      }
-      ASSERT_EQ(max_abs_diff(t, a), 0.0) << to_string(h) << " sample " << k;
-    }
-    EXPECT_EQ(c.switch_count(), 1) << "the label changed";
-    c.begin_switch(1);
-    EXPECT_TRUE(c.blending()) << "another gait blends in";
-  }
-}
-
 // The crouched stance (stand_crouch_rad): hip_x and ankle + c, knee + 2c on
 // every leg, within the joint limits.
 TEST(Controller, CrouchedStanceFlexesHipAnkleAndTwiceTheKneeWithinLimits) {

@@ -268,7 +268,9 @@ TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
   EXPECT_EQ(jr["tilt"].get<double>(), committed["tilt"].get<double>());
   EXPECT_EQ(jr["crossed"], true);
   EXPECT_EQ(jr["switches"].size(), committed["switches"].get<std::size_t>());
-  EXPECT_EQ(jr["params"], start["params"]);
+  nlohmann::json params = start["params"];
+  params.erase("rough_floor_deg");  // removed since, at no effect on this course (docs/adaptive.md#removed-keys)
+  EXPECT_EQ(jr["params"], params);
 }
 
 // The shipped library carries the settings the search chose
