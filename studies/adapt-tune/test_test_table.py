@@ -63,7 +63,7 @@ with tempfile.TemporaryDirectory() as tmp:
 # The committed tables, from their committed results (each table's files are
 # in the folder named beside it).
 results = os.path.join(root, "docs", "results", "adapt-tune")
-for table, folder in (("test.md", "test"),):
+for table, folder in (("test.md", "test"), (os.path.join("..", "adapt-tune-2", "why", "table.md"), os.path.join("..", "adapt-tune-2", "why"))):
     committed = os.path.join(results, table)
     if not os.path.exists(committed):
         continue
