@@ -17,7 +17,9 @@ constexpr double kMinSupport = 0.1;
 }  // namespace
 
 std::array<double, 2> rough_thresholds(const EstimatorParams& p, double baseline) {
-  return {p.rough_enter_factor * baseline, p.rough_exit_factor * baseline};
+  // The exit as enter * exit / enter factor, the arithmetic of the committed runs (bit for bit).
+  const double enter = p.rough_enter_factor * baseline;
+  return {enter, enter * p.rough_exit_factor / p.rough_enter_factor};
 }
 
 Condition classify_features(const EstimatorFeatures& f, const Condition& current, const EstimatorParams& p,
