@@ -174,7 +174,12 @@ TEST(Mpi, LostRankStopsTheRunAndResumeLocallyOrUnderMpiFinishesIt) {
     const auto killed = run_mpi(3, "evolve --config " + cfg + " --evaluator mpi --out " + run.string(),
                                 "QUADEVO_TEST_MPI_KILL=2:3");
     EXPECT_NE(killed.status, 0);  // a hang is left to ctest's TIMEOUT
-    EXPECT_NE(killed.err.find("the MPI job was ended"), std::string::npos) << killed.err;
+    // The master's note comes through mpirun's output forwarding, which mpirun
+    // may close before the note arrives (1 run in 3 on a loaded machine, here):
+    // then mpirun's own notice of the lost rank is what the user reads.
+    const bool noted = killed.err.find("the MPI job was ended") != std::string::npos ||
+                       killed.err.find("mpirun noticed that process rank 2") != std::string::npos;
+    EXPECT_TRUE(noted) << killed.err;
     EXPECT_NE(killed.err.find("signal 9"), std::string::npos) << killed.err;
     // The loss was noticed in generation 1: generation 0 was saved, generation 1 was not.
     const auto ckpt = nlohmann::json::parse(slurp(run / "checkpoint.json"));
