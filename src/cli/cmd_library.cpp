@@ -123,6 +123,9 @@ void run_controller(const LibraryControllerOptions& o) {
     lib.controller = ControllerSettings{c.adapt.estimator, c.adapt.switching};
   }
   const std::string out = o.out.empty() ? o.library_file : o.out;
+  // Embedded genomes: --out may be in another folder than the genome files' relative paths.
+  if (!o.out.empty())
+    for (LibraryEntry& e : lib.entries) e.genome_file.clear();
   write_file_atomic(out, library_to_text(lib));
   show(load_library_file(out), out, false);
 }

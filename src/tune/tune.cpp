@@ -464,6 +464,7 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   // The library with the chosen settings: `quadevo adapt DIR/library.json` uses them by default.
   ControllerLibrary tuned = library;
   tuned.controller = ControllerSettings{options[chosen].estimator, options[chosen].switching};
+  for (LibraryEntry& e : tuned.entries) e.genome_file.clear();  // embedded: DIR is another folder than the library's
   write_file_atomic(dir / "library.json", library_to_text(tuned));
   nlohmann::ordered_json out;  // no path in it: the files are the same bytes wherever DIR is
   out["generations"] = settings.generations;

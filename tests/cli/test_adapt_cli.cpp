@@ -354,6 +354,29 @@ TEST(LibraryCli, LibraryControllerSetsAndClearsTheSettings) {
   EXPECT_NE(r.err.find("bad.json: controller.rough_floor_deg: expected a key of the controller's settings"), std::string::npos) << r.err;
   r = run_quadevo("library controller " + lib);
   EXPECT_EQ(r.status, 2);
+
+  // Written elsewhere (--out), a library that names genome files embeds them, so that it loads there.
+  fs::create_directories(dir / "from");
+  fs::create_directories(dir / "to");
+  auto g = run_quadevo("genome random --seed 3");
+  ASSERT_EQ(g.status, 0) << g.err;
+  write_text(dir / "from" / "g.json", g.out);
+  write_text(dir / "from" / "lib.json",
+             R"({"format": "quadevo-controller-library", "version": 1, "entries": [{"label": "flat", "genome_file": "g.json"}]})");
+  r = run_quadevo("library controller " + (dir / "from" / "lib.json").string() + " --adapt-config " +
+                  (src / "configs/adapt/slope-courses.toml").string() + " --out " + (dir / "to" / "lib.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(slurp(dir / "to" / "lib.json"))["entries"][0].contains("genome_file"));
+  EXPECT_EQ(run_quadevo("library show " + (dir / "to" / "lib.json").string()).status, 0);
+
+  // A removed key at another value than the built-in one, where it would drive the controller.
+  write_text(dir / "old.toml", "[adapt]\nrough_floor_deg = 0.3\n");
+  for (const std::string& cmd : {"adapt " + lib + " --terrain flat --seconds 0.5 --adapt-config " + (dir / "old.toml").string(),
+                                 "library controller " + lib + " --adapt-config " + (dir / "old.toml").string()}) {
+    r = run_quadevo(cmd);
+    EXPECT_EQ(r.status, 2) << cmd;
+    EXPECT_NE(r.err.find("old.toml: adapt.rough_floor_deg: expected no such key: it was removed"), std::string::npos) << r.err;
+  }
   fs::remove_all(dir);
 }
 
@@ -503,7 +526,7 @@ TEST(AdaptTune, ResumesAfterAKillToTheSameBytesOnAnyWorkersAndItsChoiceLoads) {
   EXPECT_TRUE(fs::exists(b / "checkpoint.json"));
   const auto resumed = run_quadevo(search + b.string() + " --workers 2");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
-  for (const char* file : {"tune.json", "candidates.csv", "validation.csv", "adapt.toml", "finished.json"})
+  for (const char* file : {"tune.json", "candidates.csv", "validation.csv", "adapt.toml", "library.json", "finished.json"})
     EXPECT_EQ(slurp(a / file), slurp(b / file)) << file;
   // Finished, it keeps finished.json, not its checkpoint; the command again only prints the record.
   EXPECT_FALSE(fs::exists(a / "checkpoint.json"));
@@ -521,6 +544,12 @@ TEST(AdaptTune, ResumesAfterAKillToTheSameBytesOnAnyWorkersAndItsChoiceLoads) {
   ASSERT_EQ(replay.status, 0) << replay.err;
   const auto params = nlohmann::json::parse(replay.out)["params"];
   for (const auto& [key, value] : out["settings"].items()) EXPECT_EQ(params[key], value) << key;
+  // DIR/library.json carries them: with no flag, quadevo adapt uses the same.
+  const auto carried = run_quadevo("adapt " + (a / "library.json").string() + " --terrain flat --seconds 1");
+  ASSERT_EQ(carried.status, 0) << carried.err;
+  EXPECT_EQ(nlohmann::json::parse(carried.out)["settings"], "library");
+  EXPECT_EQ(nlohmann::json::parse(carried.out)["params"], params);
+  EXPECT_EQ(nlohmann::json::parse(carried.out)["distance"], nlohmann::json::parse(replay.out)["distance"]);
   // Another search in the same directory is refused, naming its record.
   const auto other = run_quadevo(search + a.string() + " --seed 2");
   EXPECT_EQ(other.status, 2);
