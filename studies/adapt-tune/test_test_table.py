@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """test_table.py on a tiny course set walked by the binary (the adaptive
 controller and one gait alone): each cell states that result's summary, a
-result of another set is refused with status 2, and the committed test
-table (docs/results/adapt-tune/test.md, once there) regenerates byte for
-byte from its committed results, as does the settings table
+result of another set is refused with status 2, and the committed tables
+(test.md of docs/results/adapt-tune and adapt-tune-2) regenerate byte for
+byte from their committed results, as do the settings tables
 (settings_table.py).
 usage: test_test_table.py SOURCE_DIR"""
 import glob
@@ -63,7 +63,8 @@ with tempfile.TemporaryDirectory() as tmp:
 # The committed tables, from their committed results (each table's files are
 # in the folder named beside it).
 results = os.path.join(root, "docs", "results", "adapt-tune")
-for table, folder in (("test.md", "test"), (os.path.join("..", "adapt-tune-2", "why", "table.md"), os.path.join("..", "adapt-tune-2", "why"))):
+for table, folder in (("test.md", "test"), (os.path.join("..", "adapt-tune-2", "test.md"), os.path.join("..", "adapt-tune-2", "test")),
+                      (os.path.join("..", "adapt-tune-2", "why", "table.md"), os.path.join("..", "adapt-tune-2", "why"))):
     committed = os.path.join(results, table)
     if not os.path.exists(committed):
         continue
@@ -79,21 +80,23 @@ for table, folder in (("test.md", "test"), (os.path.join("..", "adapt-tune-2", "
         elif open(out).read() != text:
             failures.append("docs/results/adapt-tune/%s does not regenerate byte for byte from its results" % table)
 
-# The committed settings table, from the search's files and the shipped library.
-settings = os.path.join(results, "settings.md")
-if os.path.exists(settings):
+# The committed settings tables, each from its search's files and the shipped library.
+for search in ("adapt-tune", "adapt-tune-2"):
+    settings = os.path.join(root, "docs", "results", search, "settings.md")
+    if not os.path.exists(settings):
+        continue
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "settings.md")
-        p = subprocess.run([sys.executable, os.path.join(here, "settings_table.py"), "docs/results/adapt-tune",
+        p = subprocess.run([sys.executable, os.path.join(here, "settings_table.py"), "docs/results/" + search,
                             "configs/library/library.json", out], capture_output=True, text=True, cwd=root)
         if p.returncode != 0:
-            failures.append("settings table: " + p.stderr)
+            failures.append("settings table of %s: %s" % (search, p.stderr))
         elif open(out).read() != open(settings).read():
-            failures.append("docs/results/adapt-tune/settings.md does not regenerate byte for byte")
-    bad = subprocess.run([sys.executable, os.path.join(here, "settings_table.py"), os.path.join(root, "docs"),
-                          library, os.path.join(root, "no-such-dir", "x.md")], capture_output=True, text=True)
-    if bad.returncode != 2 or "tune.json" not in bad.stderr:
-        failures.append("settings table on a folder without a search: status %d, %r" % (bad.returncode, bad.stderr))
+            failures.append("docs/results/%s/settings.md does not regenerate byte for byte" % search)
+bad = subprocess.run([sys.executable, os.path.join(here, "settings_table.py"), os.path.join(root, "docs"),
+                      library, os.path.join(root, "no-such-dir", "x.md")], capture_output=True, text=True)
+if bad.returncode != 2 or "tune.json" not in bad.stderr:
+    failures.append("settings table on a folder without a search: status %d, %r" % (bad.returncode, bad.stderr))
 
 for f in failures:
     print("FAIL:", f)

@@ -217,7 +217,7 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
 // --adapt-config FILE sets the controller from a run config's [adapt]
 // section: the same params as the flags it stands for, exclusive with them,
 // every key checked; and configs/adapt/slope-courses.toml replays a course D
-// of docs/results/adapt-tune/test/start.json bit for bit.
+// of docs/results/adapt-tune-2/test/hand-chosen.json bit for bit.
 TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
   const fs::path src(QUADEVO_SOURCE_DIR);
   const std::string lib = (src / "configs/library/library.json").string();
@@ -254,10 +254,10 @@ TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
   EXPECT_NE(bad.err.find("none.toml"), std::string::npos) << bad.err;
 
   // A crossed course D of the committed test walk with these settings.
-  const nlohmann::json start = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune/test/start.json"));
-  ASSERT_EQ(start["adapt_config"], "configs/adapt/slope-courses.toml");
+  const nlohmann::json hand_chosen = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune-2/test/hand-chosen.json"));
+  ASSERT_EQ(hand_chosen["adapt_config"], "configs/adapt/slope-courses.toml");
   nlohmann::json committed;
-  for (const auto& e : start["episodes"])
+  for (const auto& e : hand_chosen["episodes"])
     if (e["course"] == "D" && e["crossed"] == true) { committed = e; break; }
   ASSERT_FALSE(committed.is_null());
   auto replay = run_quadevo("adapt " + lib + " --terrain '" + committed["terrain"].get<std::string>() +
@@ -268,22 +268,19 @@ TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
   EXPECT_EQ(jr["tilt"].get<double>(), committed["tilt"].get<double>());
   EXPECT_EQ(jr["crossed"], true);
   EXPECT_EQ(jr["switches"].size(), committed["switches"].get<std::size_t>());
-  nlohmann::json params = start["params"];
-  params.erase("rough_floor_deg");  // removed since, at no effect on this course (docs/adaptive.md#removed-keys)
-  EXPECT_EQ(jr["params"], params);
+  EXPECT_EQ(jr["params"], hand_chosen["params"]);
 }
 
 // The shipped library carries the settings the search chose
-// (docs/results/adapt-tune): `quadevo adapt configs/library/library.json`
+// (docs/results/adapt-tune-2): `quadevo adapt configs/library/library.json`
 // with no flag uses them and walks a committed test course of
-// docs/results/adapt-tune/test/tuned.json bit for bit; a flag given
+// docs/results/adapt-tune-2/test/tuned.json bit for bit; a flag given
 // replaces its key alone; --adapt-config replaces them all.
 TEST(LibraryCli, TheShippedLibraryCarriesTheTunedSettingsAndWalksTheReportedCourse) {
   const fs::path src(QUADEVO_SOURCE_DIR);
   const std::string lib = (src / "configs/library/library.json").string();
-  const nlohmann::json tuned = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune/test/tuned.json"));
-  nlohmann::json want = tuned["params"];
-  want.erase("rough_floor_deg");  // removed at the value the search chose, 0
+  const nlohmann::json tuned = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune-2/test/tuned.json"));
+  const nlohmann::json want = tuned["params"];
   const nlohmann::json shipped = nlohmann::json::parse(slurp(lib));
   EXPECT_EQ(shipped["controller"], want) << "the library holds the search's choice";
 
