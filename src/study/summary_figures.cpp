@@ -143,8 +143,13 @@ std::vector<std::string> write_figures(const fs::path& dir, const Study& study) 
       runs.push_back(data.generations);
       curves.push_back(fitness_curve(data));
     }
-    if (runs.empty()) continue;
     const std::string fit_csv = "fitness_" + g.name + ".csv", st_csv = "structure_" + g.name + ".csv";
+    if (runs.empty()) {
+      // A group whose runs were deleted (to be run again) plots nothing: its old CSVs go too.
+      fs::remove(figs / fit_csv);
+      fs::remove(figs / st_csv);
+      continue;
+    }
     write_file_atomic(figs / fit_csv, fitness_csv(curves, lowest));
     write_file_atomic(figs / st_csv, structure_csv(runs));
 

@@ -132,6 +132,14 @@ TEST(Study, RunsEveryCellAndSummarizesFromTheRunFiles) {
   const std::string before = slurp(dir / "s/runs/flat-s1/generations.csv");
   ASSERT_EQ(run_quadevo("study --resume " + (dir / "s").string()).status, 0);
   EXPECT_EQ(slurp(dir / "s/runs/flat-s1/generations.csv"), before);
+
+  // A group whose runs are deleted (to be run again) leaves no figure data behind.
+  fs::remove_all(dir / "s/runs/flat-s1");
+  fs::remove_all(dir / "s/runs/flat-s2");
+  ASSERT_EQ(run_quadevo("study summarize " + (dir / "s").string()).status, 0);
+  EXPECT_FALSE(fs::exists(dir / "s/figures/fitness_flat.csv"));
+  EXPECT_FALSE(fs::exists(dir / "s/figures/structure_flat.csv"));
+  EXPECT_TRUE(fs::exists(dir / "s/figures/fitness_rough.csv"));
   fs::remove_all(dir);
 }
 

@@ -7,13 +7,9 @@ set logscale y
 set multiplot layout 2,2 title 'Best fitness against episodes: median and interquartile range over the seeds'
 set title "flat"
 plot "fitness_flat-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_flat-nominal.csv" using 1:2 with lines lw 2 lc 1 title "flat-nominal", \
-     "fitness_flat-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_flat-worst.csv" using 1:2 with lines lw 2 lc 2 title "flat-worst", \
-     "fitness_flat-mean.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_flat-mean.csv" using 1:2 with lines lw 2 lc 3 title "flat-mean"
+     "fitness_flat-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_flat-worst.csv" using 1:2 with lines lw 2 lc 2 title "flat-worst"
 set title "rough:height=0.03,spacing=0.15,seed=1"
-plot "fitness_rough-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_rough-nominal.csv" using 1:2 with lines lw 2 lc 1 title "rough-nominal", \
-     "fitness_rough-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_rough-worst.csv" using 1:2 with lines lw 2 lc 2 title "rough-worst", \
-     "fitness_rough-mean.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_rough-mean.csv" using 1:2 with lines lw 2 lc 3 title "rough-mean"
+plot "fitness_rough-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_rough-nominal.csv" using 1:2 with lines lw 2 lc 1 title "rough-nominal"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:5"
-plot "fitness_slope5-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope5-nominal.csv" using 1:2 with lines lw 2 lc 1 title "slope5-nominal", \
-     "fitness_slope5-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_slope5-worst.csv" using 1:2 with lines lw 2 lc 2 title "slope5-worst"
+plot "fitness_slope5-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope5-nominal.csv" using 1:2 with lines lw 2 lc 1 title "slope5-nominal"
 unset multiplot
