@@ -355,6 +355,17 @@ CLI::App* add_tune_command(CLI::App* adapt, int& status) {
   cmd->add_option("--finalists", t->settings.finalists, "Best distinct candidates of the search that walk the validation set")
       ->capture_default_str();
   cmd->add_option("--sigma0", t->settings.sigma0, "CMA-ES's initial step, of the unit box")->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--choose-by",
+         [t](const std::string& text) {
+           if (text == "all") t->settings.choose_by = ChooseBy::kAll;
+           else if (text == "every-course") t->settings.choose_by = ChooseBy::kEveryCourse;
+           else throw_input_error("--choose-by", "", "every-course or all", "'" + text + "'");
+         },
+         "How the validation set chooses among the finalists: every-course (default: first the courses on which it is at "
+         "least as good as the library's best single entry, each entry walking the set alone; then crossings, then "
+         "distance) or all (crossings, then distance, over the whole set)")
+      ->type_name("every-course|all");
   cmd->add_option("--seed", t->settings.seed, "Seed of the search's random streams")->capture_default_str();
   cmd->add_option("--workers", t->world.workers, "Worker processes (0 = one per core; the files do not depend on it)")
       ->capture_default_str();
@@ -434,6 +445,9 @@ void add_adapt_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--blend", s.blend_seconds, "Joint-target cross-fade after a switch (s)")->capture_default_str();
   cmd->add_option("--hold", s.min_hold_seconds, "Minimum time between switches (s)")->capture_default_str();
+  cmd->add_option("--switch-dwell", s.switch_dwell_seconds,
+                  "The entry the estimate asks for must stay the same this long before the switch to it begins (s; 0 = at once)")
+      ->capture_default_str();
   cmd->add_flag("--hold-steeper", s.hold_steeper_slope,
                 "Keep the active slope entry while the estimate is a gentler slope (over a crest)");
   cmd->add_flag("--crest-to-gentler", s.crest_to_gentler_slope,

@@ -36,6 +36,7 @@ std::vector<Field> fields_of(AdaptOptions& o) {
           {&e.rough_enter_factor},     {&e.rough_exit_factor},    {&e.dwell_seconds},
           {&e.rough_exit_dwell_seconds}, {&e.slope_from_rough_dwell_seconds},
           {&s.blend_seconds},          {&s.min_hold_seconds},     {&s.slope_margin_deg}, {&s.slope_tolerance_deg},
+          {&s.switch_dwell_seconds},
           {nullptr, &s.hold_steeper_slope}, {nullptr, &s.crest_to_gentler_slope}, {&s.crest_hold_seconds},
           {&s.stand_before_steeper_seconds}, {&s.stand_on_pitch_deg}, {&s.stand_crouch_rad},
           {nullptr, nullptr, &s.handover}};
@@ -165,6 +166,7 @@ const std::vector<TunedKey>& tuned_keys() {
       {"min_hold_seconds", TunedKind::kReal, 0.2, 3.0},
       {"slope_margin_deg", TunedKind::kReal, 0.0, 6.0},
       {"slope_tolerance_deg", TunedKind::kReal, 1.0, 12.0},
+      {"switch_dwell_seconds", TunedKind::kOptional, 0.02, 0.5},
       {"hold_steeper_slope", TunedKind::kBool, 0.0, 1.0},
       {"crest_to_gentler_slope", TunedKind::kBool, 0.0, 1.0},
       {"crest_hold_seconds", TunedKind::kOptional, 1.0, 15.0},
@@ -269,6 +271,12 @@ nlohmann::ordered_json tuned_json(const AdaptOptions& options) {
   return j;
 }
 
+const char* to_string(ChooseBy rule) { return rule == ChooseBy::kAll ? "all" : "every-course"; }
+
+bool at_least_as_good(const CourseSummary& a, const CourseSummary& b) {
+  return a.crossed > b.crossed || (a.crossed == b.crossed && a.mean_distance >= b.mean_distance);
+}
+
 double course_set_score(int crossed, double mean_distance) {
   // A crossing outweighs any distance: the mean distance of a 12 m course is below 100 m.
   return -(static_cast<double>(crossed) + mean_distance / 100.0);
@@ -303,6 +311,7 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   record["population"] = settings.population;
   record["finalists"] = settings.finalists;
   record["sigma0"] = settings.sigma0;
+  record["choose_by"] = to_string(settings.choose_by);
   record["seed"] = settings.seed;
   record["start"] = settings.start_file.empty() ? "the built-in defaults" : settings.start_file;
   record["start_settings"] = tuned_json(settings.start);
@@ -428,34 +437,76 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   std::vector<AdaptOptions> options;
   for (const Candidate* c : finalists) options.push_back(decode_tuned(c->u, settings.start));
   options.push_back(settings.start);  // exactly the starting settings, the baseline
-  const auto val = walk_set(validation, options, library, make_world, workers);
+  // Under every-course the library's entries, each alone, walk the set too:
+  // per course the best of them is what a finalist must match.
+  const bool every_course = settings.choose_by == ChooseBy::kEveryCourse;
+  std::vector<AdaptOptions> walked = options;
+  if (every_course) {
+    for (std::size_t i = 0; i < library.entries.size(); ++i) {
+      AdaptOptions only = settings.start;
+      only.fixed_entry = static_cast<int>(i);
+      walked.push_back(only);
+    }
+  }
+  const auto val = walk_set(validation, walked, library, make_world, workers);
+  const std::size_t courses = val.front().size() - 1;  // the last summary is "all"
+  std::vector<const CourseSummary*> best_single(courses, nullptr);
+  for (std::size_t i = options.size(); i < walked.size(); ++i)
+    for (std::size_t c = 0; c < courses; ++c)
+      if (!best_single[c] || !at_least_as_good(*best_single[c], val[i][c])) best_single[c] = &val[i][c];
+  const auto matched = [&](std::size_t k) {
+    int n = 0;
+    for (std::size_t c = 0; c < courses; ++c) n += at_least_as_good(val[k][c], *best_single[c]) ? 1 : 0;
+    return n;
+  };
   std::size_t chosen = 0;
   const auto val_score = [&](std::size_t k) { return course_set_score(val[k].back().crossed, val[k].back().mean_distance); };
-  for (std::size_t k = 1; k < options.size(); ++k)
-    if (val_score(k) < val_score(chosen)) chosen = k;
+  for (std::size_t k = 1; k < options.size(); ++k) {
+    if (every_course && matched(k) != matched(chosen)) {
+      if (matched(k) > matched(chosen)) chosen = k;
+    } else if (val_score(k) < val_score(chosen)) {
+      chosen = k;
+    }
+  }
 
-  std::string csv = csv_header("finalist,train_generation,train_index,train_score");
+  std::string csv = every_course ? csv_header("finalist,train_generation,train_index,train_score,courses_matched")
+                                 : csv_header("finalist,train_generation,train_index,train_score");
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < options.size(); ++k) {
     const CourseSummary& all = val[k].back();
     const bool start = k == finalists.size();
-    csv += (start ? std::string("start,,,") : std::to_string(k) + "," + std::to_string(finalists[k]->generation) + "," +
-                                                 std::to_string(finalists[k]->index) + "," + format_double(finalists[k]->score)) +
-           "," + format_double(val_score(k)) + "," + std::to_string(all.crossed) + "," + std::to_string(all.episodes) + "," +
-           format_double(all.mean_distance) + settings_cells(options[k]) + "\n";
+    std::vector<std::string> cells;
+    if (start) cells = {"start", "", "", ""};
+    else cells = {std::to_string(k), std::to_string(finalists[k]->generation), std::to_string(finalists[k]->index),
+                  format_double(finalists[k]->score)};
+    if (every_course) cells.push_back(std::to_string(matched(k)));
+    for (const std::string& cell : {format_double(val_score(k)), std::to_string(all.crossed), std::to_string(all.episodes),
+                                    format_double(all.mean_distance)})
+      cells.push_back(cell);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i > 0) csv.push_back(',');
+      csv.append(cells[i]);
+    }
+    csv.append(settings_cells(options[k])).push_back('\n');
     nlohmann::ordered_json per = nlohmann::ordered_json::array();
     for (const CourseSummary& s : val[k])
       per.push_back({{"course", s.name}, {"crossed", s.crossed}, {"episodes", s.episodes}, {"fell", s.fell},
                      {"mean_distance", s.mean_distance}});
-    rows.push_back({{"finalist", start ? nlohmann::ordered_json("start") : nlohmann::ordered_json(k)},
-                    {"validation", per}, {"settings", tuned_json(options[k])}});
+    nlohmann::ordered_json row = {{"finalist", start ? nlohmann::ordered_json("start") : nlohmann::ordered_json(k)},
+                                  {"validation", per}};
+    if (every_course) row["courses_matched"] = matched(k);
+    row["settings"] = tuned_json(options[k]);
+    rows.push_back(row);
   }
   write_file_atomic(dir / "validation.csv", csv);
   const bool start_chosen = chosen == finalists.size();
   const std::string why =
       start_chosen ? "the starting settings (" + record["start"].get<std::string>() + "): no finalist of the search did better on the validation set"
                    : "finalist " + std::to_string(chosen) + " of the search (generation " + std::to_string(finalists[chosen]->generation) +
-                         ", candidate " + std::to_string(finalists[chosen]->index) + "), the best on the validation set";
+                         ", candidate " + std::to_string(finalists[chosen]->index) + "), the best on the validation set" +
+                         (every_course ? " (" + std::to_string(matched(chosen)) + " of " + std::to_string(courses) +
+                                             " courses at least as good as the best single entry, then crossings, then distance)"
+                                       : std::string());
   write_file_atomic(dir / "adapt.toml",
                     tuned_adapt_toml(options[chosen], "The adaptive controller's settings that `quadevo adapt tune` chose:\n" + why +
                                                           " (validation.csv beside this file).\n"
@@ -477,6 +528,17 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   out["library"] = "library.json";
   out["settings"] = tuned_json(options[chosen]);
   out["finalists"] = rows;
+  if (every_course) {
+    nlohmann::ordered_json base = nlohmann::ordered_json::array();
+    for (std::size_t i = options.size(); i < walked.size(); ++i) {
+      nlohmann::ordered_json per = nlohmann::ordered_json::array();
+      for (const CourseSummary& s : val[i])
+        per.push_back({{"course", s.name}, {"crossed", s.crossed}, {"episodes", s.episodes}, {"fell", s.fell},
+                       {"mean_distance", s.mean_distance}});
+      base.push_back({{"only", library.entries[i - options.size()].label}, {"validation", per}});
+    }
+    out["single_entries"] = base;
+  }
   write_file_atomic(dir / "finished.json", out.dump(2) + "\n");
   fs::remove(checkpoint);  // candidates.csv keeps every candidate
   out["dir"] = dir.string();

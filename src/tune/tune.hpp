@@ -17,6 +17,7 @@
 
 #include "adapt/course_run.hpp"
 #include "adapt/course_set.hpp"
+#include "adapt/course_set_run.hpp"
 #include "adapt/library.hpp"
 #include "eval/world.hpp"
 
@@ -49,6 +50,18 @@ std::string tuned_adapt_toml(const AdaptOptions& options, const std::string& com
 // The same keys as JSON, key -> value.
 nlohmann::ordered_json tuned_json(const AdaptOptions& options);
 
+// How the finalists are chosen on the validation set:
+//   kAll         crossings, then distance, over the whole set;
+//   kEveryCourse first the number of courses on which the finalist is at
+//                least as good as the library's best single entry there
+//                (crossings, then distance: each entry alone walks the set
+//                too), then as kAll. A controller that loses to one of its
+//                own gaits on some ground is worse than none there.
+enum class ChooseBy { kAll, kEveryCourse };
+const char* to_string(ChooseBy rule);
+// a at least as good as b on one course: more crossings, or as many and no less distance.
+bool at_least_as_good(const CourseSummary& a, const CourseSummary& b);
+
 struct TuneSettings {
   std::string library_file;
   std::string train, validation;  // FILE[#SET]
@@ -56,6 +69,7 @@ struct TuneSettings {
   int population = 12;            // candidates a generation (lambda, >= 5)
   int finalists = 4;              // best distinct candidates of the search that walk the validation set
   double sigma0 = 0.3;            // initial step, of the unit box
+  ChooseBy choose_by = ChooseBy::kEveryCourse;
   std::uint64_t seed = 1;
   AdaptOptions start;             // candidate 0 of generation 0, and the baseline on validation
   std::string start_file;         // where `start` came from ("" = the built-in defaults)

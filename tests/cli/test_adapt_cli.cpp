@@ -217,7 +217,7 @@ TEST(LibraryCli, AdaptRejectsBadFlags) {
 // --adapt-config FILE sets the controller from a run config's [adapt]
 // section: the same params as the flags it stands for, exclusive with them,
 // every key checked; and configs/adapt/slope-courses.toml replays a course D
-// of docs/results/adapt-tune-2/test/hand-chosen.json bit for bit.
+// of docs/results/adapt-tune-3/test/hand-chosen.json bit for bit.
 TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
   const fs::path src(QUADEVO_SOURCE_DIR);
   const std::string lib = (src / "configs/library/library.json").string();
@@ -254,7 +254,7 @@ TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
   EXPECT_NE(bad.err.find("none.toml"), std::string::npos) << bad.err;
 
   // A crossed course D of the committed test walk with these settings.
-  const nlohmann::json hand_chosen = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune-2/test/hand-chosen.json"));
+  const nlohmann::json hand_chosen = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune-3/test/hand-chosen.json"));
   ASSERT_EQ(hand_chosen["adapt_config"], "configs/adapt/slope-courses.toml");
   nlohmann::json committed;
   for (const auto& e : hand_chosen["episodes"])
@@ -272,14 +272,14 @@ TEST(LibraryCli, AdaptConfigFileSetsTheControllerAsItsFlagsDo) {
 }
 
 // The shipped library carries the settings the search chose
-// (docs/results/adapt-tune-2): `quadevo adapt configs/library/library.json`
+// (docs/results/adapt-tune-3): `quadevo adapt configs/library/library.json`
 // with no flag uses them and walks a committed test course of
-// docs/results/adapt-tune-2/test/tuned.json bit for bit; a flag given
+// docs/results/adapt-tune-3/test/tuned.json bit for bit; a flag given
 // replaces its key alone; --adapt-config replaces them all.
 TEST(LibraryCli, TheShippedLibraryCarriesTheTunedSettingsAndWalksTheReportedCourse) {
   const fs::path src(QUADEVO_SOURCE_DIR);
   const std::string lib = (src / "configs/library/library.json").string();
-  const nlohmann::json tuned = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune-2/test/tuned.json"));
+  const nlohmann::json tuned = nlohmann::json::parse(slurp(src / "docs/results/adapt-tune-3/test/tuned.json"));
   const nlohmann::json want = tuned["params"];
   const nlohmann::json shipped = nlohmann::json::parse(slurp(lib));
   EXPECT_EQ(shipped["controller"], want) << "the library holds the search's choice";
@@ -551,10 +551,80 @@ TEST(AdaptTune, ResumesAfterAKillToTheSameBytesOnAnyWorkersAndItsChoiceLoads) {
   const auto other = run_quadevo(search + a.string() + " --seed 2");
   EXPECT_EQ(other.status, 2);
   EXPECT_NE(other.err.find((a / "tune.json").string() + ": expected the same search"), std::string::npos) << other.err;
+  const auto bad_rule = run_quadevo("adapt tune " + lib + " --courses " + train + " --validate " + validation +
+                                    " --choose-by best --out " + (dir / "c").string());
+  EXPECT_EQ(bad_rule.status, 2);
+  EXPECT_NE(bad_rule.err.find("--choose-by: expected every-course or all, got 'best'"), std::string::npos) << bad_rule.err;
   const auto small = run_quadevo("adapt tune " + lib + " --courses " + train + " --validate " + validation +
                                  " --population 4 --out " + (dir / "c").string());
   EXPECT_EQ(small.status, 2);
   EXPECT_NE(small.err.find("--population: expected at least 5"), std::string::npos) << small.err;
+  fs::remove_all(dir);
+}
+
+// Per validation course, a candidate at least as good as b: more crossings, or as many and no less distance.
+bool at_least(const nlohmann::json& a, const nlohmann::json& b) {
+  return a["crossed"].get<int>() > b["crossed"].get<int>() ||
+         (a["crossed"] == b["crossed"] && a["mean_distance"].get<double>() >= b["mean_distance"].get<double>());
+}
+
+// --choose-by every-course (the default) walks each library entry alone on
+// the validation set and chooses the finalist that is at least as good as
+// the best of them on the most courses, then the best over the whole set;
+// --choose-by all only the latter. Checked against the per-course numbers
+// that finished.json records.
+TEST(AdaptTune, EveryCourseChoosesByTheCoursesOnWhichItMatchesTheBestSingleEntry) {
+  const fs::path dir = scratch_dir("adapt_tune_choice");
+  const std::string lib = tiny_library(dir, {"flat", "rough"});
+  const std::string train = (dir / "train.toml").string(), validation = (dir / "validation.toml").string();
+  write_text(train, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
+                    "seeds = [11, 12]\n");
+  write_text(validation, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
+                         "seeds = [31, 32]\n[[course]]\nname = \"B\"\nterrain = \"flat\"\nseeds = [33]\n");
+  const std::string search = "adapt tune " + lib + " --courses " + train + " --validate " + validation +
+                             " --generations 1 --population 6 --finalists 4 --workers 2 --out ";
+  const auto every = run_quadevo(search + (dir / "every").string());
+  ASSERT_EQ(every.status, 0) << every.err;
+  const auto done = nlohmann::json::parse(slurp(dir / "every" / "finished.json"));
+  ASSERT_EQ(done["single_entries"].size(), 2u) << "flat and rough, each alone";
+  const auto& singles = done["single_entries"];
+  EXPECT_EQ(singles[0]["only"], "flat");
+  const auto score = [](const nlohmann::json& row) {
+    const auto& all = row["validation"].back();
+    return -(all["crossed"].get<double>() + all["mean_distance"].get<double>() / 100.0);
+  };
+  int best_matched = -1;
+  for (const auto& row : done["finalists"]) {
+    int matched = 0;
+    for (std::size_t c = 0; c < 2; ++c) {  // A and B; the last summary is "all"
+      const nlohmann::json* best = &singles[0]["validation"][c];
+      if (!at_least(*best, singles[1]["validation"][c])) best = &singles[1]["validation"][c];
+      matched += at_least(row["validation"][c], *best) ? 1 : 0;
+    }
+    EXPECT_EQ(row["courses_matched"], matched) << row["finalist"];
+    best_matched = std::max(best_matched, matched);
+  }
+  const auto chosen_row = [](const nlohmann::json& d) {
+    for (const auto& row : d["finalists"])
+      if (row["finalist"] == d["chosen"]) return row;
+    return nlohmann::json();
+  };
+  const nlohmann::json chosen = chosen_row(done);
+  ASSERT_FALSE(chosen.is_null());
+  EXPECT_EQ(chosen["courses_matched"], best_matched);
+  for (const auto& row : done["finalists"])
+    if (row["courses_matched"] == best_matched) EXPECT_LE(score(chosen), score(row)) << row["finalist"];
+  EXPECT_NE(slurp(dir / "every" / "validation.csv").find("train_score,courses_matched,score"), std::string::npos);
+  EXPECT_NE(slurp(dir / "every" / "tune.json").find("\"choose_by\": \"every-course\""), std::string::npos);
+
+  const auto all = run_quadevo(search + (dir / "all").string() + " --choose-by all");
+  ASSERT_EQ(all.status, 0) << all.err;
+  const auto by_all = nlohmann::json::parse(slurp(dir / "all" / "finished.json"));
+  EXPECT_FALSE(by_all.contains("single_entries"));
+  const nlohmann::json chosen_all = chosen_row(by_all);
+  ASSERT_FALSE(chosen_all.is_null());
+  for (const auto& row : by_all["finalists"]) EXPECT_LE(score(chosen_all), score(row)) << row["finalist"];
+  EXPECT_EQ(slurp(dir / "all" / "candidates.csv"), slurp(dir / "every" / "candidates.csv")) << "the same search";
   fs::remove_all(dir);
 }
 

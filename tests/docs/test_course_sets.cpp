@@ -47,7 +47,8 @@ std::map<std::uint64_t, std::string> evolution_seeds() {
   return out;
 }
 
-const char* const kSets[] = {"courses/train.toml", "courses/validation.toml", "courses/test.toml"};
+// The retired test set stays disjoint too: its seeds have been looked at.
+const char* const kSets[] = {"courses/train.toml", "courses/validation.toml", "courses/test.toml", "courses/retired/test-1.toml"};
 
 TEST(CourseSets, DisjointAndOnGroundNoEvolutionWalked) {
   const std::map<std::uint64_t, std::string> evolved = evolution_seeds();
