@@ -156,7 +156,6 @@ AdaptiveController::AdaptiveController(const ControllerLibrary& library, const E
   }
   blend_samples_ = std::max(1, static_cast<int>(std::lround(switching_.blend_seconds / dt_)));
   hold_samples_ = static_cast<int>(std::lround(switching_.min_hold_seconds / dt_));
-  switch_dwell_samples_ = static_cast<int>(std::lround(switching_.switch_dwell_seconds / dt_));
   stand_samples_ = static_cast<int>(std::lround(switching_.stand_before_steeper_seconds / dt_));
   crest_hold_samples_ = static_cast<int>(std::lround(switching_.crest_hold_seconds / dt_));
   start_ = fixed_ >= 0 ? fixed_ : 0;
@@ -179,8 +178,6 @@ void AdaptiveController::reset(int entry) {
   held_samples_ = 0;
   crest_timeouts_ = 0;
   since_switch_ = hold_samples_;  // a switch may come as soon as the estimate asks
-  pending_ = -1;
-  pending_samples_ = 0;
   switches_ = 0;
   stepped_neurons_ = nets_[static_cast<std::size_t>(entry)].neuron_count();
   if (switching_.handover == Handover::kRunning && fixed_ < 0) {
@@ -230,8 +227,6 @@ void AdaptiveController::begin_switch(int entry) {
   blend_weight_ = 0.0;
   since_switch_ = 0;
   held_samples_ = 0;
-  pending_ = -1;
-  pending_samples_ = 0;
   ++switches_;
 }
 
@@ -287,18 +282,9 @@ void AdaptiveController::step(const SensorInputs& inputs, double pitch, double r
     const int want = select_entry(library_, estimate, active_, switching_);
     const int unheld = crest_hold_samples_ > 0 ? count_crest_hold(estimate, want) : -1;
     if (ready) {
-      // The switch dwell counts the samples in a row on which a switch could
-      // start and the estimate asks for the same other entry.
       if (want >= 0 && want != active_) {
-        pending_samples_ = want == pending_ ? pending_samples_ + 1 : 1;
-        pending_ = want;
-      } else {
-        pending_ = -1;
-        pending_samples_ = 0;
-      }
-      if (pending_ >= 0 && pending_samples_ >= std::max(1, switch_dwell_samples_)) {
         begin_switch(want);
-      } else if (pending_ < 0 && held_samples_ >= crest_hold_samples_ && unheld >= 0 && unheld != active_) {
+      } else if (held_samples_ >= crest_hold_samples_ && unheld >= 0 && unheld != active_) {
         const int down = switching_.crest_to_gentler_slope ? next_gentler_slope(library_, active_) : -1;
         ++crest_timeouts_;
         begin_switch(down >= 0 ? down : unheld);

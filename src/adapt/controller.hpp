@@ -129,8 +129,6 @@ class AdaptiveController final : public Controller {
   int active_ = 0, previous_ = -1;
   int blend_samples_ = 0, blend_done_ = 0;  // blend length and progress (samples)
   int hold_samples_ = 0, since_switch_ = 0;
-  int switch_dwell_samples_ = 0;            // switch_dwell_seconds
-  int pending_ = -1, pending_samples_ = 0;  // the entry asked for, and for how many samples in a row
   int stand_samples_ = 0, stand_left_ = 0;  // the stance before a steeper slope entry (samples)
   bool from_stance_ = false;                // the blend fades in from the stance, not an entry
   bool reflex_ = false;                     // the stance held now was started by the pitch

@@ -445,9 +445,6 @@ void add_adapt_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--blend", s.blend_seconds, "Joint-target cross-fade after a switch (s)")->capture_default_str();
   cmd->add_option("--hold", s.min_hold_seconds, "Minimum time between switches (s)")->capture_default_str();
-  cmd->add_option("--switch-dwell", s.switch_dwell_seconds,
-                  "The entry the estimate asks for must stay the same this long before the switch to it begins (s; 0 = at once)")
-      ->capture_default_str();
   cmd->add_flag("--hold-steeper", s.hold_steeper_slope,
                 "Keep the active slope entry while the estimate is a gentler slope (over a crest)");
   cmd->add_flag("--crest-to-gentler", s.crest_to_gentler_slope,

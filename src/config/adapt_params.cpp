@@ -74,9 +74,6 @@ void validate_switch_params(const SwitchParams& p, const std::string& where) {
   if (!(p.slope_tolerance_deg >= 0.0 && p.slope_tolerance_deg <= 90.0)) {
     fail("slope_tolerance_deg", "an angle in [0, 90] deg", p.slope_tolerance_deg);
   }
-  if (!(p.switch_dwell_seconds >= 0.0 && p.switch_dwell_seconds <= 10.0)) {
-    fail("switch_dwell_seconds", "a time in [0, 10] s", p.switch_dwell_seconds);
-  }
   if (p.crest_to_gentler_slope && !p.hold_steeper_slope) {
     throw_input_error(where, "crest_to_gentler_slope", "false without hold_steeper_slope (--hold-steeper)", "true");
   }

@@ -60,13 +60,6 @@ struct SwitchParams {
   double min_hold_seconds = 1.0;  // no new switch sooner than this after the last one began (s)
   double slope_margin_deg = 2.0;  // another slope entry must be this much nearer in angle to replace the active one
   double slope_tolerance_deg = 5.0;  // a slope entry suits an estimated slope only within this angle
-  // The entry the estimate asks for must stay the same for this long (s),
-  // without a break, before the switch to it begins. The estimate's slope
-  // angle follows the incline window, so with a short window one bump of
-  // rough ground reads as a slope for a few samples; a gait switched for
-  // that stands or stumbles on level ground (docs/adaptive.md#the-switch-dwell).
-  // 0 = at once.
-  double switch_dwell_seconds = 0.0;
   // Over a crest the estimated incline falls through every angle between the
   // slope's and 0 while the hind legs still stand on the slope; a gentler
   // gait chosen then slides back and falls (docs/adaptive.md#crests). If set,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/json_text.hpp"
 
@@ -78,8 +79,20 @@ nlohmann::ordered_json controller_settings_json(const ControllerSettings& settin
   return w.out;
 }
 
-ControllerSettings controller_settings_from_json(const nlohmann::json& j, const std::string& file, const std::string& where) {
+ControllerSettings controller_settings_from_json(const nlohmann::json& in, const std::string& file, const std::string& where) {
   ControllerSettings s;
+  // A removed key (docs/adaptive.md#removed-keys) at the value now built in
+  // reads as absent, so that the libraries written with it still load.
+  nlohmann::json j = in;
+  if (j.is_object() && j.contains("switch_dwell_seconds")) {
+    const nlohmann::json& v = j["switch_dwell_seconds"];
+    if (!(v.is_number() && v.get<double>() == 0.0))
+      throw_input_error(file, where + ".switch_dwell_seconds",
+                        "no such key: it was removed from the controller (docs/adaptive.md#removed-keys); a file from "
+                        "before may keep it only at 0",
+                        describe_json_value(v));
+    j.erase("switch_dwell_seconds");
+  }
   JsonReader r(j, file, where);
   r.require_object(j, where);
   visit_controller_settings(s.estimator, s.switching, r);

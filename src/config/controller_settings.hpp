@@ -34,8 +34,6 @@ void visit_controller_settings(EstimatorParams& e, SwitchParams& s, V& v) {
   v.real("min_hold_seconds", s.min_hold_seconds, 0.0, 60.0, "no new switch sooner than this after the last one began (s)");
   v.real("slope_margin_deg", s.slope_margin_deg, 0.0, 45.0, "another slope entry must be this much nearer in angle to replace the active one (deg)");
   v.real("slope_tolerance_deg", s.slope_tolerance_deg, 0.0, 90.0, "a slope entry suits an estimated slope only within this angle (deg)");
-  v.real("switch_dwell_seconds", s.switch_dwell_seconds, 0.0, 10.0,
-         "the entry the estimate asks for must stay the same this long before the switch to it begins (s); 0 = at once");
   v.boolean("hold_steeper_slope", s.hold_steeper_slope,
             "keep the active slope entry while the estimate is a gentler slope of the same sign (over a crest)");
   v.boolean("crest_to_gentler_slope", s.crest_to_gentler_slope,

@@ -36,7 +36,6 @@ std::vector<Field> fields_of(AdaptOptions& o) {
           {&e.rough_enter_factor},     {&e.rough_exit_factor},    {&e.dwell_seconds},
           {&e.rough_exit_dwell_seconds}, {&e.slope_from_rough_dwell_seconds},
           {&s.blend_seconds},          {&s.min_hold_seconds},     {&s.slope_margin_deg}, {&s.slope_tolerance_deg},
-          {&s.switch_dwell_seconds},
           {nullptr, &s.hold_steeper_slope}, {nullptr, &s.crest_to_gentler_slope}, {&s.crest_hold_seconds},
           {&s.stand_before_steeper_seconds}, {&s.stand_on_pitch_deg}, {&s.stand_crouch_rad},
           {nullptr, nullptr, &s.handover}};
@@ -166,7 +165,6 @@ const std::vector<TunedKey>& tuned_keys() {
       {"min_hold_seconds", TunedKind::kReal, 0.2, 3.0},
       {"slope_margin_deg", TunedKind::kReal, 0.0, 6.0},
       {"slope_tolerance_deg", TunedKind::kReal, 1.0, 12.0},
-      {"switch_dwell_seconds", TunedKind::kOptional, 0.02, 0.5},
       {"hold_steeper_slope", TunedKind::kBool, 0.0, 1.0},
       {"crest_to_gentler_slope", TunedKind::kBool, 0.0, 1.0},
       {"crest_hold_seconds", TunedKind::kOptional, 1.0, 15.0},
@@ -325,8 +323,13 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   fs::create_directories(dir);
   const fs::path record_file = dir / "tune.json";
   const std::string record_text = record.dump(2) + "\n";
+  // The searches before --choose-by recorded no rule; theirs was "all".
+  nlohmann::ordered_json before_rule = record;
+  before_rule.erase("choose_by");
+  const bool old_record_ok = settings.choose_by == ChooseBy::kAll;
   if (fs::exists(record_file)) {
-    if (read_file(record_file) != record_text)
+    const std::string saved = read_file(record_file);
+    if (saved != record_text && !(old_record_ok && saved == before_rule.dump(2) + "\n"))
       throw_input_error(record_file.string(), "", "the same search (library, course sets, settings and world as this command's)",
                         "another search; give another --out");
   } else {

@@ -2,7 +2,7 @@
 """test_table.py on a tiny course set walked by the binary (the adaptive
 controller and one gait alone): each cell states that result's summary, a
 result of another set is refused with status 2, and the committed tables
-(test.md of docs/results/adapt-tune and adapt-tune-2) regenerate byte for
+(test.md of docs/results/adapt-tune, adapt-tune-2 and adapt-tune-3) regenerate byte for
 byte from their committed results, as do the settings tables
 (settings_table.py).
 usage: test_test_table.py SOURCE_DIR"""
@@ -63,8 +63,11 @@ with tempfile.TemporaryDirectory() as tmp:
 # The committed tables, from their committed results (each table's files are
 # in the folder named beside it).
 results = os.path.join(root, "docs", "results", "adapt-tune")
-for table, folder in (("test.md", "test"), (os.path.join("..", "adapt-tune-2", "test.md"), os.path.join("..", "adapt-tune-2", "test")),
-                      (os.path.join("..", "adapt-tune-2", "why", "table.md"), os.path.join("..", "adapt-tune-2", "why"))):
+tables = [("test.md", "test")]
+for search in ("adapt-tune-2", "adapt-tune-3"):
+    tables += [(os.path.join("..", search, "test.md"), os.path.join("..", search, "test")),
+               (os.path.join("..", search, "why", "table.md"), os.path.join("..", search, "why"))]
+for table, folder in tables:
     committed = os.path.join(results, table)
     if not os.path.exists(committed):
         continue
@@ -81,7 +84,7 @@ for table, folder in (("test.md", "test"), (os.path.join("..", "adapt-tune-2", "
             failures.append("docs/results/adapt-tune/%s does not regenerate byte for byte from its results" % table)
 
 # The committed settings tables, each from its search's files and the shipped library.
-for search in ("adapt-tune", "adapt-tune-2"):
+for search in ("adapt-tune", "adapt-tune-2", "adapt-tune-3"):
     settings = os.path.join(root, "docs", "results", search, "settings.md")
     if not os.path.exists(settings):
         continue

@@ -485,69 +485,6 @@ TEST(Controller, CrestHoldGivesWayAfterItsTimeout) {
   }
 }
 
-// With switch_dwell_seconds the entry the estimate asks for must stay the
-// same that long before the switch begins: a pitch spike as short as one
-// bump of rough ground (a few samples through a short incline window) no
-// longer switches the flat gait to a climbing one, a held slope still does,
-// one dwell later than without it. The estimate comes from the body pitch
-// over a stance on level legs.
-TEST(Controller, SwitchDwellIgnoresAnEstimateShorterThanIt) {
-  ControllerLibrary lib;
-  lib.entries.push_back(entry("flat", shaped_genome({1})));
-  lib.entries.push_back(entry("slope:14", shaped_genome({1})));
-  EstimatorParams ep;  // short windows and dwell: the estimate follows within a few samples
-  ep.dwell_seconds = 0.0;
-  ep.incline_window_seconds = 0.05;
-  ep.rough_window_seconds = 0.05;
-  ep.slope_enter_deg = 1.0;
-  ep.slope_exit_deg = 0.5;
-  ep.rough_enter_factor = 100.0;  // a spike is no rough ground here
-  ep.rough_exit_factor = 50.0;
-  const double deg = M_PI / 180.0;
-  // Steps at pitch_deg; returns the first sample (from the call) with a switch, or -1.
-  auto walk = [&](AdaptiveController& c, double pitch_deg, int samples) {
-    Level s;
-    JointAngles t{};
-    const int before = c.switch_count();
-    int at = -1;
-    for (int k = 0; k < samples; ++k) {
-      c.step(s.inputs, pitch_deg * deg, 0.0, s.contact, s.angles, t);
-      if (at < 0 && c.switch_count() > before) at = k;
-    }
-    return at;
-  };
-  SwitchParams sp;
-  sp.slope_tolerance_deg = 5.0;  // slope:14 suits an estimate of 9 deg and more
-  for (double dwell : {0.0, 0.1}) {
-    sp.switch_dwell_seconds = dwell;
-    AdaptiveController c(lib, ep, sp, default_robot(), kDt);
-    c.reset(0);
-    walk(c, 2.0, 100);  // a gentle slope estimate: no entry suits it, flat stays
-    ASSERT_EQ(c.active(), 0);
-    // A 12-deg spike of 8 samples: the estimate suits slope:14 for fewer than 10 samples.
-    const int spike = walk(c, 12.0, 8);
-    walk(c, 2.0, 100);
-    if (dwell == 0.0) {
-      EXPECT_GE(spike, 0) << "at once: the spike switches";
-      continue;
-    }
-    EXPECT_EQ(spike, -1) << "the dwell outlasts the spike";
-    EXPECT_EQ(c.active(), 0);
-    EXPECT_EQ(c.switch_count(), 0);
-    // A held slope switches, on the 10th sample that asks for it.
-    SwitchParams none = sp;
-    none.switch_dwell_seconds = 0.0;
-    AdaptiveController at_once(lib, ep, none, default_robot(), kDt);
-    at_once.reset(0);
-    walk(at_once, 2.0, 100);
-    const int first = walk(at_once, 12.0, 100);
-    const int held = walk(c, 12.0, 100);
-    ASSERT_GE(first, 0);
-    EXPECT_EQ(held - first, 9) << "ten samples in a row, the first of them the one that switched at once";
-    EXPECT_EQ(c.active(), 1);
-  }
-}
-
 // A switch to a steeper slope entry holds the stance for
 // stand_before_steeper_seconds, with the incoming oscillator waiting, then
 // fades in from the stance; a switch to a gentler entry does not stand (and

@@ -113,6 +113,15 @@ TEST(Library, CarriesTheControllersSettings) {
   EXPECT_NE(bad(R"({"crest_to_gentler_slope": true})").find("crest_to_gentler_slope: expected false without hold_steeper_slope"),
             std::string::npos) << "checked as the controller checks it";
   EXPECT_NE(bad("3").find("lib.json: controller: expected an object"), std::string::npos);
+  // A removed key (docs/adaptive.md#removed-keys): at its built-in value it reads as absent, else it is refused.
+  const ControllerLibrary removed = library_from_text(
+      R"({"format": "quadevo-controller-library", "version": 1, "controller": {"switch_dwell_seconds": 0.0, "blend_seconds": 0.25},
+          "entries": []})", "tune.json", ".");
+  ASSERT_TRUE(removed.controller.has_value());
+  EXPECT_EQ(removed.controller->switching.blend_seconds, 0.25);
+  EXPECT_EQ(controller_settings_json(*removed.controller).count("switch_dwell_seconds"), 0u);
+  EXPECT_NE(bad(R"({"switch_dwell_seconds": 0.1})").find("lib.json: controller.switch_dwell_seconds: expected no such key: it was removed"),
+            std::string::npos);
 }
 
 TEST(Library, LabelsAreTerrainSpecsWithAClass) {

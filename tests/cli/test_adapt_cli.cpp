@@ -625,6 +625,14 @@ TEST(AdaptTune, EveryCourseChoosesByTheCoursesOnWhichItMatchesTheBestSingleEntry
   ASSERT_FALSE(chosen_all.is_null());
   for (const auto& row : by_all["finalists"]) EXPECT_LE(score(chosen_all), score(row)) << row["finalist"];
   EXPECT_EQ(slurp(dir / "all" / "candidates.csv"), slurp(dir / "every" / "candidates.csv")) << "the same search";
+  // A record from before --choose-by has no rule: it is one of --choose-by all.
+  std::string record = slurp(dir / "all" / "tune.json");
+  const std::string rule = "  \"choose_by\": \"all\",\n";
+  ASSERT_NE(record.find(rule), std::string::npos) << record;
+  write_text(dir / "all" / "tune.json", record.erase(record.find(rule), rule.size()));
+  EXPECT_EQ(run_quadevo(search + (dir / "all").string() + " --choose-by all").status, 0);
+  const auto refused = run_quadevo(search + (dir / "all").string());
+  EXPECT_EQ(refused.status, 2) << "the default rule is another search";
   fs::remove_all(dir);
 }
 

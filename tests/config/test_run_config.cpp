@@ -286,11 +286,12 @@ TEST(Config, CrossedScoreNeedsALibraryAndCourses) {
 // loop), another value than the one now built in is refused, naming the key;
 // a run config written now has none.
 TEST(Config, RemovedAdaptKeysLoadButOnlyAtTheirBuiltInValueWhereTheyWouldAct) {
-  const RunConfig old = parse_config("[adapt]\nrough_floor_deg = 0.0\ndefault_baseline_deg = 0.7\n", "old.toml");
+  const RunConfig old =
+      parse_config("[adapt]\nrough_floor_deg = 0.0\ndefault_baseline_deg = 0.7\nswitch_dwell_seconds = 0.0\n", "old.toml");
   EXPECT_TRUE(old.adapt.removed_keys_set.empty());
   const std::string text = config_to_toml(old);
   const std::string loop = "[world]\nterrain = \"slope:20\"\n[adapt]\nlibrary = \"lib.json\"\nentry = \"slope:20\"\n";
-  for (const char* key : {"rough_floor_deg", "default_baseline_deg"}) {
+  for (const char* key : {"rough_floor_deg", "default_baseline_deg", "switch_dwell_seconds"}) {
     EXPECT_EQ(text.find(key), std::string::npos) << key << " is no longer written";
     const std::string set = std::string(key) + " = 0.2\n";
     const RunConfig plain = parse_config("[adapt]\n" + set, "plain.toml");  // a plain run: [adapt] does nothing
