@@ -503,14 +503,18 @@ TEST(AdaptCourses, BadSetsAndFlagsExitWithStatus2) {
 
 namespace quadevo::test {
 
+// A course set of 2 s episodes: course A (a short flat/rough/flat course) on `seeds`, then `more` courses.
+std::string tiny_course_set(const fs::path& file, const std::string& seeds, const std::string& more = "") {
+  write_text(file.string(), "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
+                            "seeds = " + seeds + "\n" + more);
+  return file.string();
+}
+
 TEST(AdaptTune, ResumesAfterAKillToTheSameBytesOnAnyWorkersAndItsChoiceLoads) {
   const fs::path dir = scratch_dir("adapt_tune");
   const std::string lib = tiny_library(dir, {"flat", "rough"});
-  const std::string train = (dir / "train.toml").string(), validation = (dir / "validation.toml").string();
-  write_text(train, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
-                    "seeds = [11, 12]\n");
-  write_text(validation, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
-                         "seeds = [31]\n");
+  const std::string train = tiny_course_set(dir / "train.toml", "[11, 12]");
+  const std::string validation = tiny_course_set(dir / "validation.toml", "[31]");
   const std::string search = "adapt tune " + lib + " --courses " + train + " --validate " + validation +
                              " --generations 2 --population 5 --finalists 2 --out ";
   const fs::path a = dir / "a", b = dir / "b";
@@ -576,11 +580,9 @@ bool at_least(const nlohmann::json& a, const nlohmann::json& b) {
 TEST(AdaptTune, EveryCourseChoosesByTheCoursesOnWhichItMatchesTheBestSingleEntry) {
   const fs::path dir = scratch_dir("adapt_tune_choice");
   const std::string lib = tiny_library(dir, {"flat", "rough"});
-  const std::string train = (dir / "train.toml").string(), validation = (dir / "validation.toml").string();
-  write_text(train, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
-                    "seeds = [11, 12]\n");
-  write_text(validation, "seconds = 2.0\n[[course]]\nname = \"A\"\nterrain = \"course:flat(0.3m),rough:seed={seed}(0.5m),flat(0.5m)\"\n"
-                         "seeds = [31, 32]\n[[course]]\nname = \"B\"\nterrain = \"flat\"\nseeds = [33]\n");
+  const std::string train = tiny_course_set(dir / "train.toml", "[11, 12]");
+  const std::string validation =
+      tiny_course_set(dir / "validation.toml", "[31, 32]", "[[course]]\nname = \"B\"\nterrain = \"flat\"\nseeds = [33]\n");
   const std::string search = "adapt tune " + lib + " --courses " + train + " --validate " + validation +
                              " --generations 1 --population 6 --finalists 4 --workers 2 --out ";
   const auto every = run_quadevo(search + (dir / "every").string());
