@@ -7,7 +7,8 @@ set logscale y
 set multiplot layout 2,2 title 'Best fitness against episodes: median and interquartile range over the seeds'
 set title "flat"
 plot "fitness_flat-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_flat-nominal.csv" using 1:2 with lines lw 2 lc 1 title "flat-nominal", \
-     "fitness_flat-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_flat-worst.csv" using 1:2 with lines lw 2 lc 2 title "flat-worst"
+     "fitness_flat-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_flat-worst.csv" using 1:2 with lines lw 2 lc 2 title "flat-worst", \
+     "fitness_flat-mean.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_flat-mean.csv" using 1:2 with lines lw 2 lc 3 title "flat-mean"
 set title "rough:height=0.03,spacing=0.15,seed=1"
 plot "fitness_rough-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_rough-nominal.csv" using 1:2 with lines lw 2 lc 1 title "rough-nominal"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:5"
