@@ -3,14 +3,16 @@ set key outside right
 set grid
 set xlabel 'episodes requested'
 set ylabel 'best fitness (lower is better)'
-set logscale y
+set yrange [-2:50]
+set label 'falls: off the top' at graph 0.02, graph 0.96
 set multiplot layout 2,2 title 'Best fitness against episodes: median and interquartile range over the seeds'
 set title "flat"
 plot "fitness_flat-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_flat-nominal.csv" using 1:2 with lines lw 2 lc 1 title "flat-nominal", \
      "fitness_flat-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_flat-worst.csv" using 1:2 with lines lw 2 lc 2 title "flat-worst", \
      "fitness_flat-mean.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_flat-mean.csv" using 1:2 with lines lw 2 lc 3 title "flat-mean"
 set title "rough:height=0.03,spacing=0.15,seed=1"
-plot "fitness_rough-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_rough-nominal.csv" using 1:2 with lines lw 2 lc 1 title "rough-nominal"
+plot "fitness_rough-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_rough-nominal.csv" using 1:2 with lines lw 2 lc 1 title "rough-nominal", \
+     "fitness_rough-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_rough-worst.csv" using 1:2 with lines lw 2 lc 2 title "rough-worst"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:5"
 plot "fitness_slope5-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope5-nominal.csv" using 1:2 with lines lw 2 lc 1 title "slope5-nominal"
 unset multiplot
