@@ -122,6 +122,15 @@ std::vector<std::vector<CourseSummary>> walk_set(const CourseSet& set, const std
   return out;
 }
 
+// One walk of the validation set as finished.json keeps it: per course, then "all".
+nlohmann::ordered_json validation_json(const std::vector<CourseSummary>& summaries) {
+  nlohmann::ordered_json per = nlohmann::ordered_json::array();
+  for (const CourseSummary& s : summaries)
+    per.push_back({{"course", s.name}, {"crossed", s.crossed}, {"episodes", s.episodes}, {"fell", s.fell},
+                   {"mean_distance", s.mean_distance}});
+  return per;
+}
+
 std::string csv_header(const std::string& first) {
   std::string h = first + ",score,crossed,episodes,mean_distance";
   for (const TunedKey& k : tuned_keys()) h += std::string(",") + k.key;
@@ -491,12 +500,8 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
       csv.append(cells[i]);
     }
     csv.append(settings_cells(options[k])).push_back('\n');
-    nlohmann::ordered_json per = nlohmann::ordered_json::array();
-    for (const CourseSummary& s : val[k])
-      per.push_back({{"course", s.name}, {"crossed", s.crossed}, {"episodes", s.episodes}, {"fell", s.fell},
-                     {"mean_distance", s.mean_distance}});
     nlohmann::ordered_json row = {{"finalist", start ? nlohmann::ordered_json("start") : nlohmann::ordered_json(k)},
-                                  {"validation", per}};
+                                  {"validation", validation_json(val[k])}};
     if (every_course) row["courses_matched"] = matched(k);
     row["settings"] = tuned_json(options[k]);
     rows.push_back(row);
@@ -533,13 +538,8 @@ nlohmann::ordered_json run_tune(const TuneSettings& settings, const fs::path& di
   out["finalists"] = rows;
   if (every_course) {
     nlohmann::ordered_json base = nlohmann::ordered_json::array();
-    for (std::size_t i = options.size(); i < walked.size(); ++i) {
-      nlohmann::ordered_json per = nlohmann::ordered_json::array();
-      for (const CourseSummary& s : val[i])
-        per.push_back({{"course", s.name}, {"crossed", s.crossed}, {"episodes", s.episodes}, {"fell", s.fell},
-                       {"mean_distance", s.mean_distance}});
-      base.push_back({{"only", library.entries[i - options.size()].label}, {"validation", per}});
-    }
+    for (std::size_t i = options.size(); i < walked.size(); ++i)
+      base.push_back({{"only", library.entries[i - options.size()].label}, {"validation", validation_json(val[i])}});
     out["single_entries"] = base;
   }
   write_file_atomic(dir / "finished.json", out.dump(2) + "\n");
