@@ -280,7 +280,10 @@ LibraryEntry entry_from_run(const std::filesystem::path& dir, const std::string&
   e.cpg = config.world.cpg;
   e.joint_map = config.world.joint_map;
   ojson src;
-  src["run"] = std::filesystem::absolute(dir).lexically_normal().string();
+  // As given, so that a library committed beside its runs names them portably.
+  std::filesystem::path run = dir.lexically_normal();
+  if (!run.has_filename() && run.has_parent_path()) run = run.parent_path();  // "runs/x/" -> "runs/x"
+  src["run"] = run.generic_string();
   src["terrain"] = config.terrain;
   src["seed"] = config.seed;
   src["solver"] = to_string(config.world.episode.solver);

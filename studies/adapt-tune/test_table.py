@@ -9,7 +9,8 @@ Each RESULT.json is the output of `quadevo adapt LIB.json --courses SET`
 Markdown table, a row per result, a column per course of the set: crossings
 of episodes, falls, and the mean distance (m) with its sample standard
 deviation. The files must be of the same set (the same courses and episodes),
-or the script stops with status 2."""
+or the script stops with status 2. Results of different libraries (one entry
+swapped, say) may share a table: then each row names its library."""
 import json
 import os
 import sys
@@ -56,20 +57,21 @@ def main():
     for path, r in zip(paths, results):
         if [(e["course"], e["seed"]) for e in r["episodes"]] != episodes or r["set"] != first["set"]:
             fail("%s: episodes: expected the courses and seeds of %s (set %s), got another set" % (path, paths[0], first["set"]))
-        if r["library"] != first["library"]:
-            fail("%s: library: expected %s, as %s, got %s" % (path, first["library"], paths[0], r["library"]))
+    one_library = all(r["library"] == first["library"] for r in results)
     courses = [s["course"] for s in first["summary"]]
-    lines = ["Written by `studies/adapt-tune/test_table.py` from %s. Set `%s` (`%s`), library `%s`, %g s episodes. "
+    lines = ["Written by `studies/adapt-tune/test_table.py` from %s. Set `%s` (`%s`), %s, %g s episodes. "
              "A cell: courses crossed of episodes, falls, mean distance ± sd (m)."
-             % (", ".join("`%s`" % os.path.basename(p) for p in paths), first["set"], first["courses"], first["library"],
-                first["seconds"]),
+             % (", ".join("`%s`" % os.path.basename(p) for p in paths), first["set"], first["courses"],
+                "library `%s`" % first["library"] if one_library else "the library of each row", first["seconds"]),
              "",
              "| controller | " + " | ".join("course %s" % c if c != "all" else "all" for c in courses) + " |",
              "|---|" + "---:|" * len(courses)]
     names = [controller(r) for r in results]
     for path, r in zip(paths, results):
         name = controller(r)
-        if names.count(name) > 1:  # two rows of the same controller: the file tells them apart
+        if not one_library:
+            name += ", library `%s`" % r["library"]
+        elif names.count(name) > 1:  # two rows of the same controller: the file tells them apart
             name += ", `%s`" % os.path.basename(path)
         cells = ["%d/%d, %d fell, %.2f ± %.2f" % (s["crossed"], s["episodes"], s["fell"], s["mean_distance"], s["sd_distance"])
                  for s in r["summary"]]

@@ -56,6 +56,24 @@ with tempfile.TemporaryDirectory() as tmp:
                 failures.append("%s: cells %s, expected %s" % (key, cells, want))
         if "`flat` alone" not in rows[1] or not rows[0].startswith("| adaptive"):
             failures.append("row names: %s" % rows)
+    # Two libraries in one table: each row names its own.
+    other_library = os.path.join(tmp, "copy.json")
+    with open(library) as src, open(other_library, "w") as dst:
+        dst.write(src.read())
+    files["copy"] = os.path.join(tmp, "copy-walk.json")
+    p = subprocess.run([binary, "adapt", other_library, "--courses", sets["tiny"], "--workers", "2"],
+                       capture_output=True, text=True)
+    with open(files["copy"], "w") as f:
+        f.write(p.stdout)
+    done = subprocess.run([sys.executable, script, out, files["adaptive"], files["copy"]], capture_output=True, text=True)
+    if done.returncode != 0:
+        failures.append("two libraries: " + done.stderr)
+    else:
+        text = open(out).read()
+        rows = [line for line in text.splitlines() if line.startswith("| adaptive")]
+        if ("the library of each row" not in text or len(rows) != 2 or library not in rows[0]
+                or other_library not in rows[1]):
+            failures.append("two libraries: rows %s" % rows)
     bad = subprocess.run([sys.executable, script, out, files["adaptive"], files["other"]], capture_output=True, text=True)
     if bad.returncode != 2 or "expected the courses and seeds" not in bad.stderr:
         failures.append("another set: status %d, %r" % (bad.returncode, bad.stderr))
@@ -67,6 +85,7 @@ tables = [("test.md", "test")]
 for search in ("adapt-tune-2", "adapt-tune-3"):
     tables += [(os.path.join("..", search, "test.md"), os.path.join("..", search, "test")),
                (os.path.join("..", search, "why", "table.md"), os.path.join("..", search, "why"))]
+tables.append((os.path.join("..", "handover", "tuned-entry", "validation.md"), os.path.join("..", "handover", "tuned-entry")))
 for table, folder in tables:
     committed = os.path.join(results, table)
     if not os.path.exists(committed):

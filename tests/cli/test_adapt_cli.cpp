@@ -38,6 +38,22 @@ const char* kCourse = "'course:flat(0.5m),rough(0.5m),slope:14(0.5m)'";
 
 }  // namespace
 
+// A library committed beside its runs must name them the same on another
+// machine: source.run is the directory as given, not made absolute.
+TEST(LibraryCli, AddRecordsTheRunDirectoryAsGiven) {
+  const fs::path dir = scratch_dir("library_relative");
+  const fs::path run = tiny_run(dir);
+  const auto r = run_shell("cd " + dir.string() + " && " + std::string(QUADEVO_BINARY) +
+                           " library add rel.json ./run/ --label flat");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(dir / "rel.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("entries").at(0).at("source").at("run"), "run");
+  ASSERT_EQ(run_quadevo("library add " + (dir / "abs.json").string() + " " + run.string() + " --label flat").status, 0);
+  std::ifstream abs_in(dir / "abs.json");
+  EXPECT_EQ(nlohmann::json::parse(abs_in).at("entries").at(0).at("source").at("run"), run.string());
+}
+
 TEST(LibraryCli, AddShowAndAdapt) {
   const fs::path dir = scratch_dir("library");
   const fs::path run = tiny_run(dir);
