@@ -34,14 +34,16 @@ void validate_estimator_params(const EstimatorParams& p, const std::string& wher
   }
 }
 
-void check_removed_adapt_keys(const AdaptEpisodeParams& params, const std::string& file) {
-  if (params.removed_keys_set.empty()) return;
-  const std::string& first = params.removed_keys_set.front();
-  const std::string key = first.substr(0, first.find(' '));
-  throw_input_error(file, "adapt." + key,
+void throw_removed_key(const std::string& file, const std::string& prefix, const std::string& key_equals_value) {
+  const std::string key = key_equals_value.substr(0, key_equals_value.find(' '));
+  throw_input_error(file, prefix + key,
                     "no such key: it was removed from the controller (docs/adaptive.md#removed-keys); a file from before "
                     "may keep it only at the value now built in",
-                    first);
+                    key_equals_value);
+}
+
+void check_removed_adapt_keys(const AdaptEpisodeParams& params, const std::string& file) {
+  if (!params.removed_keys_set.empty()) throw_removed_key(file, "adapt.", params.removed_keys_set.front());
 }
 
 const char* to_string(Handover handover) {

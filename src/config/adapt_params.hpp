@@ -137,5 +137,8 @@ struct AdaptEpisodeParams {
 // Throws InputError naming `file` and the first of removed_keys_set, if any:
 // for configs whose [adapt] settings drive a controller.
 void check_removed_adapt_keys(const AdaptEpisodeParams& params, const std::string& file);
+// The InputError for a removed key set to another value than the one now
+// built in: names `file` and `prefix` + the key of "key = value".
+[[noreturn]] void throw_removed_key(const std::string& file, const std::string& prefix, const std::string& key_equals_value);
 
 }  // namespace quadevo

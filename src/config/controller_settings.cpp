@@ -14,6 +14,7 @@ class JsonWriter {
  public:
   void real(const char* key, double& v, double, double, const char*) { out[key] = v; }
   void boolean(const char* key, bool& v, const char*) { out[key] = v; }
+  void retired(const char*, double, std::vector<std::string>&) {}  // not written: the key is gone
   template <class E, class Parse, class Name>
   void named(const char* key, E& v, Parse, Name name, const char*) {
     out[key] = name(v);
@@ -42,6 +43,14 @@ class JsonReader : public JsonFieldReader {
     if (!n->is_boolean()) fail(child(where_, key), "true or false", describe_json_value(*n));
     out = n->get<bool>();
   }
+  void retired(const char* key, double built_in, std::vector<std::string>& set_otherwise) {
+    const nlohmann::json* n = find(key);
+    retired_.insert(key);  // read, but not offered as a known key
+    if (!n) return;
+    if (!n->is_number()) fail(child(where_, key), "no such key (it was removed), or the number it had", describe_json_value(*n));
+    const double x = n->get<double>();
+    if (x != built_in) set_otherwise.push_back(std::string(key) + " = " + format_double(x));
+  }
   template <class E, class Parse, class Name>
   void named(const char* key, E& out, Parse parse, Name, const char*) {
     const nlohmann::json* n = find(key);
@@ -52,7 +61,8 @@ class JsonReader : public JsonFieldReader {
   // Unknown keys after the field list has been walked (only_keys needs a fixed list).
   void finish() const {
     std::string known;
-    for (const std::string& k : seen_) known += (known.empty() ? "" : ", ") + k;
+    for (const std::string& k : seen_)
+      if (!retired_.count(k)) known += (known.empty() ? "" : ", ") + k;
     for (const auto& [key, unused] : j_.items()) {
       (void)unused;
       if (!seen_.count(key)) fail(child(where_, key), "a key of the controller's settings (" + known + "; docs/config.md)", "an unknown key");
@@ -68,6 +78,7 @@ class JsonReader : public JsonFieldReader {
   const nlohmann::json& j_;
   const std::string& where_;
   std::set<std::string> seen_;
+  std::set<std::string> retired_;
 };
 
 }  // namespace
@@ -79,24 +90,15 @@ nlohmann::ordered_json controller_settings_json(const ControllerSettings& settin
   return w.out;
 }
 
-ControllerSettings controller_settings_from_json(const nlohmann::json& in, const std::string& file, const std::string& where) {
+ControllerSettings controller_settings_from_json(const nlohmann::json& j, const std::string& file, const std::string& where) {
   ControllerSettings s;
-  // A removed key (docs/adaptive.md#removed-keys) at the value now built in
-  // reads as absent, so that the libraries written with it still load.
-  nlohmann::json j = in;
-  if (j.is_object() && j.contains("switch_dwell_seconds")) {
-    const nlohmann::json& v = j["switch_dwell_seconds"];
-    if (!(v.is_number() && v.get<double>() == 0.0))
-      throw_input_error(file, where + ".switch_dwell_seconds",
-                        "no such key: it was removed from the controller (docs/adaptive.md#removed-keys); a file from "
-                        "before may keep it only at 0",
-                        describe_json_value(v));
-    j.erase("switch_dwell_seconds");
-  }
   JsonReader r(j, file, where);
   r.require_object(j, where);
   visit_controller_settings(s.estimator, s.switching, r);
+  std::vector<std::string> removed_set;
+  visit_removed_controller_keys(r, removed_set);
   r.finish();
+  if (!removed_set.empty()) throw_removed_key(file, where + ".", removed_set.front());
   validate_estimator_params(s.estimator, file + ": " + where);
   validate_switch_params(s.switching, file + ": " + where);
   return s;

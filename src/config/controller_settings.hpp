@@ -6,6 +6,7 @@
 // entries were tuned with (docs/adaptive.md#tuning-the-controller).
 #include <set>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -48,6 +49,17 @@ void visit_controller_settings(EstimatorParams& e, SwitchParams& s, V& v) {
          "every stance flexes the robot's stance by this: hip_x and ankle + c, knee + 2c (rad)");
   v.named("handover", s.handover, parse_handover, [](Handover h) { return std::string(to_string(h)); },
           "what the incoming entry's oscillator starts from at a switch: shared (the neurons both have), fresh (its initial state) or running (every entry runs all along)");
+}
+
+// Keys removed from the controller (docs/adaptive.md#removed-keys), each with
+// the value now built in. A file may keep one at that value, so that files
+// written before still load; `set_otherwise` collects "key = value" for any
+// other value, and the caller refuses it (throw_removed_key).
+template <class V>
+void visit_removed_controller_keys(V& v, std::vector<std::string>& set_otherwise) {
+  v.retired("rough_floor_deg", 0.0, set_otherwise);
+  v.retired("default_baseline_deg", kUncalibratedRoughBaselineDeg, set_otherwise);
+  v.retired("switch_dwell_seconds", 0.0, set_otherwise);
 }
 
 // Every key, in the field list's order.

@@ -169,9 +169,7 @@ void visit_config(RunConfig& c, V& v) {
   v.choice("score", a.score, {"mean", "crossed"},
            "how the episodes score: mean (their mean fitness) or crossed (courses not crossed first, then the mean; every terrain a course)");
   visit_controller_settings(a.estimator, a.switching, v);  // config/controller_settings.hpp
-  v.retired("rough_floor_deg", 0.0, a.removed_keys_set);  // docs/adaptive.md#removed-keys
-  v.retired("default_baseline_deg", kUncalibratedRoughBaselineDeg, a.removed_keys_set);
-  v.retired("switch_dwell_seconds", 0.0, a.removed_keys_set);
+  visit_removed_controller_keys(v, a.removed_keys_set);
 }
 
 

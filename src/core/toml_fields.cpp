@@ -175,7 +175,8 @@ void TomlFieldReader::choice(const char* key, std::string& out, const std::vecto
 }
 
 void TomlFieldReader::retired(const char* key, double built_in, std::vector<std::string>& set_otherwise) {
-  const toml::node* n = find(key);
+  seen_.insert(path(key));  // read, but not offered as a known key (find() would list it)
+  const toml::node* n = table_ ? table_->get(key) : nullptr;
   if (!n) return;
   if (!n->is_number())
     throw_input_error(file_, path(key), "no such key (it was removed), or the number it had", describe_toml_node(*n));

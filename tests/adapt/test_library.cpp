@@ -122,6 +122,18 @@ TEST(Library, CarriesTheControllersSettings) {
   EXPECT_EQ(controller_settings_json(*removed.controller).count("switch_dwell_seconds"), 0u);
   EXPECT_NE(bad(R"({"switch_dwell_seconds": 0.1})").find("lib.json: controller.switch_dwell_seconds: expected no such key: it was removed"),
             std::string::npos);
+  // Every removed key, as in a run config's [adapt] (the one list of them).
+  const ControllerLibrary old_keys = library_from_text(
+      R"({"format": "quadevo-controller-library", "version": 1, "controller": {"rough_floor_deg": 0, "default_baseline_deg": 0.7},
+          "entries": []})", "old.json", ".");
+  EXPECT_TRUE(old_keys.controller.has_value());
+  EXPECT_NE(bad(R"({"default_baseline_deg": 0.5})").find("lib.json: controller.default_baseline_deg: expected no such key: it was removed"),
+            std::string::npos);
+  const std::string unknown = bad(R"({"no_such_key": 1})");  // the keys it offers are today's
+  EXPECT_NE(unknown.find("controller.no_such_key: expected a key of the controller's settings (blend_seconds"), std::string::npos) << unknown;
+  EXPECT_EQ(unknown.find("rough_floor_deg"), std::string::npos) << unknown;
+  EXPECT_NE(bad(R"({"rough_floor_deg": "low"})").find("lib.json: controller.rough_floor_deg: expected no such key (it was removed), or the number it had"),
+            std::string::npos);
 }
 
 TEST(Library, LabelsAreTerrainSpecsWithAClass) {

@@ -360,11 +360,19 @@ TEST(LibraryCli, LibraryControllerSetsAndClearsTheSettings) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("bad.json: controller.dwell_seconds: expected a number in [0, 60]"), std::string::npos) << r.err;
   j["controller"].erase("dwell_seconds");
-  j["controller"]["rough_floor_deg"] = 0.0;
+  j["controller"]["rough_floor_deg"] = 0.3;  // a removed key, at its old default: refused, as in [adapt]
   write_text(dir / "bad.json", j.dump());
   r = run_quadevo("adapt " + (dir / "bad.json").string() + " --terrain flat --seconds 0.5");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("bad.json: controller.rough_floor_deg: expected a key of the controller's settings"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.json: controller.rough_floor_deg: expected no such key: it was removed"), std::string::npos) << r.err;
+  j["controller"]["rough_floor_deg"] = 0.0;  // at the value now built in it reads as absent
+  write_text(dir / "bad.json", j.dump());
+  EXPECT_EQ(run_quadevo("adapt " + (dir / "bad.json").string() + " --terrain flat --seconds 0.5").status, 0);
+  j["controller"]["no_such_key"] = 1.0;
+  write_text(dir / "bad.json", j.dump());
+  r = run_quadevo("adapt " + (dir / "bad.json").string() + " --terrain flat --seconds 0.5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad.json: controller.no_such_key: expected a key of the controller's settings"), std::string::npos) << r.err;
   r = run_quadevo("library controller " + lib);
   EXPECT_EQ(r.status, 2);
 

@@ -303,6 +303,9 @@ TEST(Config, RemovedAdaptKeysLoadButOnlyAtTheirBuiltInValueWhereTheyWouldAct) {
     EXPECT_NE(e.find(std::string("got ") + key + " = 0.2"), std::string::npos) << e;
   }
   EXPECT_NE(error_of("[adapt]\nrough_floor_deg = \"none\"\n").find("adapt.rough_floor_deg"), std::string::npos);
+  const std::string unknown = error_of("[adapt]\nno_such_key = 1\n");  // the known keys it offers are today's
+  EXPECT_NE(unknown.find("adapt.no_such_key: expected a known key of [adapt] (library,"), std::string::npos) << unknown;
+  EXPECT_EQ(unknown.find("switch_dwell_seconds"), std::string::npos) << unknown;
 }
 
 TEST(Config, BadAdaptSectionNamesTheKey) {
