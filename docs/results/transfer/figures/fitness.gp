@@ -12,7 +12,8 @@ plot "fitness_flat-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparen
      "fitness_flat-mean.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_flat-mean.csv" using 1:2 with lines lw 2 lc 3 title "flat-mean"
 set title "rough:height=0.03,spacing=0.15,seed=1"
 plot "fitness_rough-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_rough-nominal.csv" using 1:2 with lines lw 2 lc 1 title "rough-nominal", \
-     "fitness_rough-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_rough-worst.csv" using 1:2 with lines lw 2 lc 2 title "rough-worst"
+     "fitness_rough-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_rough-worst.csv" using 1:2 with lines lw 2 lc 2 title "rough-worst", \
+     "fitness_rough-mean.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_rough-mean.csv" using 1:2 with lines lw 2 lc 3 title "rough-mean"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:5"
 plot "fitness_slope5-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope5-nominal.csv" using 1:2 with lines lw 2 lc 1 title "slope5-nominal"
 unset multiplot
