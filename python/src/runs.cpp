@@ -97,6 +97,7 @@ py::dict summary_dict(const SummaryRow& r) {
     d[(std::string(kBatteryCases[k]) + "_fell").c_str()] = optional_value(r.battery_fell[k]);
   }
   d["pitch_return_slope"] = optional_value(r.pitch_return_slope);
+  d["pool"] = r.pool;
   return d;
 }
 
@@ -250,6 +251,7 @@ void bind_runs(py::module_& m) {
                                  d["config"] = g.config_file;
                                  d["seeds"] = g.seeds;
                                  d["seed_from"] = g.seed_from;
+                                 d["pool"] = g.pool;
                                  groups.append(d);
                                }
                                return groups;

@@ -94,7 +94,8 @@ bool valid_name(const std::string& s) {
 StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::uint64_t>& default_seeds,
                        const std::string& file, const fs::path& base_dir) {
   const std::string where = "group[" + std::to_string(index) + "].";
-  check_toml_keys(g, {"name", "description", "preset", "config", "seeds", "seed_from", "stage", "set"}, file, where);
+  check_toml_keys(g, {"name", "description", "preset", "config", "seeds", "seed_from", "stage", "pool", "set"}, file,
+                   where);
   StudyGroup out;
   out.name = string_of(g, "name", file, where);
   if (!valid_name(out.name))
@@ -104,6 +105,10 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
   out.preset = string_of(g, "preset", file, where);
   out.seed_from = string_of(g, "seed_from", file, where);
   out.config_file = string_of(g, "config", file, where);
+  out.pool = string_of(g, "pool", file, where);
+  if (g.contains("pool") && !valid_name(out.pool))
+    throw_input_error(file, where + "pool", "a name of letters, digits, '-', '_' or '.'",
+                      out.pool.empty() ? "\"\"" : "\"" + out.pool + "\"");
   if (const toml::node* st = g.get("stage")) {
     if (!st->is_integer() || *st->value<std::int64_t>() < 0 || *st->value<std::int64_t>() > 100)
       throw_input_error(file, where + "stage", "an integer in [0, 100]", describe_toml_node(*st));

@@ -37,6 +37,8 @@ using summary::num;
 using summary::runs_table;
 using summary::write_figures;
 using summary::has_battery;
+using summary::has_pools;
+using summary::transfer_pool_table;
 using summary::transfer_table;
 
 namespace {
@@ -46,6 +48,9 @@ const std::string kTransferNote =
     "delay, servo torque -30 %, ground friction x 0.5, torso +25 %, tilt noise of 3 deg (episode seed 1) and the "
     "other physics engine. Walk: at least 0.2 m/s without a fall. Keep walking: walk in the own world and in the "
     "case, over at least 70 % of the own-world distance. Counts are of the runs with these replays.";
+const std::string kPoolNote =
+    "The same counts with the groups of each pool (the study file's `pool` key) together: one protocol over its "
+    "terrains.";
 const std::string kOptimiserNote =
     "Best fitness is each run's best within its budget (lower is better). A search run in MuJoCo has its best also "
     "replayed in ODE, the paper's engine: a gait that only one engine carries is not a gait to trust. "
@@ -188,6 +193,7 @@ const std::vector<std::string>& columns() {
       out.push_back(std::string(name) + "_fell");
     }
     out.push_back("pitch_return_slope");  // column 52
+    out.push_back("pool");                // column 53
     return out;
   }();
   return c;
@@ -291,6 +297,7 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
     row.episode_seconds = c.world.episode.seconds;
     row.description = g.description;
     row.seed_from = g.seed_from;
+    row.pool = g.pool;
     row.status = "not started";
     if (RunDirectory(cell.dir).holds_run()) {
       const report::RunData run = report::load_run(cell.dir);
@@ -333,6 +340,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
       cells.push_back(r.battery_fell[k] ? (*r.battery_fell[k] ? "1" : "0") : "");
     }
     cells.push_back(opt(r.pitch_return_slope));
+    cells.push_back(r.pool);
     for (std::size_t i = 0; i < cells.size(); ++i) {
       if (i) out += ',';
       out += csv_field(cells[i]);
@@ -346,8 +354,12 @@ std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::st
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);
-  if (split_csv(line) != columns())
+  // A summary written before the pool column (53) reads with no pools.
+  const std::vector<std::string> header = split_csv(line);
+  const bool has_pool = header == columns();
+  if (!has_pool && header != std::vector<std::string>(columns().begin(), columns().end() - 1))
     throw_input_error(source, "header", "the columns of `quadevo study summarize` (docs/study.md)", line);
+  const std::size_t width = header.size();
   std::vector<SummaryRow> rows;
   int n = 1;
   while (std::getline(in, line)) {
@@ -355,8 +367,7 @@ std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::st
     if (line.empty()) continue;
     const std::vector<std::string> f = split_csv(line);
     const std::string where = "line " + std::to_string(n);
-    if (f.size() != columns().size())
-      throw_input_error(source, where, std::to_string(columns().size()) + " fields", std::to_string(f.size()));
+    if (f.size() != width) throw_input_error(source, where, std::to_string(width) + " fields", std::to_string(f.size()));
     auto d = [&](std::size_t i) {
       if (f[i].empty()) return static_cast<double>(NAN);
       try {
@@ -417,6 +428,7 @@ std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::st
       if (!f[43 + 2 * k].empty()) r.battery_fell[k] = f[43 + 2 * k] == "1";
     }
     r.pitch_return_slope = o(52);
+    if (has_pool) r.pool = f[53];
     rows.push_back(std::move(r));
   }
   return rows;
@@ -451,6 +463,7 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::str
   md += "## Groups\n\n" + group_descriptions(rows) + markdown_table(groups_table(rows));
   if (compares_optimisers(rows)) md += "\n## Optimisers\n\n" + kOptimiserNote + "\n\n" + markdown_table(optimiser_table(rows));
   if (has_battery(rows)) md += "\n## Transfer\n\n" + kTransferNote + "\n\n" + markdown_table(transfer_table(rows));
+  if (has_pools(rows)) md += "\n" + kPoolNote + "\n\n" + markdown_table(transfer_pool_table(rows));
   md += "\n## The paper's findings\n\n" + markdown_table(claims_table(rows));
   md += "\n## Runs\n\n" + markdown_table(runs_table(rows));
   return md;
@@ -476,6 +489,8 @@ void write_study_summary(const fs::path& dir) {
     h += "<h2>Optimisers</h2>\n<p>" + report::html_escape(kOptimiserNote) + "</p>\n" + html_table(optimiser_table(rows));
   if (has_battery(rows))
     h += "<h2>Transfer</h2>\n<p>" + report::html_escape(kTransferNote) + "</p>\n" + html_table(transfer_table(rows));
+  if (has_pools(rows))
+    h += "<p>" + report::html_escape(kPoolNote) + "</p>\n" + html_table(transfer_pool_table(rows));
   h += "<h2>The paper's findings</h2>\n" + html_table(claims_table(rows));
   for (const auto& s : stems) {
     if (fs::exists(dir / "figures" / (s + ".svg")))

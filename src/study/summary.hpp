@@ -65,6 +65,7 @@ struct SummaryRow {
   // (report/analysis.hpp's fit_return_map); |slope| < 1: the maxima are drawn
   // to a fixed point. None with fewer than 3 maxima.
   std::optional<double> pitch_return_slope;
+  std::string pool;  // the group's pool (StudyGroup::pool), "" = none
 };
 
 // The CSV names of the five battery cases (SummaryRow::battery_distance).

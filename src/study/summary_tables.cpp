@@ -306,33 +306,85 @@ bool has_battery(const std::vector<SummaryRow>& rows) {
   return false;
 }
 
+namespace {
+
+const std::vector<std::string> kTransferColumns = {
+    "runs", "walk in their own world", "walk in the other engine", "keep walking: delay 20 ms", "servo torque −30 %",
+    "friction × 0.5", "torso +25 %", "tilt noise 3°", "the other engine", "keep walking in ≥ 5 of the 6"};
+
+// The transfer table's counts over `rs` (runs with the replays), from "runs" on.
+std::vector<std::string> transfer_counts(const std::vector<const SummaryRow*>& rs) {
+  const std::string n = std::to_string(rs.size());
+  auto count = [&](auto&& pred) {
+    int k = 0;
+    for (const SummaryRow* r : rs) k += pred(*r) ? 1 : 0;
+    return std::to_string(k) + " of " + n;
+  };
+  std::vector<std::string> row = {
+      n, count([](const SummaryRow& r) { return is_walking_gait(r.distance, r.fell, r.episode_seconds); }),
+      count([](const SummaryRow& r) {
+        const auto other = other_engine_replay(r);
+        return other && is_walking_gait(other->first, other->second, r.episode_seconds);
+      })};
+  for (std::size_t k = 0; k < kBatteryCases.size(); ++k)
+    row.push_back(count([k](const SummaryRow& r) {
+      return keeps_walking(r, *r.battery_distance[k], r.battery_fell[k].value_or(true));
+    }));
+  row.push_back(count([](const SummaryRow& r) { return keeps_walking_in_other_engine(r); }));
+  row.push_back(count([](const SummaryRow& r) { return *transfer_cases_kept(r) >= 5; }));
+  return row;
+}
+
+std::vector<const SummaryRow*> with_battery(const std::vector<const SummaryRow*>& rs) {
+  std::vector<const SummaryRow*> out;
+  for (const SummaryRow* r : rs)
+    if (transfer_cases_kept(*r)) out.push_back(r);
+  return out;
+}
+
+}  // namespace
+
 Table transfer_table(const std::vector<SummaryRow>& rows) {
-  Table t = {{"group", "runs", "walk in their own world", "walk in the other engine", "keep walking: delay 20 ms",
-              "servo torque −30 %", "friction × 0.5", "torso +25 %", "tilt noise 3°", "the other engine",
-              "keep walking in ≥ 5 of the 6"}};
+  Table t = {{"group"}};
+  t[0].insert(t[0].end(), kTransferColumns.begin(), kTransferColumns.end());
   for (const std::string& g : group_order(rows)) {
-    std::vector<const SummaryRow*> rs;
-    for (const SummaryRow* r : measured_rows(rows, g))
-      if (transfer_cases_kept(*r)) rs.push_back(r);
+    const std::vector<const SummaryRow*> rs = with_battery(measured_rows(rows, g));
     if (rs.empty()) continue;
-    const std::string n = std::to_string(rs.size());
-    auto count = [&](auto&& pred) {
-      int k = 0;
-      for (const SummaryRow* r : rs) k += pred(*r) ? 1 : 0;
-      return std::to_string(k) + " of " + n;
-    };
-    std::vector<std::string> row = {
-        g, n, count([](const SummaryRow& r) { return is_walking_gait(r.distance, r.fell, r.episode_seconds); }),
-        count([](const SummaryRow& r) {
-          const auto other = other_engine_replay(r);
-          return other && is_walking_gait(other->first, other->second, r.episode_seconds);
-        })};
-    for (std::size_t k = 0; k < kBatteryCases.size(); ++k)
-      row.push_back(count([k](const SummaryRow& r) {
-        return keeps_walking(r, *r.battery_distance[k], r.battery_fell[k].value_or(true));
-      }));
-    row.push_back(count([](const SummaryRow& r) { return keeps_walking_in_other_engine(r); }));
-    row.push_back(count([](const SummaryRow& r) { return *transfer_cases_kept(r) >= 5; }));
+    std::vector<std::string> row = {g};
+    const std::vector<std::string> counts = transfer_counts(rs);
+    row.insert(row.end(), counts.begin(), counts.end());
+    t.push_back(std::move(row));
+  }
+  return t;
+}
+
+bool has_pools(const std::vector<SummaryRow>& rows) {
+  for (const auto& r : rows)
+    if (!r.pool.empty() && transfer_cases_kept(r)) return true;
+  return false;
+}
+
+Table transfer_pool_table(const std::vector<SummaryRow>& rows) {
+  Table t = {{"pool", "groups"}};
+  t[0].insert(t[0].end(), kTransferColumns.begin(), kTransferColumns.end());
+  std::vector<std::string> pools;  // in the order of their first group
+  for (const std::string& g : group_order(rows))
+    for (const SummaryRow& r : rows)
+      if (r.group == g && !r.pool.empty() && std::find(pools.begin(), pools.end(), r.pool) == pools.end())
+        pools.push_back(r.pool);
+  for (const std::string& p : pools) {
+    std::vector<const SummaryRow*> rs;
+    std::string groups;
+    for (const std::string& g : group_order(rows)) {
+      const std::vector<const SummaryRow*> in = with_battery(measured_rows(rows, g));
+      if (in.empty() || in.front()->pool != p) continue;
+      groups += (groups.empty() ? "" : ", ") + g;
+      rs.insert(rs.end(), in.begin(), in.end());
+    }
+    if (rs.empty()) continue;
+    std::vector<std::string> row = {p, groups};
+    const std::vector<std::string> counts = transfer_counts(rs);
+    row.insert(row.end(), counts.begin(), counts.end());
     t.push_back(std::move(row));
   }
   return t;

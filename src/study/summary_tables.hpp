@@ -23,6 +23,11 @@ bool has_battery(const std::vector<SummaryRow>& rows);
 // many keep walking (that, and >= 70 % of their own distance) in each of the
 // six transfer cases and in at least five of them (docs/study.md#transfer).
 Table transfer_table(const std::vector<SummaryRow>& rows);
+// True when some row with the transfer cases has a pool (the study's group key `pool`).
+bool has_pools(const std::vector<SummaryRow>& rows);
+// The same counts per pool: every group of the pool together (one protocol
+// across its terrains), groups in study order.
+Table transfer_pool_table(const std::vector<SummaryRow>& rows);
 
 // True when the groups use more than one bp.algorithm: the study compares optimisers.
 bool compares_optimisers(const std::vector<SummaryRow>& rows);

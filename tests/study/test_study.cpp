@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <array>
 #include <map>
+#include <sstream>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -432,6 +433,50 @@ TEST(StudySummary, TransferTableCountsTheCasesEachBestKeepsWalkingIn) {
   SummaryRow none;
   none.group = "g";
   EXPECT_TRUE(summary::transfer_table({none}).size() == 1u) << "no row without the replays";
+  EXPECT_FALSE(summary::has_pools(rows)) << "no pool: no pooled table";
+
+  // Pools: the groups of a pool counted together, in the groups' order; a
+  // group without a pool stays out of every pooled row.
+  for (SummaryRow& r : rows) r.pool = "p";
+  rows[1].group = "h";
+  SummaryRow other = row(4.0, 4.0, {4.0, 4.0, 4.0, 4.0, 4.0});
+  other.group = "k";
+  rows.push_back(other);
+  ASSERT_TRUE(summary::has_pools(rows));
+  const summary::Table pooled = summary::transfer_pool_table(rows);
+  ASSERT_EQ(pooled.size(), 2u);
+  EXPECT_EQ(pooled[0][0], "pool");
+  EXPECT_EQ(pooled[0].size(), t[0].size() + 1);
+  std::vector<std::string> all = {"p", "g, h"};
+  all.insert(all.end(), expected.begin() + 1, expected.end());
+  EXPECT_EQ(pooled[1], all);
+  EXPECT_EQ(summary::transfer_table(rows).size(), 4u) << "g, h and k, each alone";
+  // The pool goes through summary.csv and back; a summary written before the
+  // pool column still reads, with no pools.
+  const std::string csv = summary_csv(rows);
+  const std::vector<SummaryRow> back = parse_summary_csv(csv, "t.csv");
+  ASSERT_EQ(back.size(), rows.size());
+  EXPECT_EQ(back[0].pool, "p");
+  EXPECT_EQ(back[3].pool, "");
+  std::string old_csv;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) old_csv += line.substr(0, line.rfind(',')) + "\n";
+  const std::vector<SummaryRow> old_rows = parse_summary_csv(old_csv, "old.csv");
+  ASSERT_EQ(old_rows.size(), rows.size());
+  EXPECT_EQ(old_rows[0].pool, "");
+  EXPECT_EQ(old_rows[0].battery_distance, back[0].battery_distance);
+  EXPECT_FALSE(summary::has_pools(old_rows));
+}
+
+// `pool` is read per group and named in the error when it is no name.
+TEST(Study, PoolIsReadPerGroup) {
+  const Study study = parse_study(
+      "seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = \"worst\"\n"
+      "[[group]]\nname = \"b\"\npreset = \"quick\"\n",
+      "s.toml", fs::path("."));
+  ASSERT_EQ(study.groups.size(), 2u);
+  EXPECT_EQ(study.groups[0].pool, "worst");
+  EXPECT_EQ(study.groups[1].pool, "");
 }
 
 TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
@@ -465,6 +510,8 @@ TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
       {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n[[group]]\nname = \"b\"\npreset = \"quick\"\nseed_from = \"a\"\n"
        "[group.set]\nbp.algorithm = \"cmaes\"\n",
        "group[1].seed_from: expected a group whose bp.algorithm takes a seed genome"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = \"a b\"\n", "group[0].pool: expected a name"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = 3\n", "group[0].pool: expected a string"},
   };
   int i = 0;
   for (const BadStudy& c : cases) {
