@@ -93,7 +93,7 @@ void run_or_throw(const std::vector<std::string>& argv, const fs::path& dir, con
 
 }  // namespace
 
-void render_gnuplot(const fs::path& dir, const std::string& stem, int width, int height) {
+void render_gnuplot(const fs::path& dir, const std::string& stem, int width, int height, bool png) {
   const std::string size = std::to_string(width) + "," + std::to_string(height);
   const std::string gp = stem + ".gp";
   run_or_throw({"gnuplot", "-e",
@@ -101,6 +101,7 @@ void render_gnuplot(const fs::path& dir, const std::string& stem, int width, int
                 "set output '" + stem + ".svg'",
                 gp},
                dir, "gnuplot " + gp + " (svg)");
+  if (!png) return;
   run_or_throw({"gnuplot", "-e",
                 "set terminal pngcairo size " + size + " enhanced font 'Sans,10' background rgb 'white'; "
                 "set output '" + stem + ".png'",

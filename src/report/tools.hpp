@@ -21,9 +21,9 @@ void require_programs(const std::vector<std::string>& names);
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& cwd, std::string* output);
 
 // Render `script` (a gnuplot file in `dir` that reads its CSVs relative to
-// `dir`) to <stem>.svg and <stem>.png of width x height pixels. Throws
-// std::runtime_error with gnuplot's message when it fails.
-void render_gnuplot(const std::filesystem::path& dir, const std::string& stem, int width, int height);
+// `dir`) to <stem>.svg and, with `png`, <stem>.png of width x height
+// pixels. Throws std::runtime_error with gnuplot's message when it fails.
+void render_gnuplot(const std::filesystem::path& dir, const std::string& stem, int width, int height, bool png = true);
 
 // Render <stem>.dot in `dir` to <stem>.svg and <stem>.png.
 void render_dot(const std::filesystem::path& dir, const std::string& stem);

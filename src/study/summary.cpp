@@ -84,7 +84,7 @@ void open_loop(const Network& net, const CpgParams& cpg, double dt, SummaryRow& 
   }
 }
 
-void measure_best(const report::RunData& run, bool battery, SummaryRow& row) {
+void measure_best(const report::RunData& run, bool battery, SummaryRow& row, BestTilt* tilt) {
   const Genome& genome = run.best->genome;
   const Network net = expand(genome);
   const World& world = run.config.world;
@@ -135,9 +135,24 @@ void measure_best(const report::RunData& run, bool battery, SummaryRow& row) {
     d -= std::floor(d);
     row.phase_p2_p4 = d;
   }
-  const std::vector<report::Peak> maxima =
-      report::section_maxima(ep.column_from("pitch", report::transient_seconds(ep)), ep.dt);
+  const double transient = report::transient_seconds(ep);
+  const std::vector<double> pitch = ep.column_from("pitch", transient);
+  const std::vector<report::Peak> maxima = report::section_maxima(pitch, ep.dt);
   if (const auto fit = report::fit_return_map(maxima); fit && std::isfinite(fit->slope)) row.pitch_return_slope = fit->slope;
+  if (tilt) {
+    constexpr double kDeg = 180.0 / M_PI;
+    tilt->group = row.group;
+    tilt->run = row.run;
+    // The last kTiltSeconds, every other sample: 6 to 20 strides of 2-7 Hz keep
+    // their shape, in a figure small enough to commit for every best.
+    constexpr double kTiltSeconds = 3.0;
+    const auto keep = std::min(pitch.size(), static_cast<std::size_t>(std::lround(kTiltSeconds / ep.dt)));
+    const std::size_t first = pitch.size() - keep;
+    tilt->dt = 2.0 * ep.dt;
+    tilt->from = (std::ceil(transient / ep.dt - 1e-9) + static_cast<double>(first)) * ep.dt;
+    for (std::size_t k = first; k < pitch.size(); k += 2) tilt->pitch_deg.push_back(kDeg * pitch[k]);
+    for (const report::Peak& m : maxima) tilt->maxima_deg.push_back(kDeg * m.value);
+  }
   open_loop(net, world.cpg, world.episode.control_dt, row);
   // The other engine: ODE for a MuJoCo run, MuJoCo for an ODE run.
   const bool mujoco = world.episode.engine == PhysicsEngine::kMuJoCo;
@@ -277,7 +292,7 @@ std::optional<int> transfer_cases_kept(const SummaryRow& row) {
   return kept;
 }
 
-std::vector<SummaryRow> summarize_study(const fs::path& dir) {
+std::vector<SummaryRow> summarize_study(const fs::path& dir, std::vector<BestTilt>* tilts) {
   const Study study = load_study_directory(dir);
   std::vector<SummaryRow> rows;
   for (const StudyCell& cell : study_cells(study, dir)) {
@@ -307,7 +322,9 @@ std::vector<SummaryRow> summarize_study(const fs::path& dir) {
         row.episodes = run.total_evaluations;
         row.simulated = run.total_simulated;
         row.wall_seconds = run.wall_seconds;
-        measure_best(run, study.battery, row);
+        BestTilt tilt;
+        measure_best(run, study.battery, row, tilts ? &tilt : nullptr);
+        if (tilts) tilts->push_back(std::move(tilt));
         row.episodes_to_walk = episodes_to_walk(run, row.episode_seconds);
       }
     }
@@ -471,11 +488,12 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::str
 
 void write_study_summary(const fs::path& dir) {
   const Study study = load_study_directory(dir);
-  const std::vector<SummaryRow> rows = summarize_study(dir);
+  std::vector<BestTilt> tilts;
+  const std::vector<SummaryRow> rows = summarize_study(dir, &tilts);
   const std::string title = "Study " + (study.name.empty() ? dir.filename().string() : study.name);
   write_file_atomic(dir / "summary.csv", summary_csv(rows));
   write_file_atomic(dir / "summary.md", summary_markdown(rows, title));
-  const std::vector<std::string> stems = write_figures(dir, study);
+  const std::vector<std::string> stems = write_figures(dir, study, tilts);
 
   std::string h = "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>" + report::html_escape(title) +
                   "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:90em}table{border-collapse:collapse;"
@@ -494,7 +512,10 @@ void write_study_summary(const fs::path& dir) {
   h += "<h2>The paper's findings</h2>\n" + html_table(claims_table(rows));
   for (const auto& s : stems) {
     if (fs::exists(dir / "figures" / (s + ".svg")))
-      h += "<h2>" + std::string(s == "fitness" ? "Best fitness against episodes" : "Structure per generation (Fig. 6)") +
+      h += "<h2>" +
+           std::string(s == "fitness"     ? "Best fitness against episodes"
+                       : s == "structure" ? "Structure per generation (Fig. 6)"
+                                          : "Every best's pitch and its return map (Figs. 10 and 11)") +
            "</h2>\n<img src=\"figures/" + s + ".svg\" alt=\"" + s + "\">\n";
     else
       h += "<p>figures/" + s + ".gp and its CSVs are there, but gnuplot did not render them.</p>\n";

@@ -91,8 +91,20 @@ bool keeps_walking(const SummaryRow& row, double distance, bool fell);
 // how many the best keeps walking; none without battery data.
 std::optional<int> transfer_cases_kept(const SummaryRow& row);
 
-// Rows of every cell of the study in DIR (replays each best genome).
-std::vector<SummaryRow> summarize_study(const std::filesystem::path& dir);
+// The body pitch of a best's replay in its run's world, for the summary's
+// Figs. 10 and 11: its last 3 s, every other control sample (deg), and the
+// Poincaré section maxima of the whole replay after its start-up transient
+// (deg), the points whose return map gives pitch_return_slope.
+struct BestTilt {
+  std::string group, run;
+  double dt = 0.02;    // s between pitch samples
+  double from = 0.0;   // s: the time of pitch_deg[0]
+  std::vector<double> pitch_deg, maxima_deg;
+};
+
+// Rows of every cell of the study in DIR (replays each best genome); with
+// `tilts`, also the pitch of each best replayed, in the rows' order.
+std::vector<SummaryRow> summarize_study(const std::filesystem::path& dir, std::vector<BestTilt>* tilts = nullptr);
 
 std::string summary_csv(const std::vector<SummaryRow>& rows);
 std::vector<SummaryRow> parse_summary_csv(const std::string& text, const std::string& source_name);
@@ -103,7 +115,8 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::str
 
 // Writes DIR/summary.csv, DIR/summary.md and DIR/index.html (with its
 // figures: best fitness against episodes, and the structure per generation,
-// median and range over the seeds of each group).
+// median and range over the seeds of each group; every best's pitch and its
+// return map, Figs. 10 and 11).
 void write_study_summary(const std::filesystem::path& dir);
 
 }  // namespace quadevo

@@ -120,10 +120,128 @@ std::string fitness_script(const std::string& head, const std::vector<std::strin
   return gp;
 }
 
+// Degrees to 0.01: finer than any sensor, and a third of the file.
+std::string value_or_nan(double x) { return std::isfinite(x) ? format_number("%.2f", x) : "NaN"; }
+
+// Fig. 10 of a group's bests: t (s) and one pitch column (deg) per run; NaN
+// where a run's episode is shorter.
+std::string tilt_csv(const std::vector<const BestTilt*>& bests) {
+  std::string out = "t_s";
+  std::size_t rows = 0;
+  double from = INFINITY, dt = 0.0;
+  for (const BestTilt* b : bests) {
+    out += ',';
+    out += b->run;
+    out += ".pitch_deg";
+    rows = std::max(rows, b->pitch_deg.size());
+    from = std::min(from, b->from);
+    dt = b->dt;
+  }
+  out += "\n";
+  for (std::size_t k = 0; k < rows; ++k) {
+    out += format_number("%.2f", from + static_cast<double>(k) * dt);
+    for (const BestTilt* b : bests) {
+      out += ',';
+      out += k < b->pitch_deg.size() ? value_or_nan(b->pitch_deg[k]) : "NaN";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// Fig. 11 of a group's bests: per run the pitch maxima p_k and p_k+1 (deg).
+std::string return_csv(const std::vector<const BestTilt*>& bests) {
+  std::string out = "k";
+  std::size_t rows = 0;
+  for (const BestTilt* b : bests) {
+    for (const char* column : {".max_deg", ".next_max_deg"}) {
+      out += ',';
+      out += b->run;
+      out += column;
+    }
+    if (b->maxima_deg.size() > 1) rows = std::max(rows, b->maxima_deg.size() - 1);
+  }
+  out += "\n";
+  for (std::size_t k = 0; k < rows; ++k) {
+    out += std::to_string(k);
+    for (const BestTilt* b : bests) {
+      const bool pair = k + 1 < b->maxima_deg.size();
+      out += ',';
+      out += pair ? value_or_nan(b->maxima_deg[k]) : "NaN";
+      out += ',';
+      out += pair ? value_or_nan(b->maxima_deg[k + 1]) : "NaN";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// Writes the stability figure's CSVs and script (one row of two panels per
+// group with replayed bests); returns its number of rows (0: no figure).
+int write_stability(const fs::path& figs, const Study& study, const std::vector<BestTilt>& tilts) {
+  std::string gp;
+  int rows = 0;
+  for (const StudyGroup& g : study.groups) {
+    std::vector<const BestTilt*> bests;
+    for (const BestTilt& t : tilts)
+      if (t.group == g.name && !t.pitch_deg.empty()) bests.push_back(&t);
+    const std::string tilt_file = "tilt_" + g.name + ".csv", return_file = "return_" + g.name + ".csv";
+    if (bests.empty()) {
+      fs::remove(figs / tilt_file);
+      fs::remove(figs / return_file);
+      continue;
+    }
+    write_file_atomic(figs / tilt_file, tilt_csv(bests));
+    write_file_atomic(figs / return_file, return_csv(bests));
+    ++rows;
+    // Both axes of the return map over the group's maxima, so the dashed
+    // line p_k+1 = p_k is the diagonal of the panel.
+    double lo = INFINITY, hi = -INFINITY;
+    for (const BestTilt* b : bests)
+      if (b->maxima_deg.size() > 1)
+        for (double m : b->maxima_deg) {
+          lo = std::min(lo, m);
+          hi = std::max(hi, m);
+        }
+    const double pad = std::isfinite(lo) ? std::max(0.05 * (hi - lo), 0.1) : 0.0;
+    const std::string range = std::isfinite(lo) ? "[" + format_number("%.2f", lo - pad) + ":" +
+                                                      format_number("%.2f", hi + pad) + "]"
+                                                : "[-1:1]";
+    std::string left, right = "plot x with lines dt 2 lc rgb '#888888' notitle";
+    for (std::size_t i = 0; i < bests.size(); ++i) {
+      // The key names the seed: the panel's title names the group.
+      const std::string colour = std::to_string(i % 8 + 1),
+                        title = gnuplot_string(bests[i]->run.substr(std::min(bests[i]->run.size(), g.name.size() + 1)));
+      left += (i ? ", \\\n     " : "plot ") + gnuplot_string(tilt_file) + " using 1:" + std::to_string(i + 2) +
+              " with lines lw 1 lc " + colour + " title " + title;
+      // A best without two maxima (it does not rock) has no point to draw.
+      if (bests[i]->maxima_deg.size() < 2) continue;
+      right += ", \\\n     " + gnuplot_string(return_file) + " using " + std::to_string(2 * i + 2) + ":" +
+               std::to_string(2 * i + 3) + " with points pt 7 ps 0.6 lc " + colour + " title " + title;
+    }
+    gp += "set title " + gnuplot_string(g.name + ": pitch, the last 3 s (Fig. 10)") +
+          "\nset xlabel 't (s)'\nset ylabel 'pitch (deg)'\nset autoscale xy\n" + left + "\n";
+    gp += "set title " + gnuplot_string(g.name + ": p_{k+1} against p_k, the pitch maxima (Fig. 11)") +
+          "\nset xlabel 'p_k (deg)'\nset ylabel 'p_{k+1} (deg)'\nset xrange " + range + "\nset yrange " + range +
+          "\n" + right + "\n";
+  }
+  if (rows == 0) {
+    fs::remove(figs / "stability.gp");
+    return 0;
+  }
+  write_file_atomic(figs / "stability.gp",
+                    "# Every best replayed in its run's world: its pitch (Fig. 10) and the return map of its\n"
+                    "# pitch maxima (Fig. 11; on the dashed line a maximum repeats the one before).\n"
+                    "set datafile separator ','\nset key inside top right horizontal samplen 1 font ',9'\n"
+                    "set multiplot layout " +
+                        std::to_string(rows) + ",2\n" + gp + "unset multiplot\n");
+  return rows;
+}
+
 }  // namespace
 
 // CSVs per group and two gnuplot scripts; returns the figure stems.
-std::vector<std::string> write_figures(const fs::path& dir, const Study& study) {
+std::vector<std::string> write_figures(const fs::path& dir, const Study& study, const std::vector<BestTilt>& tilts) {
   const fs::path figs = dir / "figures";
   fs::create_directories(figs);
   std::string structure_plot;
@@ -179,11 +297,17 @@ std::vector<std::string> write_figures(const fs::path& dir, const Study& study) 
                            "set title 'Fig. 6 over the seeds: structure of the best bacterium, median and range'\n" +
                         structure_plot + "\n");
   stems = {"fitness", "structure"};
+  const int stability_rows = write_stability(figs, study, tilts);
+  if (stability_rows > 0) stems.push_back("stability");
   if (!report::find_program("gnuplot")) return stems;
   for (const auto& s : stems) {
     try {
-      report::render_gnuplot(figs, s, s == "fitness" ? (columns == 2 ? 1600 : 1100) : 1100,
-                             s == "fitness" ? std::max(600, 450 * rows) : 600);
+      const int width = s == "fitness" ? (columns == 2 ? 1600 : 1100) : s == "stability" ? 1400 : 1100;
+      const int height = s == "fitness" ? std::max(600, 450 * rows) : s == "stability" ? 80 + 240 * stability_rows : 600;
+      // The stability figure is an SVG alone: a tall picture of many small
+      // panels, whose text git compresses and a PNG's pixels it cannot.
+      if (s == "stability") fs::remove(figs / "stability.png");
+      report::render_gnuplot(figs, s, width, height, s != "stability");
     } catch (const std::exception&) {
       // The CSVs and the script stay; the page says the picture is missing.
     }

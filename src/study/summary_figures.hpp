@@ -6,10 +6,14 @@
 #include <vector>
 
 #include "study/study.hpp"
+#include "study/summary.hpp"
 
 namespace quadevo::summary {
 
-// Returns the figure stems ("fitness", "structure"); an SVG is there when gnuplot rendered it.
-std::vector<std::string> write_figures(const std::filesystem::path& dir, const Study& study);
+// Returns the figure stems ("fitness", "structure", and "stability" when
+// `tilts` has a best: Figs. 10 and 11 of each); an SVG is there when gnuplot
+// rendered it.
+std::vector<std::string> write_figures(const std::filesystem::path& dir, const Study& study,
+                                       const std::vector<BestTilt>& tilts = {});
 
 }  // namespace quadevo::summary

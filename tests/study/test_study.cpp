@@ -3,6 +3,7 @@
 // checked against the run files they come from.
 #include <gtest/gtest.h>
 #include <array>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <signal.h>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_util.hpp"
+#include "report/analysis.hpp"
 #include "study/study.hpp"
 #include "study/rank_test.hpp"
 #include "study/summary.hpp"
@@ -125,6 +127,58 @@ TEST(Study, RunsEveryCellAndSummarizesFromTheRunFiles) {
   EXPECT_EQ(summary_markdown(rows, "Study tiny"), slurp(dir / "s/summary.md"));
   EXPECT_TRUE(fs::exists(dir / "s/index.html"));
   EXPECT_TRUE(fs::exists(dir / "s/figures/fitness_flat.csv"));
+
+  // Figs. 10 and 11 of every best: the pitch of its replay after the
+  // transient (its last 3 s, every other sample) and the section maxima whose
+  // return map gives pitch_return_slope; simulate's trace is the reference.
+  std::vector<BestTilt> tilts;
+  ASSERT_EQ(summarize_study(dir / "s", &tilts).size(), rows.size());
+  ASSERT_EQ(tilts.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(rows[i].run);
+    const fs::path run = dir / "s/runs" / rows[i].run, trace = dir / (rows[i].run + "-trace.csv");
+    ASSERT_EQ(run_quadevo("simulate " + (run / "best.json").string() + " --config " + (run / "config.toml").string() +
+                          " --trace " + trace.string())
+                  .status,
+              0);
+    std::istringstream in(slurp(trace));
+    std::string line;
+    std::getline(in, line);
+    std::size_t column = 0;
+    for (std::size_t at = 0; line.substr(at, line.find(',', at) - at) != "pitch"; at = line.find(',', at) + 1) ++column;
+    std::vector<double> pitch;
+    while (std::getline(in, line)) {
+      std::size_t at = 0;
+      for (std::size_t c = 0; c < column; ++c) at = line.find(',', at) + 1;
+      pitch.push_back(std::stod(line.substr(at, line.find(',', at) - at)));
+    }
+    ASSERT_EQ(pitch.size(), 100u);  // 1 s at 10 ms
+    const std::size_t transient = 30;  // min(2 s, 30 % of the episode)
+    std::vector<double> want;
+    for (std::size_t k = transient; k < pitch.size(); k += 2) want.push_back(pitch[k] * 180.0 / M_PI);
+    EXPECT_EQ(tilts[i].run, rows[i].run);
+    EXPECT_NEAR(tilts[i].from, 0.3, 1e-12);
+    EXPECT_EQ(tilts[i].dt, 0.02);
+    ASSERT_EQ(tilts[i].pitch_deg.size(), want.size());
+    for (std::size_t k = 0; k < want.size(); ++k) EXPECT_NEAR(tilts[i].pitch_deg[k], want[k], 1e-9) << k;
+    const std::vector<report::Peak> peaks =
+        report::section_maxima(std::vector<double>(pitch.begin() + transient, pitch.end()), 0.01);
+    ASSERT_EQ(tilts[i].maxima_deg.size(), peaks.size());
+    for (std::size_t k = 0; k < peaks.size(); ++k) EXPECT_NEAR(tilts[i].maxima_deg[k], peaks[k].value * 180.0 / M_PI, 1e-9);
+    std::vector<report::Peak> in_deg = peaks;
+    for (report::Peak& p : in_deg) p.value *= 180.0 / M_PI;
+    const auto fit = report::fit_return_map(in_deg);
+    EXPECT_EQ(fit.has_value() && std::isfinite(fit->slope), rows[i].pitch_return_slope.has_value());
+    if (fit && rows[i].pitch_return_slope) EXPECT_NEAR(fit->slope, *rows[i].pitch_return_slope, 1e-9);
+  }
+  const std::string tilt_csv = slurp(dir / "s/figures/tilt_flat.csv");
+  EXPECT_EQ(tilt_csv.substr(0, tilt_csv.find('\n')), "t_s,flat-s1.pitch_deg,flat-s2.pitch_deg");
+  EXPECT_TRUE(fs::exists(dir / "s/figures/return_rough.csv"));
+  EXPECT_TRUE(fs::exists(dir / "s/figures/stability.gp"));
+  if (fs::exists(dir / "s/figures/stability.svg")) {  // gnuplot is there
+    EXPECT_FALSE(fs::exists(dir / "s/figures/stability.png")) << "an SVG alone";
+    EXPECT_NE(slurp(dir / "s/index.html").find("figures/stability.svg"), std::string::npos);
+  }
 
   // Running it again refuses; a resume of a finished study changes nothing.
   const auto again = run_quadevo("study " + (dir / "tiny.toml").string() + " --out " + (dir / "s").string());
