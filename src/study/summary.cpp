@@ -480,7 +480,7 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows, const std::str
   md += "## Groups\n\n" + group_descriptions(rows) + markdown_table(groups_table(rows));
   if (compares_optimisers(rows)) md += "\n## Optimisers\n\n" + kOptimiserNote + "\n\n" + markdown_table(optimiser_table(rows));
   if (has_battery(rows)) md += "\n## Transfer\n\n" + kTransferNote + "\n\n" + markdown_table(transfer_table(rows));
-  if (has_pools(rows)) md += "\n" + kPoolNote + "\n\n" + markdown_table(transfer_pool_table(rows));
+  if (has_pools(rows)) md += "\n### Transfer by pool\n\n" + kPoolNote + "\n\n" + markdown_table(transfer_pool_table(rows));
   md += "\n## The paper's findings\n\n" + markdown_table(claims_table(rows));
   md += "\n## Runs\n\n" + markdown_table(runs_table(rows));
   return md;
@@ -508,7 +508,7 @@ void write_study_summary(const fs::path& dir) {
   if (has_battery(rows))
     h += "<h2>Transfer</h2>\n<p>" + report::html_escape(kTransferNote) + "</p>\n" + html_table(transfer_table(rows));
   if (has_pools(rows))
-    h += "<p>" + report::html_escape(kPoolNote) + "</p>\n" + html_table(transfer_pool_table(rows));
+    h += "<h3>Transfer by pool</h3>\n<p>" + report::html_escape(kPoolNote) + "</p>\n" + html_table(transfer_pool_table(rows));
   h += "<h2>The paper's findings</h2>\n" + html_table(claims_table(rows));
   for (const auto& s : stems) {
     if (fs::exists(dir / "figures" / (s + ".svg")))

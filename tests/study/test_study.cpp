@@ -520,6 +520,9 @@ TEST(StudySummary, TransferTableCountsTheCasesEachBestKeepsWalkingIn) {
   EXPECT_EQ(old_rows[0].pool, "");
   EXPECT_EQ(old_rows[0].battery_distance, back[0].battery_distance);
   EXPECT_FALSE(summary::has_pools(old_rows));
+  // Under a heading of its own, so that a page can inline it (scripts/inline_tables.py FILE#HEADING).
+  EXPECT_NE(summary_markdown(rows, "t").find("\n### Transfer by pool\n"), std::string::npos);
+  EXPECT_EQ(summary_markdown(old_rows, "t").find("Transfer by pool"), std::string::npos);
 }
 
 // `pool` is read per group and named in the error when it is no name.
