@@ -8,7 +8,8 @@ set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_flat-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
-     "tilt_flat-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2"
+     "tilt_flat-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
+     "tilt_flat-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3"
 set title "flat-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -16,7 +17,8 @@ set xrange [0.05:4.72]
 set yrange [0.05:4.72]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_flat-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
-     "return_flat-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
+     "return_flat-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
+     "return_flat-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
 set title "flat-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -52,8 +54,8 @@ plot "tilt_rough-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
 set title "rough-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [1.61:5.58]
-set yrange [1.61:5.58]
+set xrange [0.99:5.61]
+set yrange [0.99:5.61]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_rough-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
@@ -61,14 +63,16 @@ set title "rough-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
-plot "tilt_rough-worst.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+plot "tilt_rough-worst.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
+     "tilt_rough-worst.csv" using 1:3 with lines lw 1 lc 2 title "s2"
 set title "rough-worst: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [1.46:7.22]
-set yrange [1.46:7.22]
+set xrange [1.43:7.80]
+set yrange [1.43:7.80]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
-     "return_rough-worst.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+     "return_rough-worst.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
+     "return_rough-worst.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
 set title "rough-mean: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -118,26 +122,30 @@ set title "slope5-nominal: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
-plot "tilt_slope5-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+plot "tilt_slope5-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
+     "tilt_slope5-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2"
 set title "slope5-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [6.42:11.79]
-set yrange [6.42:11.79]
+set xrange [5.99:11.81]
+set yrange [5.99:11.81]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
-     "return_slope5-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+     "return_slope5-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
+     "return_slope5-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
 set title "slope5-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
-plot "tilt_slope5-worst.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+plot "tilt_slope5-worst.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
+     "tilt_slope5-worst.csv" using 1:3 with lines lw 1 lc 2 title "s2"
 set title "slope5-worst: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [7.61:12.19]
-set yrange [7.61:12.19]
+set xrange [4.81:12.32]
+set yrange [4.81:12.32]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
-     "return_slope5-worst.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+     "return_slope5-worst.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
+     "return_slope5-worst.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
 set title "slope5-mean: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
