@@ -225,8 +225,9 @@ int write_stability(const fs::path& figs, const Study& study, const std::vector<
           "\nset xlabel 'p_k (deg)'\nset ylabel 'p_{k+1} (deg)'\nset xrange " + range + "\nset yrange " + range +
           "\n" + right + "\n";
   }
-  if (rows == 0) {
+  if (rows == 0) {  // nothing replayed: no figure, and none left from an earlier summary
     fs::remove(figs / "stability.gp");
+    fs::remove(figs / "stability.svg");
     return 0;
   }
   write_file_atomic(figs / "stability.gp",

@@ -2,6 +2,7 @@
 // the bytes of an uninterrupted study, bad study files, and summary values
 // checked against the run files they come from.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -18,6 +19,7 @@
 #include "study/study.hpp"
 #include "study/rank_test.hpp"
 #include "study/summary.hpp"
+#include "study/summary_figures.hpp"
 #include "study/summary_tables.hpp"
 
 namespace quadevo::test {
@@ -523,6 +525,19 @@ TEST(StudySummary, TransferTableCountsTheCasesEachBestKeepsWalkingIn) {
   // Under a heading of its own, so that a page can inline it (scripts/inline_tables.py FILE#HEADING).
   EXPECT_NE(summary_markdown(rows, "t").find("\n### Transfer by pool\n"), std::string::npos);
   EXPECT_EQ(summary_markdown(old_rows, "t").find("Transfer by pool"), std::string::npos);
+}
+
+// A summary without a replayed best leaves no stability figure, not even an
+// earlier summary's.
+TEST(StudySummary, NoReplayedBestLeavesNoStabilityFigure) {
+  const fs::path dir = scratch_dir("study_no_stability");
+  const Study study = parse_study("seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\n", "s.toml", fs::path("."));
+  for (const char* name : {"stability.gp", "stability.svg", "tilt_a.csv", "return_a.csv"}) write_text(dir / "figures" / name, "old");
+  const std::vector<std::string> stems = summary::write_figures(dir, study, {});
+  EXPECT_EQ(std::count(stems.begin(), stems.end(), "stability"), 0);
+  for (const char* name : {"stability.gp", "stability.svg", "tilt_a.csv", "return_a.csv"})
+    EXPECT_FALSE(fs::exists(dir / "figures" / name)) << name;
+  fs::remove_all(dir);
 }
 
 // `pool` is read per group and named in the error when it is no name.
