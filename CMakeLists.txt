@@ -321,6 +321,7 @@ if(QUADEVO_BUILD_TESTS)
     quadevo_script_test(docs_slopes_chain studies/slopes/test_docs_chain.py ${script_src})
     quadevo_script_test(scripts_servo_compare studies/levers/test_servo_compare.py $<TARGET_FILE:quadevo> ${script_src})
     quadevo_script_test(scripts_adapt_tune_table studies/adapt-tune/test_test_table.py ${script_src})
+    quadevo_script_test(scripts_adapt_tune_transfer_gaits studies/adapt-tune/test_transfer_gaits.py ${script_src})
   endif()
 endif()
 

@@ -86,6 +86,7 @@ for search in ("adapt-tune-2", "adapt-tune-3"):
     tables += [(os.path.join("..", search, "test.md"), os.path.join("..", search, "test")),
                (os.path.join("..", search, "why", "table.md"), os.path.join("..", search, "why"))]
 tables.append((os.path.join("..", "handover", "tuned-entry", "validation.md"), os.path.join("..", "handover", "tuned-entry")))
+tables.append((os.path.join("..", "adapt-tune-3", "transfer-gaits", "screen.md"), os.path.join("..", "adapt-tune-3", "transfer-gaits")))
 for table, folder in tables:
     committed = os.path.join(results, table)
     if not os.path.exists(committed):
