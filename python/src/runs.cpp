@@ -280,6 +280,13 @@ void bind_runs(py::module_& m) {
              return runs;
            },
            "The started cells' runs, as Run")
+      .def("status",
+           [](const PyStudy& s) {
+             const fs::path dir = with_directory(s).dir;
+             return to_python(study_status_json(study_status(dir), dir.string()));
+           },
+           "Where the study stands, as `quadevo study status DIR --json` prints it: runs finished, unfinished and "
+           "not started, each cell's last generation, and seconds_left (None while unknown)")
       .def("summary",
            [](const PyStudy& s) { return summary_rows(with_directory(s).dir / "summary.csv"); },
            "summary.csv (`quadevo study summarize`), one dict per run")

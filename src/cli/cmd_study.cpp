@@ -1,12 +1,17 @@
 // `quadevo study STUDY.toml --out DIR [--workers N]`, `quadevo study --resume DIR`
-// and `quadevo study summarize DIR` (docs/study.md).
+// `quadevo study summarize DIR` and `quadevo study status DIR [--json]` (docs/study.md).
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/evaluator_option.hpp"
@@ -22,7 +27,8 @@ std::atomic<bool> g_study_stop{false};
 extern "C" void on_study_sigint(int) { g_study_stop.store(true); }
 
 struct StudyCliOptions {
-  std::string file, out, resume, summarize_dir;
+  std::string file, out, resume, summarize_dir, status_dir;
+  bool status_json = false;
   std::string evaluator = "local";
   int workers = 0;
 };
@@ -44,6 +50,46 @@ void print_progress(const StudyProgress& p) {
                  g.best_neurons_per_joint.c_str(), p.seconds_left >= 0 ? hms(p.seconds_left).c_str() : "?");
   }
   std::fflush(stderr);
+}
+
+std::string hours(double seconds) {
+  char buf[48];
+  if (seconds < 3600) std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+  return buf;
+}
+
+void print_status(const StudyStatus& s, const std::string& dir) {
+  std::printf("study %s (%s): %d of %zu runs finished\n", s.name.c_str(), dir.c_str(), s.finished, s.cells.size());
+  // Per group, in the order the groups first run: finished, unfinished, not started.
+  std::vector<std::string> order;
+  std::map<std::string, std::array<int, 3>> counts;
+  for (const StudyCellStatus& c : s.cells) {
+    if (!counts.count(c.group)) order.push_back(c.group);
+    auto& n = counts[c.group];
+    ++n[c.state == "finished" ? 0 : c.state == "unfinished" ? 1 : 2];
+  }
+  std::size_t width = 5;
+  for (const std::string& g : order) width = std::max(width, g.size());
+  std::printf("  %-*s  finished  unfinished  not started\n", static_cast<int>(width), "group");
+  for (const std::string& g : order)
+    std::printf("  %-*s  %8d  %10d  %11d\n", static_cast<int>(width), g.c_str(), counts[g][0], counts[g][1], counts[g][2]);
+  for (const StudyCellStatus& c : s.cells)
+    if (c.state == "unfinished")
+      std::printf("unfinished: %s at %s, %.0f s so far (it resumes from its checkpoint)\n", c.name.c_str(),
+                  c.progress.empty() ? "its start" : c.progress.c_str(), c.wall_seconds);
+  for (const StudyCellStatus& c : s.cells)
+    if (c.state == "not started") {
+      std::printf("next: %s\n", c.name.c_str());
+      break;
+    }
+  if (s.finished == static_cast<int>(s.cells.size()))
+    std::printf("every run is finished; tables: quadevo study summarize %s\n", dir.c_str());
+  else if (s.seconds_left < 0)
+    std::printf("time left: unknown until a run has finished or written a generation\n");
+  else
+    std::printf("time left: about %s on this machine (each run not started: the median wall time of its group's "
+                "finished runs, else of all; each unfinished run: its pace so far)\n", hours(s.seconds_left).c_str());
 }
 
 }  // namespace
@@ -68,8 +114,19 @@ void add_study_command(CLI::App& app, int& status) {
     std::fprintf(stderr, "wrote %s/summary.csv, summary.md and index.html\n", o->summarize_dir.c_str());
     status = 0;
   });
-  cmd->callback([o, &status, cmd, summarize] {
-    if (summarize->parsed()) return;
+  CLI::App* status_cmd = cmd->add_subcommand(
+      "status", "Where a study stands, from its directory: runs finished, unfinished and not started per group, "
+                "and the time left (a study may be running meanwhile)");
+  status_cmd->add_option("dir", o->status_dir, "Study directory")->required();
+  status_cmd->add_flag("--json", o->status_json, "One JSON object: study, dir, runs, finished, seconds_left, cells");
+  status_cmd->callback([o, &status] {
+    const StudyStatus s = study_status(o->status_dir);
+    if (o->status_json) std::printf("%s\n", study_status_json(s, o->status_dir).dump(1).c_str());
+    else print_status(s, o->status_dir);
+    status = 0;
+  });
+  cmd->callback([o, &status, cmd, summarize, status_cmd] {
+    if (summarize->parsed() || status_cmd->parsed()) return;
     const std::unique_ptr<MpiSession> mpi = join_evaluator(o->evaluator, o->workers);
     if (mpi && !mpi->is_master()) {
       status = mpi->serve();

@@ -249,7 +249,88 @@ RunOutcome run_cells(const Study& study, const StudyOptions& options) {
   return RunOutcome::kFinished;
 }
 
+// The progress report of a run's last whole generation, from its files.
+GenerationReport last_generation(const fs::path& dir, const RunConfig& config) {
+  const GenerationsCsv csv = read_generations_csv(RunDirectory(dir).generations());
+  GenerationReport r;
+  r.generation = -1;
+  r.generations = config.bp.generations;
+  r.budget = config.bp.budget;
+  for (const GenerationRow& row : csv.rows) {
+    r.generation = row.generation;
+    r.total_evaluations += row.evaluations;
+    r.wall_seconds = row.wall_seconds;
+  }
+  return r;
+}
+
 }  // namespace
+
+StudyStatus study_status(const fs::path& dir) {
+  const Study study = load_study_directory(dir);
+  StudyStatus status;
+  status.name = study.name;
+  const std::vector<StudyCell> cells = study_cells(study, dir);
+  std::vector<std::vector<double>> group_walls(study.groups.size());
+  std::vector<double> all_walls;
+  std::vector<double> projected_total(cells.size(), -1.0);  // an unfinished run's pace so far, projected to its end
+  double fallback = -1.0;  // the first such projection: the expectation when no run has finished
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const StudyCell& cell = cells[i];
+    const StudyGroup& group = study.groups[static_cast<std::size_t>(cell.group)];
+    StudyCellStatus c;
+    c.name = cell.name;
+    c.group = group.name;
+    c.seed = group.seeds[static_cast<std::size_t>(cell.seed_index)];
+    c.stage = group.stage;
+    c.state = "not started";
+    if (is_run_directory(cell.dir)) {
+      const GenerationReport r = last_generation(cell.dir, group.cells[static_cast<std::size_t>(cell.seed_index)]);
+      c.generation = r.generation;
+      c.wall_seconds = r.wall_seconds;
+      if (r.generation >= 0) c.progress = progress_text(r);
+      if (run_is_finished(cell.dir)) {
+        c.state = "finished";
+        c.done = 1.0;
+        ++status.finished;
+        group_walls[static_cast<std::size_t>(cell.group)].push_back(r.wall_seconds);
+        all_walls.push_back(r.wall_seconds);
+      } else {
+        c.state = "unfinished";
+        c.done = r.generation >= 0 ? fraction_done(r) : 0.0;
+        // As a running study projects its current run (generation 0 is too early to tell).
+        if (r.generation > 0 && c.done > 0 && r.wall_seconds > 0) {
+          projected_total[i] = r.wall_seconds / c.done;
+          if (fallback < 0) fallback = projected_total[i];
+        }
+      }
+    }
+    status.cells.push_back(std::move(c));
+  }
+  bool known = true;
+  double left = 0.0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const StudyCellStatus& c = status.cells[i];
+    if (c.state == "finished") continue;
+    const double total = projected_total[i] >= 0
+                             ? projected_total[i]
+                             : expected_run_seconds(group_walls[static_cast<std::size_t>(cells[i].group)], all_walls, fallback);
+    if (total < 0) known = false;
+    else left += std::max(0.0, total - c.wall_seconds);
+  }
+  status.seconds_left = known ? left : -1.0;
+  return status;
+}
+
+nlohmann::json study_status_json(const StudyStatus& s, const std::string& dir) {
+  nlohmann::json cells = nlohmann::json::array();
+  for (const StudyCellStatus& c : s.cells)
+    cells.push_back({{"name", c.name}, {"group", c.group}, {"seed", c.seed}, {"stage", c.stage}, {"state", c.state},
+                     {"generation", c.generation}, {"progress", c.progress}, {"done", c.done},
+                     {"wall_seconds", c.wall_seconds}});
+  return {{"study", s.name}, {"dir", dir}, {"runs", s.cells.size()}, {"finished", s.finished},
+          {"seconds_left", s.seconds_left < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.seconds_left)}, {"cells", cells}};
+}
 
 Study parse_study(const std::string& text, const std::string& file, const fs::path& base_dir) {
   const toml::table root = parse_toml(text, file);

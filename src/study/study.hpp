@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "config/run_config.hpp"
 #include "bp/run.hpp"
 
@@ -76,6 +78,30 @@ struct StudyProgress {
 // other work on the machine must not inflate every later estimate; and per
 // group, since a slope run and a flat run differ in cost.
 double expected_run_seconds(const std::vector<double>& group_walls, const std::vector<double>& all_walls, double fallback);
+
+// Where a study stands, from its directory alone (`quadevo study status`):
+// each cell's state and progress, and the time left, estimated as a running
+// study does (expected_run_seconds for each run not started; the unfinished
+// runs' own projections from their last generation).
+struct StudyCellStatus {
+  std::string name, group;
+  std::uint64_t seed = 0;
+  int stage = 0;
+  std::string state;          // "finished", "unfinished" (resumes from its checkpoint) or "not started"
+  int generation = -1;        // its last whole generation (generations.csv); -1: none yet
+  std::string progress;       // "gen 12/20", or with a budget "episodes 4208/5000 (gen 3)"; "" before generation 0
+  double done = 0.0;          // fraction_done of that generation, in [0, 1]; 1 when finished
+  double wall_seconds = 0.0;  // wall time used so far, summed over resumes
+};
+struct StudyStatus {
+  std::string name;
+  std::vector<StudyCellStatus> cells;  // in the order they run
+  int finished = 0;
+  double seconds_left = -1.0;          // < 0: unknown (no run has finished or written a generation yet)
+};
+StudyStatus study_status(const std::filesystem::path& dir);
+// As `quadevo study status --json` prints it (docs/study.md#the-study-directory).
+nlohmann::json study_status_json(const StudyStatus& status, const std::string& dir);
 
 struct StudyOptions {
   std::filesystem::path dir;

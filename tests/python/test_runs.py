@@ -1,5 +1,6 @@
 """quadevo.Run and quadevo.Study read run and study directories through the C++ readers."""
 import csv
+import json
 import os
 import shutil
 import tempfile
@@ -121,6 +122,13 @@ class StudyTest(unittest.TestCase):
             status, _, err = cli("study", "summarize", out)
             self.assertEqual(status, 0, err)
             study = quadevo.Study(out)
+            # Its status, as the CLI prints it; every run finished, none left.
+            status, text, err = cli("study", "status", out, "--json")
+            self.assertEqual(status, 0, err)
+            self.assertEqual(study.status(), json.loads(text))
+            self.assertEqual(study.status()["finished"], 2)
+            self.assertEqual(study.status()["seconds_left"], 0.0)
+            self.assertEqual([c["state"] for c in study.status()["cells"]], ["finished", "finished"])
             self.assertEqual(study.name, "tiny")
             self.assertEqual([g["name"] for g in study.groups], ["flat"])
             self.assertEqual([c["name"] for c in study.cells], ["flat-s1", "flat-s2"])

@@ -200,6 +200,28 @@ TEST(Study, RunsEveryCellAndSummarizesFromTheRunFiles) {
   fs::remove_all(dir);
 }
 
+// Run `quadevo study FILE --out OUT --workers N` until the write_file_atomic
+// hook stops it at `stop_at` (a path under OUT), then kill it there.
+void kill_study_at(const fs::path& file, const fs::path& out, const std::string& stop_at, const char* workers) {
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::setenv("QUADEVO_TEST_STOP_AT", stop_at.c_str(), 1);
+    std::freopen("/dev/null", "w", stderr);
+    const std::string f = file.string(), o = out.string();
+    ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "study", f.c_str(), "--out", o.c_str(), "--workers", workers,
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int st = 0;
+  ASSERT_EQ(::waitpid(pid, &st, WUNTRACED), pid);  // a hang is left to ctest's TIMEOUT
+  ASSERT_TRUE(WIFSTOPPED(st)) << "the study never got to " << stop_at << " (status " << st << ")";
+  ::kill(-pid, SIGKILL);
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &st, 0);
+}
+
 TEST(Study, TimeLeftIsTheMedianOfTheGroupsFinishedRuns) {
   // One slow run (the machine was shared) does not move the estimate of the rest.
   EXPECT_EQ(expected_run_seconds({400, 6000, 500}, {400, 6000, 500, 90}, 1), 500);
@@ -218,29 +240,86 @@ TEST(Study, KilledAtAKnownPointAndResumedEqualsUninterrupted) {
     SCOPED_TRACE(kill_after);
     const fs::path out = dir / "killed";
     fs::remove_all(out);
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      ::setpgid(0, 0);
-      ::setenv("QUADEVO_TEST_STOP_AT", kill_after.c_str(), 1);  // the write_file_atomic hook stops it there
-      std::freopen("/dev/null", "w", stderr);
-      const std::string file = (dir / "tiny.toml").string(), o = out.string();
-      ::execl(QUADEVO_BINARY, QUADEVO_BINARY, "study", file.c_str(), "--out", o.c_str(), "--workers", "2",
-              static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    int st = 0;
-    ASSERT_EQ(::waitpid(pid, &st, WUNTRACED), pid);  // a hang is left to ctest's TIMEOUT
-    ASSERT_TRUE(WIFSTOPPED(st)) << "the study never got there (status " << st << ")";
+    ASSERT_NO_FATAL_FAILURE(kill_study_at(dir / "tiny.toml", out, kill_after, "2"));
     ASSERT_TRUE(fs::exists(out / kill_after));
-    ::kill(-pid, SIGKILL);
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &st, 0);
     ASSERT_FALSE(fs::exists(out / "runs/flat-s2/history/gen_0002.json")) << "killed after the end";
     const auto resumed = run_quadevo("study --resume " + out.string() + " --workers 1");
     ASSERT_EQ(resumed.status, 0) << resumed.err;
     expect_same_study(out, dir / "whole");
   }
+  fs::remove_all(dir);
+}
+
+// `study status` on a study stopped inside its second run: each cell's state
+// and last generation as its files say, the time left as the rule gives it
+// from those files, and after the resume every run finished with none left.
+TEST(Study, StatusReadsEachCellsStateAndTheTimeLeftFromTheRunFiles) {
+  const fs::path dir = scratch_dir("study_status");
+  write_text(dir / "tiny.toml", kTinyStudy);
+  const fs::path out = dir / "stopped";
+  // Killed once rough-s3's generation 1 is written.
+  ASSERT_NO_FATAL_FAILURE(kill_study_at(dir / "tiny.toml", out, "runs/rough-s3/history/gen_0002.json", "1"));
+
+  // The last row of a run's generations.csv: (generation, wall seconds, episodes requested so far).
+  struct Last { int generation = -1; double wall = 0; std::int64_t requested = 0; };
+  auto last_row = [](const fs::path& run) {
+    Last l;
+    std::istringstream in(slurp(run / "generations.csv"));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+      l.generation = std::stoi(f[0]);
+      l.requested += std::stoll(f[10]);
+      l.wall = std::stod(f[13]);
+    }
+    return l;
+  };
+  const Last flat1 = last_row(out / "runs/flat-s1"), rough3 = last_row(out / "runs/rough-s3");
+  ASSERT_EQ(flat1.generation, 2);
+  ASSERT_EQ(rough3.generation, 1) << "stopped before its last generation, after its first";
+
+  const auto r = run_quadevo("study status " + out.string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["study"], "tiny");
+  EXPECT_EQ(j["runs"], 3);
+  EXPECT_EQ(j["finished"], 1);
+  ASSERT_EQ(j["cells"].size(), 3u);
+  const auto& cells = j["cells"];
+  EXPECT_EQ(cells[0]["name"], "flat-s1");
+  EXPECT_EQ(cells[0]["state"], "finished");
+  EXPECT_EQ(cells[0]["generation"], 2);
+  EXPECT_DOUBLE_EQ(cells[0]["wall_seconds"].get<double>(), flat1.wall);
+  EXPECT_EQ(cells[1]["name"], "rough-s3");
+  EXPECT_EQ(cells[1]["state"], "unfinished");
+  EXPECT_EQ(cells[1]["generation"], rough3.generation);
+  EXPECT_EQ(cells[1]["progress"], "gen 1/2");
+  EXPECT_EQ(cells[2]["name"], "flat-s2");
+  EXPECT_EQ(cells[2]["state"], "not started");
+  EXPECT_EQ(cells[2]["generation"], -1);
+  EXPECT_DOUBLE_EQ(cells[1]["done"].get<double>(), 0.5);
+  // rough-s3 at its own pace (half done in rough3.wall seconds); flat-s2 the
+  // median of its group's finished runs, flat-s1's alone.
+  EXPECT_NEAR(j["seconds_left"].get<double>(), rough3.wall + flat1.wall, 1e-9);
+
+  const auto text = run_quadevo("study status " + out.string());
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("1 of 3 runs finished"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("unfinished: rough-s3"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("next: flat-s2"), std::string::npos) << text.out;
+
+  ASSERT_EQ(run_quadevo("study --resume " + out.string() + " --workers 1").status, 0);
+  const auto done = nlohmann::json::parse(run_quadevo("study status " + out.string() + " --json").out);
+  EXPECT_EQ(done["finished"], 3);
+  EXPECT_EQ(done["seconds_left"], 0.0);
+  for (const auto& c : done["cells"]) EXPECT_EQ(c["state"], "finished");
+
+  const auto bad = run_quadevo("study status " + (dir / "no-such-study").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no-such-study"), std::string::npos) << bad.err;
   fs::remove_all(dir);
 }
 
