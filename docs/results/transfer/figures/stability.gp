@@ -2,7 +2,7 @@
 # pitch maxima (Fig. 11; on the dashed line a maximum repeats the one before).
 set datafile separator ','
 set key inside top right horizontal samplen 1 font ',9'
-set multiplot layout 12,2
+set multiplot layout 15,2
 set title "flat-nominal: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -158,4 +158,40 @@ set xrange [8.33:17.22]
 set yrange [8.33:17.22]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-mean.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+set title "flat-worst-mj: pitch, the last 3 s (Fig. 10)"
+set xlabel 't (s)'
+set ylabel 'pitch (deg)'
+set autoscale xy
+plot "tilt_flat-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+set title "flat-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
+set xlabel 'p_k (deg)'
+set ylabel 'p_{k+1} (deg)'
+set xrange [1.03:3.90]
+set yrange [1.03:3.90]
+plot x with lines dt 2 lc rgb '#888888' notitle, \
+     "return_flat-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+set title "rough-worst-mj: pitch, the last 3 s (Fig. 10)"
+set xlabel 't (s)'
+set ylabel 'pitch (deg)'
+set autoscale xy
+plot "tilt_rough-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+set title "rough-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
+set xlabel 'p_k (deg)'
+set ylabel 'p_{k+1} (deg)'
+set xrange [1.40:3.44]
+set yrange [1.40:3.44]
+plot x with lines dt 2 lc rgb '#888888' notitle, \
+     "return_rough-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+set title "slope5-worst-mj: pitch, the last 3 s (Fig. 10)"
+set xlabel 't (s)'
+set ylabel 'pitch (deg)'
+set autoscale xy
+plot "tilt_slope5-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+set title "slope5-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
+set xlabel 'p_k (deg)'
+set ylabel 'p_{k+1} (deg)'
+set xrange [5.04:9.21]
+set yrange [5.04:9.21]
+plot x with lines dt 2 lc rgb '#888888' notitle, \
+     "return_slope5-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
 unset multiplot
