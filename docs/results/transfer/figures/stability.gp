@@ -190,8 +190,8 @@ plot "tilt_slope5-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1"
 set title "slope5-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [5.04:9.21]
-set yrange [5.04:9.21]
+set xrange [5.34:7.92]
+set yrange [5.34:7.92]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
 unset multiplot
