@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -210,14 +211,14 @@ int write_stability(const fs::path& figs, const Study& study, const std::vector<
     std::string left, right = "plot x with lines dt 2 lc rgb '#888888' notitle";
     for (std::size_t i = 0; i < bests.size(); ++i) {
       // The key names the seed: the panel's title names the group.
-      const std::string colour = std::to_string(i % 8 + 1),
-                        title = gnuplot_string(bests[i]->run.substr(std::min(bests[i]->run.size(), g.name.size() + 1)));
+      const std::string title =
+          gnuplot_string(bests[i]->run.substr(std::min(bests[i]->run.size(), g.name.size() + 1)));
       left += (i ? ", \\\n     " : "plot ") + gnuplot_string(tilt_file) + " using 1:" + std::to_string(i + 2) +
-              " with lines lw 1 lc " + colour + " title " + title;
+              " with lines lw 1 " + series_line_style(i) + " title " + title;
       // A best without two maxima (it does not rock) has no point to draw.
       if (bests[i]->maxima_deg.size() < 2) continue;
       right += ", \\\n     " + gnuplot_string(return_file) + " using " + std::to_string(2 * i + 2) + ":" +
-               std::to_string(2 * i + 3) + " with points pt 7 ps 0.6 lc " + colour + " title " + title;
+               std::to_string(2 * i + 3) + " with points " + series_point_style(i) + " title " + title;
     }
     gp += "set title " + gnuplot_string(g.name + ": pitch, the last 3 s (Fig. 10)") +
           "\nset xlabel 't (s)'\nset ylabel 'pitch (deg)'\nset autoscale xy\n" + left + "\n";
@@ -241,6 +242,22 @@ int write_stability(const fs::path& figs, const Study& study, const std::vector<
 
 }  // namespace
 
+std::string series_line_style(std::size_t i) {
+  // Solid, then gnuplot's dash-dot, dotted and dash-dot-dot; past those (its
+  // numbered types repeat) dashes that grow by 4 units a round.
+  static constexpr const char* kDash[] = {"", " dt 4", " dt 3", " dt 5"};
+  const std::size_t round = i / 8;
+  const std::string dash =
+      round < std::size(kDash) ? kDash[round] : " dt (" + std::to_string(4 * round) + ",4)";
+  return "lc " + std::to_string(i % 8 + 1) + dash;
+}
+
+std::string series_point_style(std::size_t i) {
+  // Filled circle, square, up and down triangle, diamond, pentagon.
+  static constexpr int kPoint[] = {7, 5, 9, 11, 13, 15};
+  return "pt " + std::to_string(kPoint[(i / 8) % std::size(kPoint)]) + " ps 0.6 lc " + std::to_string(i % 8 + 1);
+}
+
 // CSVs per group and two gnuplot scripts; returns the figure stems.
 std::vector<std::string> write_figures(const fs::path& dir, const Study& study, const std::vector<BestTilt>& tilts) {
   const fs::path figs = dir / "figures";
@@ -248,8 +265,8 @@ std::vector<std::string> write_figures(const fs::path& dir, const Study& study, 
   std::string structure_plot;
   std::vector<std::string> terrains;                 // in the study's order
   std::map<std::string, std::string> fitness_plots;  // terrain -> plot command
-  std::map<std::string, int> in_panel;               // terrain -> groups plotted
-  int index = 0;
+  std::map<std::string, std::size_t> in_panel;       // terrain -> groups plotted
+  std::size_t index = 0;  // series of the structure figure
   double lowest = INFINITY;  // fitness
   for (const StudyGroup& g : study.groups) {
     std::vector<std::vector<report::GenerationRow>> runs;
@@ -275,15 +292,17 @@ std::vector<std::string> write_figures(const fs::path& dir, const Study& study, 
     const std::string terrain = to_string(g.cells.front().world.terrain);
     if (std::find(terrains.begin(), terrains.end(), terrain) == terrains.end()) terrains.push_back(terrain);
     std::string& fit_plot = fitness_plots[terrain];
-    const std::string fit_colour = std::to_string(in_panel[terrain]++ % 8 + 1);
+    const std::size_t in_terrain = in_panel[terrain]++;
+    const std::string fit_colour = std::to_string(in_terrain % 8 + 1);
     fit_plot += (fit_plot.empty() ? "plot " : ", \\\n     ") + gnuplot_string(fit_csv) +
                 " using 1:3:4 with filledcurves lc " + fit_colour + " fs transparent solid 0.2 notitle, " +
-                gnuplot_string(fit_csv) + " using 1:2 with lines lw 2 lc " + fit_colour + " title " +
+                gnuplot_string(fit_csv) + " using 1:2 with lines lw 2 " + series_line_style(in_terrain) + " title " +
                 gnuplot_string(g.name);
-    const std::string colour = std::to_string(index++ % 8 + 1);
+    const std::size_t series = index++;
+    const std::string colour = std::to_string(series % 8 + 1);
     structure_plot += (structure_plot.empty() ? "plot " : ", \\\n     ") + gnuplot_string(st_csv) +
                       " using 1:6:7 with filledcurves lc " + colour + " fs transparent solid 0.15 notitle, " +
-                      gnuplot_string(st_csv) + " using 1:5 with lines lw 2 lc " + colour + " title " +
+                      gnuplot_string(st_csv) + " using 1:5 with lines lw 2 " + series_line_style(series) + " title " +
                       gnuplot_string(g.name + " neurons") + ", " + gnuplot_string(st_csv) +
                       " using 1:2 axes x1y2 with steps dt 2 lc " + colour + " title " + gnuplot_string(g.name + " joints");
   }

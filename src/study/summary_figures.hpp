@@ -10,6 +10,13 @@
 
 namespace quadevo::summary {
 
+// The gnuplot style of the i-th series of a panel: gnuplot's 8 default colours,
+// and past them a new dash type (lines) or point type (points) every 8, so no
+// two series of a panel look alike (the slopes study has 20 seeds a group).
+// Series 0-7 keep the plain colour, so small figures are unchanged.
+std::string series_line_style(std::size_t i);
+std::string series_point_style(std::size_t i);
+
 // Returns the figure stems ("fitness", "structure", and "stability" when
 // `tilts` has a best: Figs. 10 and 11 of each); an SVG is there when gnuplot
 // rendered it.

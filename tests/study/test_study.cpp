@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <signal.h>
 #include <sys/wait.h>
@@ -617,6 +618,20 @@ TEST(StudySummary, NoReplayedBestLeavesNoStabilityFigure) {
   for (const char* name : {"stability.gp", "stability.svg", "tilt_a.csv", "return_a.csv"})
     EXPECT_FALSE(fs::exists(dir / "figures" / name)) << name;
   fs::remove_all(dir);
+}
+
+// No two series of a panel look alike, up to the 20 seeds of the slopes
+// study and beyond; the first 8 keep gnuplot's plain colours.
+TEST(StudySummary, SeriesStylesAreDistinctPastEightSeries) {
+  std::set<std::string> lines, points;
+  for (std::size_t i = 0; i < 48; ++i) {
+    EXPECT_TRUE(lines.insert(summary::series_line_style(i)).second) << i;
+    EXPECT_TRUE(points.insert(summary::series_point_style(i)).second) << i;
+  }
+  EXPECT_EQ(summary::series_line_style(0), "lc 1");
+  EXPECT_EQ(summary::series_line_style(7), "lc 8");
+  EXPECT_EQ(summary::series_point_style(3), "pt 7 ps 0.6 lc 4");
+  EXPECT_EQ(summary::series_line_style(8), "lc 1 dt 4");
 }
 
 // `pool` is read per group and named in the error when it is no name.

@@ -230,18 +230,18 @@ plot "tilt_ode-8-oscillation.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_ode-8-oscillation.csv" using 1:7 with lines lw 1 lc 6 title "s6", \
      "tilt_ode-8-oscillation.csv" using 1:8 with lines lw 1 lc 7 title "s7", \
      "tilt_ode-8-oscillation.csv" using 1:9 with lines lw 1 lc 8 title "s8", \
-     "tilt_ode-8-oscillation.csv" using 1:10 with lines lw 1 lc 1 title "s9", \
-     "tilt_ode-8-oscillation.csv" using 1:11 with lines lw 1 lc 2 title "s10", \
-     "tilt_ode-8-oscillation.csv" using 1:12 with lines lw 1 lc 3 title "s11", \
-     "tilt_ode-8-oscillation.csv" using 1:13 with lines lw 1 lc 4 title "s12", \
-     "tilt_ode-8-oscillation.csv" using 1:14 with lines lw 1 lc 5 title "s13", \
-     "tilt_ode-8-oscillation.csv" using 1:15 with lines lw 1 lc 6 title "s14", \
-     "tilt_ode-8-oscillation.csv" using 1:16 with lines lw 1 lc 7 title "s15", \
-     "tilt_ode-8-oscillation.csv" using 1:17 with lines lw 1 lc 8 title "s16", \
-     "tilt_ode-8-oscillation.csv" using 1:18 with lines lw 1 lc 1 title "s17", \
-     "tilt_ode-8-oscillation.csv" using 1:19 with lines lw 1 lc 2 title "s18", \
-     "tilt_ode-8-oscillation.csv" using 1:20 with lines lw 1 lc 3 title "s19", \
-     "tilt_ode-8-oscillation.csv" using 1:21 with lines lw 1 lc 4 title "s20"
+     "tilt_ode-8-oscillation.csv" using 1:10 with lines lw 1 lc 1 dt 4 title "s9", \
+     "tilt_ode-8-oscillation.csv" using 1:11 with lines lw 1 lc 2 dt 4 title "s10", \
+     "tilt_ode-8-oscillation.csv" using 1:12 with lines lw 1 lc 3 dt 4 title "s11", \
+     "tilt_ode-8-oscillation.csv" using 1:13 with lines lw 1 lc 4 dt 4 title "s12", \
+     "tilt_ode-8-oscillation.csv" using 1:14 with lines lw 1 lc 5 dt 4 title "s13", \
+     "tilt_ode-8-oscillation.csv" using 1:15 with lines lw 1 lc 6 dt 4 title "s14", \
+     "tilt_ode-8-oscillation.csv" using 1:16 with lines lw 1 lc 7 dt 4 title "s15", \
+     "tilt_ode-8-oscillation.csv" using 1:17 with lines lw 1 lc 8 dt 4 title "s16", \
+     "tilt_ode-8-oscillation.csv" using 1:18 with lines lw 1 lc 1 dt 3 title "s17", \
+     "tilt_ode-8-oscillation.csv" using 1:19 with lines lw 1 lc 2 dt 3 title "s18", \
+     "tilt_ode-8-oscillation.csv" using 1:20 with lines lw 1 lc 3 dt 3 title "s19", \
+     "tilt_ode-8-oscillation.csv" using 1:21 with lines lw 1 lc 4 dt 3 title "s20"
 set title "ode-8-oscillation: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -256,18 +256,18 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_ode-8-oscillation.csv" using 12:13 with points pt 7 ps 0.6 lc 6 title "s6", \
      "return_ode-8-oscillation.csv" using 14:15 with points pt 7 ps 0.6 lc 7 title "s7", \
      "return_ode-8-oscillation.csv" using 16:17 with points pt 7 ps 0.6 lc 8 title "s8", \
-     "return_ode-8-oscillation.csv" using 18:19 with points pt 7 ps 0.6 lc 1 title "s9", \
-     "return_ode-8-oscillation.csv" using 20:21 with points pt 7 ps 0.6 lc 2 title "s10", \
-     "return_ode-8-oscillation.csv" using 22:23 with points pt 7 ps 0.6 lc 3 title "s11", \
-     "return_ode-8-oscillation.csv" using 24:25 with points pt 7 ps 0.6 lc 4 title "s12", \
-     "return_ode-8-oscillation.csv" using 26:27 with points pt 7 ps 0.6 lc 5 title "s13", \
-     "return_ode-8-oscillation.csv" using 28:29 with points pt 7 ps 0.6 lc 6 title "s14", \
-     "return_ode-8-oscillation.csv" using 30:31 with points pt 7 ps 0.6 lc 7 title "s15", \
-     "return_ode-8-oscillation.csv" using 32:33 with points pt 7 ps 0.6 lc 8 title "s16", \
-     "return_ode-8-oscillation.csv" using 34:35 with points pt 7 ps 0.6 lc 1 title "s17", \
-     "return_ode-8-oscillation.csv" using 36:37 with points pt 7 ps 0.6 lc 2 title "s18", \
-     "return_ode-8-oscillation.csv" using 38:39 with points pt 7 ps 0.6 lc 3 title "s19", \
-     "return_ode-8-oscillation.csv" using 40:41 with points pt 7 ps 0.6 lc 4 title "s20"
+     "return_ode-8-oscillation.csv" using 18:19 with points pt 5 ps 0.6 lc 1 title "s9", \
+     "return_ode-8-oscillation.csv" using 20:21 with points pt 5 ps 0.6 lc 2 title "s10", \
+     "return_ode-8-oscillation.csv" using 22:23 with points pt 5 ps 0.6 lc 3 title "s11", \
+     "return_ode-8-oscillation.csv" using 24:25 with points pt 5 ps 0.6 lc 4 title "s12", \
+     "return_ode-8-oscillation.csv" using 26:27 with points pt 5 ps 0.6 lc 5 title "s13", \
+     "return_ode-8-oscillation.csv" using 28:29 with points pt 5 ps 0.6 lc 6 title "s14", \
+     "return_ode-8-oscillation.csv" using 30:31 with points pt 5 ps 0.6 lc 7 title "s15", \
+     "return_ode-8-oscillation.csv" using 32:33 with points pt 5 ps 0.6 lc 8 title "s16", \
+     "return_ode-8-oscillation.csv" using 34:35 with points pt 9 ps 0.6 lc 1 title "s17", \
+     "return_ode-8-oscillation.csv" using 36:37 with points pt 9 ps 0.6 lc 2 title "s18", \
+     "return_ode-8-oscillation.csv" using 38:39 with points pt 9 ps 0.6 lc 3 title "s19", \
+     "return_ode-8-oscillation.csv" using 40:41 with points pt 9 ps 0.6 lc 4 title "s20"
 set title "ode-11-oscillation: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -371,18 +371,18 @@ plot "tilt_ode-long-10-oscillation.csv" using 1:2 with lines lw 1 lc 1 title "s1
      "tilt_ode-long-10-oscillation.csv" using 1:7 with lines lw 1 lc 6 title "s6", \
      "tilt_ode-long-10-oscillation.csv" using 1:8 with lines lw 1 lc 7 title "s7", \
      "tilt_ode-long-10-oscillation.csv" using 1:9 with lines lw 1 lc 8 title "s8", \
-     "tilt_ode-long-10-oscillation.csv" using 1:10 with lines lw 1 lc 1 title "s9", \
-     "tilt_ode-long-10-oscillation.csv" using 1:11 with lines lw 1 lc 2 title "s10", \
-     "tilt_ode-long-10-oscillation.csv" using 1:12 with lines lw 1 lc 3 title "s11", \
-     "tilt_ode-long-10-oscillation.csv" using 1:13 with lines lw 1 lc 4 title "s12", \
-     "tilt_ode-long-10-oscillation.csv" using 1:14 with lines lw 1 lc 5 title "s13", \
-     "tilt_ode-long-10-oscillation.csv" using 1:15 with lines lw 1 lc 6 title "s14", \
-     "tilt_ode-long-10-oscillation.csv" using 1:16 with lines lw 1 lc 7 title "s15", \
-     "tilt_ode-long-10-oscillation.csv" using 1:17 with lines lw 1 lc 8 title "s16", \
-     "tilt_ode-long-10-oscillation.csv" using 1:18 with lines lw 1 lc 1 title "s17", \
-     "tilt_ode-long-10-oscillation.csv" using 1:19 with lines lw 1 lc 2 title "s18", \
-     "tilt_ode-long-10-oscillation.csv" using 1:20 with lines lw 1 lc 3 title "s19", \
-     "tilt_ode-long-10-oscillation.csv" using 1:21 with lines lw 1 lc 4 title "s20"
+     "tilt_ode-long-10-oscillation.csv" using 1:10 with lines lw 1 lc 1 dt 4 title "s9", \
+     "tilt_ode-long-10-oscillation.csv" using 1:11 with lines lw 1 lc 2 dt 4 title "s10", \
+     "tilt_ode-long-10-oscillation.csv" using 1:12 with lines lw 1 lc 3 dt 4 title "s11", \
+     "tilt_ode-long-10-oscillation.csv" using 1:13 with lines lw 1 lc 4 dt 4 title "s12", \
+     "tilt_ode-long-10-oscillation.csv" using 1:14 with lines lw 1 lc 5 dt 4 title "s13", \
+     "tilt_ode-long-10-oscillation.csv" using 1:15 with lines lw 1 lc 6 dt 4 title "s14", \
+     "tilt_ode-long-10-oscillation.csv" using 1:16 with lines lw 1 lc 7 dt 4 title "s15", \
+     "tilt_ode-long-10-oscillation.csv" using 1:17 with lines lw 1 lc 8 dt 4 title "s16", \
+     "tilt_ode-long-10-oscillation.csv" using 1:18 with lines lw 1 lc 1 dt 3 title "s17", \
+     "tilt_ode-long-10-oscillation.csv" using 1:19 with lines lw 1 lc 2 dt 3 title "s18", \
+     "tilt_ode-long-10-oscillation.csv" using 1:20 with lines lw 1 lc 3 dt 3 title "s19", \
+     "tilt_ode-long-10-oscillation.csv" using 1:21 with lines lw 1 lc 4 dt 3 title "s20"
 set title "ode-long-10-oscillation: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -397,15 +397,15 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_ode-long-10-oscillation.csv" using 12:13 with points pt 7 ps 0.6 lc 6 title "s6", \
      "return_ode-long-10-oscillation.csv" using 14:15 with points pt 7 ps 0.6 lc 7 title "s7", \
      "return_ode-long-10-oscillation.csv" using 16:17 with points pt 7 ps 0.6 lc 8 title "s8", \
-     "return_ode-long-10-oscillation.csv" using 20:21 with points pt 7 ps 0.6 lc 2 title "s10", \
-     "return_ode-long-10-oscillation.csv" using 22:23 with points pt 7 ps 0.6 lc 3 title "s11", \
-     "return_ode-long-10-oscillation.csv" using 24:25 with points pt 7 ps 0.6 lc 4 title "s12", \
-     "return_ode-long-10-oscillation.csv" using 26:27 with points pt 7 ps 0.6 lc 5 title "s13", \
-     "return_ode-long-10-oscillation.csv" using 32:33 with points pt 7 ps 0.6 lc 8 title "s16", \
-     "return_ode-long-10-oscillation.csv" using 34:35 with points pt 7 ps 0.6 lc 1 title "s17", \
-     "return_ode-long-10-oscillation.csv" using 36:37 with points pt 7 ps 0.6 lc 2 title "s18", \
-     "return_ode-long-10-oscillation.csv" using 38:39 with points pt 7 ps 0.6 lc 3 title "s19", \
-     "return_ode-long-10-oscillation.csv" using 40:41 with points pt 7 ps 0.6 lc 4 title "s20"
+     "return_ode-long-10-oscillation.csv" using 20:21 with points pt 5 ps 0.6 lc 2 title "s10", \
+     "return_ode-long-10-oscillation.csv" using 22:23 with points pt 5 ps 0.6 lc 3 title "s11", \
+     "return_ode-long-10-oscillation.csv" using 24:25 with points pt 5 ps 0.6 lc 4 title "s12", \
+     "return_ode-long-10-oscillation.csv" using 26:27 with points pt 5 ps 0.6 lc 5 title "s13", \
+     "return_ode-long-10-oscillation.csv" using 32:33 with points pt 5 ps 0.6 lc 8 title "s16", \
+     "return_ode-long-10-oscillation.csv" using 34:35 with points pt 9 ps 0.6 lc 1 title "s17", \
+     "return_ode-long-10-oscillation.csv" using 36:37 with points pt 9 ps 0.6 lc 2 title "s18", \
+     "return_ode-long-10-oscillation.csv" using 38:39 with points pt 9 ps 0.6 lc 3 title "s19", \
+     "return_ode-long-10-oscillation.csv" using 40:41 with points pt 9 ps 0.6 lc 4 title "s20"
 set title "ode-long-12-oscillation: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -418,18 +418,18 @@ plot "tilt_ode-long-12-oscillation.csv" using 1:2 with lines lw 1 lc 1 title "s1
      "tilt_ode-long-12-oscillation.csv" using 1:7 with lines lw 1 lc 6 title "s6", \
      "tilt_ode-long-12-oscillation.csv" using 1:8 with lines lw 1 lc 7 title "s7", \
      "tilt_ode-long-12-oscillation.csv" using 1:9 with lines lw 1 lc 8 title "s8", \
-     "tilt_ode-long-12-oscillation.csv" using 1:10 with lines lw 1 lc 1 title "s9", \
-     "tilt_ode-long-12-oscillation.csv" using 1:11 with lines lw 1 lc 2 title "s10", \
-     "tilt_ode-long-12-oscillation.csv" using 1:12 with lines lw 1 lc 3 title "s11", \
-     "tilt_ode-long-12-oscillation.csv" using 1:13 with lines lw 1 lc 4 title "s12", \
-     "tilt_ode-long-12-oscillation.csv" using 1:14 with lines lw 1 lc 5 title "s13", \
-     "tilt_ode-long-12-oscillation.csv" using 1:15 with lines lw 1 lc 6 title "s14", \
-     "tilt_ode-long-12-oscillation.csv" using 1:16 with lines lw 1 lc 7 title "s15", \
-     "tilt_ode-long-12-oscillation.csv" using 1:17 with lines lw 1 lc 8 title "s16", \
-     "tilt_ode-long-12-oscillation.csv" using 1:18 with lines lw 1 lc 1 title "s17", \
-     "tilt_ode-long-12-oscillation.csv" using 1:19 with lines lw 1 lc 2 title "s18", \
-     "tilt_ode-long-12-oscillation.csv" using 1:20 with lines lw 1 lc 3 title "s19", \
-     "tilt_ode-long-12-oscillation.csv" using 1:21 with lines lw 1 lc 4 title "s20"
+     "tilt_ode-long-12-oscillation.csv" using 1:10 with lines lw 1 lc 1 dt 4 title "s9", \
+     "tilt_ode-long-12-oscillation.csv" using 1:11 with lines lw 1 lc 2 dt 4 title "s10", \
+     "tilt_ode-long-12-oscillation.csv" using 1:12 with lines lw 1 lc 3 dt 4 title "s11", \
+     "tilt_ode-long-12-oscillation.csv" using 1:13 with lines lw 1 lc 4 dt 4 title "s12", \
+     "tilt_ode-long-12-oscillation.csv" using 1:14 with lines lw 1 lc 5 dt 4 title "s13", \
+     "tilt_ode-long-12-oscillation.csv" using 1:15 with lines lw 1 lc 6 dt 4 title "s14", \
+     "tilt_ode-long-12-oscillation.csv" using 1:16 with lines lw 1 lc 7 dt 4 title "s15", \
+     "tilt_ode-long-12-oscillation.csv" using 1:17 with lines lw 1 lc 8 dt 4 title "s16", \
+     "tilt_ode-long-12-oscillation.csv" using 1:18 with lines lw 1 lc 1 dt 3 title "s17", \
+     "tilt_ode-long-12-oscillation.csv" using 1:19 with lines lw 1 lc 2 dt 3 title "s18", \
+     "tilt_ode-long-12-oscillation.csv" using 1:20 with lines lw 1 lc 3 dt 3 title "s19", \
+     "tilt_ode-long-12-oscillation.csv" using 1:21 with lines lw 1 lc 4 dt 3 title "s20"
 set title "ode-long-12-oscillation: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -442,15 +442,15 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_ode-long-12-oscillation.csv" using 12:13 with points pt 7 ps 0.6 lc 6 title "s6", \
      "return_ode-long-12-oscillation.csv" using 14:15 with points pt 7 ps 0.6 lc 7 title "s7", \
      "return_ode-long-12-oscillation.csv" using 16:17 with points pt 7 ps 0.6 lc 8 title "s8", \
-     "return_ode-long-12-oscillation.csv" using 20:21 with points pt 7 ps 0.6 lc 2 title "s10", \
-     "return_ode-long-12-oscillation.csv" using 22:23 with points pt 7 ps 0.6 lc 3 title "s11", \
-     "return_ode-long-12-oscillation.csv" using 26:27 with points pt 7 ps 0.6 lc 5 title "s13", \
-     "return_ode-long-12-oscillation.csv" using 28:29 with points pt 7 ps 0.6 lc 6 title "s14", \
-     "return_ode-long-12-oscillation.csv" using 30:31 with points pt 7 ps 0.6 lc 7 title "s15", \
-     "return_ode-long-12-oscillation.csv" using 32:33 with points pt 7 ps 0.6 lc 8 title "s16", \
-     "return_ode-long-12-oscillation.csv" using 36:37 with points pt 7 ps 0.6 lc 2 title "s18", \
-     "return_ode-long-12-oscillation.csv" using 38:39 with points pt 7 ps 0.6 lc 3 title "s19", \
-     "return_ode-long-12-oscillation.csv" using 40:41 with points pt 7 ps 0.6 lc 4 title "s20"
+     "return_ode-long-12-oscillation.csv" using 20:21 with points pt 5 ps 0.6 lc 2 title "s10", \
+     "return_ode-long-12-oscillation.csv" using 22:23 with points pt 5 ps 0.6 lc 3 title "s11", \
+     "return_ode-long-12-oscillation.csv" using 26:27 with points pt 5 ps 0.6 lc 5 title "s13", \
+     "return_ode-long-12-oscillation.csv" using 28:29 with points pt 5 ps 0.6 lc 6 title "s14", \
+     "return_ode-long-12-oscillation.csv" using 30:31 with points pt 5 ps 0.6 lc 7 title "s15", \
+     "return_ode-long-12-oscillation.csv" using 32:33 with points pt 5 ps 0.6 lc 8 title "s16", \
+     "return_ode-long-12-oscillation.csv" using 36:37 with points pt 9 ps 0.6 lc 2 title "s18", \
+     "return_ode-long-12-oscillation.csv" using 38:39 with points pt 9 ps 0.6 lc 3 title "s19", \
+     "return_ode-long-12-oscillation.csv" using 40:41 with points pt 9 ps 0.6 lc 4 title "s20"
 set title "ode-long-14-oscillation: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -463,18 +463,18 @@ plot "tilt_ode-long-14-oscillation.csv" using 1:2 with lines lw 1 lc 1 title "s1
      "tilt_ode-long-14-oscillation.csv" using 1:7 with lines lw 1 lc 6 title "s6", \
      "tilt_ode-long-14-oscillation.csv" using 1:8 with lines lw 1 lc 7 title "s7", \
      "tilt_ode-long-14-oscillation.csv" using 1:9 with lines lw 1 lc 8 title "s8", \
-     "tilt_ode-long-14-oscillation.csv" using 1:10 with lines lw 1 lc 1 title "s9", \
-     "tilt_ode-long-14-oscillation.csv" using 1:11 with lines lw 1 lc 2 title "s10", \
-     "tilt_ode-long-14-oscillation.csv" using 1:12 with lines lw 1 lc 3 title "s11", \
-     "tilt_ode-long-14-oscillation.csv" using 1:13 with lines lw 1 lc 4 title "s12", \
-     "tilt_ode-long-14-oscillation.csv" using 1:14 with lines lw 1 lc 5 title "s13", \
-     "tilt_ode-long-14-oscillation.csv" using 1:15 with lines lw 1 lc 6 title "s14", \
-     "tilt_ode-long-14-oscillation.csv" using 1:16 with lines lw 1 lc 7 title "s15", \
-     "tilt_ode-long-14-oscillation.csv" using 1:17 with lines lw 1 lc 8 title "s16", \
-     "tilt_ode-long-14-oscillation.csv" using 1:18 with lines lw 1 lc 1 title "s17", \
-     "tilt_ode-long-14-oscillation.csv" using 1:19 with lines lw 1 lc 2 title "s18", \
-     "tilt_ode-long-14-oscillation.csv" using 1:20 with lines lw 1 lc 3 title "s19", \
-     "tilt_ode-long-14-oscillation.csv" using 1:21 with lines lw 1 lc 4 title "s20"
+     "tilt_ode-long-14-oscillation.csv" using 1:10 with lines lw 1 lc 1 dt 4 title "s9", \
+     "tilt_ode-long-14-oscillation.csv" using 1:11 with lines lw 1 lc 2 dt 4 title "s10", \
+     "tilt_ode-long-14-oscillation.csv" using 1:12 with lines lw 1 lc 3 dt 4 title "s11", \
+     "tilt_ode-long-14-oscillation.csv" using 1:13 with lines lw 1 lc 4 dt 4 title "s12", \
+     "tilt_ode-long-14-oscillation.csv" using 1:14 with lines lw 1 lc 5 dt 4 title "s13", \
+     "tilt_ode-long-14-oscillation.csv" using 1:15 with lines lw 1 lc 6 dt 4 title "s14", \
+     "tilt_ode-long-14-oscillation.csv" using 1:16 with lines lw 1 lc 7 dt 4 title "s15", \
+     "tilt_ode-long-14-oscillation.csv" using 1:17 with lines lw 1 lc 8 dt 4 title "s16", \
+     "tilt_ode-long-14-oscillation.csv" using 1:18 with lines lw 1 lc 1 dt 3 title "s17", \
+     "tilt_ode-long-14-oscillation.csv" using 1:19 with lines lw 1 lc 2 dt 3 title "s18", \
+     "tilt_ode-long-14-oscillation.csv" using 1:20 with lines lw 1 lc 3 dt 3 title "s19", \
+     "tilt_ode-long-14-oscillation.csv" using 1:21 with lines lw 1 lc 4 dt 3 title "s20"
 set title "ode-long-14-oscillation: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -486,15 +486,15 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_ode-long-14-oscillation.csv" using 10:11 with points pt 7 ps 0.6 lc 5 title "s5", \
      "return_ode-long-14-oscillation.csv" using 12:13 with points pt 7 ps 0.6 lc 6 title "s6", \
      "return_ode-long-14-oscillation.csv" using 14:15 with points pt 7 ps 0.6 lc 7 title "s7", \
-     "return_ode-long-14-oscillation.csv" using 18:19 with points pt 7 ps 0.6 lc 1 title "s9", \
-     "return_ode-long-14-oscillation.csv" using 20:21 with points pt 7 ps 0.6 lc 2 title "s10", \
-     "return_ode-long-14-oscillation.csv" using 22:23 with points pt 7 ps 0.6 lc 3 title "s11", \
-     "return_ode-long-14-oscillation.csv" using 24:25 with points pt 7 ps 0.6 lc 4 title "s12", \
-     "return_ode-long-14-oscillation.csv" using 28:29 with points pt 7 ps 0.6 lc 6 title "s14", \
-     "return_ode-long-14-oscillation.csv" using 30:31 with points pt 7 ps 0.6 lc 7 title "s15", \
-     "return_ode-long-14-oscillation.csv" using 36:37 with points pt 7 ps 0.6 lc 2 title "s18", \
-     "return_ode-long-14-oscillation.csv" using 38:39 with points pt 7 ps 0.6 lc 3 title "s19", \
-     "return_ode-long-14-oscillation.csv" using 40:41 with points pt 7 ps 0.6 lc 4 title "s20"
+     "return_ode-long-14-oscillation.csv" using 18:19 with points pt 5 ps 0.6 lc 1 title "s9", \
+     "return_ode-long-14-oscillation.csv" using 20:21 with points pt 5 ps 0.6 lc 2 title "s10", \
+     "return_ode-long-14-oscillation.csv" using 22:23 with points pt 5 ps 0.6 lc 3 title "s11", \
+     "return_ode-long-14-oscillation.csv" using 24:25 with points pt 5 ps 0.6 lc 4 title "s12", \
+     "return_ode-long-14-oscillation.csv" using 28:29 with points pt 5 ps 0.6 lc 6 title "s14", \
+     "return_ode-long-14-oscillation.csv" using 30:31 with points pt 5 ps 0.6 lc 7 title "s15", \
+     "return_ode-long-14-oscillation.csv" using 36:37 with points pt 9 ps 0.6 lc 2 title "s18", \
+     "return_ode-long-14-oscillation.csv" using 38:39 with points pt 9 ps 0.6 lc 3 title "s19", \
+     "return_ode-long-14-oscillation.csv" using 40:41 with points pt 9 ps 0.6 lc 4 title "s20"
 set title "ode-long-16-oscillation: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -507,18 +507,18 @@ plot "tilt_ode-long-16-oscillation.csv" using 1:2 with lines lw 1 lc 1 title "s1
      "tilt_ode-long-16-oscillation.csv" using 1:7 with lines lw 1 lc 6 title "s6", \
      "tilt_ode-long-16-oscillation.csv" using 1:8 with lines lw 1 lc 7 title "s7", \
      "tilt_ode-long-16-oscillation.csv" using 1:9 with lines lw 1 lc 8 title "s8", \
-     "tilt_ode-long-16-oscillation.csv" using 1:10 with lines lw 1 lc 1 title "s9", \
-     "tilt_ode-long-16-oscillation.csv" using 1:11 with lines lw 1 lc 2 title "s10", \
-     "tilt_ode-long-16-oscillation.csv" using 1:12 with lines lw 1 lc 3 title "s11", \
-     "tilt_ode-long-16-oscillation.csv" using 1:13 with lines lw 1 lc 4 title "s12", \
-     "tilt_ode-long-16-oscillation.csv" using 1:14 with lines lw 1 lc 5 title "s13", \
-     "tilt_ode-long-16-oscillation.csv" using 1:15 with lines lw 1 lc 6 title "s14", \
-     "tilt_ode-long-16-oscillation.csv" using 1:16 with lines lw 1 lc 7 title "s15", \
-     "tilt_ode-long-16-oscillation.csv" using 1:17 with lines lw 1 lc 8 title "s16", \
-     "tilt_ode-long-16-oscillation.csv" using 1:18 with lines lw 1 lc 1 title "s17", \
-     "tilt_ode-long-16-oscillation.csv" using 1:19 with lines lw 1 lc 2 title "s18", \
-     "tilt_ode-long-16-oscillation.csv" using 1:20 with lines lw 1 lc 3 title "s19", \
-     "tilt_ode-long-16-oscillation.csv" using 1:21 with lines lw 1 lc 4 title "s20"
+     "tilt_ode-long-16-oscillation.csv" using 1:10 with lines lw 1 lc 1 dt 4 title "s9", \
+     "tilt_ode-long-16-oscillation.csv" using 1:11 with lines lw 1 lc 2 dt 4 title "s10", \
+     "tilt_ode-long-16-oscillation.csv" using 1:12 with lines lw 1 lc 3 dt 4 title "s11", \
+     "tilt_ode-long-16-oscillation.csv" using 1:13 with lines lw 1 lc 4 dt 4 title "s12", \
+     "tilt_ode-long-16-oscillation.csv" using 1:14 with lines lw 1 lc 5 dt 4 title "s13", \
+     "tilt_ode-long-16-oscillation.csv" using 1:15 with lines lw 1 lc 6 dt 4 title "s14", \
+     "tilt_ode-long-16-oscillation.csv" using 1:16 with lines lw 1 lc 7 dt 4 title "s15", \
+     "tilt_ode-long-16-oscillation.csv" using 1:17 with lines lw 1 lc 8 dt 4 title "s16", \
+     "tilt_ode-long-16-oscillation.csv" using 1:18 with lines lw 1 lc 1 dt 3 title "s17", \
+     "tilt_ode-long-16-oscillation.csv" using 1:19 with lines lw 1 lc 2 dt 3 title "s18", \
+     "tilt_ode-long-16-oscillation.csv" using 1:20 with lines lw 1 lc 3 dt 3 title "s19", \
+     "tilt_ode-long-16-oscillation.csv" using 1:21 with lines lw 1 lc 4 dt 3 title "s20"
 set title "ode-long-16-oscillation: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -533,15 +533,15 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_ode-long-16-oscillation.csv" using 12:13 with points pt 7 ps 0.6 lc 6 title "s6", \
      "return_ode-long-16-oscillation.csv" using 14:15 with points pt 7 ps 0.6 lc 7 title "s7", \
      "return_ode-long-16-oscillation.csv" using 16:17 with points pt 7 ps 0.6 lc 8 title "s8", \
-     "return_ode-long-16-oscillation.csv" using 18:19 with points pt 7 ps 0.6 lc 1 title "s9", \
-     "return_ode-long-16-oscillation.csv" using 22:23 with points pt 7 ps 0.6 lc 3 title "s11", \
-     "return_ode-long-16-oscillation.csv" using 24:25 with points pt 7 ps 0.6 lc 4 title "s12", \
-     "return_ode-long-16-oscillation.csv" using 26:27 with points pt 7 ps 0.6 lc 5 title "s13", \
-     "return_ode-long-16-oscillation.csv" using 28:29 with points pt 7 ps 0.6 lc 6 title "s14", \
-     "return_ode-long-16-oscillation.csv" using 30:31 with points pt 7 ps 0.6 lc 7 title "s15", \
-     "return_ode-long-16-oscillation.csv" using 36:37 with points pt 7 ps 0.6 lc 2 title "s18", \
-     "return_ode-long-16-oscillation.csv" using 38:39 with points pt 7 ps 0.6 lc 3 title "s19", \
-     "return_ode-long-16-oscillation.csv" using 40:41 with points pt 7 ps 0.6 lc 4 title "s20"
+     "return_ode-long-16-oscillation.csv" using 18:19 with points pt 5 ps 0.6 lc 1 title "s9", \
+     "return_ode-long-16-oscillation.csv" using 22:23 with points pt 5 ps 0.6 lc 3 title "s11", \
+     "return_ode-long-16-oscillation.csv" using 24:25 with points pt 5 ps 0.6 lc 4 title "s12", \
+     "return_ode-long-16-oscillation.csv" using 26:27 with points pt 5 ps 0.6 lc 5 title "s13", \
+     "return_ode-long-16-oscillation.csv" using 28:29 with points pt 5 ps 0.6 lc 6 title "s14", \
+     "return_ode-long-16-oscillation.csv" using 30:31 with points pt 5 ps 0.6 lc 7 title "s15", \
+     "return_ode-long-16-oscillation.csv" using 36:37 with points pt 9 ps 0.6 lc 2 title "s18", \
+     "return_ode-long-16-oscillation.csv" using 38:39 with points pt 9 ps 0.6 lc 3 title "s19", \
+     "return_ode-long-16-oscillation.csv" using 40:41 with points pt 9 ps 0.6 lc 4 title "s20"
 set title "ode-long-18-oscillation: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -554,18 +554,18 @@ plot "tilt_ode-long-18-oscillation.csv" using 1:2 with lines lw 1 lc 1 title "s1
      "tilt_ode-long-18-oscillation.csv" using 1:7 with lines lw 1 lc 6 title "s6", \
      "tilt_ode-long-18-oscillation.csv" using 1:8 with lines lw 1 lc 7 title "s7", \
      "tilt_ode-long-18-oscillation.csv" using 1:9 with lines lw 1 lc 8 title "s8", \
-     "tilt_ode-long-18-oscillation.csv" using 1:10 with lines lw 1 lc 1 title "s9", \
-     "tilt_ode-long-18-oscillation.csv" using 1:11 with lines lw 1 lc 2 title "s10", \
-     "tilt_ode-long-18-oscillation.csv" using 1:12 with lines lw 1 lc 3 title "s11", \
-     "tilt_ode-long-18-oscillation.csv" using 1:13 with lines lw 1 lc 4 title "s12", \
-     "tilt_ode-long-18-oscillation.csv" using 1:14 with lines lw 1 lc 5 title "s13", \
-     "tilt_ode-long-18-oscillation.csv" using 1:15 with lines lw 1 lc 6 title "s14", \
-     "tilt_ode-long-18-oscillation.csv" using 1:16 with lines lw 1 lc 7 title "s15", \
-     "tilt_ode-long-18-oscillation.csv" using 1:17 with lines lw 1 lc 8 title "s16", \
-     "tilt_ode-long-18-oscillation.csv" using 1:18 with lines lw 1 lc 1 title "s17", \
-     "tilt_ode-long-18-oscillation.csv" using 1:19 with lines lw 1 lc 2 title "s18", \
-     "tilt_ode-long-18-oscillation.csv" using 1:20 with lines lw 1 lc 3 title "s19", \
-     "tilt_ode-long-18-oscillation.csv" using 1:21 with lines lw 1 lc 4 title "s20"
+     "tilt_ode-long-18-oscillation.csv" using 1:10 with lines lw 1 lc 1 dt 4 title "s9", \
+     "tilt_ode-long-18-oscillation.csv" using 1:11 with lines lw 1 lc 2 dt 4 title "s10", \
+     "tilt_ode-long-18-oscillation.csv" using 1:12 with lines lw 1 lc 3 dt 4 title "s11", \
+     "tilt_ode-long-18-oscillation.csv" using 1:13 with lines lw 1 lc 4 dt 4 title "s12", \
+     "tilt_ode-long-18-oscillation.csv" using 1:14 with lines lw 1 lc 5 dt 4 title "s13", \
+     "tilt_ode-long-18-oscillation.csv" using 1:15 with lines lw 1 lc 6 dt 4 title "s14", \
+     "tilt_ode-long-18-oscillation.csv" using 1:16 with lines lw 1 lc 7 dt 4 title "s15", \
+     "tilt_ode-long-18-oscillation.csv" using 1:17 with lines lw 1 lc 8 dt 4 title "s16", \
+     "tilt_ode-long-18-oscillation.csv" using 1:18 with lines lw 1 lc 1 dt 3 title "s17", \
+     "tilt_ode-long-18-oscillation.csv" using 1:19 with lines lw 1 lc 2 dt 3 title "s18", \
+     "tilt_ode-long-18-oscillation.csv" using 1:20 with lines lw 1 lc 3 dt 3 title "s19", \
+     "tilt_ode-long-18-oscillation.csv" using 1:21 with lines lw 1 lc 4 dt 3 title "s20"
 set title "ode-long-18-oscillation: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -579,13 +579,13 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_ode-long-18-oscillation.csv" using 12:13 with points pt 7 ps 0.6 lc 6 title "s6", \
      "return_ode-long-18-oscillation.csv" using 14:15 with points pt 7 ps 0.6 lc 7 title "s7", \
      "return_ode-long-18-oscillation.csv" using 16:17 with points pt 7 ps 0.6 lc 8 title "s8", \
-     "return_ode-long-18-oscillation.csv" using 18:19 with points pt 7 ps 0.6 lc 1 title "s9", \
-     "return_ode-long-18-oscillation.csv" using 24:25 with points pt 7 ps 0.6 lc 4 title "s12", \
-     "return_ode-long-18-oscillation.csv" using 26:27 with points pt 7 ps 0.6 lc 5 title "s13", \
-     "return_ode-long-18-oscillation.csv" using 28:29 with points pt 7 ps 0.6 lc 6 title "s14", \
-     "return_ode-long-18-oscillation.csv" using 34:35 with points pt 7 ps 0.6 lc 1 title "s17", \
-     "return_ode-long-18-oscillation.csv" using 36:37 with points pt 7 ps 0.6 lc 2 title "s18", \
-     "return_ode-long-18-oscillation.csv" using 40:41 with points pt 7 ps 0.6 lc 4 title "s20"
+     "return_ode-long-18-oscillation.csv" using 18:19 with points pt 5 ps 0.6 lc 1 title "s9", \
+     "return_ode-long-18-oscillation.csv" using 24:25 with points pt 5 ps 0.6 lc 4 title "s12", \
+     "return_ode-long-18-oscillation.csv" using 26:27 with points pt 5 ps 0.6 lc 5 title "s13", \
+     "return_ode-long-18-oscillation.csv" using 28:29 with points pt 5 ps 0.6 lc 6 title "s14", \
+     "return_ode-long-18-oscillation.csv" using 34:35 with points pt 9 ps 0.6 lc 1 title "s17", \
+     "return_ode-long-18-oscillation.csv" using 36:37 with points pt 9 ps 0.6 lc 2 title "s18", \
+     "return_ode-long-18-oscillation.csv" using 40:41 with points pt 9 ps 0.6 lc 4 title "s20"
 set title "ode-long-20-oscillation: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -598,18 +598,18 @@ plot "tilt_ode-long-20-oscillation.csv" using 1:2 with lines lw 1 lc 1 title "s1
      "tilt_ode-long-20-oscillation.csv" using 1:7 with lines lw 1 lc 6 title "s6", \
      "tilt_ode-long-20-oscillation.csv" using 1:8 with lines lw 1 lc 7 title "s7", \
      "tilt_ode-long-20-oscillation.csv" using 1:9 with lines lw 1 lc 8 title "s8", \
-     "tilt_ode-long-20-oscillation.csv" using 1:10 with lines lw 1 lc 1 title "s9", \
-     "tilt_ode-long-20-oscillation.csv" using 1:11 with lines lw 1 lc 2 title "s10", \
-     "tilt_ode-long-20-oscillation.csv" using 1:12 with lines lw 1 lc 3 title "s11", \
-     "tilt_ode-long-20-oscillation.csv" using 1:13 with lines lw 1 lc 4 title "s12", \
-     "tilt_ode-long-20-oscillation.csv" using 1:14 with lines lw 1 lc 5 title "s13", \
-     "tilt_ode-long-20-oscillation.csv" using 1:15 with lines lw 1 lc 6 title "s14", \
-     "tilt_ode-long-20-oscillation.csv" using 1:16 with lines lw 1 lc 7 title "s15", \
-     "tilt_ode-long-20-oscillation.csv" using 1:17 with lines lw 1 lc 8 title "s16", \
-     "tilt_ode-long-20-oscillation.csv" using 1:18 with lines lw 1 lc 1 title "s17", \
-     "tilt_ode-long-20-oscillation.csv" using 1:19 with lines lw 1 lc 2 title "s18", \
-     "tilt_ode-long-20-oscillation.csv" using 1:20 with lines lw 1 lc 3 title "s19", \
-     "tilt_ode-long-20-oscillation.csv" using 1:21 with lines lw 1 lc 4 title "s20"
+     "tilt_ode-long-20-oscillation.csv" using 1:10 with lines lw 1 lc 1 dt 4 title "s9", \
+     "tilt_ode-long-20-oscillation.csv" using 1:11 with lines lw 1 lc 2 dt 4 title "s10", \
+     "tilt_ode-long-20-oscillation.csv" using 1:12 with lines lw 1 lc 3 dt 4 title "s11", \
+     "tilt_ode-long-20-oscillation.csv" using 1:13 with lines lw 1 lc 4 dt 4 title "s12", \
+     "tilt_ode-long-20-oscillation.csv" using 1:14 with lines lw 1 lc 5 dt 4 title "s13", \
+     "tilt_ode-long-20-oscillation.csv" using 1:15 with lines lw 1 lc 6 dt 4 title "s14", \
+     "tilt_ode-long-20-oscillation.csv" using 1:16 with lines lw 1 lc 7 dt 4 title "s15", \
+     "tilt_ode-long-20-oscillation.csv" using 1:17 with lines lw 1 lc 8 dt 4 title "s16", \
+     "tilt_ode-long-20-oscillation.csv" using 1:18 with lines lw 1 lc 1 dt 3 title "s17", \
+     "tilt_ode-long-20-oscillation.csv" using 1:19 with lines lw 1 lc 2 dt 3 title "s18", \
+     "tilt_ode-long-20-oscillation.csv" using 1:20 with lines lw 1 lc 3 dt 3 title "s19", \
+     "tilt_ode-long-20-oscillation.csv" using 1:21 with lines lw 1 lc 4 dt 3 title "s20"
 set title "ode-long-20-oscillation: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -623,10 +623,10 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_ode-long-20-oscillation.csv" using 12:13 with points pt 7 ps 0.6 lc 6 title "s6", \
      "return_ode-long-20-oscillation.csv" using 14:15 with points pt 7 ps 0.6 lc 7 title "s7", \
      "return_ode-long-20-oscillation.csv" using 16:17 with points pt 7 ps 0.6 lc 8 title "s8", \
-     "return_ode-long-20-oscillation.csv" using 18:19 with points pt 7 ps 0.6 lc 1 title "s9", \
-     "return_ode-long-20-oscillation.csv" using 28:29 with points pt 7 ps 0.6 lc 6 title "s14", \
-     "return_ode-long-20-oscillation.csv" using 34:35 with points pt 7 ps 0.6 lc 1 title "s17", \
-     "return_ode-long-20-oscillation.csv" using 40:41 with points pt 7 ps 0.6 lc 4 title "s20"
+     "return_ode-long-20-oscillation.csv" using 18:19 with points pt 5 ps 0.6 lc 1 title "s9", \
+     "return_ode-long-20-oscillation.csv" using 28:29 with points pt 5 ps 0.6 lc 6 title "s14", \
+     "return_ode-long-20-oscillation.csv" using 34:35 with points pt 9 ps 0.6 lc 1 title "s17", \
+     "return_ode-long-20-oscillation.csv" using 40:41 with points pt 9 ps 0.6 lc 4 title "s20"
 set title "ode-approach-14-oscillation: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -724,18 +724,18 @@ plot "tilt_ode-foot-20-long-oscillation.csv" using 1:2 with lines lw 1 lc 1 titl
      "tilt_ode-foot-20-long-oscillation.csv" using 1:7 with lines lw 1 lc 6 title "s6", \
      "tilt_ode-foot-20-long-oscillation.csv" using 1:8 with lines lw 1 lc 7 title "s7", \
      "tilt_ode-foot-20-long-oscillation.csv" using 1:9 with lines lw 1 lc 8 title "s8", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:10 with lines lw 1 lc 1 title "s9", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:11 with lines lw 1 lc 2 title "s10", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:12 with lines lw 1 lc 3 title "s11", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:13 with lines lw 1 lc 4 title "s12", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:14 with lines lw 1 lc 5 title "s13", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:15 with lines lw 1 lc 6 title "s14", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:16 with lines lw 1 lc 7 title "s15", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:17 with lines lw 1 lc 8 title "s16", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:18 with lines lw 1 lc 1 title "s17", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:19 with lines lw 1 lc 2 title "s18", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:20 with lines lw 1 lc 3 title "s19", \
-     "tilt_ode-foot-20-long-oscillation.csv" using 1:21 with lines lw 1 lc 4 title "s20"
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:10 with lines lw 1 lc 1 dt 4 title "s9", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:11 with lines lw 1 lc 2 dt 4 title "s10", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:12 with lines lw 1 lc 3 dt 4 title "s11", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:13 with lines lw 1 lc 4 dt 4 title "s12", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:14 with lines lw 1 lc 5 dt 4 title "s13", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:15 with lines lw 1 lc 6 dt 4 title "s14", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:16 with lines lw 1 lc 7 dt 4 title "s15", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:17 with lines lw 1 lc 8 dt 4 title "s16", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:18 with lines lw 1 lc 1 dt 3 title "s17", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:19 with lines lw 1 lc 2 dt 3 title "s18", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:20 with lines lw 1 lc 3 dt 3 title "s19", \
+     "tilt_ode-foot-20-long-oscillation.csv" using 1:21 with lines lw 1 lc 4 dt 3 title "s20"
 set title "ode-foot-20-long-oscillation: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -744,9 +744,9 @@ set yrange [9.66:26.19]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_ode-foot-20-long-oscillation.csv" using 12:13 with points pt 7 ps 0.6 lc 6 title "s6", \
      "return_ode-foot-20-long-oscillation.csv" using 14:15 with points pt 7 ps 0.6 lc 7 title "s7", \
-     "return_ode-foot-20-long-oscillation.csv" using 18:19 with points pt 7 ps 0.6 lc 1 title "s9", \
-     "return_ode-foot-20-long-oscillation.csv" using 34:35 with points pt 7 ps 0.6 lc 1 title "s17", \
-     "return_ode-foot-20-long-oscillation.csv" using 40:41 with points pt 7 ps 0.6 lc 4 title "s20"
+     "return_ode-foot-20-long-oscillation.csv" using 18:19 with points pt 5 ps 0.6 lc 1 title "s9", \
+     "return_ode-foot-20-long-oscillation.csv" using 34:35 with points pt 9 ps 0.6 lc 1 title "s17", \
+     "return_ode-foot-20-long-oscillation.csv" using 40:41 with points pt 9 ps 0.6 lc 4 title "s20"
 set title "ode-foot-20-direct-oscillation: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
