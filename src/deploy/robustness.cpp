@@ -37,6 +37,19 @@ std::vector<RobustnessCase> robustness_cases(const World& nominal) {
   add("payload_25pct", "torso 25 % heavier", [](World& w) { w.robot.torso_mass *= 1.25; });
   add("weak_servos", "servo torque limit 30 % lower", [](World& w) { w.robot.servo.max_torque *= 0.7; });
   add("slow_servos", "servo gain kp halved", [](World& w) { w.robot.servo.kp *= 0.5; });
+  // A geared DC-motor servo (docs/robot.md#a-servo-closer-to-a-real-one), for
+  // a robot file that does not model one already: the torque-speed curve at
+  // the MX-64's ratio of no-load speed to speed limit (6.6 to 6.0 rad/s), and
+  // first-order lags whose bandwidth no data sheet gives (round values).
+  if (!(nominal.robot.servo.no_load_speed > 0.0))
+    add("servo_curve",
+        "torque falls linearly to 0 at " + num(1.1 * nominal.robot.servo.max_speed) +
+            " rad/s (the DC-motor curve, 1.1 x the speed limit)",
+        [](World& w) { w.robot.servo.no_load_speed = 1.1 * w.robot.servo.max_speed; });
+  for (double hz : {10.0, 5.0})
+    if (!(nominal.robot.servo.bandwidth_hz > 0.0 && nominal.robot.servo.bandwidth_hz <= hz))
+      add("servo_lag_" + num(hz) + "hz", "commanded angle lags the target, first order at " + num(hz) + " Hz",
+          [hz](World& w) { w.robot.servo.bandwidth_hz = hz; });
   add("slippery", "ground friction halved", [](World& w) {
     w.terrain.friction *= 0.5;
     for (auto& s : w.terrain.course) s.friction *= 0.5;

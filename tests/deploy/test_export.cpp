@@ -332,12 +332,39 @@ TEST(Robustness, BatteryStartsNominalAndEachCaseChangesWhatItSays) {
   EXPECT_EQ(find("weak_servos").world.robot.servo.max_torque, 0.7 * nominal.robot.servo.max_torque);
   EXPECT_EQ(find("slippery").world.terrain.friction, 0.5 * nominal.terrain.friction);
   EXPECT_TRUE(find("rough").world.terrain.rough);
+  EXPECT_EQ(find("servo_curve").world.robot.servo.no_load_speed, 1.1 * nominal.robot.servo.max_speed);
+  EXPECT_EQ(find("servo_lag_10hz").world.robot.servo.bandwidth_hz, 10.0);
+  EXPECT_EQ(find("servo_lag_5hz").world.robot.servo.bandwidth_hz, 5.0);
   EXPECT_EQ(find("mujoco").world.episode.engine, PhysicsEngine::kMuJoCo);
   // Everything else is the nominal world.
   World w = find("delay_20ms").world;
   w.episode.control_delay_samples = 0;
   EXPECT_EQ(w.robot, nominal.robot);
   EXPECT_EQ(w.terrain, nominal.terrain);
+}
+
+// A robot file that models its servo's curve or lag already gets no case
+// that would be no harsher than its own world.
+TEST(Robustness, ServoCasesOnlyWhereTheRobotIsIdealer) {
+  const auto names = [](const World& w) {
+    std::vector<std::string> out;
+    for (const RobustnessCase& c : robustness_cases(w)) out.push_back(c.name);
+    return out;
+  };
+  const auto has = [](const std::vector<std::string>& v, const char* name) {
+    return std::find(v.begin(), v.end(), name) != v.end();
+  };
+  World w = default_world();
+  w.robot.servo.no_load_speed = 6.6;
+  w.robot.servo.bandwidth_hz = 8.0;
+  std::vector<std::string> n = names(w);
+  EXPECT_FALSE(has(n, "servo_curve"));
+  EXPECT_FALSE(has(n, "servo_lag_10hz"));
+  EXPECT_TRUE(has(n, "servo_lag_5hz"));
+  w.robot.servo.bandwidth_hz = 4.0;
+  n = names(w);
+  EXPECT_FALSE(has(n, "servo_lag_5hz"));
+  EXPECT_TRUE(has(n, "mujoco"));
 }
 
 TEST(Robustness, NominalCaseIsTheEpisodeAndNoisyCasesRunEverySeed) {
