@@ -3,12 +3,14 @@
 // before hardware (docs/deploy.md#robustness), with each case's gait measures
 // (docs/model.md#gait-measures). Prints one JSON object, or a Markdown table
 // with --markdown.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -32,7 +34,29 @@ struct RobustnessCliOptions {
   std::string terrain;
   int seeds = 5;
   bool markdown = false;
+  std::string cases;  // comma-separated names; empty: all
 };
+
+// The battery's cases named in `names` (comma-separated), nominal first
+// always, since the shares are of its distance; in the battery's order.
+std::vector<RobustnessCase> chosen_cases(std::vector<RobustnessCase> all, const std::string& names) {
+  if (names.empty()) return all;
+  std::vector<std::string> wanted;
+  for (std::size_t at = 0; at <= names.size();) {
+    const std::size_t comma = std::min(names.find(',', at), names.size());
+    wanted.push_back(names.substr(at, comma - at));
+    at = comma + 1;
+  }
+  std::string known;
+  for (const RobustnessCase& c : all) known += (known.empty() ? "" : ", ") + c.name;
+  for (const std::string& name : wanted)
+    if (std::none_of(all.begin(), all.end(), [&](const RobustnessCase& c) { return c.name == name; }))
+      throw_input_error("--cases", "", "comma-separated case names of this world's battery (" + known + ")", name);
+  std::vector<RobustnessCase> out;
+  for (RobustnessCase& c : all)
+    if (c.name == "nominal" || std::find(wanted.begin(), wanted.end(), c.name) != wanted.end()) out.push_back(std::move(c));
+  return out;
+}
 
 constexpr double kMinNominalDistance = 0.1;  // m; below it, distance_of_nominal is null
 
@@ -43,7 +67,7 @@ void add_robustness_command(CLI::App& app, int& status) {
   CLI::App* cmd = app.add_subcommand(
       "robustness",
       "Walk a genome in its own world and in perturbed copies of it: tilt noise, contact errors, control delay,\n"
-      "a heavier torso, weaker and slower servos, slippery and rough ground, the other physics engine.\n"
+      "a heavier torso, weaker and slower servos, a DC-motor servo, slippery and rough ground, the other physics engine.\n"
       "Prints distance, tilt, falls and the gait measures per case as JSON (docs/deploy.md#robustness)");
   cmd->add_option("genome", o->genome_file, "Genome JSON file (e.g. DIR/best.json)")->required();
   auto* config_opt = cmd->add_option("--config", o->config_file, "Run configuration TOML (e.g. DIR/config.toml): the nominal world");
@@ -51,6 +75,7 @@ void add_robustness_command(CLI::App& app, int& status) {
   cmd->add_option("--terrain", o->terrain, "Nominal terrain instead of the config's");
   cmd->add_option("--seeds", o->seeds, "Episodes (noise seeds 1..N) of each noisy case")->capture_default_str();
   cmd->add_flag("--markdown", o->markdown, "Print a Markdown table instead of JSON");
+  cmd->add_option("--cases", o->cases, "Only these cases, comma-separated (e.g. servo_curve,servo_lag_5hz); nominal always");
   cmd->callback([o, cmd, &status] {
     if (o->seeds < 1 || o->seeds > 1000) throw_input_error("--seeds", "", "an integer in 1..1000", std::to_string(o->seeds));
     WorldFlags flags;
@@ -60,7 +85,7 @@ void add_robustness_command(CLI::App& app, int& status) {
     const ResolvedWorld resolved = resolve_world(flags, "robustness");
     const World& w = resolved.world;
     const Network net = expand(load_genome_file(o->genome_file, resolved.limits));
-    const auto results = run_robustness(net, robustness_cases(w), o->seeds);
+    const auto results = run_robustness(net, chosen_cases(robustness_cases(w), o->cases), o->seeds);
     const RobustnessResult& nominal = results.front();
     // A share of a nominal distance near 0 says nothing.
     const bool share_ok = std::fabs(nominal.distance_mean) >= kMinNominalDistance;

@@ -425,6 +425,22 @@ TEST(Robustness, CommandLine) {
   const auto bad = test::run_quadevo("robustness " + best + " --seeds 0");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--seeds: expected an integer in 1..1000"), std::string::npos) << bad.err;
+  // --cases: those, after the nominal one, with the numbers of the whole battery.
+  const auto some = test::run_quadevo("robustness " + best + " --config " + cfg + " --cases servo_lag_5hz,delay_20ms");
+  ASSERT_EQ(some.status, 0) << some.err;
+  const nlohmann::json picked = nlohmann::json::parse(some.out);
+  ASSERT_EQ(picked["cases"].size(), 3u) << some.out;
+  EXPECT_EQ(picked["cases"][0], out["cases"][0]);
+  EXPECT_EQ(picked["cases"][1]["name"], "delay_20ms");  // the battery's order
+  EXPECT_EQ(picked["cases"][2]["name"], "servo_lag_5hz");
+  for (const auto& c : out["cases"])
+    if (c["name"] == "delay_20ms") EXPECT_EQ(picked["cases"][1], c);
+  const auto unknown = test::run_quadevo("robustness " + best + " --config " + cfg + " --cases servo_lag_4hz");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("--cases: expected comma-separated case names of this world's battery (nominal, "),
+            std::string::npos)
+      << unknown.err;
+  EXPECT_NE(unknown.err.find("got servo_lag_4hz"), std::string::npos) << unknown.err;
 }
 
 }  // namespace
