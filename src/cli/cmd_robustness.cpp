@@ -94,7 +94,9 @@ void add_robustness_command(CLI::App& app, int& status) {
                    "factor | cost of transport | slip share |\n"
                    "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
       for (const auto& r : results) {
-        const std::string share = share_ok ? format_number("%.0f", 100.0 * r.distance_mean / nominal.distance_mean) + " %" : "-";
+        const double percent = 100.0 * r.distance_mean / nominal.distance_mean;
+        // Rounded, with no "-0 %" for a share just under zero.
+        const std::string share = share_ok ? format_number("%.0f", std::fabs(percent) < 0.5 ? 0.0 : percent) + " %" : "-";
         std::cout << "| " << r.name << " | " << r.what << " | " << r.episodes << " | " << format_number("%.2f", r.distance_mean) << " / "
                   << format_number("%.2f", r.distance_min) << " | " << share << " | " << format_number("%.2f", r.tilt_mean) << " | " << r.falls << "/"
                   << r.episodes << (r.diverged ? " (" + std::to_string(r.diverged) + " diverged)" : "") << " | "

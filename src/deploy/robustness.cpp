@@ -59,6 +59,15 @@ std::vector<RobustnessCase> robustness_cases(const World& nominal) {
       w.terrain.rough = true;
       w.terrain.rough_params = RoughSpec{};
     });
+  // A world evolved under a reality gap (docs/deploy.md#robustness): the same
+  // gait on the ideal robot, which it may not walk on at all.
+  if (nominal.episode.sensor_noise_deg > 0.0 || nominal.episode.contact_error > 0.0 ||
+      nominal.episode.control_delay_samples > 0)
+    add("no_gap", "no tilt noise, contact errors or delay (the ideal robot)", [](World& w) {
+      w.episode.sensor_noise_deg = 0.0;
+      w.episode.contact_error = 0.0;
+      w.episode.control_delay_samples = 0;
+    });
   const bool ode = nominal.episode.engine == PhysicsEngine::kOde;
   add(ode ? "mujoco" : "ode", ode ? "simulated in MuJoCo instead of ODE" : "simulated in ODE instead of MuJoCo",
       [ode](World& w) { w.episode.engine = ode ? PhysicsEngine::kMuJoCo : PhysicsEngine::kOde; });

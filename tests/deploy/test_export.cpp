@@ -367,6 +367,22 @@ TEST(Robustness, ServoCasesOnlyWhereTheRobotIsIdealer) {
   EXPECT_TRUE(has(n, "mujoco"));
 }
 
+// The ideal robot is a case only for a world with a reality gap, and has none.
+TEST(Robustness, NoGapCaseOnlyForAWorldWithAGap) {
+  World w = default_world();
+  for (const RobustnessCase& c : robustness_cases(w)) EXPECT_NE(c.name, "no_gap");
+  w.episode.sensor_noise_deg = 1.0;
+  w.episode.contact_error = 0.02;
+  w.episode.control_delay_samples = 1;
+  const auto cases = robustness_cases(w);
+  const auto it = std::find_if(cases.begin(), cases.end(), [](const RobustnessCase& c) { return c.name == "no_gap"; });
+  ASSERT_NE(it, cases.end());
+  EXPECT_EQ(it->world.episode.sensor_noise_deg, 0.0);
+  EXPECT_EQ(it->world.episode.contact_error, 0.0);
+  EXPECT_EQ(it->world.episode.control_delay_samples, 0);
+  EXPECT_EQ(it->world.robot, w.robot);
+}
+
 TEST(Robustness, NominalCaseIsTheEpisodeAndNoisyCasesRunEverySeed) {
   World w = default_world();
   w.episode.seconds = 3.0;

@@ -181,24 +181,26 @@ TEST(CommittedSummaries, MarkdownIsRegeneratedFromItsCsv) {
 
 // ---- Pages ------------------------------------------------------------------------
 
-// docs/deploy.md's robustness table (the paper-flat gait) is the command's
-// output, run again here: the file's table is what the program writes today.
-TEST(CommittedResults, RobustnessTableRegenerates) {
-  const std::string dir = "docs/results/paper-flat-reduced";
-  const std::string file = slurp(kRoot / dir / "robustness.md");
-  const std::string command = "robustness " + (kRoot / dir / "best.json").string() + " --config " +
-                              (kRoot / dir / "config.toml").string() + " --seeds 5 --markdown";
-  ASSERT_NE(file.find("`quadevo robustness " + dir + "/best.json --config " + dir + "/config.toml --seeds 5 --markdown`"),
-            std::string::npos)
-      << "robustness.md names the command that wrote it";
-  const CommandResult r = run_quadevo(command);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto table = file.find("\n|");
-  ASSERT_NE(table, std::string::npos);
-  EXPECT_EQ(file.substr(table + 1), r.out) << "run `quadevo " << command << "` into " << dir << "/robustness.md";
+// docs/deploy.md's robustness tables (the paper-flat gait, the gap-evolved
+// one) are the command's output, run again here: each file's table is what
+// the program writes today.
+TEST(CommittedResults, RobustnessTablesRegenerate) {
+  for (const std::string dir : {"docs/results/paper-flat-reduced", "docs/results/reality-gap"}) {
+    SCOPED_TRACE(dir);
+    const std::string file = slurp(kRoot / dir / "robustness.md");
+    const std::string command = "robustness " + (kRoot / dir / "best.json").string() + " --config " +
+                                (kRoot / dir / "config.toml").string() + " --seeds 5 --markdown";
+    EXPECT_NE(file.find("`quadevo robustness " + dir + "/best.json --config " + dir + "/config.toml --seeds 5 --markdown`"),
+              std::string::npos)
+        << "robustness.md names the command that wrote it";
+    const CommandResult r = run_quadevo(command);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto table = file.find("\n|");
+    ASSERT_NE(table, std::string::npos);
+    EXPECT_EQ(file.substr(table + 1), r.out) << "run `quadevo " << command << "` into " << dir << "/robustness.md";
+  }
 }
 
-// A page under docs/ may show a generated table inline, between
 //   <!-- generated: PATH -->  and  <!-- end generated -->
 // (PATH relative to the repository): the text between must be that file's
 // table, its lines from the first one that starts with '|' to the last, as
