@@ -162,26 +162,30 @@ set title "flat-worst-mj: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
-plot "tilt_flat-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+plot "tilt_flat-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
+     "tilt_flat-worst-mj.csv" using 1:3 with lines lw 1 lc 2 title "s2"
 set title "flat-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [1.03:3.90]
-set yrange [1.03:3.90]
+set xrange [-0.16:3.96]
+set yrange [-0.16:3.96]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
-     "return_flat-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+     "return_flat-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
+     "return_flat-worst-mj.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
 set title "rough-worst-mj: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
-plot "tilt_rough-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+plot "tilt_rough-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
+     "tilt_rough-worst-mj.csv" using 1:3 with lines lw 1 lc 2 title "s2"
 set title "rough-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [1.40:3.44]
-set yrange [1.40:3.44]
+set xrange [0.60:3.47]
+set yrange [0.60:3.47]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
-     "return_rough-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+     "return_rough-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
+     "return_rough-worst-mj.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
 set title "slope5-worst-mj: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
