@@ -50,6 +50,12 @@ std::vector<RobustnessCase> robustness_cases(const World& nominal) {
     if (!(nominal.robot.servo.bandwidth_hz > 0.0 && nominal.robot.servo.bandwidth_hz <= hz))
       add("servo_lag_" + num(hz) + "hz", "commanded angle lags the target, first order at " + num(hz) + " Hz",
           [hz](World& w) { w.robot.servo.bandwidth_hz = hz; });
+  // And the other way: a gait evolved on a servo model, on the ideal servo.
+  if (nominal.robot.servo.no_load_speed > 0.0 || nominal.robot.servo.bandwidth_hz > 0.0)
+    add("ideal_servo", "no torque-speed curve or lag (the ideal servo)", [](World& w) {
+      w.robot.servo.no_load_speed = 0.0;
+      w.robot.servo.bandwidth_hz = 0.0;
+    });
   add("slippery", "ground friction halved", [](World& w) {
     w.terrain.friction *= 0.5;
     for (auto& s : w.terrain.course) s.friction *= 0.5;

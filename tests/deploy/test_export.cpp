@@ -365,6 +365,14 @@ TEST(Robustness, ServoCasesOnlyWhereTheRobotIsIdealer) {
   n = names(w);
   EXPECT_FALSE(has(n, "servo_lag_5hz"));
   EXPECT_TRUE(has(n, "mujoco"));
+  // Such a robot gets the ideal servo as a case instead, and the ideal one does not.
+  for (const RobustnessCase& c : robustness_cases(w))
+    if (c.name == "ideal_servo") {
+      EXPECT_EQ(c.world.robot.servo.no_load_speed, 0.0);
+      EXPECT_EQ(c.world.robot.servo.bandwidth_hz, 0.0);
+    }
+  EXPECT_TRUE(has(n, "ideal_servo"));
+  EXPECT_FALSE(has(names(default_world()), "ideal_servo"));
 }
 
 // The ideal robot is a case only for a world with a reality gap, and has none.

@@ -182,10 +182,10 @@ TEST(CommittedSummaries, MarkdownIsRegeneratedFromItsCsv) {
 // ---- Pages ------------------------------------------------------------------------
 
 // docs/deploy.md's robustness tables (the paper-flat gait, the gap-evolved
-// one) are the command's output, run again here: each file's table is what
+// one, the DC-servo one) are the command's output, run again here: each file's table is what
 // the program writes today.
 TEST(CommittedResults, RobustnessTablesRegenerate) {
-  for (const std::string dir : {"docs/results/paper-flat-reduced", "docs/results/reality-gap"}) {
+  for (const std::string dir : {"docs/results/paper-flat-reduced", "docs/results/reality-gap", "docs/results/dc-servo"}) {
     SCOPED_TRACE(dir);
     const std::string file = slurp(kRoot / dir / "robustness.md");
     const std::string command = "robustness " + (kRoot / dir / "best.json").string() + " --config " +

@@ -21,6 +21,19 @@ TEST(Robot, BuiltInDefaultEqualsShippedFile) {
   EXPECT_EQ(file, default_robot()) << robot_to_toml(file);
 }
 
+// The DC-motor servo variant is the default robot with the MX-64's curve
+// and a 5 Hz lag, and nothing else changed.
+TEST(Robot, DcServoFileIsTheDefaultWithTheServoModel) {
+  Robot file = load_robot_file(std::string(QUADEVO_SOURCE_DIR) + "/robots/paper-quadruped-dc-servo.toml");
+  EXPECT_EQ(file.name, "paper-quadruped-dc-servo");
+  EXPECT_EQ(file.servo.no_load_speed, 6.6);
+  EXPECT_EQ(file.servo.bandwidth_hz, 5.0);
+  file.name = default_robot().name;
+  file.servo.no_load_speed = 0.0;
+  file.servo.bandwidth_hz = 0.0;
+  EXPECT_EQ(file, default_robot()) << robot_to_toml(file);
+}
+
 TEST(Robot, DefaultMatchesThePaper) {
   const Robot r = default_robot();
   EXPECT_NEAR(robot_mass(r), 6.0, 0.3);  // Section IV-B: 6 kg
