@@ -185,7 +185,8 @@ TEST(CommittedSummaries, MarkdownIsRegeneratedFromItsCsv) {
 // one, the DC-servo one) are the command's output, run again here: each file's table is what
 // the program writes today.
 TEST(CommittedResults, RobustnessTablesRegenerate) {
-  for (const std::string dir : {"docs/results/paper-flat-reduced", "docs/results/reality-gap", "docs/results/dc-servo/alone", "docs/results/dc-servo/trials"}) {
+  for (const std::string dir : {"docs/results/paper-flat-reduced", "docs/results/reality-gap", "docs/results/dc-servo/flat-alone",
+                                "docs/results/dc-servo/flat-trials", "docs/results/dc-servo/rough-trials"}) {
     SCOPED_TRACE(dir);
     const std::string file = slurp(kRoot / dir / "robustness.md");
     const std::string command = "robustness " + (kRoot / dir / "best.json").string() + " --config " +
