@@ -50,15 +50,17 @@ set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_rough-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
-     "tilt_rough-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2"
+     "tilt_rough-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
+     "tilt_rough-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3"
 set title "rough-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [0.99:5.61]
-set yrange [0.99:5.61]
+set xrange [0.77:5.62]
+set yrange [0.77:5.62]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
-     "return_rough-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
+     "return_rough-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
+     "return_rough-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
 set title "rough-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -181,8 +183,8 @@ plot "tilt_rough-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
 set title "rough-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [0.60:3.47]
-set yrange [0.60:3.47]
+set xrange [1.24:3.93]
+set yrange [1.24:3.93]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_rough-worst-mj.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
@@ -190,12 +192,14 @@ set title "slope5-worst-mj: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
-plot "tilt_slope5-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+plot "tilt_slope5-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
+     "tilt_slope5-worst-mj.csv" using 1:3 with lines lw 1 lc 2 title "s2"
 set title "slope5-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [5.34:7.92]
-set yrange [5.34:7.92]
+set xrange [5.11:7.93]
+set yrange [5.11:7.93]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
-     "return_slope5-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+     "return_slope5-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
+     "return_slope5-worst-mj.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
 unset multiplot
