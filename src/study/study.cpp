@@ -105,10 +105,26 @@ StudyGroup parse_group(const toml::table& g, int index, const std::vector<std::u
   out.preset = string_of(g, "preset", file, where);
   out.seed_from = string_of(g, "seed_from", file, where);
   out.config_file = string_of(g, "config", file, where);
-  out.pool = string_of(g, "pool", file, where);
-  if (g.contains("pool") && !valid_name(out.pool))
-    throw_input_error(file, where + "pool", "a name of letters, digits, '-', '_' or '.'",
-                      out.pool.empty() ? "\"\"" : "\"" + out.pool + "\"");
+  // A pool's name, or several: a group that is a step of more than one
+  // protocol (the flat step two curricula share). Kept joined by ';'.
+  if (const toml::node* p = g.get("pool")) {
+    const char* expected = "a name of letters, digits, '-', '_' or '.', or a non-empty array of such names";
+    std::vector<const toml::node*> names;
+    if (p->is_array() && !p->as_array()->empty())
+      for (const toml::node& e : *p->as_array()) names.push_back(&e);
+    else if (p->is_string())
+      names.push_back(p);
+    else
+      throw_input_error(file, where + "pool", p->is_array() ? expected : "a string or an array of strings",
+                        describe_toml_node(*p));
+    for (const toml::node* n : names) {
+      const std::string name = n->is_string() ? std::string(*n->value<std::string_view>()) : "";
+      if (!n->is_string() || !valid_name(name))
+        throw_input_error(file, where + "pool", expected,
+                          n->is_string() ? "\"" + name + "\"" : describe_toml_node(*n));
+      out.pool += (out.pool.empty() ? "" : ";") + name;
+    }
+  }
   if (const toml::node* st = g.get("stage")) {
     if (!st->is_integer() || *st->value<std::int64_t>() < 0 || *st->value<std::int64_t>() > 100)
       throw_input_error(file, where + "stage", "an integer in [0, 100]", describe_toml_node(*st));

@@ -31,7 +31,8 @@ struct StudyGroup {
   // Cells run stage by stage (0 first), and within a stage seed by seed.
   int stage = 0;
   // Groups with the same pool are also counted together in the summary's
-  // Transfer table (one protocol across terrains); "" = no pool.
+  // Transfer table (one protocol across terrains); "" = no pool. Several
+  // pools are joined by ';' (summary::pools_of splits them).
   std::string pool;
   std::vector<RunConfig> cells;    // one validated config per seed, built when the study is read
 };

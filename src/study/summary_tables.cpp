@@ -364,20 +364,33 @@ bool has_pools(const std::vector<SummaryRow>& rows) {
   return false;
 }
 
+std::vector<std::string> pools_of(const std::string& pool) {
+  std::vector<std::string> out;
+  for (std::size_t at = 0; at < pool.size();) {
+    const std::size_t end = std::min(pool.find(';', at), pool.size());
+    if (end > at) out.push_back(pool.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
+
 Table transfer_pool_table(const std::vector<SummaryRow>& rows) {
   Table t = {{"pool", "groups"}};
   t[0].insert(t[0].end(), kTransferColumns.begin(), kTransferColumns.end());
   std::vector<std::string> pools;  // in the order of their first group
   for (const std::string& g : group_order(rows))
     for (const SummaryRow& r : rows)
-      if (r.group == g && !r.pool.empty() && std::find(pools.begin(), pools.end(), r.pool) == pools.end())
-        pools.push_back(r.pool);
+      if (r.group == g)
+        for (const std::string& p : pools_of(r.pool))
+          if (std::find(pools.begin(), pools.end(), p) == pools.end()) pools.push_back(p);
   for (const std::string& p : pools) {
     std::vector<const SummaryRow*> rs;
     std::string groups;
     for (const std::string& g : group_order(rows)) {
       const std::vector<const SummaryRow*> in = with_battery(measured_rows(rows, g));
-      if (in.empty() || in.front()->pool != p) continue;
+      if (in.empty()) continue;
+      const std::vector<std::string> of = pools_of(in.front()->pool);
+      if (std::find(of.begin(), of.end(), p) == of.end()) continue;
       groups += (groups.empty() ? "" : ", ") + g;
       rs.insert(rs.end(), in.begin(), in.end());
     }

@@ -25,8 +25,10 @@ bool has_battery(const std::vector<SummaryRow>& rows);
 Table transfer_table(const std::vector<SummaryRow>& rows);
 // True when some row with the transfer cases has a pool (the study's group key `pool`).
 bool has_pools(const std::vector<SummaryRow>& rows);
+// The pools of a row's `pool`: its ';'-joined names, none for "".
+std::vector<std::string> pools_of(const std::string& pool);
 // The same counts per pool: every group of the pool together (one protocol
-// across its terrains), groups in study order.
+// across its terrains; a group may be in several), groups in study order.
 Table transfer_pool_table(const std::vector<SummaryRow>& rows);
 
 // True when the groups use more than one bp.algorithm: the study compares optimisers.

@@ -84,7 +84,12 @@ def table(study, rows):
            + " | walk under all three |",
            "| --- | ---: | ---: | " + " | ".join("---:" for _ in CASES) + " | ---: |"]
     out += counts_table(rows, "group")
-    if any(r["pool"] for r in rows):
+    pool_order = []  # in the order of their first run
+    for r in rows:
+        for p in r["pool"].split(";"):
+            if p and p not in pool_order:
+                pool_order.append(p)
+    if pool_order:
         out += ["",
                 "## Per pool",
                 "",
@@ -93,7 +98,9 @@ def table(study, rows):
                 "| pool | finished runs | walk in their own world | "
                 + " | ".join("walk, %s" % what for _, what in CASES) + " | walk under all three |",
                 "| --- | ---: | ---: | " + " | ".join("---:" for _ in CASES) + " | ---: |"]
-        out += counts_table([r for r in rows if r["pool"]], "pool")
+        # A group may be in several pools (summary.csv joins them with ';'): it counts in each.
+        by_pool = [dict(r, pool=p) for r in rows for p in r["pool"].split(";") if p]
+        out += counts_table(sorted(by_pool, key=lambda r: pool_order.index(r["pool"])), "pool")
     out += ["",
             "## Per run",
             "",

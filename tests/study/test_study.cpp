@@ -587,6 +587,17 @@ TEST(StudySummary, TransferTableCountsTheCasesEachBestKeepsWalkingIn) {
   all.insert(all.end(), expected.begin() + 1, expected.end());
   EXPECT_EQ(pooled[1], all);
   EXPECT_EQ(summary::transfer_table(rows).size(), 4u) << "g, h and k, each alone";
+  // A group in two pools counts in both: g alone is also the first step of q.
+  rows[0].pool = "p;q";
+  const summary::Table two = summary::transfer_pool_table(rows);
+  ASSERT_EQ(two.size(), 3u);
+  EXPECT_EQ(two[1][0], "p");
+  EXPECT_EQ(two[1][1], "g, h");
+  EXPECT_EQ(two[1][2], "3");
+  EXPECT_EQ(two[2][0], "q");
+  EXPECT_EQ(two[2][1], "g");
+  EXPECT_EQ(two[2][2], "2") << "g's two runs";
+  rows[0].pool = "p";
   // The pool goes through summary.csv and back; a summary written before the
   // pool column still reads, with no pools.
   const std::string csv = summary_csv(rows);
@@ -643,6 +654,11 @@ TEST(Study, PoolIsReadPerGroup) {
   ASSERT_EQ(study.groups.size(), 2u);
   EXPECT_EQ(study.groups[0].pool, "worst");
   EXPECT_EQ(study.groups[1].pool, "");
+  const Study two = parse_study("seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = [\"worst\", \"cur\"]\n",
+                                "s.toml", fs::path("."));
+  EXPECT_EQ(two.groups[0].pool, "worst;cur");
+  EXPECT_EQ(summary::pools_of(two.groups[0].pool), (std::vector<std::string>{"worst", "cur"}));
+  EXPECT_TRUE(summary::pools_of("").empty());
 }
 
 TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
@@ -678,6 +694,9 @@ TEST(Study, BadStudyFilesExitWithStatus2NamingTheFileAndKey) {
        "group[1].seed_from: expected a group whose bp.algorithm takes a seed genome"},
       {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = \"a b\"\n", "group[0].pool: expected a name"},
       {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = 3\n", "group[0].pool: expected a string"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = [\"a\", \"b c\"]\n", "group[0].pool: expected a name"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = []\n", "group[0].pool: expected a name"},
+      {"seeds = [1]\n[[group]]\nname = \"a\"\npreset = \"quick\"\npool = [1]\n", "group[0].pool: expected a name"},
   };
   int i = 0;
   for (const BadStudy& c : cases) {

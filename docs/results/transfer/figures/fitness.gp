@@ -15,7 +15,8 @@ set title "rough:height=0.03,spacing=0.15,seed=1"
 plot "fitness_rough-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_rough-nominal.csv" using 1:2 with lines lw 2 lc 1 title "rough-nominal", \
      "fitness_rough-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_rough-worst.csv" using 1:2 with lines lw 2 lc 2 title "rough-worst", \
      "fitness_rough-mean.csv" using 1:3:4 with filledcurves lc 3 fs transparent solid 0.2 notitle, "fitness_rough-mean.csv" using 1:2 with lines lw 2 lc 3 title "rough-mean", \
-     "fitness_rough-worst-mj.csv" using 1:3:4 with filledcurves lc 4 fs transparent solid 0.2 notitle, "fitness_rough-worst-mj.csv" using 1:2 with lines lw 2 lc 4 title "rough-worst-mj"
+     "fitness_rough-worst-mj.csv" using 1:3:4 with filledcurves lc 4 fs transparent solid 0.2 notitle, "fitness_rough-worst-mj.csv" using 1:2 with lines lw 2 lc 4 title "rough-worst-mj", \
+     "fitness_rough-worst-mj-cur.csv" using 1:3:4 with filledcurves lc 5 fs transparent solid 0.2 notitle, "fitness_rough-worst-mj-cur.csv" using 1:2 with lines lw 2 lc 5 title "rough-worst-mj-cur"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:5"
 plot "fitness_slope5-scratch-nominal.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope5-scratch-nominal.csv" using 1:2 with lines lw 2 lc 1 title "slope5-scratch-nominal", \
      "fitness_slope5-scratch-worst.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_slope5-scratch-worst.csv" using 1:2 with lines lw 2 lc 2 title "slope5-scratch-worst", \
