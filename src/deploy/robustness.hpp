@@ -2,8 +2,9 @@
 // How much of the reality gap a gait survives (docs/deploy.md#robustness):
 // the same genome in its own world and in perturbed copies of it (sensor
 // noise, contact errors, control delay, heavier body, weaker or slower
-// servos, slippery or rough ground, the other physics engine). A check before
-// hardware, not a guarantee.
+// servos, a DC-motor servo, slippery or rough ground, the other physics
+// engine; the ideal robot or servo where the world models a gap or a servo).
+// A check before hardware, not a guarantee.
 #include <cmath>
 #include <string>
 #include <vector>
