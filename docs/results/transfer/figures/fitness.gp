@@ -24,5 +24,6 @@ plot "fitness_slope5-scratch-nominal.csv" using 1:3:4 with filledcurves lc 1 fs 
      "fitness_slope5-nominal.csv" using 1:3:4 with filledcurves lc 4 fs transparent solid 0.2 notitle, "fitness_slope5-nominal.csv" using 1:2 with lines lw 2 lc 4 title "slope5-nominal", \
      "fitness_slope5-worst.csv" using 1:3:4 with filledcurves lc 5 fs transparent solid 0.2 notitle, "fitness_slope5-worst.csv" using 1:2 with lines lw 2 lc 5 title "slope5-worst", \
      "fitness_slope5-mean.csv" using 1:3:4 with filledcurves lc 6 fs transparent solid 0.2 notitle, "fitness_slope5-mean.csv" using 1:2 with lines lw 2 lc 6 title "slope5-mean", \
-     "fitness_slope5-worst-mj.csv" using 1:3:4 with filledcurves lc 7 fs transparent solid 0.2 notitle, "fitness_slope5-worst-mj.csv" using 1:2 with lines lw 2 lc 7 title "slope5-worst-mj"
+     "fitness_slope5-worst-mj.csv" using 1:3:4 with filledcurves lc 7 fs transparent solid 0.2 notitle, "fitness_slope5-worst-mj.csv" using 1:2 with lines lw 2 lc 7 title "slope5-worst-mj", \
+     "fitness_slope5-worst-mj-cur.csv" using 1:3:4 with filledcurves lc 8 fs transparent solid 0.2 notitle, "fitness_slope5-worst-mj-cur.csv" using 1:2 with lines lw 2 lc 8 title "slope5-worst-mj-cur"
 unset multiplot

@@ -2,7 +2,7 @@
 # pitch maxima (Fig. 11; on the dashed line a maximum repeats the one before).
 set datafile separator ','
 set key inside top right horizontal samplen 1 font ',9'
-set multiplot layout 16,2
+set multiplot layout 17,2
 set title "flat-nominal: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -210,8 +210,20 @@ plot "tilt_rough-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1"
 set title "rough-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [0.93:6.37]
-set yrange [0.93:6.37]
+set xrange [1.53:7.23]
+set yrange [1.53:7.23]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+set title "slope5-worst-mj-cur: pitch, the last 3 s (Fig. 10)"
+set xlabel 't (s)'
+set ylabel 'pitch (deg)'
+set autoscale xy
+plot "tilt_slope5-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1"
+set title "slope5-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
+set xlabel 'p_k (deg)'
+set ylabel 'p_{k+1} (deg)'
+set xrange [5.31:5.93]
+set yrange [5.31:5.93]
+plot x with lines dt 2 lc rgb '#888888' notitle, \
+     "return_slope5-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
 unset multiplot
