@@ -51,7 +51,8 @@ std::vector<RobustnessCase> chosen_cases(std::vector<RobustnessCase> all, const 
   for (const RobustnessCase& c : all) known += (known.empty() ? "" : ", ") + c.name;
   for (const std::string& name : wanted)
     if (std::none_of(all.begin(), all.end(), [&](const RobustnessCase& c) { return c.name == name; }))
-      throw_input_error("--cases", "", "comma-separated case names of this world's battery (" + known + ")", name);
+      throw_input_error("--cases", "", "comma-separated case names of this world's battery (" + known + ")",
+                        name.empty() ? "an empty name" : name);
   std::vector<RobustnessCase> out;
   for (RobustnessCase& c : all)
     if (c.name == "nominal" || std::find(wanted.begin(), wanted.end(), c.name) != wanted.end()) out.push_back(std::move(c));

@@ -2,9 +2,9 @@
 """servo_table.py on a study made of two committed transfer runs and one
 unfinished row: flat-worst-mj-s1, whose best walks in its own world and under
 all three servo cases, and slope5-scratch-worst-s1, whose best stands; the
-unfinished run is left out; a group in two pools counts in both; a study
-without summary.csv is refused with
-status 2 naming it.
+unfinished run is left out; a group in two pools counts in both; OUT in a
+missing folder, and a study without summary.csv (named), are refused with
+status 2.
 usage: test_servo_table.py QUADEVO SOURCE_DIR"""
 import csv
 import json
@@ -55,6 +55,10 @@ with tempfile.TemporaryDirectory() as tmp:
         # flat-worst-mj is in two pools (summary.csv: "worst-mj;worst-mj-cur"): it counts in each.
         if "| worst-mj-cur | 1 | 1 | 1 | 1 | 1 | 1 |" not in text:
             failures.append("expected flat-worst-mj counted in its second pool too, got:\n" + text)
+    nowhere = os.path.join(tmp, "no", "servo.md")
+    bad = subprocess.run([sys.executable, script, quadevo, study, nowhere], capture_output=True, text=True)
+    if bad.returncode != 2 or "existing folder" not in bad.stderr:
+        failures.append("OUT in a missing folder: expected status 2, got %d %r" % (bad.returncode, bad.stderr))
     os.remove(os.path.join(study, "summary.csv"))
     bad = subprocess.run([sys.executable, script, quadevo, study, out], capture_output=True, text=True)
     if bad.returncode != 2 or "summary.csv" not in bad.stderr:

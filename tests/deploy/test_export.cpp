@@ -465,6 +465,9 @@ TEST(Robustness, CommandLine) {
             std::string::npos)
       << unknown.err;
   EXPECT_NE(unknown.err.find("got servo_lag_4hz"), std::string::npos) << unknown.err;
+  const auto empty = test::run_quadevo("robustness " + best + " --config " + cfg + " --cases servo_curve,");
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_NE(empty.err.find("got an empty name"), std::string::npos) << empty.err;
 }
 
 }  // namespace

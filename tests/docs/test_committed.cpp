@@ -198,7 +198,7 @@ TEST(CommittedResults, RobustnessTablesRegenerate) {
     ASSERT_EQ(r.status, 0) << r.err;
     const auto table = file.find("\n|");
     ASSERT_NE(table, std::string::npos);
-    EXPECT_EQ(file.substr(table + 1), r.out) << "run `quadevo " << command << "` into " << dir << "/robustness.md";
+    EXPECT_EQ(file.substr(table + 1), r.out) << "replace the table of " << dir << "/robustness.md with the output of `quadevo " << command << "`";
   }
 }
 
