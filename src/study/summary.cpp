@@ -47,7 +47,7 @@ const std::string kTransferNote =
     "Each best replayed in its run's own (nominal) world and in six transfer cases: 2 control samples (20 ms) of "
     "delay, servo torque -30 %, ground friction x 0.5, torso +25 %, tilt noise of 3 deg (episode seed 1) and the "
     "other physics engine. Walk: at least 0.2 m/s without a fall. Keep walking: walk in the own world and in the "
-    "case, over at least 70 % of the own-world distance. Counts are of the runs with these replays.";
+    "case, over at least 70 % of the own-world distance. Counts are of the finished runs with these replays: an unfinished run is left out.";
 const std::string kPoolNote =
     "The same counts with the groups of each pool (the study file's `pool` key) together: one protocol over its "
     "terrains.";

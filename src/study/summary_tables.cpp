@@ -302,7 +302,7 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
 
 bool has_battery(const std::vector<SummaryRow>& rows) {
   for (const auto& r : rows)
-    if (transfer_cases_kept(r)) return true;
+    if (r.status == "finished" && transfer_cases_kept(r)) return true;
   return false;
 }
 
@@ -335,10 +335,12 @@ std::vector<std::string> transfer_counts(const std::vector<const SummaryRow*>& r
   return row;
 }
 
+// The finished runs with the replays: an unfinished run's best is not yet its
+// answer, and issue 38's bar is about the bests the runs end with.
 std::vector<const SummaryRow*> with_battery(const std::vector<const SummaryRow*>& rs) {
   std::vector<const SummaryRow*> out;
   for (const SummaryRow* r : rs)
-    if (transfer_cases_kept(*r)) out.push_back(r);
+    if (r->status == "finished" && transfer_cases_kept(*r)) out.push_back(r);
   return out;
 }
 
@@ -360,7 +362,7 @@ Table transfer_table(const std::vector<SummaryRow>& rows) {
 
 bool has_pools(const std::vector<SummaryRow>& rows) {
   for (const auto& r : rows)
-    if (!r.pool.empty() && transfer_cases_kept(r)) return true;
+    if (!r.pool.empty() && r.status == "finished" && transfer_cases_kept(r)) return true;
   return false;
 }
 

@@ -16,14 +16,14 @@ Table groups_table(const std::vector<SummaryRow>& rows);
 Table runs_table(const std::vector<SummaryRow>& rows);
 Table claims_table(const std::vector<SummaryRow>& rows);
 
-// True when some row has the transfer cases (the study's `battery = true`).
+// True when some finished run's row has the transfer cases (the study's `battery = true`).
 bool has_battery(const std::vector<SummaryRow>& rows);
-// Per group, of the runs with the transfer cases: how many bests walk
+// Per group, of the finished runs with the transfer cases: how many bests walk
 // (>= 0.2 m/s, no fall) in their own world and in the other engine, and how
 // many keep walking (that, and >= 70 % of their own distance) in each of the
 // six transfer cases and in at least five of them (docs/study.md#transfer).
 Table transfer_table(const std::vector<SummaryRow>& rows);
-// True when some row with the transfer cases has a pool (the study's group key `pool`).
+// True when some finished run's row with the transfer cases has a pool (the study's group key `pool`).
 bool has_pools(const std::vector<SummaryRow>& rows);
 // The pools of a row's `pool`: its ';'-joined names, none for "".
 std::vector<std::string> pools_of(const std::string& pool);

@@ -569,6 +569,15 @@ TEST(StudySummary, TransferTableCountsTheCasesEachBestKeepsWalkingIn) {
   SummaryRow none;
   none.group = "g";
   EXPECT_TRUE(summary::transfer_table({none}).size() == 1u) << "no row without the replays";
+  // An unfinished run's best is not yet its answer: it is left out of the counts.
+  SummaryRow unfinished = rows[0];
+  unfinished.status = "unfinished";
+  std::vector<SummaryRow> with_unfinished = rows;
+  with_unfinished.push_back(unfinished);
+  EXPECT_EQ(summary::transfer_table(with_unfinished), t);
+  EXPECT_FALSE(summary::has_battery({unfinished})) << "only an unfinished run: no Transfer table";
+  unfinished.pool = "p";
+  EXPECT_FALSE(summary::has_pools({unfinished}));
   EXPECT_FALSE(summary::has_pools(rows)) << "no pool: no pooled table";
 
   // Pools: the groups of a pool counted together, in the groups' order; a
