@@ -80,15 +80,30 @@ std::vector<int> rank_population(const std::vector<Bacterium>& pop, const Candid
 
 BacterialProgramming::BacterialProgramming(const RunConfig& config, BatchEvaluator& evaluator,
                                            const std::atomic<bool>* stop)
-    : config_(config), order_(config.bp), structure_(load_bp_structure(config)), evaluator_(evaluator), stop_(stop) {}
+    : config_(config),
+      order_(config.bp),
+      structure_(load_bp_structure(config)),
+      perturb_(config.bp.mutation == "perturb"),
+      evaluator_(evaluator),
+      stop_(stop) {}
 
 void BacterialProgramming::mutate(Rng& rng, Genome& g, NodeRef node) const {
-  if (!structure_ || !node.is_joint()) {
+  // bp.mutation: a neuron node is drawn anew (the paper) or perturbed; a joint
+  // node keeps the paper's structural mutation either way.
+  auto mutate_neuron = [&](NodeRef n) {
+    if (perturb_) perturb_neuron(rng, g, n, config_.bp.mutation_sigma, config_.limits);
+    else mutate_node(rng, g, n, config_.limits);
+  };
+  if (!node.is_joint()) {
+    mutate_neuron(node);
+    return;
+  }
+  if (!structure_) {
     mutate_node(rng, g, node, config_.limits);
     return;
   }
   const int neurons = static_cast<int>(g.joints[static_cast<std::size_t>(node.joint)].neurons.size());
-  for (int k = 0; k < neurons; ++k) mutate_node(rng, g, NodeRef{node.joint, k}, config_.limits);
+  for (int k = 0; k < neurons; ++k) mutate_neuron(NodeRef{node.joint, k});
 }
 
 void BacterialProgramming::check_stop() const {

@@ -108,12 +108,14 @@ class BacterialProgramming {
                 const std::vector<double>* bounds = nullptr);
   void check_stop() const;
   // mutate_node, but with bp.structure a joint node keeps its neuron count and
-  // operators: each of its neurons gets new synapses instead.
+  // operators: each of its neurons gets new synapses instead; with
+  // bp.mutation = "perturb" a neuron is perturbed (perturb_neuron), not drawn anew.
   void mutate(Rng& rng, Genome& g, NodeRef node) const;
 
   const RunConfig& config_;
   CandidateOrder order_;
   std::optional<Genome> structure_;  // bp.structure
+  bool perturb_;                     // bp.mutation = "perturb"
   BatchEvaluator& evaluator_;
   const std::atomic<bool>* stop_;
   std::int64_t evaluations_ = 0;

@@ -63,6 +63,10 @@ void visit_config(RunConfig& c, V& v) {
            "none, or lexicographic: candidates whose fitness falls in the same bucket of width parsimony_epsilon rank by active neurons, fewer first");
   v.real("parsimony_epsilon", c.bp.parsimony_epsilon, 0.0, 1e6,
          "bucket width of bp.parsimony (fitness units; 0 = only equal fitness ranks by neurons)");
+  v.choice("mutation", c.bp.mutation, {"redraw", "perturb"},
+           "what bacterial mutation does to a neuron node: redraw (the paper's: its synapses drawn anew) or perturb (each of its synapse weights moved by a Gaussian step of mutation_sigma, the same synapses kept)");
+  v.real("mutation_sigma", c.bp.mutation_sigma, 1e-6, 1.0,
+         "sigma of bp.mutation = \"perturb\", as a fraction of the weight's range (p_max - p_min, or the sensory range)");
 
   v.section("ga", "the genetic algorithm, bp.algorithm = \"ga\"");
   v.integer("tournament", c.ga.tournament, 1, 1000, "tournament size of parent selection");
@@ -186,6 +190,9 @@ void check_cross_fields(const RunConfig& c, const std::string& file) {
   if (c.bp.parsimony != "none" && c.bp.algorithm != "bacterial")
     throw_input_error(file, "bp.parsimony", "\"none\" with bp.algorithm = \"" + c.bp.algorithm +
                       "\" (parsimony orders Bacterial Programming's candidates)", "\"" + c.bp.parsimony + "\"");
+  if (c.bp.mutation != "redraw" && c.bp.algorithm != "bacterial")
+    throw_input_error(file, "bp.mutation", "\"redraw\" with bp.algorithm = \"" + c.bp.algorithm +
+                      "\" (it is bacterial mutation's)", "\"" + c.bp.mutation + "\"");
   if (c.bp.budget > 0 && c.bp.budget < c.bp.individuals)
     throw_input_error(file, "bp.budget", "0 (none) or at least bp.individuals (" + std::to_string(c.bp.individuals) +
                       "), the episodes of generation 0", std::to_string(c.bp.budget));

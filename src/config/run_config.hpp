@@ -26,15 +26,20 @@ struct BpParams {
   int budget = 0;  // episodes requested; the run ends at the last whole generation within it (0 = none)
   // A genome file generation 0 starts from ("" = random; docs/optimisers.md#seed-genome).
   std::string seed_genome;
-  // Parsimony pressure (docs/model.md#parsimony): "none", or "lexicographic":
-  // candidates in the same fitness bucket of width parsimony_epsilon rank by
-  // active neurons, fewer first.
   // A fixed structure ("" = evolve it, the paper's BP; "paper" or a genome
   // file, docs/optimisers.md#a-fixed-structure): BP keeps its joints, neurons
   // per joint and operators, and evolves the synapses alone.
   std::string structure;
+  // Parsimony pressure (docs/model.md#parsimony): "none", or "lexicographic":
+  // candidates in the same fitness bucket of width parsimony_epsilon rank by
+  // active neurons, fewer first.
   std::string parsimony = "none";
   double parsimony_epsilon = 0.1;  // bucket width, fitness units (eq. 11)
+  // What bacterial mutation does to a neuron node (docs/model.md#neuron-mutation):
+  // "redraw" (the paper's: its synapses drawn anew) or "perturb" (each of its
+  // synapse weights moved by a Gaussian step, the same synapses kept).
+  std::string mutation = "redraw";
+  double mutation_sigma = 0.1;  // perturb's step sigma, a fraction of the weight's range
 };
 
 // The genetic algorithm (bp.algorithm = "ga"; docs/optimisers.md#ga).

@@ -203,6 +203,21 @@ void mutate_node(Rng& rng, Genome& g, NodeRef node, const GenomeLimits& limits) 
   repair(g, limits);
 }
 
+void perturb_neuron(Rng& rng, Genome& g, NodeRef neuron, double sigma, const GenomeLimits& limits) {
+  check_limits(limits);
+  if (neuron.is_joint() || neuron.joint < 0 || neuron.joint >= g.joint_count() ||
+      neuron.neuron >= static_cast<int>(g.joints[idx(neuron.joint)].neurons.size()))
+    throw std::invalid_argument("perturb_neuron: no such neuron");
+  if (!(sigma > 0.0)) throw std::invalid_argument("perturb_neuron: sigma must be > 0");
+  auto& node = g.joints[idx(neuron.joint)].neurons[idx(neuron.neuron)];
+  const double motor_step = sigma * (limits.weight_max - limits.weight_min);
+  const double sensor_step = sigma * (limits.sensor_max - limits.sensor_min);
+  for (auto& s : node.motor)
+    s.weight = std::clamp(s.weight + motor_step * rng.normal(), limits.weight_min, limits.weight_max);
+  for (auto& s : node.sensory)
+    s.weight = std::clamp(s.weight + sensor_step * rng.normal(), limits.sensor_min, limits.sensor_max);
+}
+
 void transfer_subtree(const Genome& src, NodeRef from, Genome& dst, NodeRef to, const GenomeLimits& limits) {
   if (from.is_joint() != to.is_joint()) throw std::invalid_argument("transfer_subtree: node kinds differ");
   if (from.joint < 0 || from.joint >= src.joint_count()) throw std::invalid_argument("transfer_subtree: no such source joint");

@@ -25,6 +25,11 @@ Genome random_genome(Rng& rng, const GenomeLimits& limits, std::optional<int> jo
 // Synapses elsewhere that point at neurons that no longer exist are dropped.
 void mutate_node(Rng& rng, Genome& g, NodeRef node, const GenomeLimits& limits);
 
+// A local step for a neuron node (bp.mutation = "perturb"): each of its motor
+// and sensory weights moves by a Gaussian step of sigma * (its range), clamped
+// into the range; its synapses and operator stay. `sigma` > 0.
+void perturb_neuron(Rng& rng, Genome& g, NodeRef neuron, double sigma, const GenomeLimits& limits);
+
 // Gene transfer (Section III-C): copy the subtree at `from` in `src` over the
 // subtree at `to` in `dst`. Both must be of the same kind (joint/neuron).
 // The result is repaired to stay valid.

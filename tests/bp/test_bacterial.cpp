@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "bp/bacterial.hpp"
+#include "genome/json.hpp"
 #include "genome/ops.hpp"
 
 namespace quadevo {
@@ -79,6 +82,78 @@ TEST(Bacterial, MutationNeverWorsensABacterium) {
   }
   EXPECT_TRUE(improved) << "mutation found nothing better in 4 generations";
   EXPECT_GT(bp.evaluations(), 8);
+}
+
+// A walking start near its optimum: the score is the weights' distance to a
+// target genome, and any other set of synapses scores 100. Redrawing a neuron
+// nearly always changes its synapses; perturbing it keeps them.
+class NearTargetEvaluator final : public BatchEvaluator {
+ public:
+  explicit NearTargetEvaluator(Genome target) : target_(std::move(target)) {}
+  void evaluate(const std::vector<const Genome*>& genomes, std::vector<EpisodeResult>& out) override {
+    out.resize(genomes.size());
+    for (std::size_t k = 0; k < genomes.size(); ++k) out[k].fitness = score(*genomes[k]);
+    episodes_ += static_cast<std::int64_t>(genomes.size());
+  }
+  int workers() const override { return 1; }
+  double score(const Genome& g) const {
+    if (g.neurons_per_joint_text() != target_.neurons_per_joint_text()) return 100.0;
+    double d = 0.0;
+    for (std::size_t j = 0; j < g.joints.size(); ++j)
+      for (std::size_t k = 0; k < g.joints[j].neurons.size(); ++k) {
+        const NeuronNode& a = g.joints[j].neurons[k];
+        const NeuronNode& t = target_.joints[j].neurons[k];
+        if (a.op != t.op || a.motor.size() != t.motor.size() || a.sensory.size() != t.sensory.size()) return 100.0;
+        for (std::size_t m = 0; m < a.motor.size(); ++m) {
+          if (a.motor[m].leg != t.motor[m].leg || a.motor[m].joint != t.motor[m].joint ||
+              a.motor[m].neuron != t.motor[m].neuron)
+            return 100.0;
+          d += std::abs(a.motor[m].weight - t.motor[m].weight);
+        }
+        for (std::size_t m = 0; m < a.sensory.size(); ++m) {
+          if (a.sensory[m].source != t.sensory[m].source) return 100.0;
+          d += std::abs(a.sensory[m].weight - t.sensory[m].weight);
+        }
+      }
+    return d;
+  }
+
+ private:
+  Genome target_;
+};
+
+TEST(Bacterial, PerturbMutationRefinesAStartThatRedrawCannot) {
+  RunConfig c = small_config();
+  c.bp.infections = 0;  // mutation alone
+  Rng rng(3);
+  const Genome target = random_genome(rng, c.limits, 2, 2);
+  Genome start = target;
+  for (auto& j : start.joints)
+    for (auto& n : j.neurons)
+      for (auto& m : n.motor) m.weight += m.weight <= c.limits.weight_max - 0.4 ? 0.4 : -0.4;
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "quadevo_perturb_seed.json";
+  std::ofstream(file) << genome_to_text(start);
+  c.bp.seed_genome = file.string();
+  const double start_score = NearTargetEvaluator(target).score(start);
+  ASSERT_GT(start_score, 1.0);
+  ASSERT_LT(start_score, 100.0);
+  auto best_after = [&](const char* mutation) {
+    RunConfig run = c;
+    run.bp.mutation = mutation;
+    run.bp.mutation_sigma = 0.02;
+    NearTargetEvaluator ev(target);
+    BacterialProgramming bp(run, ev);
+    auto pop = bp.initial_population();
+    for (int g = 1; g <= 6; ++g) bp.bacterial_mutation(pop, g);
+    return pop[static_cast<std::size_t>(rank_population(pop).front())];
+  };
+  const Bacterium redraw = best_after("redraw");
+  const Bacterium perturb = best_after("perturb");
+  EXPECT_LT(perturb.result.fitness, 0.5 * start_score);
+  EXPECT_LT(perturb.result.fitness, redraw.result.fitness);
+  EXPECT_EQ(perturb.genome.neurons_per_joint_text(), target.neurons_per_joint_text());
+  EXPECT_EQ(perturb.genome, best_after("perturb").genome) << "deterministic";
+  std::filesystem::remove(file);
 }
 
 TEST(Bacterial, GeneTransferGoesFromSuperiorToInferiorHalf) {

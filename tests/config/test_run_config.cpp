@@ -153,6 +153,22 @@ TEST(Config, BadEngineNamesTheKeyAndTheChoices) {
   EXPECT_NE(e.find("episode.engine: expected a string"), std::string::npos) << e;
 }
 
+TEST(Config, MutationRoundTripsRedrawByDefaultAndIsChecked) {
+  EXPECT_EQ(RunConfig().bp.mutation, "redraw");
+  const RunConfig c = parse_config("[bp]\nmutation = \"perturb\"\nmutation_sigma = 0.05\n", "p.toml");
+  EXPECT_EQ(c.bp.mutation, "perturb");
+  EXPECT_EQ(c.bp.mutation_sigma, 0.05);
+  const RunConfig back = parse_config(config_to_toml(c), "back.toml");
+  EXPECT_EQ(back.bp.mutation, "perturb");
+  EXPECT_EQ(back.bp.mutation_sigma, 0.05);
+  std::string e = error_of("[bp]\nmutation = \"gauss\"\n");
+  EXPECT_NE(e.find("test.toml: bp.mutation"), std::string::npos) << e;
+  e = error_of("[bp]\nmutation_sigma = 0.0\n");
+  EXPECT_NE(e.find("test.toml: bp.mutation_sigma"), std::string::npos) << e;
+  e = error_of("[bp]\nmutation = \"perturb\"\nalgorithm = \"ga\"\n");
+  EXPECT_NE(e.find("test.toml: bp.mutation"), std::string::npos) << e;
+}
+
 TEST(Config, ParsimonyRoundTripsOffByDefaultAndIsChecked) {
   const RunConfig plain = parse_config("", "empty.toml");
   EXPECT_EQ(plain.bp.parsimony, "none");

@@ -406,6 +406,77 @@ TEST(MutateNode, RejectsMissingNodes) {
   EXPECT_THROW(mutate_node(rng, g, {0, 2}, GenomeLimits{}), std::invalid_argument);
 }
 
+// bp.mutation = "perturb": the same synapses, each weight a Gaussian step away
+// (sigma * its range), clamped; every other neuron as it was.
+TEST(PerturbNeuron, KeepsTheSynapsesAndStepsEachWeightBySigma) {
+  const GenomeLimits limits = file_limits();
+  const double sigma = 0.05;
+  double motor_sq = 0.0, sensor_sq = 0.0;
+  int motor_steps = 0, sensor_steps = 0, clamped = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    Rng rng(seed);
+    const Genome before = random_genome(rng, limits);
+    const auto nodes = enumerate_nodes(before);
+    NodeRef node = nodes[rng.below(nodes.size())];
+    if (node.is_joint()) node.neuron = 0;
+    Genome after = before;
+    perturb_neuron(rng, after, node, sigma, limits);
+    EXPECT_EQ(validate(after, limits), std::nullopt);
+    for (int j = 0; j < before.joint_count(); ++j)
+      for (int k = 0; k < static_cast<int>(before.joints[static_cast<std::size_t>(j)].neurons.size()); ++k) {
+        const auto& b = before.joints[static_cast<std::size_t>(j)].neurons[static_cast<std::size_t>(k)];
+        const auto& a = after.joints[static_cast<std::size_t>(j)].neurons[static_cast<std::size_t>(k)];
+        if (j != node.joint || k != node.neuron) {
+          EXPECT_EQ(a, b);
+          continue;
+        }
+        EXPECT_EQ(a.op, b.op);
+        ASSERT_EQ(a.motor.size(), b.motor.size());
+        ASSERT_EQ(a.sensory.size(), b.sensory.size());
+        for (std::size_t m = 0; m < a.motor.size(); ++m) {
+          EXPECT_EQ(a.motor[m].leg, b.motor[m].leg);
+          EXPECT_EQ(a.motor[m].joint, b.motor[m].joint);
+          EXPECT_EQ(a.motor[m].neuron, b.motor[m].neuron);
+          EXPECT_GE(a.motor[m].weight, limits.weight_min);
+          EXPECT_LE(a.motor[m].weight, limits.weight_max);
+          const bool at_edge = a.motor[m].weight == limits.weight_min || a.motor[m].weight == limits.weight_max;
+          clamped += at_edge;
+          if (at_edge) continue;
+          const double step = (a.motor[m].weight - b.motor[m].weight) / (limits.weight_max - limits.weight_min);
+          motor_sq += step * step;
+          ++motor_steps;
+        }
+        for (std::size_t m = 0; m < a.sensory.size(); ++m) {
+          EXPECT_EQ(a.sensory[m].source, b.sensory[m].source);
+          if (a.sensory[m].weight == limits.sensor_min || a.sensory[m].weight == limits.sensor_max) continue;
+          const double step = (a.sensory[m].weight - b.sensory[m].weight) / (limits.sensor_max - limits.sensor_min);
+          sensor_sq += step * step;
+          ++sensor_steps;
+        }
+      }
+  }
+  ASSERT_GT(motor_steps, 200);
+  ASSERT_GT(sensor_steps, 100);
+  // The steps' spread is sigma (within sampling error), not a fresh draw's (about 0.29 of the range).
+  EXPECT_NEAR(std::sqrt(motor_sq / motor_steps), sigma, 0.2 * sigma);
+  EXPECT_NEAR(std::sqrt(sensor_sq / sensor_steps), sigma, 0.2 * sigma);
+  EXPECT_LT(clamped, motor_steps / 10);
+  Rng base(7), a(8), b(8);
+  Genome ga = random_genome(base, limits, 2, 2), gb = ga;
+  perturb_neuron(a, ga, {1, 1}, sigma, limits);
+  perturb_neuron(b, gb, {1, 1}, sigma, limits);
+  EXPECT_TRUE(test::bit_identical(ga, gb)) << "deterministic for a stream";
+}
+
+TEST(PerturbNeuron, RejectsJointNodesMissingNeuronsAndBadSigma) {
+  Rng rng(1);
+  Genome g = random_genome(rng, GenomeLimits{}, 2, 2);
+  EXPECT_THROW(perturb_neuron(rng, g, {0, -1}, 0.1, GenomeLimits{}), std::invalid_argument);
+  EXPECT_THROW(perturb_neuron(rng, g, {0, 2}, 0.1, GenomeLimits{}), std::invalid_argument);
+  EXPECT_THROW(perturb_neuron(rng, g, {2, 0}, 0.1, GenomeLimits{}), std::invalid_argument);
+  EXPECT_THROW(perturb_neuron(rng, g, {0, 0}, 0.0, GenomeLimits{}), std::invalid_argument);
+}
+
 TEST(TransferSubtree, KeepsValidityOverThousandsOfTrials) {
   for (const auto& limits : limit_settings()) {
     for (std::uint64_t trial = 0; trial < 1500; ++trial) {

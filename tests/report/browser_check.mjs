@@ -151,9 +151,11 @@ try {
     // Play for a moment: time must advance.
     await page.click('.qe-replay .qe-play');
     if (!(await api()).playing) await page.click('.qe-replay .qe-play');  // it was playing: the click paused it
-    // On a loaded machine frames come late: wait up to 5 s for the clock to move.
+    // On a loaded machine frames come late (software WebGL drew 6 frames in 5 s
+    // with both cores busy): wait up to 30 s for the clock to move. It returns
+    // as soon as it has, so a fast machine waits no longer.
     await page.waitForFunction((t) => Math.abs(window.quadevoReplays[0].time() - t) > 0.06, a1.time,
-                               { timeout: 5000 }).catch(() => {});
+                               { timeout: 30000 }).catch(() => {});
     const a2 = await api();
     // Time runs on (it may wrap around: the replay loops).
     out.play = { playing: a2.playing, advanced: ((a2.time - a1.time) % a2.duration + a2.duration) % a2.duration, renders: a2.renders - a1.renders };
