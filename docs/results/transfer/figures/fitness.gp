@@ -26,7 +26,8 @@ plot "fitness_slope5-scratch-nominal.csv" using 1:3:4 with filledcurves lc 1 fs 
      "fitness_slope5-mean.csv" using 1:3:4 with filledcurves lc 6 fs transparent solid 0.2 notitle, "fitness_slope5-mean.csv" using 1:2 with lines lw 2 lc 6 title "slope5-mean", \
      "fitness_slope5-worst-mj.csv" using 1:3:4 with filledcurves lc 7 fs transparent solid 0.2 notitle, "fitness_slope5-worst-mj.csv" using 1:2 with lines lw 2 lc 7 title "slope5-worst-mj", \
      "fitness_slope5-worst-mj-cur.csv" using 1:3:4 with filledcurves lc 8 fs transparent solid 0.2 notitle, "fitness_slope5-worst-mj-cur.csv" using 1:2 with lines lw 2 lc 8 title "slope5-worst-mj-cur", \
-     "fitness_slope5-via2.5-worst-mj-cur.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope5-via2.5-worst-mj-cur.csv" using 1:2 with lines lw 2 lc 1 dt 4 title "slope5-via2.5-worst-mj-cur"
+     "fitness_slope5-via2.5-worst-mj-cur.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope5-via2.5-worst-mj-cur.csv" using 1:2 with lines lw 2 lc 1 dt 4 title "slope5-via2.5-worst-mj-cur", \
+     "fitness_slope5-perturb-worst-mj-cur.csv" using 1:3:4 with filledcurves lc 2 fs transparent solid 0.2 notitle, "fitness_slope5-perturb-worst-mj-cur.csv" using 1:2 with lines lw 2 lc 2 dt 4 title "slope5-perturb-worst-mj-cur"
 set title "rough:height=0.03,spacing=0.15,seed=1+slope:2.5"
 plot "fitness_slope2.5-worst-mj-cur.csv" using 1:3:4 with filledcurves lc 1 fs transparent solid 0.2 notitle, "fitness_slope2.5-worst-mj-cur.csv" using 1:2 with lines lw 2 lc 1 title "slope2.5-worst-mj-cur"
 unset multiplot

@@ -2,7 +2,7 @@
 # pitch maxima (Fig. 11; on the dashed line a maximum repeats the one before).
 set datafile separator ','
 set key inside top right horizontal samplen 1 font ',9'
-set multiplot layout 19,2
+set multiplot layout 20,2
 set title "flat-nominal: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -211,8 +211,8 @@ plot "tilt_rough-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
 set title "rough-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [0.24:7.29]
-set yrange [0.24:7.29]
+set xrange [1.04:7.25]
+set yrange [1.04:7.25]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_rough-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
@@ -252,4 +252,18 @@ set xrange [6.04:7.31]
 set yrange [6.04:7.31]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-via2.5-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1"
+set title "slope5-perturb-worst-mj-cur: pitch, the last 3 s (Fig. 10)"
+set xlabel 't (s)'
+set ylabel 'pitch (deg)'
+set autoscale xy
+plot "tilt_slope5-perturb-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
+     "tilt_slope5-perturb-worst-mj-cur.csv" using 1:3 with lines lw 1 lc 2 title "s2"
+set title "slope5-perturb-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
+set xlabel 'p_k (deg)'
+set ylabel 'p_{k+1} (deg)'
+set xrange [6.46:11.37]
+set yrange [6.46:11.37]
+plot x with lines dt 2 lc rgb '#888888' notitle, \
+     "return_slope5-perturb-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
+     "return_slope5-perturb-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
 unset multiplot
