@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <string>
+
+#include <unistd.h>
 
 #include "bp/bacterial.hpp"
 #include "genome/json.hpp"
@@ -131,7 +134,9 @@ TEST(Bacterial, PerturbMutationRefinesAStartThatRedrawCannot) {
   for (auto& j : start.joints)
     for (auto& n : j.neurons)
       for (auto& m : n.motor) m.weight += m.weight <= c.limits.weight_max - 0.4 ? 0.4 : -0.4;
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "quadevo_perturb_seed.json";
+  // Per process: the Release and sanitizer builds' tests may run at once.
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("quadevo_perturb_seed_" + std::to_string(::getpid()) + ".json");
   std::ofstream(file) << genome_to_text(start);
   c.bp.seed_genome = file.string();
   const double start_score = NearTargetEvaluator(target).score(start);
