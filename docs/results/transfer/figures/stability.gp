@@ -125,7 +125,8 @@ set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_slope5-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
-     "tilt_slope5-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2"
+     "tilt_slope5-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
+     "tilt_slope5-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3"
 set title "slope5-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -133,7 +134,8 @@ set xrange [5.99:11.81]
 set yrange [5.99:11.81]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
-     "return_slope5-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
+     "return_slope5-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
+     "return_slope5-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
 set title "slope5-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -165,7 +167,8 @@ set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_flat-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
-     "tilt_flat-worst-mj.csv" using 1:3 with lines lw 1 lc 2 title "s2"
+     "tilt_flat-worst-mj.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
+     "tilt_flat-worst-mj.csv" using 1:4 with lines lw 1 lc 3 title "s3"
 set title "flat-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -173,7 +176,8 @@ set xrange [-0.16:3.96]
 set yrange [-0.16:3.96]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_flat-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
-     "return_flat-worst-mj.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
+     "return_flat-worst-mj.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
+     "return_flat-worst-mj.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
 set title "rough-worst-mj: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -207,15 +211,17 @@ set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_rough-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
-     "tilt_rough-worst-mj-cur.csv" using 1:3 with lines lw 1 lc 2 title "s2"
+     "tilt_rough-worst-mj-cur.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
+     "tilt_rough-worst-mj-cur.csv" using 1:4 with lines lw 1 lc 3 title "s3"
 set title "rough-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [1.04:7.25]
-set yrange [1.04:7.25]
+set xrange [0.52:7.27]
+set yrange [0.52:7.27]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
-     "return_rough-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
+     "return_rough-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
+     "return_rough-worst-mj-cur.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
 set title "slope5-worst-mj-cur: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -261,8 +267,8 @@ plot "tilt_slope5-perturb-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title
 set title "slope5-perturb-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [6.46:11.37]
-set yrange [6.46:11.37]
+set xrange [5.68:11.41]
+set yrange [5.68:11.41]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-perturb-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_slope5-perturb-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
