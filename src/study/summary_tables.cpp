@@ -300,10 +300,17 @@ Table claims_table(const std::vector<SummaryRow>& rows) {
   return t;
 }
 
+namespace {
+
+// A row the transfer tables count: a finished run with the replays. An
+// unfinished run's best is not yet its answer, and issue 38's bar is about
+// the bests the runs end with.
+bool counts_in_transfer(const SummaryRow& r) { return r.status == "finished" && transfer_cases_kept(r).has_value(); }
+
+}  // namespace
+
 bool has_battery(const std::vector<SummaryRow>& rows) {
-  for (const auto& r : rows)
-    if (r.status == "finished" && transfer_cases_kept(r)) return true;
-  return false;
+  return std::any_of(rows.begin(), rows.end(), counts_in_transfer);
 }
 
 namespace {
@@ -335,12 +342,10 @@ std::vector<std::string> transfer_counts(const std::vector<const SummaryRow*>& r
   return row;
 }
 
-// The finished runs with the replays: an unfinished run's best is not yet its
-// answer, and issue 38's bar is about the bests the runs end with.
 std::vector<const SummaryRow*> with_battery(const std::vector<const SummaryRow*>& rs) {
   std::vector<const SummaryRow*> out;
   for (const SummaryRow* r : rs)
-    if (r->status == "finished" && transfer_cases_kept(*r)) out.push_back(r);
+    if (counts_in_transfer(*r)) out.push_back(r);
   return out;
 }
 
@@ -362,7 +367,7 @@ Table transfer_table(const std::vector<SummaryRow>& rows) {
 
 bool has_pools(const std::vector<SummaryRow>& rows) {
   for (const auto& r : rows)
-    if (!r.pool.empty() && r.status == "finished" && transfer_cases_kept(r)) return true;
+    if (!r.pool.empty() && counts_in_transfer(r)) return true;
   return false;
 }
 
