@@ -216,8 +216,8 @@ plot "tilt_rough-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
 set title "rough-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [0.52:7.27]
-set yrange [0.52:7.27]
+set xrange [1.04:7.25]
+set yrange [1.04:7.25]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_rough-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
@@ -263,13 +263,15 @@ set xlabel 't (s)'
 set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_slope5-perturb-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
-     "tilt_slope5-perturb-worst-mj-cur.csv" using 1:3 with lines lw 1 lc 2 title "s2"
+     "tilt_slope5-perturb-worst-mj-cur.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
+     "tilt_slope5-perturb-worst-mj-cur.csv" using 1:4 with lines lw 1 lc 3 title "s3"
 set title "slope5-perturb-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [5.68:11.41]
-set yrange [5.68:11.41]
+set xrange [5.29:11.43]
+set yrange [5.29:11.43]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-perturb-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
-     "return_slope5-perturb-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2"
+     "return_slope5-perturb-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
+     "return_slope5-perturb-worst-mj-cur.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
 unset multiplot
