@@ -295,7 +295,7 @@ if(QUADEVO_BUILD_TESTS)
   else()
     message(STATUS "quadevo: no Python package, so no tests of the scripts that read runs and studies through it "
                    "(scripts_library_from_study, scripts_results_io, scripts_still_share, scripts_chain_table, "
-                   "docs_slopes_chain, scripts_servo_compare, scripts_adapt_tune_table, scripts_servo_table, docs_transfer_servo)")
+                   "docs_slopes_chain, scripts_servo_compare, scripts_adapt_tune_table, scripts_servo_table, docs_transfer_servo, scripts_ground_table, docs_transfer_ground)")
   endif()
   # NAME SCRIPT ARGS...: a test of a script, run by Python 3 with the package when there is one.
   function(quadevo_script_test name script)
@@ -323,7 +323,11 @@ if(QUADEVO_BUILD_TESTS)
     quadevo_script_test(scripts_adapt_tune_table studies/adapt-tune/test_test_table.py ${script_src})
     quadevo_script_test(scripts_adapt_tune_transfer_gaits studies/adapt-tune/test_transfer_gaits.py ${script_src})
     quadevo_script_test(scripts_servo_table studies/transfer/test_servo_table.py $<TARGET_FILE:quadevo> ${script_src})
-    quadevo_script_test(docs_transfer_servo studies/transfer/test_docs_servo.py $<TARGET_FILE:quadevo> ${script_src})
+    quadevo_script_test(docs_transfer_servo studies/transfer/test_docs_table.py $<TARGET_FILE:quadevo> ${script_src}
+                        servo_table.py servo.md)
+    quadevo_script_test(scripts_ground_table studies/transfer/test_ground_table.py $<TARGET_FILE:quadevo> ${script_src})
+    quadevo_script_test(docs_transfer_ground studies/transfer/test_docs_table.py $<TARGET_FILE:quadevo> ${script_src}
+                        ground_table.py ground.md)
   endif()
 endif()
 

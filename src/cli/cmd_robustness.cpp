@@ -68,7 +68,7 @@ void add_robustness_command(CLI::App& app, int& status) {
   CLI::App* cmd = app.add_subcommand(
       "robustness",
       "Walk a genome in its own world and in perturbed copies of it: tilt noise, contact errors, control delay,\n"
-      "a heavier torso, weaker and slower servos, a DC-motor servo, slippery and rough ground, the other physics engine.\n"
+      "a heavier torso, weaker and slower servos, a DC-motor servo, slippery, rough and other rough ground, the other physics engine.\n"
       "Prints distance, tilt, falls and the gait measures per case as JSON (docs/deploy.md#robustness)");
   cmd->add_option("genome", o->genome_file, "Genome JSON file (e.g. DIR/best.json)")->required();
   auto* config_opt = cmd->add_option("--config", o->config_file, "Run configuration TOML (e.g. DIR/config.toml): the nominal world");

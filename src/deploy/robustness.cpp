@@ -65,6 +65,18 @@ std::vector<RobustnessCase> robustness_cases(const World& nominal) {
       w.terrain.rough = true;
       w.terrain.rough_params = RoughSpec{};
     });
+  // A rough world: the same roughness on heightfields no search saw, since
+  // a real robot never walks the ground it was evolved on.
+  bool rough = nominal.terrain.rough;
+  for (const CourseSegment& s : nominal.terrain.course) rough = rough || s.rough;
+  if (rough) {
+    RobustnessCase c{"other_ground",
+                     "the same rough ground on other heightfields (terrain seed " +
+                         std::to_string(kOtherGroundFirstSeed) + " + episode - 1)",
+                     nominal, false};
+    c.ground_seed_first = kOtherGroundFirstSeed;
+    out.push_back(std::move(c));
+  }
   // A world evolved under a reality gap (docs/deploy.md#robustness): the same
   // gait on the ideal robot, which it may not walk on at all.
   if (nominal.episode.sensor_noise_deg > 0.0 || nominal.episode.contact_error > 0.0 ||
@@ -99,10 +111,15 @@ std::vector<RobustnessResult> run_robustness(const Network& net, const std::vect
     r.name = c.name;
     r.what = c.what;
     World w = c.world;
-    const int n = c.stochastic ? std::max(1, seeds) : 1;
+    const int n = c.stochastic || c.ground_seed_first != 0 ? std::max(1, seeds) : 1;
     double work = 0.0, weight_distance = 0.0;  // J, N*m
     for (int s = 1; s <= n; ++s) {
       if (c.stochastic) w.episode.seed = static_cast<std::uint64_t>(s);
+      if (c.ground_seed_first != 0) {
+        const std::uint64_t seed = c.ground_seed_first + static_cast<std::uint64_t>(s - 1);
+        w.terrain.rough_params.seed = seed;
+        for (CourseSegment& segment : w.terrain.course) segment.rough_params.seed = seed;
+      }
       EpisodeRunner runner(w);
       GaitMeasures g;
       GaitMeasuresRecorder recorder(w, g);

@@ -2,10 +2,11 @@
 // How much of the reality gap a gait survives (docs/deploy.md#robustness):
 // the same genome in its own world and in perturbed copies of it (sensor
 // noise, contact errors, control delay, heavier body, weaker or slower
-// servos, a DC-motor servo, slippery or rough ground, the other physics
+// servos, a DC-motor servo, slippery, rough or other rough ground, the other physics
 // engine; the ideal robot or servo where the world models a gap or a servo).
 // A check before hardware, not a guarantee.
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,16 @@ struct RobustnessCase {
   std::string what;  // what differs from the nominal world
   World world;
   bool stochastic = false;  // depends on the episode seed (noise, contact errors): run several seeds
+  // Nonzero: episode s of 1..seeds walks every rough patch of the ground on
+  // terrain seed ground_seed_first + s - 1 instead of its own, the same
+  // roughness on heightfields no run was scored on (the "other_ground" case).
+  std::uint64_t ground_seed_first = 0;
 };
+
+// The first terrain seed of the other_ground case: past every seed an
+// evolution or a course set uses (1-204 and 20001-55040), so its
+// heightfields are unseen.
+inline constexpr std::uint64_t kOtherGroundFirstSeed = 70001;
 
 // The standard battery around `nominal` (its first case is `nominal` itself).
 std::vector<RobustnessCase> robustness_cases(const World& nominal);
@@ -46,7 +56,8 @@ struct RobustnessResult {
 };
 
 // Each case once, or over seeds 1..seeds when stochastic (seed replaces the
-// episode seed, which drives the noise streams).
+// episode seed, which drives the noise streams) or on other ground (seed s
+// picks the heightfield, the episode seed stays the world's).
 std::vector<RobustnessResult> run_robustness(const Network& net, const std::vector<RobustnessCase>& cases, int seeds);
 
 }  // namespace quadevo

@@ -23,23 +23,24 @@ WALK_SPEED = 0.2  # m/s
 
 
 def fail(message):
-    sys.stderr.write("servo_table.py: %s\n" % message)
+    sys.stderr.write("%s: %s\n" % (os.path.basename(sys.argv[0]), message))
     sys.exit(2)
 
 
-def replay(quadevo, run):
+def replay(quadevo, run, case_list=CASES, extra=()):
+    """The best of RUN under CASE_LIST (and the nominal case) of `quadevo robustness`, with EXTRA arguments."""
     try:
         run.require("best.json", "config.toml")
         seconds = float(run.config()["episode.seconds"])
     except results_io.ResultsError as e:
         fail(str(e))
-    names = ",".join(name for name, _ in CASES)
+    names = ",".join(name for name, _ in case_list)
     p = subprocess.run([quadevo, "robustness", str(run.path / "best.json"), "--config", str(run.path / "config.toml"),
-                        "--cases", names], capture_output=True, text=True)
+                        "--cases", names] + list(extra), capture_output=True, text=True)
     if p.returncode != 0:
         fail("%s: quadevo robustness failed (status %d): %s" % (run.path, p.returncode, p.stderr.strip()[:300]))
     cases = {c["name"]: c for c in json.loads(p.stdout)["cases"]}
-    missing = [name for name, _ in CASES if name not in cases]
+    missing = [name for name, _ in case_list if name not in cases]
     if missing:  # a robot file that models the servo already: the study's runs all use the ideal one
         fail("%s: expected the battery's cases %s, got none (does its robot model the servo?)" % (run.path, missing))
     return seconds, cases
@@ -56,7 +57,7 @@ def cell(case, seconds):
     return text + ("" if walks(case, seconds) else ", no walk")
 
 
-def counts_table(rows, key):
+def counts_table(rows, key, case_list=CASES):
     """A row per value of KEY, in order: how many of its runs walk in each case."""
     values = []
     for r in rows:
@@ -65,25 +66,20 @@ def counts_table(rows, key):
     out = []
     for v in values:
         mine = [r for r in rows if r[key] == v]
-        counts = [sum(walks(r["cases"][name], r["seconds"]) for r in mine) for name in ["nominal"] + [n for n, _ in CASES]]
-        every = sum(all(walks(r["cases"][name], r["seconds"]) for name, _ in CASES) for r in mine)
+        counts = [sum(walks(r["cases"][name], r["seconds"]) for r in mine) for name in ["nominal"] + [n for n, _ in case_list]]
+        every = sum(all(walks(r["cases"][name], r["seconds"]) for name, _ in case_list) for r in mine)
         out.append("| %s | %d | %s | %d |" % (v, len(mine), " | ".join(str(c) for c in counts), every))
     return out
 
 
-def table(study, rows):
-    out = ["Written by `studies/transfer/servo_table.py` from the finished runs of `%s`; do not edit." % study,
+def group_and_pool_tables(rows, case_list, every_column, pool_note="A protocol's flat, rough and 5° groups together"):
+    """The Per group and Per pool sections: how many finished runs walk in each case."""
+    out = ["## Per group",
            "",
-           "Each best in its own world and under the three DC-motor servo cases of `quadevo robustness`, which "
-           "no run evolved with (docs/deploy.md#robustness): distance in m; \"no walk\" under %.1f m/s, "
-           "\"fell\" a fall." % WALK_SPEED,
-           "",
-           "## Per group",
-           "",
-           "| group | finished runs | walk in their own world | " + " | ".join("walk, %s" % what for _, what in CASES)
-           + " | walk under all three |",
-           "| --- | ---: | ---: | " + " | ".join("---:" for _ in CASES) + " | ---: |"]
-    out += counts_table(rows, "group")
+           "| group | finished runs | walk in their own world | " + " | ".join("walk, %s" % what for _, what in case_list)
+           + " | %s |" % every_column,
+           "| --- | ---: | ---: | " + " | ".join("---:" for _ in case_list) + " | ---: |"]
+    out += counts_table(rows, "group", case_list)
     pool_order = []  # in the order of their first run
     for r in rows:
         for p in r["pool"].split(";"):
@@ -93,14 +89,25 @@ def table(study, rows):
         out += ["",
                 "## Per pool",
                 "",
-                "A protocol's flat, rough and 5° groups together (summary.md's Transfer by pool).",
+                "%s (summary.md's Transfer by pool)." % pool_note,
                 "",
                 "| pool | finished runs | walk in their own world | "
-                + " | ".join("walk, %s" % what for _, what in CASES) + " | walk under all three |",
-                "| --- | ---: | ---: | " + " | ".join("---:" for _ in CASES) + " | ---: |"]
+                + " | ".join("walk, %s" % what for _, what in case_list) + " | %s |" % every_column,
+                "| --- | ---: | ---: | " + " | ".join("---:" for _ in case_list) + " | ---: |"]
         # A group may be in several pools (summary.csv joins them with ';'): it counts in each.
         by_pool = [dict(r, pool=p) for r in rows for p in r["pool"].split(";") if p]
-        out += counts_table(sorted(by_pool, key=lambda r: pool_order.index(r["pool"])), "pool")
+        out += counts_table(sorted(by_pool, key=lambda r: pool_order.index(r["pool"])), "pool", case_list)
+    return out
+
+
+def table(study, rows):
+    out = ["Written by `studies/transfer/servo_table.py` from the finished runs of `%s`; do not edit." % study,
+           "",
+           "Each best in its own world and under the three DC-motor servo cases of `quadevo robustness`, which "
+           "no run evolved with (docs/deploy.md#robustness): distance in m; \"no walk\" under %.1f m/s, "
+           "\"fell\" a fall." % WALK_SPEED,
+           ""]
+    out += group_and_pool_tables(rows, CASES, "walk under all three")
     out += ["",
             "## Per run",
             "",
@@ -114,27 +121,35 @@ def table(study, rows):
     return "\n".join(out) + "\n"
 
 
-def main(argv):
-    if len(argv) != 4:
-        fail("usage: servo_table.py QUADEVO STUDY_DIR OUT.md")
-    quadevo, study_dir, out = argv[1], Path(argv[2]), Path(argv[3])
-    if not out.parent.is_dir():
-        fail("%s: expected OUT.md in an existing folder, got no folder %s" % (out, out.parent))
+def finished_runs(study_dir, keep=lambda row: True, what="a finished run"):
+    """The study of STUDY_DIR and its finished rows of summary.csv that KEEP keeps (at least one: WHAT)."""
     study = results_io.Study(study_dir)
     try:
-        finished = [r for r in study.summary() if r["status"] == "finished"]
+        finished = [r for r in study.summary() if r["status"] == "finished" and keep(r)]
     except results_io.ResultsError as e:
         fail(str(e))
     if not finished:
-        fail("%s: expected a study with a finished run, got none" % (study_dir / "summary.csv"))
+        fail("%s: expected a study with %s, got none" % (study_dir / "summary.csv", what))
+    return study, finished
+
+
+def write_table(argv, usage, table_fn, case_list=CASES, extra=(), keep=lambda row: True, what="a finished run"):
+    """The command line of a case table: QUADEVO STUDY_DIR OUT.md; replays the finished runs that KEEP keeps
+    under CASE_LIST and writes TABLE_FN(study name, rows) to OUT.md, aside first."""
+    if len(argv) != 4:
+        fail("usage: " + usage)
+    quadevo, study_dir, out = argv[1], Path(argv[2]), Path(argv[3])
+    if not out.parent.is_dir():
+        fail("%s: expected OUT.md in an existing folder, got no folder %s" % (out, out.parent))
+    study, finished = finished_runs(study_dir, keep, what)
     rows = []
     for r in finished:
-        seconds, cases = replay(quadevo, study.run(r["run"]))
+        seconds, cases = replay(quadevo, study.run(r["run"]), case_list, extra)
         rows.append({"group": r["group"], "pool": r.get("pool", ""), "run": r["run"], "seconds": seconds, "cases": cases})
-    text = table(study_dir.name, rows)
+    text = table_fn(study_dir.name, rows)
     results_io.write_atomic(out, text)
     sys.stdout.write(text)
 
 
 if __name__ == "__main__":
-    main(sys.argv)
+    write_table(sys.argv, "servo_table.py QUADEVO STUDY_DIR OUT.md", table)

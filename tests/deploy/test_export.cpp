@@ -420,6 +420,41 @@ TEST(Robustness, NominalCaseIsTheEpisodeAndNoisyCasesRunEverySeed) {
   EXPECT_NE(r[1].distance_mean, e.distance);
 }
 
+// Rough ground gets the same roughness on unseen heightfields, one per
+// episode: episode s is the plain episode on terrain seed 70001 + s - 1.
+TEST(Robustness, OtherGroundWalksUnseenHeightfieldsOnlyOnRoughGround) {
+  for (const RobustnessCase& c : robustness_cases(default_world())) EXPECT_NE(c.name, "other_ground");
+  World w = default_world(parse_terrain("rough+slope:5", "test"));
+  w.episode.seconds = 2.0;
+  const auto cases = robustness_cases(w);
+  const auto it = std::find_if(cases.begin(), cases.end(), [](const RobustnessCase& c) { return c.name == "other_ground"; });
+  ASSERT_NE(it, cases.end());
+  EXPECT_EQ(it->world.terrain, w.terrain) << "the case changes the ground per episode, not its world";
+  EXPECT_EQ(it->world.robot, w.robot);
+  EXPECT_FALSE(it->stochastic);
+  EXPECT_EQ(it->ground_seed_first, kOtherGroundFirstSeed);
+  const Network net = expand(reference_walking_genome());
+  const auto r = run_robustness(net, {cases[0], *it}, 2);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[1].episodes, 2);
+  double mean = 0.0, least = 1e9;
+  for (std::uint64_t seed : {kOtherGroundFirstSeed, kOtherGroundFirstSeed + 1}) {
+    World other = w;
+    other.terrain.rough_params.seed = seed;
+    const EpisodeResult e = EpisodeRunner(other).run(net, nullptr);
+    mean += e.distance / 2.0;
+    least = std::min(least, e.distance);
+  }
+  EXPECT_DOUBLE_EQ(r[1].distance_mean, mean);
+  EXPECT_EQ(r[1].distance_min, least);
+  EXPECT_NE(r[1].distance_mean, r[0].distance_mean) << "other heightfields, other distances";
+  // A course's rough segments are reseeded too.
+  World course = default_world(parse_terrain("course:flat(2m),rough(2m)", "test"));
+  bool found = false;
+  for (const RobustnessCase& c : robustness_cases(course)) found = found || c.name == "other_ground";
+  EXPECT_TRUE(found);
+}
+
 TEST(Robustness, CommandLine) {
   const std::string best = QUADEVO_SOURCE_DIR "/tests/data/golden/paper-flat-reduced/best.json";
   const std::string cfg = QUADEVO_SOURCE_DIR "/tests/data/golden/paper-flat-reduced/config.toml";
