@@ -9,16 +9,18 @@ set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_flat-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_flat-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
-     "tilt_flat-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3"
+     "tilt_flat-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
+     "tilt_flat-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4"
 set title "flat-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [0.05:4.72]
-set yrange [0.05:4.72]
+set xrange [-0.02:6.14]
+set yrange [-0.02:6.14]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_flat-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_flat-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
-     "return_flat-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
+     "return_flat-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
+     "return_flat-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
 set title "flat-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -51,7 +53,8 @@ set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_rough-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_rough-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
-     "tilt_rough-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3"
+     "tilt_rough-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
+     "tilt_rough-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4"
 set title "rough-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -60,7 +63,8 @@ set yrange [0.77:5.62]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_rough-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
-     "return_rough-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
+     "return_rough-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
+     "return_rough-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
 set title "rough-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -268,8 +272,8 @@ plot "tilt_slope5-perturb-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title
 set title "slope5-perturb-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [5.29:11.43]
-set yrange [5.29:11.43]
+set xrange [5.42:11.42]
+set yrange [5.42:11.42]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-perturb-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_slope5-perturb-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
