@@ -130,16 +130,18 @@ set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_slope5-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_slope5-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
-     "tilt_slope5-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3"
+     "tilt_slope5-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
+     "tilt_slope5-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4"
 set title "slope5-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [5.99:11.81]
-set yrange [5.99:11.81]
+set xrange [5.72:11.83]
+set yrange [5.72:11.83]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_slope5-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
-     "return_slope5-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
+     "return_slope5-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
+     "return_slope5-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
 set title "slope5-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -172,16 +174,18 @@ set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_flat-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_flat-worst-mj.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
-     "tilt_flat-worst-mj.csv" using 1:4 with lines lw 1 lc 3 title "s3"
+     "tilt_flat-worst-mj.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
+     "tilt_flat-worst-mj.csv" using 1:5 with lines lw 1 lc 4 title "s4"
 set title "flat-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [-0.16:3.96]
-set yrange [-0.16:3.96]
+set xrange [-0.25:3.96]
+set yrange [-0.25:3.96]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_flat-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_flat-worst-mj.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
-     "return_flat-worst-mj.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
+     "return_flat-worst-mj.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
+     "return_flat-worst-mj.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
 set title "rough-worst-mj: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -216,16 +220,18 @@ set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_rough-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_rough-worst-mj-cur.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
-     "tilt_rough-worst-mj-cur.csv" using 1:4 with lines lw 1 lc 3 title "s3"
+     "tilt_rough-worst-mj-cur.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
+     "tilt_rough-worst-mj-cur.csv" using 1:5 with lines lw 1 lc 4 title "s4"
 set title "rough-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [1.04:7.25]
-set yrange [1.04:7.25]
+set xrange [0.42:7.28]
+set yrange [0.42:7.28]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_rough-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
-     "return_rough-worst-mj-cur.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
+     "return_rough-worst-mj-cur.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
+     "return_rough-worst-mj-cur.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
 set title "slope5-worst-mj-cur: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -268,14 +274,16 @@ set ylabel 'pitch (deg)'
 set autoscale xy
 plot "tilt_slope5-perturb-worst-mj-cur.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_slope5-perturb-worst-mj-cur.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
-     "tilt_slope5-perturb-worst-mj-cur.csv" using 1:4 with lines lw 1 lc 3 title "s3"
+     "tilt_slope5-perturb-worst-mj-cur.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
+     "tilt_slope5-perturb-worst-mj-cur.csv" using 1:5 with lines lw 1 lc 4 title "s4"
 set title "slope5-perturb-worst-mj-cur: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [5.42:11.42]
-set yrange [5.42:11.42]
+set xrange [4.69:11.46]
+set yrange [4.69:11.46]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-perturb-worst-mj-cur.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_slope5-perturb-worst-mj-cur.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
-     "return_slope5-perturb-worst-mj-cur.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3"
+     "return_slope5-perturb-worst-mj-cur.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
+     "return_slope5-perturb-worst-mj-cur.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
 unset multiplot
