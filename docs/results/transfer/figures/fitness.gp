@@ -3,7 +3,7 @@ set key outside right
 set grid
 set xlabel 'episodes requested'
 set ylabel 'best fitness (lower is better)'
-set yrange [-8:50]
+set yrange [-9:50]
 set label 'falls: off the top' at graph 0.02, graph 0.96
 set multiplot layout 2,2 title 'Best fitness against episodes: median and interquartile range over the seeds'
 set title "flat"

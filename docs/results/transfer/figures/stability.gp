@@ -10,7 +10,8 @@ set autoscale xy
 plot "tilt_flat-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_flat-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
      "tilt_flat-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
-     "tilt_flat-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4"
+     "tilt_flat-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4", \
+     "tilt_flat-nominal.csv" using 1:6 with lines lw 1 lc 5 title "s5"
 set title "flat-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -20,7 +21,8 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_flat-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_flat-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
      "return_flat-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
-     "return_flat-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
+     "return_flat-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4", \
+     "return_flat-nominal.csv" using 10:11 with points pt 7 ps 0.6 lc 5 title "s5"
 set title "flat-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -54,17 +56,19 @@ set autoscale xy
 plot "tilt_rough-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_rough-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
      "tilt_rough-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
-     "tilt_rough-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4"
+     "tilt_rough-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4", \
+     "tilt_rough-nominal.csv" using 1:6 with lines lw 1 lc 5 title "s5"
 set title "rough-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [0.77:5.62]
-set yrange [0.77:5.62]
+set xrange [0.28:5.64]
+set yrange [0.28:5.64]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_rough-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_rough-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
      "return_rough-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
-     "return_rough-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
+     "return_rough-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4", \
+     "return_rough-nominal.csv" using 10:11 with points pt 7 ps 0.6 lc 5 title "s5"
 set title "rough-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
@@ -131,7 +135,8 @@ set autoscale xy
 plot "tilt_slope5-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_slope5-nominal.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
      "tilt_slope5-nominal.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
-     "tilt_slope5-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4"
+     "tilt_slope5-nominal.csv" using 1:5 with lines lw 1 lc 4 title "s4", \
+     "tilt_slope5-nominal.csv" using 1:6 with lines lw 1 lc 5 title "s5"
 set title "slope5-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
@@ -141,7 +146,8 @@ plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_slope5-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
      "return_slope5-nominal.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
-     "return_slope5-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
+     "return_slope5-nominal.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4", \
+     "return_slope5-nominal.csv" using 10:11 with points pt 7 ps 0.6 lc 5 title "s5"
 set title "slope5-worst: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
