@@ -448,7 +448,7 @@ TEST(Robustness, OtherGroundWalksUnseenHeightfieldsOnlyOnRoughGround) {
   EXPECT_DOUBLE_EQ(r[1].distance_mean, mean);
   EXPECT_EQ(r[1].distance_min, least);
   EXPECT_NE(r[1].distance_mean, r[0].distance_mean) << "other heightfields, other distances";
-  // A course's rough segments are reseeded too.
+  // A course with a rough segment gets the case too.
   World course = default_world(parse_terrain("course:flat(2m),rough(2m)", "test"));
   bool found = false;
   for (const RobustnessCase& c : robustness_cases(course)) found = found || c.name == "other_ground";
