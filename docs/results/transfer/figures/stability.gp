@@ -140,8 +140,8 @@ plot "tilt_slope5-nominal.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
 set title "slope5-nominal: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [5.72:11.83]
-set yrange [5.72:11.83]
+set xrange [5.25:11.85]
+set yrange [5.25:11.85]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_slope5-nominal.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_slope5-nominal.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
@@ -181,17 +181,19 @@ set autoscale xy
 plot "tilt_flat-worst-mj.csv" using 1:2 with lines lw 1 lc 1 title "s1", \
      "tilt_flat-worst-mj.csv" using 1:3 with lines lw 1 lc 2 title "s2", \
      "tilt_flat-worst-mj.csv" using 1:4 with lines lw 1 lc 3 title "s3", \
-     "tilt_flat-worst-mj.csv" using 1:5 with lines lw 1 lc 4 title "s4"
+     "tilt_flat-worst-mj.csv" using 1:5 with lines lw 1 lc 4 title "s4", \
+     "tilt_flat-worst-mj.csv" using 1:6 with lines lw 1 lc 5 title "s5"
 set title "flat-worst-mj: p_{k+1} against p_k, the pitch maxima (Fig. 11)"
 set xlabel 'p_k (deg)'
 set ylabel 'p_{k+1} (deg)'
-set xrange [-0.25:3.96]
-set yrange [-0.25:3.96]
+set xrange [-0.27:4.32]
+set yrange [-0.27:4.32]
 plot x with lines dt 2 lc rgb '#888888' notitle, \
      "return_flat-worst-mj.csv" using 2:3 with points pt 7 ps 0.6 lc 1 title "s1", \
      "return_flat-worst-mj.csv" using 4:5 with points pt 7 ps 0.6 lc 2 title "s2", \
      "return_flat-worst-mj.csv" using 6:7 with points pt 7 ps 0.6 lc 3 title "s3", \
-     "return_flat-worst-mj.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4"
+     "return_flat-worst-mj.csv" using 8:9 with points pt 7 ps 0.6 lc 4 title "s4", \
+     "return_flat-worst-mj.csv" using 10:11 with points pt 7 ps 0.6 lc 5 title "s5"
 set title "rough-worst-mj: pitch, the last 3 s (Fig. 10)"
 set xlabel 't (s)'
 set ylabel 'pitch (deg)'
