@@ -67,9 +67,7 @@ std::vector<RobustnessCase> robustness_cases(const World& nominal) {
     });
   // A rough world: the same roughness on heightfields no search saw, since
   // a real robot never walks the ground it was evolved on.
-  bool rough = nominal.terrain.rough;
-  for (const CourseSegment& s : nominal.terrain.course) rough = rough || s.rough;
-  if (rough) {
+  if (has_rough_ground(nominal.terrain)) {
     RobustnessCase c{"other_ground",
                      "the same rough ground on other heightfields (terrain seed " +
                          std::to_string(kOtherGroundFirstSeed) + " + episode - 1)",
@@ -115,11 +113,7 @@ std::vector<RobustnessResult> run_robustness(const Network& net, const std::vect
     double work = 0.0, weight_distance = 0.0;  // J, N*m
     for (int s = 1; s <= n; ++s) {
       if (c.stochastic) w.episode.seed = static_cast<std::uint64_t>(s);
-      if (c.ground_seed_first != 0) {
-        const std::uint64_t seed = c.ground_seed_first + static_cast<std::uint64_t>(s - 1);
-        w.terrain.rough_params.seed = seed;
-        for (CourseSegment& segment : w.terrain.course) segment.rough_params.seed = seed;
-      }
+      if (c.ground_seed_first != 0) set_rough_seed(w.terrain, c.ground_seed_first + static_cast<std::uint64_t>(s - 1));
       EpisodeRunner runner(w);
       GaitMeasures g;
       GaitMeasuresRecorder recorder(w, g);

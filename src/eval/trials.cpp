@@ -155,10 +155,7 @@ World apply_trial(const World& base, const TrialWorld& t, std::uint64_t episode_
   w.episode.control_delay_samples += t.delay;
   w.episode.sensor_noise_deg += t.tilt_noise;
   w.episode.contact_error = std::min(1.0, w.episode.contact_error + t.contact_error);
-  if (t.terrain_seed) {
-    w.terrain.rough_params.seed = *t.terrain_seed;
-    for (CourseSegment& s : w.terrain.course) s.rough_params.seed = *t.terrain_seed;
-  }
+  if (t.terrain_seed) set_rough_seed(w.terrain, *t.terrain_seed);
   w.episode.seed = episode_seed;
   return w;
 }

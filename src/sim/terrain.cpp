@@ -215,6 +215,15 @@ TerrainSpec parse_course(const std::string& spec, const std::string& where) {
 
 }  // namespace
 
+bool has_rough_ground(const TerrainSpec& t) {
+  return t.rough || std::any_of(t.course.begin(), t.course.end(), [](const CourseSegment& s) { return s.rough; });
+}
+
+void set_rough_seed(TerrainSpec& t, std::uint64_t seed) {
+  t.rough_params.seed = seed;
+  for (CourseSegment& s : t.course) s.rough_params.seed = seed;
+}
+
 bool is_course(const TerrainSpec& t) { return !t.course.empty(); }
 
 double course_length(const TerrainSpec& t) {

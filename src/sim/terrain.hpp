@@ -52,6 +52,12 @@ TerrainSpec parse_terrain(const std::string& spec, const std::string& where);
 // rough, slope, friction; defaults left out; "flat" when nothing differs.
 std::string to_string(const TerrainSpec& terrain);
 
+// Whether any of the ground is rough (the plain terrain or a course segment).
+bool has_rough_ground(const TerrainSpec& terrain);
+// Every rough patch's heightfield seed set to `seed` (the plain terrain's and
+// every course segment's): the same roughness on another heightfield.
+void set_rough_seed(TerrainSpec& terrain, std::uint64_t seed);
+
 // ---- courses (docs/robot.md#courses) ----------------------------------------
 // Segment 0 starts at x = 0 (the robot's start) and also covers x < 0; the
 // last segment continues beyond the course's end. These are ground truth, for
